@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(crackle VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: this is a solver, and Debug builds are 20x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CRACKLE_BUILD_TESTS "Build the doctest suite" ON)
+option(CRACKLE_NATIVE "Tune for this CPU (-march=native)" OFF)
+
+# The layout of the install tree is also the layout of the build tree, so that
+# `crackle` finds its plugins relative to its own location in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CRACKLE_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/crackle)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.73 REQUIRED COMPONENTS program_options filesystem)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
+add_library(crackle_gmsh INTERFACE)
+target_include_directories(crackle_gmsh SYSTEM INTERFACE ${GMSH_INCLUDE_DIR})
+target_link_libraries(crackle_gmsh INTERFACE ${GMSH_LIBRARY})
+
+set(CRACKLE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+set(CRACKLE_OPT -O3 -fno-math-errno)
+if(CRACKLE_NATIVE)
+  list(APPEND CRACKLE_OPT -march=native)
+endif()
+
+include(CracklePlugin)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+if(CRACKLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

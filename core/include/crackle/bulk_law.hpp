@@ -1,0 +1,27 @@
+#pragma once
+// A bulk constitutive law of constant-strain triangles. One instance per material; the kernel
+// calls it once per batch (a contiguous range of triangles of one colour), never per element.
+#include <string>
+
+#include "crackle/model.hpp"
+#include "crackle/plugin.hpp"
+
+namespace crackle {
+
+class BulkLaw : public Object {
+ public:
+  static constexpr const char* kKind = "bulk_law";
+  ~BulkLaw() override;
+  virtual double density() const = 0;        // kg/m^3, for the lumped mass
+  virtual double youngsModulus() const = 0;  // Pa, for penalties scaled to E and reports
+  // Largest stable step of each triangle in `r` (including the effect of damping); returns the
+  // smallest and sets `critical` to its triangle.
+  virtual double stableTimeStep(const Model& m, Range r, Index& critical) const = 0;
+  // Adds the nodal forces of the triangles in `r` to nodes.fx/fy and writes their stress.
+  // Returns the number of inverted triangles (J <= 0) met, which the kernel treats as unstable.
+  virtual Index addForces(Model& m, Range r) const = 0;
+  // Stored elastic energy of the triangles in `r` (J per metre of thickness).
+  virtual double strainEnergy(const Model& m, Range r) const = 0;
+};
+
+}  // namespace crackle

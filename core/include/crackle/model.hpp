@@ -1,0 +1,130 @@
+#pragma once
+// The kernel's registries: nodes, triangles, crack elements and boundary edges, held as
+// structure-of-arrays. Plugins read and write these arrays over contiguous ranges.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace crackle {
+
+using Index = std::int32_t;
+inline constexpr Index kNone = -1;
+
+// A contiguous range [begin, end) of elements: the unit of work handed to a plugin.
+struct Range {
+  Index begin = 0, end = 0;
+  Index size() const { return end - begin; }
+  bool empty() const { return end <= begin; }
+};
+
+struct Nodes {
+  std::vector<double> X, Y;    // reference position
+  std::vector<double> ux, uy;  // displacement (current position = X + u; exact under translation)
+  std::vector<double> vx, vy;  // velocity at the half step
+  std::vector<double> fx, fy;  // force accumulator of the current step
+  std::vector<double> mass;    // lumped
+  std::vector<Index> vertex;   // the undivided mesh vertex this node comes from
+  Index size() const { return static_cast<Index>(X.size()); }
+  void resize(Index n);
+  double x(Index i) const { return X[i] + ux[i]; }
+  double y(Index i) const { return Y[i] + uy[i]; }
+};
+
+struct Triangles {
+  std::vector<std::array<Index, 3>> nodes;  // counter-clockwise in the reference configuration
+  std::vector<std::array<double, 4>> inv_ref;  // inverse of [X1-X0, X2-X0] (column-major a00,a10,a01,a11)
+  std::vector<double> area0;                  // reference area
+  std::vector<double> h;                      // element size: smallest altitude
+  std::vector<Index> material;                // index into Model::materials
+  std::vector<Index> region;                  // index into Model::region_names
+  std::vector<double> s0xx, s0yy, s0xy;       // initial (in-situ) stress, compression negative
+  std::vector<double> sxx, syy, sxy, szz;     // current Cauchy stress, written by the bulk law
+  Index size() const { return static_cast<Index>(nodes.size()); }
+  void resize(Index n);
+};
+
+// Which kind of interface a crack element sits on.
+enum class Interface : std::uint8_t { IntactRock = 0, Bedding = 1, PreExisting = 2 };
+const char* toString(Interface);
+
+// Failure mode recorded at breakage.
+enum class FailureMode : std::uint8_t { None = 0, ModeI = 1, ModeII = 2, Mixed = 3 };
+const char* toString(FailureMode);
+
+// 4-node crack elements between two triangles that share an edge: nodes a1,a2 on triangle A,
+// b1,b2 on triangle B with b1 initially on a1 and b2 on a2; the normal points out of A.
+struct CrackElements {
+  std::vector<std::array<Index, 4>> nodes;  // a1, a2, b1, b2
+  std::vector<Index> tri_a, tri_b;
+  std::vector<std::array<Index, 2>> vertex;  // the undivided mesh vertices of the edge
+  std::vector<double> length0, h;            // reference length, element size (mean of A and B)
+  std::vector<Index> law;                    // index into Model::crack_laws
+  std::vector<Interface> interface;
+  std::vector<Index> group;                  // interface group (index into Model::interface_names), kNone for rock
+  // State, kept by the crack law and read by outputs and event detectors.
+  std::vector<double> opening, slip;  // at the element centre, current
+  std::vector<double> damage_I, damage_II, damage;
+  std::vector<std::uint8_t> broken;
+  std::vector<FailureMode> mode;
+  std::vector<double> t_break;
+  Index size() const { return static_cast<Index>(nodes.size()); }
+  void resize(Index n);
+};
+
+// Edges on the outer boundary, on holes, or on any named curve group of the mesh.
+struct BoundaryEdges {
+  std::vector<std::array<Index, 2>> nodes;  // node indices, counter-clockwise around the solid
+  std::vector<Index> tri;                   // the triangle owning the edge
+  std::vector<Index> group;                 // index into Model::boundary_names
+  Index size() const { return static_cast<Index>(nodes.size()); }
+};
+
+class BulkLaw;
+class CrackLaw;
+
+struct MaterialGroup {
+  std::string name;
+  BulkLaw* law = nullptr;  // owned by the simulation
+  std::vector<Range> batches;  // triangle ranges of this material, by colour (see colours)
+};
+
+struct CrackLawGroup {
+  std::string name;
+  CrackLaw* law = nullptr;
+  std::vector<Range> batches;
+};
+
+// An output field a plugin offers: filled on demand at output time.
+struct FieldSource {
+  enum class On { Node, Triangle, Crack } on = On::Node;
+  std::string name;
+  int components = 1;
+  // Writes size()*components values into `out` (resized by the caller).
+  std::function<void(std::vector<double>& out)> fill;
+};
+
+// Everything the time loop advances. Arrays are ordered so that each colour of triangles and
+// of crack elements is a contiguous range: no two elements of one colour share a node, so
+// forces are added without atomics and the result does not depend on the thread count.
+struct Model {
+  Nodes nodes;
+  Triangles triangles;
+  CrackElements cracks;
+  BoundaryEdges boundary;
+  std::vector<std::string> region_names, boundary_names, interface_names;
+  std::vector<MaterialGroup> materials;
+  std::vector<CrackLawGroup> crack_laws;
+  std::vector<Range> triangle_colours, crack_colours;
+  std::vector<FieldSource> fields;
+  double thickness = 1.0;  // out-of-plane thickness for energies reported in J
+  double time = 0.0, dt = 0.0;
+  long step = 0;
+
+  Index boundaryGroup(const std::string& name) const;  // kNone if absent
+  Index region(const std::string& name) const;
+};
+
+}  // namespace crackle

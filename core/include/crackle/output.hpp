@@ -1,0 +1,31 @@
+#pragma once
+// results.h5 + results.xdmf: the mesh once, fields at each output, the XDMF rewritten after
+// each output so that a stopped run opens in ParaView.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crackle/model.hpp"
+
+namespace crackle {
+
+class ResultsWriter {
+ public:
+  // `fields`: names of Model::fields to write (empty: all). Writes the mesh (triangles, and the
+  // crack elements as line cells when there are any).
+  ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields);
+  ~ResultsWriter();
+  void write(const Model& model);  // one output at model.time
+  int outputs() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Adds the kernel's standard fields to model.fields: displacement, velocity (node vectors),
+// stress (xx, yy, xy, zz), sigma_1 and sigma_3 (max and min in-plane principal), material;
+// and, when there are crack elements: damage, damage_I, damage_II, broken, opening, slip.
+void addStandardFields(Model& model);
+
+}  // namespace crackle

@@ -1,0 +1,118 @@
+#pragma once
+// The run-time selection table: every plugin type registers here by kind and name.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crackle/params.hpp"
+
+namespace crackle {
+
+// Bumped whenever an interface in core/include/crackle changes layout or virtual order.
+inline constexpr int kAbiVersion = 1;
+const char* version();     // crackle's version, "0.1.0"
+const char* compilerId();  // compiler and standard library the core was built with
+
+// What a plugin library tells about itself before anything else is called.
+struct PluginInfo {
+  int abi;
+  const char* crackle_version;
+  const char* compiler;
+  const char* name;
+  const char* version;
+};
+
+// Base of every object a plugin makes. Its destructor is defined in the core, so type
+// information lives in one place and dynamic_cast works across libraries.
+class Object {
+ public:
+  virtual ~Object();
+  const std::string& typeName() const { return type_name_; }
+  const std::string& name() const { return instance_name_; }  // e.g. the material name
+  void setNames(std::string type, std::string instance);
+
+ private:
+  std::string type_name_, instance_name_;
+};
+
+struct TypeEntry {
+  std::string kind;     // "bulk_law", "crack_law", "load", "contact", "fluid", ...
+  std::string name;     // the `type:` a scene writes
+  std::string doc;
+  std::string library;  // file it came from ("<core>" for built-ins)
+  ParamSpec params;
+  std::function<Object*(const Params&)> make;
+  std::shared_ptr<void> library_handle;  // keeps the library loaded while objects live
+};
+
+class Registry {
+ public:
+  // One registry per process, living in libcrackle_core.
+  static Registry& instance();
+
+  // Registers T: T::kKind (from its interface), T::kType, T::doc(), T::validParams(),
+  // and a constructor T(const Params&).
+  template <class T>
+  void add() {
+    TypeEntry e;
+    e.kind = T::kKind;
+    e.name = T::kType;
+    e.doc = T::doc();
+    e.params = T::validParams();
+    e.make = [](const Params& p) -> Object* { return new T(p); };
+    add(std::move(e));
+  }
+  // Throws InputError when a type of this kind and name exists, naming both libraries.
+  void add(TypeEntry e);
+
+  const TypeEntry* find(const std::string& kind, const std::string& name) const;
+  std::vector<const TypeEntry*> ofKind(const std::string& kind) const;
+  const std::vector<TypeEntry>& all() const { return entries_; }
+
+  // Makes an object; it keeps its library loaded. Throws InputError for an unknown type,
+  // listing the types of that kind and the libraries searched.
+  std::shared_ptr<Object> create(const std::string& kind, const std::string& name, const Params& p,
+                                 const std::string& instance_name = {}) const;
+  template <class Base>
+  std::shared_ptr<Base> create(const std::string& name, const Params& p,
+                               const std::string& instance_name = {}) const {
+    return std::static_pointer_cast<Base>(create(Base::kKind, name, p, instance_name));
+  }
+
+  // Set by the plugin loader while a library registers.
+  void beginLibrary(std::string file, std::shared_ptr<void> handle);
+  void endLibrary();
+  void noteSearched(const std::string& dir);
+  const std::vector<std::string>& searched() const { return searched_; }
+  void clear();  // tests
+
+ private:
+  std::vector<TypeEntry> entries_;
+  std::string current_library_ = "<core>";
+  std::shared_ptr<void> current_handle_;
+  std::vector<std::string> searched_;
+};
+
+// Loads plugin libraries: from the build or install tree beside the executable
+// (../lib/crackle), CRACKLE_PLUGIN_PATH (':'-separated), and directories a scene lists.
+class PluginLoader {
+ public:
+  explicit PluginLoader(Registry& registry = Registry::instance());
+  // Loads every plugin library (lib*.so with crackle_plugin_info) in `dir`; a missing dir is skipped.
+  void loadDirectory(const std::string& dir);
+  // Loads one library. Throws InputError quoting the loader's reason, or naming both ABI numbers.
+  void loadLibrary(const std::string& file);
+  // The default places: beside the executable, then CRACKLE_PLUGIN_PATH.
+  void loadDefault();
+  const std::vector<std::string>& loaded() const { return loaded_; }
+
+ private:
+  Registry& registry_;
+  std::vector<std::string> loaded_;
+};
+
+// Directory of the running executable (for finding plugins and share/ files).
+std::string executableDir();
+
+}  // namespace crackle

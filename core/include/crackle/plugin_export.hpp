@@ -1,0 +1,39 @@
+#pragma once
+// Include in exactly one source file of a plugin library:
+//
+//   #include "crackle/plugin_export.hpp"
+//   CRACKLE_PLUGIN("crackle_elastic", "0.1.0")
+//   void crackle_register(crackle::Registry& r) { r.add<NeoHookean>(); }
+//
+// It exports the two entry points the loader looks for: crackle_plugin_info (read first, to
+// refuse an ABI mismatch) and crackle_plugin_register. Nothing relies on static registrars.
+#ifndef BOOST_DLL_USE_STD_FS
+#define BOOST_DLL_USE_STD_FS
+#endif
+#include <boost/dll/alias.hpp>
+
+#include "crackle/plugin.hpp"
+
+#ifndef CRACKLE_PLUGIN_ABI
+#define CRACKLE_PLUGIN_ABI ::crackle::kAbiVersion
+#endif
+#ifndef CRACKLE_CORE_VERSION_STRING
+#define CRACKLE_CORE_VERSION_STRING "unknown"
+#endif
+#ifndef CRACKLE_COMPILER_STRING
+#define CRACKLE_COMPILER_STRING "unknown"
+#endif
+
+void crackle_register(crackle::Registry& registry);
+
+#define CRACKLE_PLUGIN(NAME, VERSION)                                                          \
+  namespace crackle_plugin_entry {                                                             \
+  const ::crackle::PluginInfo* info() {                                                        \
+    static const ::crackle::PluginInfo i{CRACKLE_PLUGIN_ABI, CRACKLE_CORE_VERSION_STRING,      \
+                                         CRACKLE_COMPILER_STRING, NAME, VERSION};              \
+    return &i;                                                                                 \
+  }                                                                                            \
+  void reg(::crackle::Registry& r) { crackle_register(r); }                                    \
+  }                                                                                            \
+  BOOST_DLL_ALIAS(crackle_plugin_entry::info, crackle_plugin_info)                             \
+  BOOST_DLL_ALIAS(crackle_plugin_entry::reg, crackle_plugin_register)

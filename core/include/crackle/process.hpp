@@ -1,0 +1,75 @@
+#pragma once
+// Everything else that takes part in a time step: loads and boundaries, contact, fluid drivers,
+// event detectors. Each works on the whole model (its own loops inside), in its stage.
+#include <limits>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "crackle/model.hpp"
+#include "crackle/plugin.hpp"
+
+namespace crackle {
+
+// Timing buckets of summary.json's stage_seconds, and the order of the force stages.
+enum class Stage { Bulk = 0, Cracks, Contact, Fluid, Events, Output, Other, Count };
+const char* toString(Stage);
+
+// What a process may use while it sets up and at the end of a run.
+struct RunContext {
+  std::string out_dir;     // the run's output folder ("" when not writing, e.g. check)
+  std::string scene_file;  // for messages
+  double end_time = 0.0;
+  // Crack elements that broke in the current step, in index order (filled by the kernel).
+  const std::vector<Index>* broke_this_step = nullptr;
+};
+
+class Process : public Object {
+ public:
+  ~Process() override;
+  virtual Stage stage() const = 0;
+  // After the mesh, materials and crack laws are in place. Returns false if this process has
+  // nothing to do in this scene (e.g. contact with nothing that can touch): it is then dropped,
+  // so the scene pays nothing for it.
+  virtual bool setup(Model&, RunContext&) { return true; }
+  // Smallest stable step this process imposes (penalty springs); `who` names its origin.
+  virtual double stableTimeStep(const Model&, std::string& /*who*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
+  virtual void addForces(Model&) {}        // in its stage, after the bulk and crack forces
+  virtual void constrain(Model&) {}        // after the velocity update, before positions move
+  virtual void afterStep(Model&, RunContext&) {}  // state changes of the step are final here
+  virtual void finish(Model&, RunContext&, nlohmann::json& /*summary*/) {}
+  // Work done on the model by this process so far (J per metre), for the energy balance.
+  virtual double externalWork() const { return 0.0; }
+};
+
+class Load : public Process {
+ public:
+  static constexpr const char* kKind = "load";
+  ~Load() override;
+  Stage stage() const override { return Stage::Other; }
+};
+
+class Contact : public Process {
+ public:
+  static constexpr const char* kKind = "contact";
+  ~Contact() override;
+  Stage stage() const override { return Stage::Contact; }
+};
+
+class FluidDriver : public Process {
+ public:
+  static constexpr const char* kKind = "fluid";
+  ~FluidDriver() override;
+  Stage stage() const override { return Stage::Fluid; }
+};
+
+class EventDetector : public Process {
+ public:
+  static constexpr const char* kKind = "event_detector";
+  ~EventDetector() override;
+  Stage stage() const override { return Stage::Events; }
+};
+
+}  // namespace crackle
