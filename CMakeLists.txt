@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(crackle VERSION 0.1.0 LANGUAGES CXX)
+project(crackle VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release by default: this is a solver, and Debug builds are 20x slower.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
