@@ -1,0 +1,71 @@
+// The `geometry:` block of a scene: the solid's outline, holes with their rings, polylines
+// for interfaces, element sizes; or a Gmsh .msh file.
+#include "crackle/mesh_data.hpp"
+
+namespace crackle {
+
+ParamSpec geometrySpec() {
+  ParamSpec rectangle("A rectangle aligned with the axes.");
+  rectangle.realListRequired("min", "m", "lower-left corner [x, y]").size(2);
+  rectangle.realListRequired("max", "m", "upper-right corner [x, y]").size(2);
+
+  ParamSpec disc("A disc, e.g. a Brazilian test specimen.");
+  disc.realList("center", {0.0, 0.0}, "m", "centre [x, y]").size(2);
+  disc.realRequired("radius", "m", "radius").above(0.0);
+
+  ParamSpec domain("The solid's outline: give exactly one shape.");
+  domain.block("rectangle", rectangle,
+               "rectangular domain; edge groups outer, left, right, bottom, top");
+  domain.block("disc", disc, "circular domain; edge group outer");
+
+  ParamSpec ring("An annulus around a hole (casing, cement), listed from the hole outwards.");
+  ring.stringRequired("material", "region (material) name of the annulus");
+  ring.realRequired("thickness", "m", "radial thickness").above(0.0);
+
+  ParamSpec hole("A circular hole; the rings around it are solid, the inside is empty.");
+  hole.string("name", "",
+              "edge group of the hole's surface (besides `hole`); empty: hole1, hole2, ... "
+              "in list order");
+  hole.realListRequired("center", "m", "centre [x, y]").size(2);
+  hole.realRequired("radius", "m", "radius of the empty hole").above(0.0);
+  hole.realOptional("size", "m", "element size on the hole's surface; default mesh.size")
+      .above(0.0);
+  hole.blockList("rings", ring,
+                 "annular regions from the hole outwards; the outer circle of ring k is the "
+                 "edge group <name>_ring<k>");
+
+  ParamSpec polyline("A polyline embedded in the mesh: element edges follow it.");
+  polyline.stringRequired("name", "edge group of the polyline's edges");
+  polyline.realListRequired("points", "m", "x0, y0, x1, y1, ...: two points or more; parts "
+                                           "outside the solid are dropped");
+  polyline.realOptional("size", "m", "element size along the polyline; default mesh.size")
+      .above(0.0);
+
+  ParamSpec mesh("Element sizes and the mesher's options.");
+  mesh.real("size", 0.0, "m",
+            "element size away from features; 0: a fortieth of the domain's smaller extent")
+      .atLeast(0.0);
+  mesh.real("near_distance", 0.0, "m",
+            "distance over which the size grows linearly from a feature's size to `size`; "
+            "0: five times their difference")
+      .atLeast(0.0);
+  mesh.choice("algorithm", "frontal_delaunay", {"frontal_delaunay", "delaunay", "meshadapt"},
+              "Gmsh's 2-D meshing algorithm");
+  mesh.integer("seed", 1, "the mesher's random seed: one scene and one seed give one mesh")
+      .atLeast(0.0);
+
+  ParamSpec geometry(
+      "The solid and its mesh: a domain with holes and polylines meshed by Gmsh, or a .msh "
+      "file.");
+  geometry.block("domain", domain, "the solid's outline (or give `file`)");
+  geometry.string("file", "",
+                  "Gmsh .msh (4.1) file used instead of `domain`, relative to the scene's "
+                  "folder: physical surfaces are regions, physical curves edge groups");
+  geometry.string("region", "rock", "region (material) name of the domain");
+  geometry.blockList("holes", hole, "circular holes, e.g. a borehole with casing and cement");
+  geometry.blockList("polylines", polyline, "interfaces (bedding planes, faults) to conform to");
+  geometry.block("mesh", mesh, "element sizes and mesher options", true);
+  return geometry;
+}
+
+}  // namespace crackle

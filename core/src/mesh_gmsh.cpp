@@ -1,0 +1,211 @@
+// Reading meshes through the Gmsh API: the process-wide session and the conversion of a
+// Gmsh model's mesh into MeshData.
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "gmsh_session.hpp"
+
+namespace crackle {
+namespace gmsh_detail {
+
+namespace {
+std::mutex& gmshMutex() {
+  static std::mutex m;
+  return m;
+}
+
+constexpr int kLine2 = 1;      // Gmsh element type: 2-node line
+constexpr int kTriangle3 = 2;  // 3-node triangle
+
+Index nameIndex(std::vector<std::string>& names, const std::string& name) {
+  auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return static_cast<Index>(it - names.begin());
+  names.push_back(name);
+  return static_cast<Index>(names.size() - 1);
+}
+
+std::string physicalName(int dim, int tag, const char* fallback) {
+  std::string name;
+  gmsh::model::getPhysicalName(dim, tag, name);
+  return name.empty() ? fallback + std::to_string(tag) : name;
+}
+}  // namespace
+
+Session::Session() : lock_(gmshMutex()) {
+  static bool initialised = false;
+  if (!initialised) {
+    gmsh::initialize(0, nullptr, false);
+    initialised = true;
+  }
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::option::setNumber("General.Verbosity", 1);
+  gmsh::option::setNumber("General.AbortOnError", 0);
+  gmsh::clear();
+  gmsh::logger::stop();
+  gmsh::logger::start();
+  std::vector<std::string> log;
+  gmsh::logger::get(log);
+  log_seen_ = log.size();
+}
+
+Session::~Session() {
+  gmsh::clear();
+  gmsh::logger::stop();
+}
+
+std::string Session::errors() {
+  std::vector<std::string> log;
+  gmsh::logger::get(log);
+  std::string joined;
+  for (std::size_t i = log_seen_; i < log.size(); ++i) {
+    const std::string& line = log[i];
+    if (line.rfind("Error", 0) != 0) continue;
+    auto colon = line.find(':');
+    std::string text = colon == std::string::npos ? line : line.substr(colon + 1);
+    text.erase(0, text.find_first_not_of(' '));
+    if (!joined.empty()) joined += "; ";
+    joined += text;
+  }
+  log_seen_ = log.size();
+  return joined;
+}
+
+namespace {
+// Triangles of the given surface entities, appended with their region; element tags already
+// taken (an entity in two physical surfaces) are skipped.
+void appendTriangles(const std::string& source, const std::vector<int>& surfaces, Index region,
+                     std::unordered_set<std::size_t>& taken, std::vector<std::size_t>& tri_nodes,
+                     std::vector<Index>& tri_region) {
+  for (int surface : surfaces) {
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> tags, nodes;
+    gmsh::model::mesh::getElements(types, tags, nodes, 2, surface);
+    for (std::size_t t = 0; t < types.size(); ++t) {
+      if (types[t] != kTriangle3) {
+        std::string type_name;
+        int dim = 0, order = 0, num_nodes = 0, num_primary = 0;
+        std::vector<double> local;
+        gmsh::model::mesh::getElementProperties(types[t], type_name, dim, order, num_nodes, local,
+                                                num_primary);
+        throw InputError(source + ": surface " + std::to_string(surface) + " holds " + type_name +
+                         " elements; crackle needs 3-node triangles");
+      }
+      for (std::size_t e = 0; e < tags[t].size(); ++e) {
+        if (!taken.insert(tags[t][e]).second) continue;
+        tri_nodes.insert(tri_nodes.end(), nodes[t].begin() + static_cast<long>(3 * e),
+                         nodes[t].begin() + static_cast<long>(3 * e + 3));
+        tri_region.push_back(region);
+      }
+    }
+  }
+}
+}  // namespace
+
+MeshData extractMesh(const std::string& source) {
+  MeshData mesh;
+  std::vector<std::size_t> tri_nodes;  // Gmsh node tags, three per triangle
+  std::unordered_set<std::size_t> taken;
+
+  gmsh::vectorpair surface_groups;
+  gmsh::model::getPhysicalGroups(surface_groups, 2);
+  if (surface_groups.empty()) {
+    gmsh::vectorpair surfaces;
+    gmsh::model::getEntities(surfaces, 2);
+    for (const auto& [dim, tag] : surfaces) {
+      Index region = nameIndex(mesh.region_names, "surface" + std::to_string(tag));
+      appendTriangles(source, {tag}, region, taken, tri_nodes, mesh.triangle_region);
+    }
+  }
+  for (const auto& [dim, tag] : surface_groups) {
+    Index region = nameIndex(mesh.region_names, physicalName(dim, tag, "region"));
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
+    appendTriangles(source, entities, region, taken, tri_nodes, mesh.triangle_region);
+  }
+  if (tri_nodes.empty()) throw InputError(source + ": the mesh holds no triangles");
+
+  // Compact vertex numbering: the nodes used by triangles, in tag order.
+  std::vector<std::size_t> used(tri_nodes);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  std::unordered_map<std::size_t, Index> vertex_of;
+  vertex_of.reserve(used.size());
+  for (std::size_t i = 0; i < used.size(); ++i) vertex_of.emplace(used[i], static_cast<Index>(i));
+
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords, param;
+  gmsh::model::mesh::getNodes(node_tags, coords, param, -1, -1, false, false);
+  mesh.x.assign(used.size(), 0.0);
+  mesh.y.assign(used.size(), 0.0);
+  std::vector<char> found(used.size(), 0);
+  double max_abs_z = 0.0, extent = 0.0;
+  for (std::size_t i = 0; i < node_tags.size(); ++i) {
+    auto it = vertex_of.find(node_tags[i]);
+    if (it == vertex_of.end()) continue;
+    mesh.x[it->second] = coords[3 * i];
+    mesh.y[it->second] = coords[3 * i + 1];
+    found[it->second] = 1;
+    max_abs_z = std::max(max_abs_z, std::abs(coords[3 * i + 2]));
+    extent = std::max({extent, std::abs(coords[3 * i]), std::abs(coords[3 * i + 1])});
+  }
+  if (std::find(found.begin(), found.end(), 0) != found.end())
+    throw InputError(source + ": a triangle refers to a node the mesh does not define");
+  if (max_abs_z > 1e-9 * std::max(extent, 1.0))
+    throw InputError(source + ": the mesh is not planar (nodes off z = 0)");
+
+  const std::size_t n_tri = tri_nodes.size() / 3;
+  mesh.triangles.resize(n_tri);
+  const double degenerate = 1e-14 * extent * extent;
+  for (std::size_t t = 0; t < n_tri; ++t) {
+    std::array<Index, 3> tri{vertex_of[tri_nodes[3 * t]], vertex_of[tri_nodes[3 * t + 1]],
+                             vertex_of[tri_nodes[3 * t + 2]]};
+    const double twice_area = (mesh.x[tri[1]] - mesh.x[tri[0]]) * (mesh.y[tri[2]] - mesh.y[tri[0]]) -
+                              (mesh.x[tri[2]] - mesh.x[tri[0]]) * (mesh.y[tri[1]] - mesh.y[tri[0]]);
+    if (std::abs(twice_area) <= degenerate)
+      throw InputError(source + ": triangle " + std::to_string(t + 1) + " has zero area");
+    if (twice_area < 0) std::swap(tri[1], tri[2]);
+    mesh.triangles[t] = tri;
+  }
+
+  gmsh::vectorpair curve_groups;
+  gmsh::model::getPhysicalGroups(curve_groups, 1);
+  for (const auto& [dim, tag] : curve_groups) {
+    const std::string name = physicalName(dim, tag, "curve");
+    Index group = nameIndex(mesh.edge_group_names, name);
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
+    for (int curve : entities) {
+      std::vector<std::size_t> tags, nodes;
+      gmsh::model::mesh::getElementsByType(kLine2, tags, nodes, curve);
+      for (std::size_t e = 0; e < tags.size(); ++e) {
+        auto a = vertex_of.find(nodes[2 * e]), b = vertex_of.find(nodes[2 * e + 1]);
+        if (a == vertex_of.end() || b == vertex_of.end())
+          throw InputError(source + ": curve group '" + name +
+                           "' has an edge whose nodes are on no triangle");
+        mesh.edges.push_back({a->second, b->second});
+        mesh.edge_group.push_back(group);
+      }
+    }
+  }
+  return mesh;
+}
+
+}  // namespace gmsh_detail
+
+MeshData readMsh(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError(file + ": no such mesh file");
+  gmsh_detail::Session session;
+  gmsh::open(file);
+  if (std::string errors = session.errors(); !errors.empty())
+    throw InputError(file + ": cannot read the mesh: " + errors);
+  return gmsh_detail::extractMesh(file);
+}
+
+}  // namespace crackle
