@@ -1,0 +1,47 @@
+#pragma once
+// The traction curves shared by the crack laws (physics.md sections 4-6), as plain inline
+// functions so that each law's loop inlines them.
+#include <algorithm>
+#include <cmath>
+
+namespace crackle::fracture {
+
+// Munjiza's fit of Evans and Marathe's softening curve, z(0) = 1, z(1) = 0, for D in [0, 1].
+inline double softening(double D) {
+  constexpr double a = 0.63, b = 1.8, c = 6.0;  // (1 - D)^c is multiplied out below
+  constexpr double shift = (a + b - 1.0) / (a + b);
+  constexpr double rate = (a + c * b) / ((a + b) * (1.0 - a - b));
+  const double r = 1.0 - D;
+  const double r2 = r * r;
+  return (1.0 - shift * std::exp(D * rate)) * (a * r + b * r2 * r2 * r2);
+}
+
+// integral_0^1 z(D) dD (about 0.3863), by Romberg integration to 1e-14, computed once. The
+// softening lengths are G / (f * this), so that the softening branch dissipates exactly G.
+double softeningIntegral();
+
+// Pre-peak hardening of the normal and shear curves: 2x - x^2 up to the peak (x = 1), 1 beyond.
+inline double prePeak(double x) { return x < 1.0 ? x * (2.0 - x) : 1.0; }
+
+// What a law gives at one integration point: tractions (tension and slip-resisting shear
+// positive), the current damage measures and the damage reached (never below the one before).
+struct PointTraction {
+  double sigma = 0.0, tau = 0.0;
+  double d_I = 0.0, d_II = 0.0;
+  double damage = 0.0;
+};
+
+// Normal traction of a cohesive interface: penalty in compression, Munjiza's curve scaled by
+// z(damage) in tension. o_p is the opening at peak.
+inline double cohesiveNormal(double o, double h, double p_n, double o_p, double f_t, double z) {
+  return o < 0.0 ? p_n * o / h : f_t * z * prePeak(o / o_p);
+}
+
+// Shear traction of a slip-weakening interface: from the peak c + f_r down to the residual
+// friction f_r as z falls; s_p is the slip at peak.
+inline double slipWeakeningShear(double s, double s_p, double cohesion, double f_r, double z) {
+  const double magnitude = (f_r + cohesion * z) * prePeak(std::abs(s) / s_p);
+  return s < 0.0 ? -magnitude : magnitude;
+}
+
+}  // namespace crackle::fracture

@@ -1,0 +1,90 @@
+#pragma once
+// Kinematics and force assembly of 4-node crack elements (physics.md section 3), shared by the
+// crack laws. Tractions are evaluated at the two ends of the element (nodal, Lobatto-type
+// integration: each end pair a_k-b_k is one spring, which avoids the traction oscillations of
+// Gauss integration in stiff interfaces) and integrated over the current edge length, half to
+// each end. The frame is that of the current midline of the two faces: t along it, n out of A.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "cohesive_curves.hpp"
+#include "crackle/model.hpp"
+
+namespace crackle::fracture {
+
+// Per-element data a law derives once in setup, indexed like Model::cracks.
+struct CrackElementData {
+  std::vector<double> p_n, p_t;     // normal and shear penalty (Pa)
+  std::vector<double> side;         // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
+  std::vector<double> reached;      // damage reached at each end (2 per element), never falls
+};
+
+// Relative displacement of one end pair, b - a, from reference offsets plus displacement
+// differences (no cancellation of large coordinates).
+struct Separation {
+  double x, y;
+};
+inline Separation separation(const Nodes& n, Index a, Index b) {
+  return {(n.X[b] - n.X[a]) + (n.ux[b] - n.ux[a]), (n.Y[b] - n.Y[a]) + (n.uy[b] - n.uy[a])};
+}
+
+// Adds the forces of the unbroken elements of `r` for a law whose point response is
+// `law(o, s, h, p_n, p_t, damage_reached) -> PointTraction` and whose failure mode is
+// `law.mode(d_I, d_II)`; updates the elements' state and appends the ones that break.
+// An element breaks when both ends have reached damage 1.
+template <class PointLaw>
+void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law,
+                    std::vector<Index>& broke) {
+  Nodes& nd = m.nodes;
+  CrackElements& ce = m.cracks;
+  double* fx = nd.fx.data();
+  double* fy = nd.fy.data();
+  for (Index e = r.begin; e < r.end; ++e) {
+    if (ce.broken[e]) continue;
+    const auto [a1, a2, b1, b2] = ce.nodes[e];
+    const Separation d1 = separation(nd, a1, b1), d2 = separation(nd, a2, b2);
+    // Midline edge vector: the mean of the two faces' current edges.
+    const Separation ea = separation(nd, a1, a2), eb = separation(nd, b1, b2);
+    const double ex = 0.5 * (ea.x + eb.x), ey = 0.5 * (ea.y + eb.y);
+    const double length = std::sqrt(ex * ex + ey * ey);
+    const double tx = ex / length, ty = ey / length;
+    const double nx = data.side[e] * ty, ny = -data.side[e] * tx;
+    const double h = ce.h[e], p_n = data.p_n[e], p_t = data.p_t[e];
+    double* reached = data.reached.data() + 2 * static_cast<std::size_t>(e);
+
+    const double o1 = d1.x * nx + d1.y * ny, s1 = d1.x * tx + d1.y * ty;
+    const double o2 = d2.x * nx + d2.y * ny, s2 = d2.x * tx + d2.y * ty;
+    const PointTraction q1 = law(o1, s1, h, p_n, p_t, reached[0]);
+    const PointTraction q2 = law(o2, s2, h, p_n, p_t, reached[1]);
+    reached[0] = q1.damage;
+    reached[1] = q2.damage;
+
+    // Traction on B's face is -(sigma n + tau t); A gets the opposite.
+    const double w = 0.5 * length;
+    const double f1x = w * (q1.sigma * nx + q1.tau * tx), f1y = w * (q1.sigma * ny + q1.tau * ty);
+    const double f2x = w * (q2.sigma * nx + q2.tau * tx), f2y = w * (q2.sigma * ny + q2.tau * ty);
+    fx[a1] += f1x;
+    fy[a1] += f1y;
+    fx[b1] -= f1x;
+    fy[b1] -= f1y;
+    fx[a2] += f2x;
+    fy[a2] += f2y;
+    fx[b2] -= f2x;
+    fy[b2] -= f2y;
+
+    ce.opening[e] = 0.5 * (o1 + o2);
+    ce.slip[e] = 0.5 * (s1 + s2);
+    ce.damage_I[e] = std::max(q1.d_I, q2.d_I);
+    ce.damage_II[e] = std::max(q1.d_II, q2.d_II);
+    ce.damage[e] = std::max(q1.damage, q2.damage);
+    if (q1.damage >= 1.0 && q2.damage >= 1.0) {
+      ce.broken[e] = 1;
+      ce.mode[e] = law.mode(ce.damage_I[e], ce.damage_II[e]);
+      ce.t_break[e] = m.time;
+      broke.push_back(e);
+    }
+  }
+}
+
+}  // namespace crackle::fracture

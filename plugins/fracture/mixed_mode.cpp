@@ -1,0 +1,39 @@
+#include "mixed_mode.hpp"
+
+#include <cmath>
+
+namespace crackle::fracture {
+
+std::string MixedMode::doc() {
+  return "Coupled Mode I-II crack (the default): D_I = (o - o_p)/(o_r - o_p) and "
+         "D_II = (|s| - s_p)/(s_r - s_p) combine into D = min(1, sqrt(D_I^2 + D_II^2)), which "
+         "scales the tensile traction f_t z(D) and the cohesion in the shear strength "
+         "f_r + c z(D), f_r = sigma_n tan(phi); the element breaks when D_I^2 + D_II^2 >= 1 at "
+         "both ends. o_r - o_p = G_I/(f_t int z), s_r - s_p = G_II/(c int z). Penalty p_n o / h "
+         "in compression. Damage never heals. Mode at failure from D_I and D_II.";
+}
+
+ParamSpec MixedMode::validParams() {
+  ParamSpec s(doc());
+  s.realRequired("tensile_strength", "Pa", "f_t, peak normal traction").above(0);
+  s.realRequired("cohesion", "Pa", "c, shear strength at zero normal stress").above(0);
+  s.real("friction_angle", 30.0, "deg", "phi, of the peak and of the residual friction").atLeast(0).below(90);
+  s.realRequired("G_I", "J/m^2", "Mode I fracture energy").above(0);
+  s.realRequired("G_II", "J/m^2", "Mode II fracture energy, above friction").above(0);
+  declarePenalties(s);
+  return s;
+}
+
+MixedMode::MixedMode(const Params& p) : CohesiveLaw(p) {
+  point_.f_t = p.real("tensile_strength");
+  point_.cohesion = p.real("cohesion");
+  point_.tan_phi = std::tan(p.real("friction_angle"));
+  point_.opening_length = p.real("G_I") / (point_.f_t * softeningIntegral());
+  point_.slip_length = p.real("G_II") / (point_.cohesion * softeningIntegral());
+}
+
+void MixedMode::addForces(Model& m, Range r, std::vector<Index>& broke) const {
+  addCrackForces(m, r, data_, point_, broke);
+}
+
+}  // namespace crackle::fracture

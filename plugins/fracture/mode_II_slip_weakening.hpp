@@ -1,0 +1,38 @@
+#pragma once
+// Mode II slip weakening (physics.md section 5, Ida 1972): Mohr-Coulomb peak c + sigma_n tan(phi),
+// softening to the residual friction sigma_n tan(phi). The normal response is a penalty in
+// tension and compression alike: this interface fails in shear only.
+#include "cohesive_law.hpp"
+
+namespace crackle::fracture {
+
+class ModeIISlipWeakening final : public CohesiveLaw {
+ public:
+  static constexpr const char* kType = "mode_II_slip_weakening";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit ModeIISlipWeakening(const Params& p);
+
+  struct Point {
+    double cohesion, tan_phi, softening_length;  // s_r - s_p = G_II / (c integral z)
+    PointTraction operator()(double o, double s, double h, double p_n, double p_t, double reached) const {
+      PointTraction q;
+      q.sigma = p_n * o / h;
+      const double f_r = std::max(0.0, -q.sigma) * tan_phi;  // no friction in tension
+      const double s_p = 2.0 * h * (cohesion + f_r) / p_t;
+      q.d_II = std::max(0.0, (std::abs(s) - s_p) / softening_length);
+      q.damage = std::max(reached, std::min(1.0, q.d_II));
+      q.tau = slipWeakeningShear(s, s_p, cohesion, f_r, softening(q.damage));
+      return q;
+    }
+    FailureMode mode(double, double) const { return FailureMode::ModeII; }
+  };
+  const Point& point() const { return point_; }
+
+  void addForces(Model& m, Range r, std::vector<Index>& broke) const override;
+
+ private:
+  Point point_;
+};
+
+}  // namespace crackle::fracture
