@@ -32,7 +32,7 @@ inline Separation separation(const Nodes& n, Index a, Index b) {
 // Adds the forces of the unbroken elements of `r` for a law whose point response is
 // `law(o, s, h, p_n, p_t, damage_reached) -> PointTraction` and whose failure mode is
 // `law.mode(d_I, d_II)`; updates the elements' state and appends the ones that break.
-// An element breaks when both ends have reached damage 1.
+// An element breaks when both ends have reached damage 1, and then carries no force.
 template <class PointLaw>
 void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law,
                     std::vector<Index>& broke) {
@@ -60,6 +60,20 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     reached[0] = q1.damage;
     reached[1] = q2.damage;
 
+    ce.opening[e] = 0.5 * (o1 + o2);
+    ce.slip[e] = 0.5 * (s1 + s2);
+    ce.damage_I[e] = std::max(q1.d_I, q2.d_I);
+    ce.damage_II[e] = std::max(q1.d_II, q2.d_II);
+    ce.damage[e] = std::max(q1.damage, q2.damage);
+    if (q1.damage >= 1.0 && q2.damage >= 1.0) {
+      // Broken from this step on: no cohesion, no penalty; the faces are contact's business.
+      ce.broken[e] = 1;
+      ce.mode[e] = law.mode(ce.damage_I[e], ce.damage_II[e]);
+      ce.t_break[e] = m.time;
+      broke.push_back(e);
+      continue;
+    }
+
     // Traction on B's face is -(sigma n + tau t); A gets the opposite.
     const double w = 0.5 * length;
     const double f1x = w * (q1.sigma * nx + q1.tau * tx), f1y = w * (q1.sigma * ny + q1.tau * ty);
@@ -72,18 +86,6 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     fy[a2] += f2y;
     fx[b2] -= f2x;
     fy[b2] -= f2y;
-
-    ce.opening[e] = 0.5 * (o1 + o2);
-    ce.slip[e] = 0.5 * (s1 + s2);
-    ce.damage_I[e] = std::max(q1.d_I, q2.d_I);
-    ce.damage_II[e] = std::max(q1.d_II, q2.d_II);
-    ce.damage[e] = std::max(q1.damage, q2.damage);
-    if (q1.damage >= 1.0 && q2.damage >= 1.0) {
-      ce.broken[e] = 1;
-      ce.mode[e] = law.mode(ce.damage_I[e], ce.damage_II[e]);
-      ce.t_break[e] = m.time;
-      broke.push_back(e);
-    }
   }
 }
 

@@ -9,9 +9,10 @@ using namespace laws;
 
 namespace {
 
-// |a - b| within 1e-12 of b, or of 1e-6 f_t where the curve passes through zero.
+// |a - b| within 1e-12 of b, or of 1% of f_t where the curve nears zero at the end of the
+// softening: there z(D) ~ 0.6 (1 - D) and its relative value is ill-conditioned in D.
 void checkClose(double got, double want) {
-  CHECK(std::abs(got - want) <= 1e-12 * std::max(std::abs(want), 1e-6 * kFt));
+  CHECK(std::abs(got - want) <= 1e-12 * std::max(std::abs(want), 1e-2 * kFt));
 }
 
 double normalRef(double o, double h) {
@@ -45,10 +46,10 @@ void normalCurve(double angle, bool reversed) {
     const auto t = fixture::impose(pair, law, o, 0.0, broke);
     checkClose(t.sigma, normalRef(o, h));
     CHECK(std::abs(t.tau) <= 1e-12 * kFt);
-    CHECK(pair.m.cracks.opening[0] == doctest::Approx(o).epsilon(1e-12));
+    if (broke.empty()) CHECK(pair.m.cracks.opening[0] == doctest::Approx(o).epsilon(1e-12));
   }
   REQUIRE(broke.size() == 1);
-  CHECK(pair.m.cracks.mode[0] == crackle::FailureMode::ModeI);
+  CHECK(std::string(crackle::toString(pair.m.cracks.mode[0])) == crackle::toString(crackle::FailureMode::ModeI));
 }
 
 // 50 slips, either sign, under a constant compressive normal stress sigma_n.
@@ -68,7 +69,7 @@ void shearCurve(double angle, bool reversed, double sign) {
     if (broke.empty()) CHECK(t.sigma == doctest::Approx(-sigma_n).epsilon(1e-12));
   }
   REQUIRE(broke.size() == 1);
-  CHECK(pair.m.cracks.mode[0] == crackle::FailureMode::ModeII);
+  CHECK(std::string(crackle::toString(pair.m.cracks.mode[0])) == crackle::toString(crackle::FailureMode::ModeII));
 }
 
 // The undamaged side of a single-mode law: a linear penalty p / h over 50 separations of

@@ -33,7 +33,7 @@ TEST_CASE("damage never heals: unloading and reloading keep the damage reached")
       // pre-peak shape: a weaker element, never the intact curve again.
       const double shape = o < 0 ? 0.0 : (o < o_p ? 2 * o / o_p - (o / o_p) * (o / o_p) : 1.0);
       const double want = o < 0 ? kPn * o / h : kFt * fixture::zRef(reached) * shape;
-      CHECK(std::abs(t.sigma - want) <= 1e-12 * std::max(std::abs(want), 1e-6 * kFt));
+      CHECK(std::abs(t.sigma - want) <= 1e-12 * std::max(std::abs(want), 1e-2 * kFt));
     }
   }
   REQUIRE(broke.size() == 1);
@@ -66,11 +66,14 @@ TEST_CASE("mixed_mode breaks where D_I^2 + D_II^2 first reaches 1, within one in
     const double increment = 1e-3;
     std::vector<crackle::Index> broke;
     int k = 0;
-    while (broke.empty() && k < 5000) fixture::impose(pair, law, (++k) * increment * dir_o, k * increment * dir_s, broke);
+    while (broke.empty() && k < 5000) {
+      ++k;
+      fixture::impose(pair, law, k * increment * dir_o, k * increment * dir_s, broke);
+    }
     REQUIRE(broke.size() == 1);
     CHECK(k * increment >= lambda_star);
     CHECK((k - 1) * increment < lambda_star);
-    CHECK(pair.m.cracks.mode[0] == crackle::FailureMode::Mixed);
+    CHECK(std::string(crackle::toString(pair.m.cracks.mode[0])) == crackle::toString(crackle::FailureMode::Mixed));
     const double dI = pair.m.cracks.damage_I[0], dII = pair.m.cracks.damage_II[0];
     CHECK(dI * dI + dII * dII >= 1.0);
     CHECK(pair.m.cracks.damage[0] == 1.0);

@@ -24,7 +24,7 @@ TEST_CASE("libcrackle_fracture registers mode_I_cohesive, mode_II_slip_weakening
   REQUIRE(mixed);
   for (const char* key : {"tensile_strength", "cohesion", "friction_angle", "G_I", "G_II", "normal_penalty",
                           "shear_penalty", "penalty_factor"})
-    CHECK_MESSAGE(mixed->params.find(key), key);
+    CHECK_MESSAGE(mixed->params.find(key) != nullptr, std::string(key));
   CHECK(mixed->params.find("friction_angle")->unit == "deg");
   CHECK(mixed->params.find("tensile_strength")->required);
 
