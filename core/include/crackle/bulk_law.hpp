@@ -14,6 +14,8 @@ class BulkLaw : public Object {
   ~BulkLaw() override;
   virtual double density() const = 0;        // kg/m^3, for the lumped mass
   virtual double youngsModulus() const = 0;  // Pa, for penalties scaled to E and reports
+  virtual double pWaveSpeed() const = 0;     // m/s, small-strain, for absorbing boundaries
+  virtual double sWaveSpeed() const = 0;     // m/s
   // Largest stable step of each triangle in `r` (including the effect of damping); returns the
   // smallest and sets `critical` to its triangle.
   virtual double stableTimeStep(const Model& m, Range r, Index& critical) const = 0;

@@ -67,6 +67,8 @@ class Registry {
   void add(TypeEntry e);
 
   const TypeEntry* find(const std::string& kind, const std::string& name) const;
+  // "unknown bulk_law type 'x' (did you mean 'y'?); known bulk_law types: ...; plugin folders searched: ..."
+  std::string unknownTypeMessage(const std::string& kind, const std::string& name) const;
   std::vector<const TypeEntry*> ofKind(const std::string& kind) const;
   const std::vector<TypeEntry>& all() const { return entries_; }
 

@@ -1,0 +1,155 @@
+// crackle bench: deterministic performance cases on structured plates (issue 5).
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "commands.hpp"
+#include "crackle/discretise.hpp"
+#include "crackle/runner.hpp"
+#include "crackle/simulation.hpp"
+#include "crackle/structured_mesh.hpp"
+#include "errors.hpp"
+
+namespace po = boost::program_options;
+
+namespace crackle::cli {
+namespace {
+
+// Resident memory of this process, bytes.
+std::size_t residentBytes() {
+  std::ifstream f("/proc/self/statm");
+  std::size_t pages = 0, resident = 0;
+  f >> pages >> resident;
+  return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+struct Case {
+  std::string name;
+  bool cracks;
+};
+
+template <class Base>
+std::shared_ptr<Base> make(const std::string& type, const std::string& yaml) {
+  Diagnostics d;
+  const TypeEntry* e = Registry::instance().find(Base::kKind, type);
+  if (!e) throw InputError(Registry::instance().unknownTypeMessage(Base::kKind, type));
+  ParamSpec spec = e->params;
+  Params p = validate(spec, YAML::Load(yaml), "<bench>", type, d);
+  d.throwIfAny();
+  return Registry::instance().create<Base>(type, p, "rock");
+}
+
+nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
+  // Square plate of about target_triangles triangles (two per cell).
+  const Index n = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
+  const double size = 1.0, h = size / n;
+  const std::size_t rss0 = residentBytes();
+  MeshData mesh = structuredRectangle(n, n, 0, 0, size, size);
+  DiscretiseOptions opt;
+  opt.material_names = {"rock"};
+  opt.region_material = {0};
+  if (c.cracks) {
+    opt.crack_law_names = {"rock"};
+    opt.region_crack_law = {0};
+    opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
+    opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
+  }
+  Simulation sim;
+  Model& m = sim.model();
+  discretise(mesh, opt, m);
+  mesh = MeshData{};
+  sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
+  if (c.cracks)
+    // Strong enough that nothing breaks: the intact FDEM cost.
+    sim.setCrackLaws({make<CrackLaw>("mixed_mode",
+                                     "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
+                                     "G_II: 1e5 J/m^2, penalty_factor: 10}")});
+  RunContext ctx;
+  sim.initialise(ctx);
+  std::string who;
+  sim.setTimeStep(0.5 * sim.stableTimeStep(who));
+  // A smooth initial velocity field, so that every element deforms.
+  for (Index i = 0; i < m.nodes.size(); ++i) {
+    m.nodes.vx[i] = 0.01 * std::sin(3.1 * m.nodes.X[i] / size) * std::cos(2.3 * m.nodes.Y[i] / size);
+    m.nodes.vy[i] = 0.01 * std::cos(1.7 * m.nodes.X[i] / size) * std::sin(2.9 * m.nodes.Y[i] / size);
+  }
+  const std::size_t rss1 = residentBytes();
+  const Index nt = m.triangles.size();
+  // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
+  const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) sim.step(ctx);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json stages;
+  for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
+    stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
+  return {{"name", c.name},
+          {"triangles", nt},
+          {"crack_elements", m.cracks.size()},
+          {"nodes", m.nodes.size()},
+          {"element_size_m", h},
+          {"threads", threads},
+          {"steps", steps},
+          {"wall_s", wall},
+          {"element_steps_per_s", static_cast<double>(nt) * static_cast<double>(steps) / wall},
+          {"bytes_per_triangle", static_cast<double>(rss1 - rss0) / nt},
+          {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
+          {"broken_crack_elements", sim.brokenCount()},
+          {"stage_seconds", stages}};
+}
+
+}  // namespace
+
+int cmdBench(int argc, char** argv) {
+  return guarded([&] {
+    int threads = 1;
+    std::string size = "default";
+    std::vector<std::string> only;
+    po::options_description opts("crackle bench [--json] [--threads N] [--size default|large|small] [--case NAME]...");
+    opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
+        "threads,t", po::value(&threads), "OpenMP threads (default 1)")(
+        "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
+        "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem)");
+    po::variables_map vm;
+    try {
+      po::store(po::parse_command_line(argc, argv, opts), vm);
+      po::notify(vm);
+    } catch (const po::error& e) {
+      throw InputError(Place{"crackle bench"}, e.what());
+    }
+    if (vm.count("help")) {
+      std::cout << opts << "\n";
+      return 0;
+    }
+    std::vector<Index> sizes = {10000, 100000};
+    if (size == "small") sizes = {10000};
+    else if (size == "large") sizes = {10000, 100000, 1000000};
+    else if (size != "default") throw InputError(Place{"crackle bench"}, "--size is small, default or large");
+    PluginLoader loader;
+    loader.loadDefault();
+    threads = setThreads(threads);
+    const std::vector<Case> cases = {{"elastic", false}, {"intact_fdem", true}};
+    nlohmann::json out = nlohmann::json::array();
+    for (const Case& c : cases) {
+      if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
+      for (Index n : sizes) {
+        auto r = runCase(c, n, threads);
+        if (!vm.count("json"))
+          std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
+                    << r["crack_elements"] << "  threads " << threads << "  steps " << r["steps"] << "  wall "
+                    << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
+                    << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
+                    << std::flush;
+        out.push_back(r);
+      }
+    }
+    if (vm.count("json")) std::cout << nlohmann::json{{"cases", out}}.dump(2) << "\n";
+    return 0;
+  });
+}
+
+}  // namespace crackle::cli

@@ -1,0 +1,58 @@
+#include <boost/program_options.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "crackle/runner.hpp"
+#include "errors.hpp"
+
+namespace po = boost::program_options;
+
+namespace crackle::cli {
+
+int cmdCheck(int argc, char** argv) {
+  return guarded([&] {
+    std::string scene_file;
+    std::vector<std::string> sets;
+    po::options_description opts("crackle check SCENE.yaml [--set KEY=VALUE]...");
+    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key");
+    po::options_description hidden;
+    hidden.add_options()("scene", po::value(&scene_file));
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::positional_options_description pos;
+    pos.add("scene", 1);
+    po::variables_map vm;
+    try {
+      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+      po::notify(vm);
+    } catch (const po::error& e) {
+      throw InputError(Place{"crackle check"}, e.what());
+    }
+    if (vm.count("help")) {
+      std::cout << opts << "\n";
+      return 0;
+    }
+    if (scene_file.empty()) throw InputError(Place{"crackle check"}, "no scene file given");
+    PluginLoader loader;
+    auto scene = loadScene(scene_file, sets, "", loader);
+    const Model& m = scene->sim->model();
+    std::cout << "scene " << scene_file << ": ok\n";
+    std::cout << "pipeline:";
+    for (const auto& s : scene->sim->activeStages()) std::cout << " " << s;
+    std::cout << "\nmaterials:";
+    for (const auto& g : m.materials) std::cout << " " << g.name << " (" << g.law->typeName() << ")";
+    std::cout << "\ncrack laws:";
+    if (m.crack_laws.empty()) std::cout << " none";
+    for (const auto& g : m.crack_laws) std::cout << " " << g.name << " (" << g.law->typeName() << ")";
+    std::cout << "\ncounts: " << m.nodes.size() << " nodes, " << m.triangles.size() << " triangles, "
+              << m.cracks.size() << " crack elements, " << m.boundary.size() << " boundary edges\n";
+    std::cout << "stable time step: " << scene->stable_dt << " s (set by " << scene->stable_who << ")\n";
+    std::cout << "time step: " << m.dt << " s (" << (scene->user_dt ? "scene" : "automatic") << "), "
+              << scene->max_steps << " steps to t = " << scene->end_time << " s\n";
+    std::cout << "memory estimate: " << modelBytes(m) / 1024 << " KiB ("
+              << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)\n";
+    return 0;
+  });
+}
+
+}  // namespace crackle::cli

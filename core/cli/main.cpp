@@ -1,0 +1,47 @@
+// crackle: FDEM simulation of hydraulic fracturing and its microseismicity.
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+#include "crackle/plugin.hpp"
+
+namespace {
+
+void usage(std::ostream& os) {
+  os << "crackle " << crackle::version() << ": FDEM simulation of hydraulic fracturing and microseismicity\n\n"
+     << "usage: crackle COMMAND [options]   (crackle COMMAND --help for each)\n\n"
+     << "commands:\n"
+     << "  run SCENE.yaml      run a scene (--out DIR, --set KEY=VALUE, --threads N, --quiet)\n"
+     << "  check SCENE.yaml    validate a scene and its pipeline without running it\n"
+     << "  plugins [NAME]      list the plugin types found, with their parameters (--json)\n"
+     << "  post RUN_DIR        post-process a finished run; or --catalog FILE.csv\n"
+     << "  bench               the performance benchmark (--json, --threads N, --size S)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(std::cout);
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::cout << "crackle " << crackle::version() << "\n";
+    return 0;
+  }
+  // Each command sees its own name as argv[0].
+  if (cmd == "run") return crackle::cli::cmdRun(argc - 1, argv + 1);
+  if (cmd == "check") return crackle::cli::cmdCheck(argc - 1, argv + 1);
+  if (cmd == "plugins") return crackle::cli::cmdPlugins(argc - 1, argv + 1);
+  if (cmd == "post") return crackle::cli::cmdPost(argc - 1, argv + 1);
+  if (cmd == "bench") return crackle::cli::cmdBench(argc - 1, argv + 1);
+  std::cerr << "crackle: error: unknown command '" << cmd << "'\n";
+  usage(std::cerr);
+  return 2;
+}

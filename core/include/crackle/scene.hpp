@@ -1,0 +1,47 @@
+#pragma once
+// A scene file: validated as a whole (every error of the file reported together), then turned
+// into a Simulation with the plugins it names.
+#include <memory>
+#include <string>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+#include "crackle/mesh_data.hpp"
+#include "crackle/params.hpp"
+#include "crackle/plugin.hpp"
+#include "crackle/simulation.hpp"
+
+namespace crackle {
+
+struct Scene {
+  std::string file, dir, stem;
+  YAML::Node root;
+  Params time, output;
+  MeshData mesh;
+  std::unique_ptr<Simulation> sim;
+  RunContext ctx;
+  double end_time = 0.0;
+  long max_steps = 0;         // 0: until end_time
+  double output_every = 0.0;  // 0: no field output
+  std::vector<std::string> output_fields;
+  double stable_dt = 0.0;
+  std::string stable_who;
+  bool user_dt = false;
+  std::vector<std::string> plugin_libraries;
+};
+
+// Applies `--set key.path=value` overrides (value parsed as YAML) to a loaded document.
+void applyOverride(YAML::Node& root, const std::string& assignment);
+
+// Loads plugins (default places plus the scene's plugins.paths), validates every block,
+// meshes the geometry and builds the simulation, with `out_dir` as the run's folder.
+// Throws InputError with all of the file's diagnostics.
+std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
+                                 const std::string& out_dir, PluginLoader& loader);
+
+// The core blocks' declarations, for validation and docs.
+ParamSpec timeSpec();
+ParamSpec outputSpec();
+ParamSpec cracksSpec();
+
+}  // namespace crackle

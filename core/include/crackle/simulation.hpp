@@ -1,0 +1,70 @@
+#pragma once
+// The kernel's time loop: explicit central differences over the registries, with a stage list
+// that holds only the stages the scene's plugins fill.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crackle/bulk_law.hpp"
+#include "crackle/crack_law.hpp"
+#include "crackle/model.hpp"
+#include "crackle/process.hpp"
+
+namespace crackle {
+
+using StageSeconds = std::array<double, static_cast<size_t>(Stage::Count)>;
+
+class Simulation {
+ public:
+  Simulation();
+  ~Simulation();
+  Model& model() { return model_; }
+  const Model& model() const { return model_; }
+
+  // Laws by index: materials_[i] serves model.materials[i], crack laws likewise.
+  void setMaterials(std::vector<std::shared_ptr<BulkLaw>> laws);
+  void setCrackLaws(std::vector<std::shared_ptr<CrackLaw>> laws);
+  void addProcess(std::shared_ptr<Process> p);
+
+  // Masses, crack-law setup, process setup (processes with nothing to do are dropped),
+  // work lists. Call once after the model's registries are filled.
+  void initialise(RunContext& ctx);
+  // Smallest stable step over every element, penalty spring and process; `who` names it.
+  double stableTimeStep(std::string& who) const;
+  // Sets the step; refuses (InputError) a step above the stable limit, naming the limit and
+  // the element or process that sets it.
+  void setTimeStep(double dt, const Place& where = {});
+  // One step: forces, velocity update, constraints, positions, detectors.
+  // Throws InstabilityError on an inverted element or a non-finite velocity.
+  void step(RunContext& ctx);
+
+  double kineticEnergy() const;
+  double strainEnergy() const;
+  const StageSeconds& stageSeconds() const { return stage_seconds_; }
+  StageSeconds& stageSeconds() { return stage_seconds_; }
+  // Names of the stages that run in this scene, in order.
+  std::vector<std::string> activeStages() const;
+  const std::vector<std::shared_ptr<Process>>& processes() const { return processes_; }
+  long brokenCount() const { return broken_count_; }
+
+ private:
+  struct Task { Index law; Range range; };
+  Model model_;
+  std::vector<std::shared_ptr<BulkLaw>> bulk_;
+  std::vector<std::shared_ptr<CrackLaw>> crack_;
+  std::vector<std::shared_ptr<Process>> processes_;
+  std::vector<std::vector<Task>> bulk_tasks_, crack_tasks_;  // per colour
+  std::vector<std::vector<Index>> broke_per_task_;
+  std::vector<Index> broke_;
+  std::vector<Index> inverted_per_task_;
+  StageSeconds stage_seconds_{};
+  long broken_count_ = 0;
+  bool initialised_ = false;
+};
+
+// Chunk size of every parallel loop: fixed, so that partial sums and work splits do not depend
+// on the number of threads and results are bit-identical for any thread count.
+inline constexpr Index kChunk = 2048;
+
+}  // namespace crackle

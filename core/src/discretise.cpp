@@ -1,0 +1,322 @@
+#include "crackle/discretise.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace crackle {
+namespace {
+
+std::uint64_t spreadBits(std::uint32_t v) {
+  std::uint64_t x = v;
+  x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
+  x = (x | (x << 8)) & 0x00FF00FF00FF00FFull;
+  x = (x | (x << 4)) & 0x0F0F0F0F0F0F0F0Full;
+  x = (x | (x << 2)) & 0x3333333333333333ull;
+  x = (x | (x << 1)) & 0x5555555555555555ull;
+  return x;
+}
+
+// Morton order of triangle centroids: neighbours in space are neighbours in memory.
+std::vector<Index> spatialOrder(const MeshData& mesh) {
+  const Index nt = static_cast<Index>(mesh.triangles.size());
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (size_t i = 0; i < mesh.x.size(); ++i) {
+    xmin = std::min(xmin, mesh.x[i]); xmax = std::max(xmax, mesh.x[i]);
+    ymin = std::min(ymin, mesh.y[i]); ymax = std::max(ymax, mesh.y[i]);
+  }
+  const double sx = 65535.0 / std::max(xmax - xmin, 1e-300), sy = 65535.0 / std::max(ymax - ymin, 1e-300);
+  std::vector<std::uint64_t> key(nt);
+  for (Index t = 0; t < nt; ++t) {
+    const auto& v = mesh.triangles[t];
+    const double cx = (mesh.x[v[0]] + mesh.x[v[1]] + mesh.x[v[2]]) / 3.0;
+    const double cy = (mesh.y[v[0]] + mesh.y[v[1]] + mesh.y[v[2]]) / 3.0;
+    key[t] = spreadBits(static_cast<std::uint32_t>((cx - xmin) * sx)) |
+             (spreadBits(static_cast<std::uint32_t>((cy - ymin) * sy)) << 1);
+  }
+  std::vector<Index> order(nt);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return key[a] < key[b]; });
+  return order;
+}
+
+struct UnionFind {
+  std::vector<Index> parent;
+  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  Index find(Index a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void unite(Index a, Index b) {
+    a = find(a); b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// Greedy colouring: no two elements of a colour share a node. Returns the colour per element.
+template <size_t K>
+std::vector<int> colour(const std::vector<std::array<Index, K>>& elems, Index num_nodes) {
+  std::vector<std::uint64_t> used(num_nodes, 0);
+  std::vector<int> c(elems.size());
+  for (size_t e = 0; e < elems.size(); ++e) {
+    std::uint64_t mask = 0;
+    for (Index n : elems[e]) mask |= used[n];
+    if (~mask == 0) throw std::runtime_error("element colouring needs more than 64 colours");
+    int k = 0;
+    while (mask & (std::uint64_t{1} << k)) ++k;
+    c[e] = k;
+    for (Index n : elems[e]) used[n] |= std::uint64_t{1} << k;
+  }
+  return c;
+}
+
+// Runs of equal (colour, group) in an array sorted by them.
+void runs(const std::vector<int>& col, const std::vector<Index>& group, std::vector<Range>& colours,
+          std::vector<std::vector<Range>>& batches) {
+  const Index n = static_cast<Index>(col.size());
+  colours.clear();
+  for (Index i = 0; i < n;) {
+    Index j = i;
+    while (j < n && col[j] == col[i]) ++j;
+    colours.push_back({i, j});
+    for (Index a = i; a < j;) {
+      Index b = a;
+      while (b < j && group[b] == group[a]) ++b;
+      batches[group[a]].push_back({a, b});
+      a = b;
+    }
+    i = j;
+  }
+}
+
+}  // namespace
+
+void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model) {
+  // 1. Triangles kept (regions with a material), in space-filling-curve order.
+  std::vector<Index> order;
+  for (Index t : spatialOrder(mesh))
+    if (opt.region_material.at(mesh.triangle_region[t]) != kNone) order.push_back(t);
+  const Index nt = static_cast<Index>(order.size());
+  if (nt == 0) throw std::runtime_error("the mesh has no triangle with a material");
+
+  // 2. Edges: each (sorted vertex pair) with the triangles on it.
+  struct EdgeSlot { Index v0, v1, tri, local; };
+  std::vector<EdgeSlot> slots;
+  slots.reserve(3 * nt);
+  for (Index t = 0; t < nt; ++t) {
+    const auto& v = mesh.triangles[order[t]];
+    for (Index k = 0; k < 3; ++k) {
+      Index a = v[k], b = v[(k + 1) % 3];
+      slots.push_back({std::min(a, b), std::max(a, b), t, k});
+    }
+  }
+  std::sort(slots.begin(), slots.end(), [](const EdgeSlot& a, const EdgeSlot& b) {
+    return a.v0 != b.v0 ? a.v0 < b.v0 : a.v1 != b.v1 ? a.v1 < b.v1 : a.tri < b.tri;
+  });
+  // Edge groups of the mesh, by sorted vertex pair.
+  struct GroupEdge { Index v0, v1, group; };
+  std::vector<GroupEdge> groups;
+  for (size_t e = 0; e < mesh.edges.size(); ++e) {
+    Index a = mesh.edges[e][0], b = mesh.edges[e][1];
+    groups.push_back({std::min(a, b), std::max(a, b), mesh.edge_group[e]});
+  }
+  std::sort(groups.begin(), groups.end(), [](const GroupEdge& a, const GroupEdge& b) {
+    return a.v0 != b.v0 ? a.v0 < b.v0 : a.v1 != b.v1 ? a.v1 < b.v1 : a.group < b.group;
+  });
+  auto groupsOf = [&](Index v0, Index v1) {
+    auto lo = std::lower_bound(groups.begin(), groups.end(), GroupEdge{v0, v1, -1},
+                               [](const GroupEdge& a, const GroupEdge& b) {
+                                 return a.v0 != b.v0 ? a.v0 < b.v0 : a.v1 != b.v1 ? a.v1 < b.v1 : a.group < b.group;
+                               });
+    auto hi = lo;
+    while (hi != groups.end() && hi->v0 == v0 && hi->v1 == v1) ++hi;
+    return std::make_pair(lo, hi);
+  };
+
+  // 3. Which interior edges carry a crack element, and with which law and interface.
+  struct CrackEdge { Index ta, ka, tb; Index law; Interface iface; Index group; };
+  std::vector<CrackEdge> crack_edges;
+  UnionFind uf(3 * nt);
+  const auto& tri = mesh.triangles;
+  auto localOf = [&](Index t, Index vertex) {
+    const auto& v = tri[order[t]];
+    return v[0] == vertex ? 0 : v[1] == vertex ? 1 : 2;
+  };
+  for (size_t i = 0; i < slots.size();) {
+    size_t j = i;
+    while (j < slots.size() && slots[j].v0 == slots[i].v0 && slots[j].v1 == slots[i].v1) ++j;
+    if (j - i > 2) throw std::runtime_error("non-manifold mesh: an edge is shared by more than two triangles");
+    if (j - i == 2) {
+      const EdgeSlot& a = slots[i];
+      const EdgeSlot& b = slots[i + 1];
+      Index law = kNone, group = kNone;
+      Interface iface = Interface::IntactRock;
+      auto [lo, hi] = groupsOf(a.v0, a.v1);
+      for (auto g = lo; g != hi; ++g)
+        if (opt.group_crack_law.size() > static_cast<size_t>(g->group) && opt.group_crack_law[g->group] != kNone) {
+          law = opt.group_crack_law[g->group];
+          iface = opt.group_interface[g->group];
+          group = g->group;
+        }
+      if (law == kNone) {
+        const Index ra = mesh.triangle_region[order[a.tri]], rb = mesh.triangle_region[order[b.tri]];
+        const Index la = opt.region_crack_law.empty() ? kNone : opt.region_crack_law[ra];
+        const Index lb = opt.region_crack_law.empty() ? kNone : opt.region_crack_law[rb];
+        law = la != kNone ? la : lb;
+      }
+      if (law != kNone) {
+        crack_edges.push_back({a.tri, a.local, b.tri, law, iface, group});
+      } else {
+        for (Index vtx : {a.v0, a.v1}) uf.unite(3 * a.tri + localOf(a.tri, vtx), 3 * b.tri + localOf(b.tri, vtx));
+      }
+    }
+    i = j;
+  }
+
+  // 4. Nodes: one per union-find class, numbered in triangle order.
+  std::vector<Index> node_of_class(3 * nt, kNone);
+  Index nn = 0;
+  std::vector<Index> slot_node(3 * nt);
+  for (Index s = 0; s < 3 * nt; ++s) {
+    Index r = uf.find(s);
+    if (node_of_class[r] == kNone) node_of_class[r] = nn++;
+    slot_node[s] = node_of_class[r];
+  }
+  Nodes& nodes = model.nodes;
+  nodes.resize(nn);
+  for (Index t = 0; t < nt; ++t)
+    for (Index k = 0; k < 3; ++k) {
+      const Index v = tri[order[t]][k], n = slot_node[3 * t + k];
+      nodes.X[n] = mesh.x[v];
+      nodes.Y[n] = mesh.y[v];
+      nodes.vertex[n] = v;
+    }
+
+  // 5. Colour triangles, then order them by (colour, material) keeping the spatial order.
+  std::vector<std::array<Index, 3>> tnodes(nt);
+  std::vector<Index> tmat(nt);
+  for (Index t = 0; t < nt; ++t) {
+    tnodes[t] = {slot_node[3 * t], slot_node[3 * t + 1], slot_node[3 * t + 2]};
+    tmat[t] = opt.region_material[mesh.triangle_region[order[t]]];
+  }
+  std::vector<int> tcol = colour(tnodes, nn);
+  std::vector<Index> perm(nt);  // new position -> old (in `order` numbering)
+  std::iota(perm.begin(), perm.end(), 0);
+  std::stable_sort(perm.begin(), perm.end(), [&](Index a, Index b) {
+    return tcol[a] != tcol[b] ? tcol[a] < tcol[b] : tmat[a] < tmat[b];
+  });
+  std::vector<Index> new_of_old(nt);
+  for (Index i = 0; i < nt; ++i) new_of_old[perm[i]] = i;
+
+  Triangles& T = model.triangles;
+  T.resize(nt);
+  std::vector<int> sorted_col(nt);
+  for (Index i = 0; i < nt; ++i) {
+    const Index o = perm[i];
+    T.nodes[i] = tnodes[o];
+    T.material[i] = tmat[o];
+    T.region[i] = mesh.triangle_region[order[o]];
+    sorted_col[i] = tcol[o];
+    const auto& n = T.nodes[i];
+    const double a = nodes.X[n[1]] - nodes.X[n[0]], b = nodes.X[n[2]] - nodes.X[n[0]];
+    const double c = nodes.Y[n[1]] - nodes.Y[n[0]], d = nodes.Y[n[2]] - nodes.Y[n[0]];
+    const double det = a * d - b * c;
+    if (!(det > 0)) throw std::runtime_error("mesh triangle " + std::to_string(order[o]) + " is not counter-clockwise or is degenerate");
+    T.inv_ref[i] = {d / det, -c / det, -b / det, a / det};
+    T.area0[i] = 0.5 * det;
+    double lmax = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Index p = n[k], q = n[(k + 1) % 3];
+      lmax = std::max(lmax, std::hypot(nodes.X[q] - nodes.X[p], nodes.Y[q] - nodes.Y[p]));
+    }
+    T.h[i] = det / lmax;  // smallest altitude
+  }
+  model.region_names = mesh.region_names;
+  model.materials.assign(opt.material_names.size(), {});
+  for (size_t m = 0; m < opt.material_names.size(); ++m) model.materials[m].name = opt.material_names[m];
+  std::vector<std::vector<Range>> tb(opt.material_names.size());
+  runs(sorted_col, T.material, model.triangle_colours, tb);
+  for (size_t m = 0; m < tb.size(); ++m) model.materials[m].batches = tb[m];
+
+  // 6. Crack elements, coloured and ordered by (colour, law).
+  const Index nc = static_cast<Index>(crack_edges.size());
+  std::vector<std::array<Index, 4>> cn(nc);
+  for (Index c = 0; c < nc; ++c) {
+    const CrackEdge& e = crack_edges[c];
+    const Index v1 = tri[order[e.ta]][e.ka], v2 = tri[order[e.ta]][(e.ka + 1) % 3];
+    cn[c] = {slot_node[3 * e.ta + e.ka], slot_node[3 * e.ta + (e.ka + 1) % 3],
+             slot_node[3 * e.tb + localOf(e.tb, v1)], slot_node[3 * e.tb + localOf(e.tb, v2)]};
+  }
+  std::vector<int> ccol = colour(cn, nn);
+  std::vector<Index> claw(nc);
+  for (Index c = 0; c < nc; ++c) {
+    claw[c] = crack_edges[c].law;
+    if (claw[c] == kPreExistingLaw) ccol[c] = std::numeric_limits<int>::max();  // last, no law runs them
+  }
+  std::vector<Index> cperm(nc);
+  std::iota(cperm.begin(), cperm.end(), 0);
+  std::stable_sort(cperm.begin(), cperm.end(), [&](Index a, Index b) {
+    return ccol[a] != ccol[b] ? ccol[a] < ccol[b] : claw[a] < claw[b];
+  });
+  CrackElements& C = model.cracks;
+  C.resize(nc);
+  std::vector<int> csorted(nc);
+  for (Index i = 0; i < nc; ++i) {
+    const Index o = cperm[i];
+    const CrackEdge& e = crack_edges[o];
+    C.nodes[i] = cn[o];
+    C.tri_a[i] = new_of_old[e.ta];
+    C.tri_b[i] = new_of_old[e.tb];
+    C.vertex[i] = {nodes.vertex[cn[o][0]], nodes.vertex[cn[o][1]]};
+    C.length0[i] = std::hypot(nodes.X[cn[o][1]] - nodes.X[cn[o][0]], nodes.Y[cn[o][1]] - nodes.Y[cn[o][0]]);
+    C.h[i] = 0.5 * (T.h[C.tri_a[i]] + T.h[C.tri_b[i]]);
+    C.law[i] = e.law;
+    C.interface[i] = e.iface;
+    if (e.law == kPreExistingLaw) {
+      C.broken[i] = 1;
+      C.damage[i] = 1.0;
+      C.t_break[i] = 0.0;
+    }
+    C.group[i] = e.group;
+    csorted[i] = ccol[o];
+  }
+  model.interface_names = mesh.edge_group_names;
+  model.crack_laws.assign(opt.crack_law_names.size(), {});
+  for (size_t l = 0; l < opt.crack_law_names.size(); ++l) model.crack_laws[l].name = opt.crack_law_names[l];
+  std::vector<std::vector<Range>> cb(opt.crack_law_names.size());
+  Index n_with_law = 0;
+  while (n_with_law < nc && C.law[n_with_law] != kPreExistingLaw) ++n_with_law;
+  if (n_with_law > 0) {
+    csorted.resize(n_with_law);
+    std::vector<Index> laws(C.law.begin(), C.law.begin() + n_with_law);
+    runs(csorted, laws, model.crack_colours, cb);
+  }
+  for (size_t l = 0; l < cb.size(); ++l) model.crack_laws[l].batches = cb[l];
+
+  // 7. Boundary edges: edges with one triangle, in every group they belong to, plus "boundary".
+  model.boundary_names = mesh.edge_group_names;
+  Index all_group = static_cast<Index>(model.boundary_names.size());
+  model.boundary_names.push_back("boundary");
+  BoundaryEdges& B = model.boundary;
+  B = {};
+  for (size_t i = 0; i < slots.size();) {
+    size_t j = i;
+    while (j < slots.size() && slots[j].v0 == slots[i].v0 && slots[j].v1 == slots[i].v1) ++j;
+    if (j - i == 1) {
+      const EdgeSlot& s = slots[i];
+      const Index t = new_of_old[s.tri];
+      const std::array<Index, 2> en = {slot_node[3 * s.tri + s.local], slot_node[3 * s.tri + (s.local + 1) % 3]};
+      auto [lo, hi] = groupsOf(s.v0, s.v1);
+      for (auto g = lo; g != hi; ++g) {
+        B.nodes.push_back(en); B.tri.push_back(t); B.group.push_back(g->group);
+      }
+      B.nodes.push_back(en); B.tri.push_back(t); B.group.push_back(all_group);
+    }
+    i = j;
+  }
+}
+
+}  // namespace crackle

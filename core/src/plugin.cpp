@@ -1,0 +1,188 @@
+// Registry (run-time selection table) and the Boost.DLL plugin loader.
+#include "crackle/plugin.hpp"
+
+#include <algorithm>
+#include <boost/dll/shared_library.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "crackle/bulk_law.hpp"
+#include "crackle/crack_law.hpp"
+#include "crackle/process.hpp"
+
+namespace crackle {
+
+const char* version() { return CRACKLE_VERSION_STRING; }
+const char* compilerId() { return CRACKLE_COMPILER_STRING; }
+
+Object::~Object() = default;
+void Object::setNames(std::string type, std::string instance) {
+  type_name_ = std::move(type);
+  instance_name_ = std::move(instance);
+}
+// Out-of-line destructors: the type information of each interface lives in the core.
+BulkLaw::~BulkLaw() = default;
+CrackLaw::~CrackLaw() = default;
+Process::~Process() = default;
+Load::~Load() = default;
+Contact::~Contact() = default;
+FluidDriver::~FluidDriver() = default;
+EventDetector::~EventDetector() = default;
+
+Registry& Registry::instance() {
+  static Registry registry;
+  return registry;
+}
+
+void Registry::add(TypeEntry e) {
+  e.library = current_library_;
+  e.library_handle = current_handle_;
+  if (const TypeEntry* old = find(e.kind, e.name)) {
+    throw InputError("two " + e.kind + " types named '" + e.name + "': one in " + old->library +
+                     ", one in " + e.library);
+  }
+  entries_.push_back(std::move(e));
+}
+
+const TypeEntry* Registry::find(const std::string& kind, const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.kind == kind && e.name == name) return &e;
+  return nullptr;
+}
+
+std::string Registry::unknownTypeMessage(const std::string& kind, const std::string& name) const {
+  std::vector<std::string> names;
+  for (const auto* t : ofKind(kind)) names.push_back(t->name);
+  std::ostringstream msg;
+  msg << "unknown " << kind << " type '" << name << "'";
+  if (auto near = didYouMean(name, names); !near.empty()) msg << " (did you mean '" << near << "'?)";
+  msg << "; known " << kind << " types: ";
+  if (names.empty()) msg << "none";
+  for (size_t i = 0; i < names.size(); ++i) msg << (i ? ", " : "") << names[i];
+  msg << "; plugin folders searched: ";
+  if (searched_.empty()) msg << "none";
+  for (size_t i = 0; i < searched_.size(); ++i) msg << (i ? ", " : "") << searched_[i];
+  return msg.str();
+}
+
+std::vector<const TypeEntry*> Registry::ofKind(const std::string& kind) const {
+  std::vector<const TypeEntry*> out;
+  for (const auto& e : entries_)
+    if (e.kind == kind) out.push_back(&e);
+  return out;
+}
+
+std::shared_ptr<Object> Registry::create(const std::string& kind, const std::string& name,
+                                         const Params& p, const std::string& instance_name) const {
+  const TypeEntry* e = find(kind, name);
+  if (!e) throw InputError(p.where(), unknownTypeMessage(kind, name));
+  // The deleter is made here, in the core, and holds the library: the object's code stays
+  // loaded until the object is gone.
+  std::shared_ptr<void> handle = e->library_handle;
+  Object* raw = e->make(p);
+  raw->setNames(name, instance_name);
+  return std::shared_ptr<Object>(raw, [handle](Object* o) mutable {
+    delete o;
+    handle.reset();
+  });
+}
+
+void Registry::beginLibrary(std::string file, std::shared_ptr<void> handle) {
+  current_library_ = std::move(file);
+  current_handle_ = std::move(handle);
+}
+void Registry::endLibrary() {
+  current_library_ = "<core>";
+  current_handle_.reset();
+}
+void Registry::noteSearched(const std::string& dir) {
+  if (std::find(searched_.begin(), searched_.end(), dir) == searched_.end()) searched_.push_back(dir);
+}
+void Registry::clear() {
+  entries_.clear();
+  searched_.clear();
+}
+
+std::string executableDir() {
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return ".";
+  return p.parent_path().string();
+}
+
+PluginLoader::PluginLoader(Registry& registry) : registry_(registry) {}
+
+void PluginLoader::loadLibrary(const std::string& file) {
+  namespace fs = std::filesystem;
+  const std::string canonical = fs::weakly_canonical(file).string();
+  if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end()) return;
+  auto lib = std::make_shared<boost::dll::shared_library>();
+  try {
+    lib->load(canonical, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    // Boost's message carries the dynamic loader's reason (missing symbol, wrong ELF, ...).
+    throw InputError(Place{canonical}, std::string("cannot load plugin library: ") + e.what());
+  }
+  if (!lib->has("crackle_plugin_info") || !lib->has("crackle_plugin_register")) {
+    throw InputError(Place{canonical},
+                     "not a crackle plugin: it exports no crackle_plugin_info/crackle_plugin_register "
+                     "(build it with crackle_add_plugin and CRACKLE_PLUGIN)");
+  }
+  using InfoFn = const PluginInfo*();
+  using RegisterFn = void(Registry&);
+  const PluginInfo* info = lib->get_alias<InfoFn>("crackle_plugin_info")();
+  if (info->abi != kAbiVersion) {
+    std::ostringstream msg;
+    msg << "plugin '" << info->name << "' was built for plugin ABI " << info->abi << " (crackle "
+        << info->crackle_version << "), but this crackle " << version() << " has ABI "
+        << kAbiVersion << ": rebuild the plugin against this crackle";
+    throw InputError(Place{canonical}, msg.str());
+  }
+  if (std::string(info->compiler) != compilerId()) {
+    throw InputError(Place{canonical}, std::string("plugin '") + info->name + "' was built with " +
+                                           info->compiler + ", crackle with " + compilerId() +
+                                           ": C++ plugins must use the same compiler");
+  }
+  auto fn = lib->get_alias<RegisterFn>("crackle_plugin_register");
+  registry_.beginLibrary(canonical, lib);
+  try {
+    fn(registry_);
+  } catch (...) {
+    registry_.endLibrary();
+    throw;
+  }
+  registry_.endLibrary();
+  loaded_.push_back(canonical);
+}
+
+void PluginLoader::loadDirectory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (dir.empty()) return;
+  registry_.noteSearched(dir);
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> libs;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_regular_file() && entry.path().extension() == ".so") libs.push_back(entry.path());
+  std::sort(libs.begin(), libs.end());  // a fixed order: duplicate-type errors are reproducible
+  for (const auto& p : libs) loadLibrary(p.string());
+}
+
+void PluginLoader::loadDefault() {
+  namespace fs = std::filesystem;
+  const fs::path exe = executableDir();
+  // Build tree and install tree share the layout bin/ + lib/crackle/.
+  for (const fs::path& candidate : {exe / ".." / "lib" / "crackle", exe / ".." / "lib64" / "crackle"}) {
+    std::error_code ec;
+    if (fs::is_directory(candidate, ec)) loadDirectory(fs::weakly_canonical(candidate).string());
+  }
+  if (const char* env = std::getenv("CRACKLE_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    std::string dir;
+    while (std::getline(ss, dir, ':'))
+      if (!dir.empty()) loadDirectory(dir);
+  }
+}
+
+}  // namespace crackle

@@ -1,0 +1,363 @@
+// Scene loading: YAML -> validated blocks -> mesh -> registries -> Simulation.
+#include "crackle/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "crackle/discretise.hpp"
+#include "crackle/output.hpp"
+
+namespace crackle {
+namespace fs = std::filesystem;
+
+ParamSpec timeSpec() {
+  ParamSpec s("time integration: explicit central differences");
+  s.realOptional("end", "s", "simulated time at which the run stops");
+  s.integer("steps", 0, "number of steps (0: until 'end')").atLeast(0);
+  s.realOptional("dt", "s", "time step; left out: the automatic step safety * stable limit");
+  s.real("safety", 0.5, "", "fraction of the stable limit used by the automatic step").above(0).atMost(1);
+  return s;
+}
+
+ParamSpec outputSpec() {
+  ParamSpec s("fields written to results.h5 / results.xdmf");
+  s.realOptional("every", "s", "simulated time between outputs (default: end / 20)");
+  s.stringList("fields", {}, "fields to write (default: all the scene offers)");
+  s.boolean("enabled", true, "write results.h5 / results.xdmf");
+  return s;
+}
+
+ParamSpec cracksSpec() {
+  ParamSpec interface("a mesh curve group whose edges are crack elements of their own kind");
+  interface.stringRequired("group", "edge group of the mesh (a polyline name, or a physical curve of a .msh)");
+  interface.choice("kind", "bedding", {"bedding", "pre_existing"},
+                   "bedding: crack elements with their own law; pre_existing: no cohesion, contact and friction only");
+  interface.block("law", ParamSpec("crack law of the interface: {type: ..., parameters}"), "law (bedding only)");
+  ParamSpec s("4-node cohesive crack elements between triangles (FDEM)");
+  s.stringList("region", {}, "regions (materials) with crack elements between all their triangles (default: all)");
+  s.block("law", ParamSpec("crack law: {type: ..., parameters}; type defaults to mixed_mode"), "crack law of intact rock");
+  s.blockList("interfaces", interface, "bedding planes and pre-existing fractures");
+  return s;
+}
+
+namespace {
+
+ParamSpec topSpec() {
+  ParamSpec s("a crackle scene");
+  s.string("description", "", "free text");
+  s.real("thickness", 1.0, "m", "out-of-plane thickness: energies in J are per metre times this").above(0);
+  ParamSpec dyn("see the block's own reference");
+  for (const char* b : {"geometry", "materials", "cracks", "contact", "fluid", "loads", "events", "time", "output",
+                        "post", "plugins"})
+    s.block(b, dyn, "");
+  return s;
+}
+
+YAML::Node orEmptyMap(const YAML::Node& n) { return n ? n : YAML::Node(YAML::NodeType::Map); }
+
+// A plugin block {type: ..., params}: validated against its type's declaration.
+template <class Base>
+std::shared_ptr<Base> makePlugin(const YAML::Node& node, const std::string& file, const std::string& path,
+                                 const std::string& instance, Diagnostics& diags, const char* default_type = nullptr) {
+  const Registry& reg = Registry::instance();
+  if (!node.IsMap()) {
+    diags.error(placeOf(node, file), "'" + path + "' must be a mapping {type: ..., ...}");
+    return nullptr;
+  }
+  std::string type;
+  Place type_place = placeOf(node, file);
+  if (node["type"]) {
+    type = node["type"].as<std::string>();
+    type_place = placeOf(node["type"], file);
+  } else if (default_type) {
+    type = default_type;
+  } else {
+    diags.error(placeOf(node, file), "'" + path + "' needs a 'type'");
+    return nullptr;
+  }
+  const TypeEntry* entry = reg.find(Base::kKind, type);
+  if (!entry) {
+    diags.error(type_place, reg.unknownTypeMessage(Base::kKind, type));
+    return nullptr;
+  }
+  ParamSpec spec = entry->params;
+  spec.allowKey("type");
+  const size_t before = diags.list().size();
+  Params p = validate(spec, node, file, path, diags);
+  if (diags.list().size() != before) return nullptr;
+  try {
+    return reg.create<Base>(type, p, instance);
+  } catch (const InputError& e) {
+    for (const auto& d : e.diagnostics()) diags.error(d.place.file.empty() ? placeOf(node, file) : d.place, d.message);
+    if (e.diagnostics().empty()) diags.error(placeOf(node, file), e.what());
+  }
+  return nullptr;
+}
+
+Index indexIn(const std::vector<std::string>& v, const std::string& s) {
+  auto it = std::find(v.begin(), v.end(), s);
+  return it == v.end() ? kNone : static_cast<Index>(it - v.begin());
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+void applyOverride(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(Place{"--set"}, "'" + assignment + "' is not KEY=VALUE (e.g. --set time.end=2ms)");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(Place{"--set"}, "cannot read the value of '" + key + "': " + e.msg);
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  // Walk with fresh handles: yaml-cpp nodes are references, and assignment rebinds them.
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node cur = chain.back();
+    const std::string& p = parts[i];
+    if (cur.IsSequence()) {
+      size_t k = 0;
+      try {
+        k = std::stoul(p);
+      } catch (...) {
+        throw InputError(Place{"--set"}, "'" + key + "': '" + p + "' indexes a list and must be a number");
+      }
+      if (k >= cur.size()) throw InputError(Place{"--set"}, "'" + key + "': index " + p + " is past the list's end");
+      chain.push_back(cur[k]);
+    } else {
+      if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(cur[p]);
+    }
+  }
+  YAML::Node parent = chain.back();
+  if (parent.IsSequence()) {
+    const size_t k = std::stoul(parts.back());
+    if (k >= parent.size()) throw InputError(Place{"--set"}, "'" + key + "': index past the list's end");
+    parent[k] = value;
+  } else {
+    parent[parts.back()] = value;
+  }
+}
+
+std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
+                                 const std::string& out_dir, PluginLoader& loader) {
+  auto scene = std::make_unique<Scene>();
+  Scene& S = *scene;
+  S.file = file;
+  S.dir = fs::absolute(file).parent_path().string();
+  S.stem = fs::path(file).stem().string();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(Place{file}, "no such scene file");
+  try {
+    S.root = YAML::LoadFile(file);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(Place{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(Place{file}, std::string("cannot read the scene: ") + e.what());
+  }
+  if (!S.root.IsMap()) throw InputError(Place{file}, "a scene is a YAML mapping of blocks (geometry, materials, ...)");
+  for (const auto& o : overrides) applyOverride(S.root, o);
+  const YAML::Node& R = S.root;
+  Diagnostics diags;
+
+  // Top level: unknown blocks get "did you mean".
+  const ParamSpec top = topSpec();
+  YAML::Node shallow(YAML::NodeType::Map);
+  for (const auto& kv : R) {
+    const auto key = kv.first.as<std::string>();
+    const ParamDecl* d = top.find(key);
+    if (d && d->type == ParamType::Block) continue;  // validated below by its owner
+    shallow[kv.first] = kv.second;
+  }
+  const Params topp = validate(top, shallow, file, "", diags);
+
+  // Plugins: the default places, then the scene's own folders.
+  loader.loadDefault();
+  if (R["plugins"]) {
+    ParamSpec ps("plugin libraries to load besides the default places");
+    ps.stringList("paths", {}, "folders (or library files) relative to the scene");
+    const Params pp = validate(ps, R["plugins"], file, "plugins", diags);
+    if (pp.has("paths"))
+      for (const auto& path : pp.stringList("paths")) {
+        fs::path p = fs::path(path).is_absolute() ? fs::path(path) : fs::path(S.dir) / path;
+        try {
+          if (fs::is_directory(p, ec)) loader.loadDirectory(p.string());
+          else loader.loadLibrary(p.string());
+        } catch (const InputError& e) {
+          diags.error(pp.place("paths"), e.what());
+        }
+      }
+  }
+
+  if (!R["geometry"]) diags.error(Place{file}, "the scene needs a 'geometry' block");
+  const Params geometry = validate(geometrySpec(), orEmptyMap(R["geometry"]), file, "geometry", diags);
+  S.time = validate(timeSpec(), orEmptyMap(R["time"]), file, "time", diags);
+  S.output = validate(outputSpec(), orEmptyMap(R["output"]), file, "output", diags);
+  if (!S.time.has("end") && S.time.integer("steps") == 0)
+    diags.error(placeOf(orEmptyMap(R["time"]), file), "'time' needs 'end' or 'steps'");
+
+  // Materials: a map of name -> bulk-law block.
+  std::vector<std::string> material_names;
+  std::vector<std::shared_ptr<BulkLaw>> bulk;
+  if (!R["materials"] || !R["materials"].IsMap() || R["materials"].size() == 0) {
+    diags.error(R["materials"] ? placeOf(R["materials"], file) : Place{file},
+                "the scene needs a 'materials' mapping: name -> {type: neo_hookean, E: ..., ...}");
+  } else {
+    for (const auto& kv : R["materials"]) {
+      const auto name = kv.first.as<std::string>();
+      material_names.push_back(name);
+      bulk.push_back(makePlugin<BulkLaw>(kv.second, file, "materials." + name, name, diags));
+    }
+  }
+
+  // Cracks: regions and interfaces with their laws.
+  std::vector<std::string> crack_law_names;
+  std::vector<std::shared_ptr<CrackLaw>> crack_laws;
+  Params cracks;
+  const bool has_cracks = static_cast<bool>(R["cracks"]);
+  if (has_cracks) {
+    YAML::Node c = YAML::Clone(R["cracks"]);
+    if (c.IsMap()) {
+      c.remove("law");
+      if (c["interfaces"] && c["interfaces"].IsSequence())
+        for (auto i : c["interfaces"]) i.remove("law");
+    }
+    cracks = validate(cracksSpec(), c, file, "cracks", diags);
+    const YAML::Node law = R["cracks"]["law"] ? R["cracks"]["law"] : YAML::Node(YAML::NodeType::Map);
+    crack_law_names.push_back("rock");
+    crack_laws.push_back(makePlugin<CrackLaw>(law, file, "cracks.law", "rock", diags, "mixed_mode"));
+    if (R["cracks"]["interfaces"]) {
+      size_t k = 0;
+      for (const auto& i : R["cracks"]["interfaces"]) {
+        const std::string path = "cracks.interfaces[" + std::to_string(k++) + "]";
+        if (!i["kind"] || i["kind"].as<std::string>() == "bedding") {
+          if (!i["law"]) {
+            diags.error(placeOf(i, file), path + ": a bedding interface needs a 'law'");
+            continue;
+          }
+          const std::string name = i["group"] ? i["group"].as<std::string>() : path;
+          crack_law_names.push_back(name);
+          crack_laws.push_back(makePlugin<CrackLaw>(i["law"], file, path + ".law", name, diags, "mixed_mode"));
+        } else if (i["law"]) {
+          diags.error(placeOf(i["law"], file), path + ": a pre_existing fracture has no cohesive law (contact and friction only)");
+        }
+      }
+    }
+  }
+
+  // Processes: loads, contact, fluid, event detectors.
+  std::vector<std::shared_ptr<Process>> processes;
+  if (R["loads"]) {
+    if (!R["loads"].IsSequence()) {
+      diags.error(placeOf(R["loads"], file), "'loads' is a list of {type: ..., ...}");
+    } else {
+      size_t k = 0;
+      for (const auto& l : R["loads"]) {
+        const std::string path = "loads[" + std::to_string(k++) + "]";
+        processes.push_back(makePlugin<Load>(l, file, path, path, diags));
+      }
+    }
+  }
+  if (R["contact"]) processes.push_back(makePlugin<Contact>(R["contact"], file, "contact", "contact", diags));
+  if (R["fluid"]) processes.push_back(makePlugin<FluidDriver>(R["fluid"], file, "fluid", "fluid", diags));
+  if (R["events"]) {
+    processes.push_back(makePlugin<EventDetector>(R["events"], file, "events", "events", diags));
+  } else if (has_cracks && Registry::instance().find(EventDetector::kKind, "crack_break")) {
+    // Every breaking crack element is an event: detection is on whenever there are cracks.
+    processes.push_back(Registry::instance().create<EventDetector>(
+        "crack_break", validate(Registry::instance().find(EventDetector::kKind, "crack_break")->params,
+                                YAML::Node(YAML::NodeType::Map), file, "events", diags),
+        "events"));
+  }
+  diags.throwIfAny();  // before meshing, which is the slow part
+
+  S.mesh = buildMesh(geometry, S.dir);
+  const MeshData& mesh = S.mesh;
+
+  // Regions -> materials; every region needs one, every material needs a region.
+  DiscretiseOptions opt;
+  opt.material_names = material_names;
+  opt.region_material.assign(mesh.region_names.size(), kNone);
+  const Place mat_place = placeOf(R["materials"], file);
+  for (size_t r = 0; r < mesh.region_names.size(); ++r) {
+    opt.region_material[r] = indexIn(material_names, mesh.region_names[r]);
+    if (opt.region_material[r] == kNone)
+      diags.error(mat_place, "the mesh region '" + mesh.region_names[r] + "' has no material; materials: " +
+                                 joined(material_names));
+  }
+  for (const auto& name : material_names)
+    if (indexIn(mesh.region_names, name) == kNone)
+      diags.error(placeOf(R["materials"][name], file), "material '" + name + "' is used by no region of the mesh; regions: " +
+                                                            joined(mesh.region_names));
+  if (has_cracks) {
+    opt.crack_law_names = crack_law_names;
+    opt.region_crack_law.assign(mesh.region_names.size(), kNone);
+    const auto& regions = cracks.stringList("region");
+    for (size_t r = 0; r < mesh.region_names.size(); ++r)
+      if (regions.empty() || indexIn(regions, mesh.region_names[r]) != kNone) opt.region_crack_law[r] = 0;
+    for (const auto& name : regions)
+      if (indexIn(mesh.region_names, name) == kNone)
+        diags.error(cracks.place("region"), "cracks.region: no mesh region '" + name + "'; regions: " + joined(mesh.region_names));
+    opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
+    opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
+    Index law = 1;
+    for (const Params& i : cracks.blocks("interfaces")) {
+      const Index g = indexIn(mesh.edge_group_names, i.string("group"));
+      const bool bedding = i.string("kind") == "bedding";
+      if (g == kNone) {
+        diags.error(i.place("group"), "no edge group '" + i.string("group") + "' in the mesh; groups: " +
+                                          joined(mesh.edge_group_names));
+      } else {
+        opt.group_crack_law[g] = bedding ? law : kPreExistingLaw;
+        opt.group_interface[g] = bedding ? Interface::Bedding : Interface::PreExisting;
+      }
+      if (bedding) ++law;
+    }
+  }
+  diags.throwIfAny();
+
+  S.sim = std::make_unique<Simulation>();
+  Model& model = S.sim->model();
+  model.thickness = topp.real("thickness");
+  discretise(mesh, opt, model);
+  S.sim->setMaterials(bulk);
+  S.sim->setCrackLaws(crack_laws);
+  for (auto& p : processes) S.sim->addProcess(p);
+  addStandardFields(model);
+
+  S.ctx.out_dir = out_dir;
+  S.ctx.scene_file = file;
+  S.sim->initialise(S.ctx);
+
+  S.stable_dt = S.sim->stableTimeStep(S.stable_who);
+  if (S.time.has("dt")) {
+    S.user_dt = true;
+    S.sim->setTimeStep(S.time.real("dt"), S.time.place("dt"));
+  } else {
+    S.sim->setTimeStep(S.time.real("safety") * S.stable_dt);
+  }
+  const double dt = model.dt;
+  S.max_steps = S.time.integer("steps");
+  S.end_time = S.time.has("end") ? S.time.real("end") : static_cast<double>(S.max_steps) * dt;
+  if (S.max_steps == 0) S.max_steps = static_cast<long>(std::ceil(S.end_time / dt - 1e-9));
+  S.ctx.end_time = S.end_time;
+  S.output_every = 0;
+  if (S.output.boolean("enabled")) S.output_every = S.output.has("every") ? S.output.real("every") : S.end_time / 20;
+  S.output_fields = S.output.stringList("fields");
+  return scene;
+}
+
+}  // namespace crackle

@@ -1,0 +1,285 @@
+#include "crackle/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace crackle {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Splits each batch into chunks of at most kChunk elements, grouped by colour.
+template <class Groups>
+std::vector<std::vector<std::pair<Index, Range>>> chunked(const std::vector<Range>& colours, const Groups& groups) {
+  std::vector<std::vector<std::pair<Index, Range>>> out(colours.size());
+  for (size_t c = 0; c < colours.size(); ++c)
+    for (size_t g = 0; g < groups.size(); ++g)
+      for (const Range& b : groups[g].batches) {
+        if (b.begin < colours[c].begin || b.end > colours[c].end) continue;
+        for (Index s = b.begin; s < b.end; s += kChunk)
+          out[c].push_back({static_cast<Index>(g), {s, std::min<Index>(s + kChunk, b.end)}});
+      }
+  return out;
+}
+
+// Deterministic sum over nodes: per-chunk partial sums added in chunk order.
+template <class F>
+double chunkedSum(Index n, F f) {
+  const Index nchunks = (n + kChunk - 1) / kChunk;
+  std::vector<double> partial(nchunks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < nchunks; ++c) {
+    double s = 0;
+    for (Index i = c * kChunk; i < std::min<Index>(n, (c + 1) * kChunk); ++i) s += f(i);
+    partial[c] = s;
+  }
+  double total = 0;
+  for (double p : partial) total += p;
+  return total;
+}
+
+}  // namespace
+
+Simulation::Simulation() = default;
+Simulation::~Simulation() {
+  // Objects made by plugins go first, while the model that they may point into still exists.
+  processes_.clear();
+  crack_.clear();
+  bulk_.clear();
+}
+
+void Simulation::setMaterials(std::vector<std::shared_ptr<BulkLaw>> laws) { bulk_ = std::move(laws); }
+void Simulation::setCrackLaws(std::vector<std::shared_ptr<CrackLaw>> laws) { crack_ = std::move(laws); }
+void Simulation::addProcess(std::shared_ptr<Process> p) { processes_.push_back(std::move(p)); }
+
+void Simulation::initialise(RunContext& ctx) {
+  Model& m = model_;
+  if (bulk_.size() != m.materials.size()) throw std::logic_error("one bulk law per material is needed");
+  for (size_t i = 0; i < m.materials.size(); ++i) m.materials[i].law = bulk_[i].get();
+  if (crack_.size() != m.crack_laws.size()) throw std::logic_error("one crack law per crack-law group is needed");
+  for (size_t i = 0; i < m.crack_laws.size(); ++i) m.crack_laws[i].law = crack_[i].get();
+
+  // Lumped mass: a third of each triangle's mass to each of its nodes.
+  std::fill(m.nodes.mass.begin(), m.nodes.mass.end(), 0.0);
+  const auto& T = m.triangles;
+  for (Index t = 0; t < T.size(); ++t) {
+    const double share = bulk_[T.material[t]]->density() * T.area0[t] / 3.0;
+    for (Index n : T.nodes[t]) m.nodes.mass[n] += share;
+  }
+
+  auto bt = chunked(m.triangle_colours, m.materials);
+  bulk_tasks_.assign(bt.size(), {});
+  for (size_t c = 0; c < bt.size(); ++c)
+    for (auto& [g, r] : bt[c]) bulk_tasks_[c].push_back({g, r});
+  auto ct = chunked(m.crack_colours, m.crack_laws);
+  crack_tasks_.assign(ct.size(), {});
+  size_t ncrack_tasks = 0;
+  for (size_t c = 0; c < ct.size(); ++c) {
+    for (auto& [g, r] : ct[c]) crack_tasks_[c].push_back({g, r});
+    ncrack_tasks = std::max(ncrack_tasks, crack_tasks_[c].size());
+  }
+  broke_per_task_.assign(ncrack_tasks, {});
+  for (auto& b : broke_per_task_) b.reserve(kChunk);
+  broke_.reserve(static_cast<size_t>(m.cracks.size()));
+  size_t nbulk_tasks = 0;
+  for (auto& c : bulk_tasks_) nbulk_tasks = std::max(nbulk_tasks, c.size());
+  inverted_per_task_.assign(nbulk_tasks, 0);
+
+  for (size_t l = 0; l < m.crack_laws.size(); ++l)
+    for (const Range& r : m.crack_laws[l].batches) crack_[l]->setup(m, r);
+
+  // A process with nothing to do in this scene is dropped: the scene pays nothing for it.
+  std::vector<std::shared_ptr<Process>> kept;
+  for (auto& p : processes_)
+    if (p->setup(m, ctx)) kept.push_back(p);
+  processes_ = std::move(kept);
+  // Force stages in data-flow order: contact, fluid, then loads and boundaries.
+  std::stable_sort(processes_.begin(), processes_.end(), [](const auto& a, const auto& b) {
+    return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
+  });
+  ctx.broke_this_step = &broke_;
+  initialised_ = true;
+}
+
+double Simulation::stableTimeStep(std::string& who) const {
+  const Model& m = model_;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < m.materials.size(); ++i)
+    for (const Range& r : m.materials[i].batches) {
+      Index crit = kNone;
+      const double dt = bulk_[i]->stableTimeStep(m, r, crit);
+      if (dt < best) {
+        best = dt;
+        std::ostringstream s;
+        s << "triangle " << crit << " of material '" << m.materials[i].name << "' (size h = "
+          << m.triangles.h[crit] << " m)";
+        who = s.str();
+      }
+    }
+  for (size_t i = 0; i < m.crack_laws.size(); ++i)
+    for (const Range& r : m.crack_laws[i].batches) {
+      Index crit = kNone;
+      const double dt = crack_[i]->stableTimeStep(m, r, crit);
+      if (dt < best) {
+        best = dt;
+        std::ostringstream s;
+        s << "crack element " << crit << " (penalty spring of crack law '" << m.crack_laws[i].name << "')";
+        who = s.str();
+      }
+    }
+  for (const auto& p : processes_) {
+    std::string w;
+    const double dt = p->stableTimeStep(m, w);
+    if (dt < best) {
+      best = dt;
+      who = p->typeName() + ": " + w;
+    }
+  }
+  return best;
+}
+
+void Simulation::setTimeStep(double dt, const Place& where) {
+  std::string who;
+  const double limit = stableTimeStep(who);
+  if (!(dt > 0)) throw InputError(where, "the time step must be positive");
+  if (dt > limit) {
+    std::ostringstream s;
+    s << "time step " << dt << " s exceeds the stable limit " << limit << " s set by " << who
+      << "; use a step of at most " << limit << " s, or leave 'dt' out for the automatic step";
+    throw InputError(where, s.str());
+  }
+  model_.dt = dt;
+}
+
+void Simulation::step(RunContext& ctx) {
+  Model& m = model_;
+  Nodes& N = m.nodes;
+  const Index nn = N.size();
+  auto t0 = Clock::now();
+  auto lap = [&](Stage s) {
+    const auto t1 = Clock::now();
+    stage_seconds_[static_cast<size_t>(s)] += std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+  };
+
+  double* fx = N.fx.data();
+  double* fy = N.fy.data();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < nn; ++i) fx[i] = fy[i] = 0.0;
+
+  // Bulk forces, colour by colour: no two triangles of a colour share a node.
+  Index inverted = 0;
+  for (const auto& tasks : bulk_tasks_) {
+    const Index nt = static_cast<Index>(tasks.size());
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < nt; ++k) inverted_per_task_[k] = bulk_[tasks[k].law]->addForces(m, tasks[k].range);
+    for (Index k = 0; k < nt; ++k) inverted += inverted_per_task_[k];
+  }
+  lap(Stage::Bulk);
+  if (inverted > 0) {
+    std::ostringstream s;
+    s << inverted << " triangle(s) inverted (J <= 0) at step " << m.step << ", t = " << m.time
+      << " s: the step is too large for the motion, or the loading is beyond what the mesh can take";
+    throw InstabilityError(s.str());
+  }
+
+  broke_.clear();
+  if (!crack_tasks_.empty()) {
+    for (const auto& tasks : crack_tasks_) {
+      const Index nt = static_cast<Index>(tasks.size());
+#pragma omp parallel for schedule(static)
+      for (Index k = 0; k < nt; ++k) {
+        broke_per_task_[k].clear();
+        crack_[tasks[k].law]->addForces(m, tasks[k].range, broke_per_task_[k]);
+      }
+      for (Index k = 0; k < nt; ++k) broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
+    }
+    std::sort(broke_.begin(), broke_.end());
+    broken_count_ += static_cast<long>(broke_.size());
+    lap(Stage::Cracks);
+  }
+
+  for (const auto& p : processes_) {
+    p->addForces(m);
+    lap(p->stage());
+  }
+
+  // Central differences: v(n+1/2) = v(n-1/2) + dt f/m.
+  const double dt = m.dt;
+  double* vx = N.vx.data();
+  double* vy = N.vy.data();
+  const double* mass = N.mass.data();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < nn; ++i) {
+    const double a = dt / mass[i];
+    vx[i] += a * fx[i];
+    vy[i] += a * fy[i];
+  }
+  lap(Stage::Other);
+  for (const auto& p : processes_) {
+    p->constrain(m);
+    lap(p->stage());
+  }
+  double* ux = N.ux.data();
+  double* uy = N.uy.data();
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad)
+  for (Index i = 0; i < nn; ++i) {
+    ux[i] += dt * vx[i];
+    uy[i] += dt * vy[i];
+    bad |= !std::isfinite(vx[i] + vy[i]);
+  }
+  m.time += dt;
+  ++m.step;
+  lap(Stage::Other);
+  if (bad) {
+    std::ostringstream s;
+    s << "non-finite velocity at step " << m.step << ", t = " << m.time << " s";
+    throw InstabilityError(s.str());
+  }
+
+  for (const auto& p : processes_) {
+    p->afterStep(m, ctx);
+    lap(p->stage());
+  }
+}
+
+double Simulation::kineticEnergy() const {
+  const Nodes& N = model_.nodes;
+  return chunkedSum(N.size(), [&](Index i) { return 0.5 * N.mass[i] * (N.vx[i] * N.vx[i] + N.vy[i] * N.vy[i]); });
+}
+
+double Simulation::strainEnergy() const {
+  double total = 0;
+  for (size_t i = 0; i < model_.materials.size(); ++i)
+    for (const Range& r : model_.materials[i].batches)
+      for (Index s = r.begin; s < r.end; s += kChunk)
+        total += bulk_[i]->strainEnergy(model_, {s, std::min<Index>(s + kChunk, r.end)});
+  return total;
+}
+
+std::vector<std::string> Simulation::activeStages() const {
+  std::vector<std::string> out{"bulk"};
+  if (!crack_tasks_.empty()) out.push_back("cracks");
+  for (const auto& p : processes_) out.push_back(std::string(toString(p->stage())) + ":" + p->typeName());
+  return out;
+}
+
+const char* toString(Stage s) {
+  switch (s) {
+    case Stage::Bulk: return "bulk";
+    case Stage::Cracks: return "cracks";
+    case Stage::Contact: return "contact";
+    case Stage::Fluid: return "fluid";
+    case Stage::Events: return "events";
+    case Stage::Output: return "output";
+    case Stage::Other: return "other";
+    case Stage::Count: break;
+  }
+  return "?";
+}
+
+}  // namespace crackle

@@ -1,0 +1,142 @@
+#include "neo_hookean.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace crackle::elastic {
+
+std::string NeoHookean::doc() {
+  return "Compressible neo-Hookean constant-strain triangle (plane strain) with viscous damping "
+         "sigma_v = 2 eta D, eta = h xi sqrt(E rho).";
+}
+
+ParamSpec NeoHookean::validParams() {
+  ParamSpec s(doc());
+  s.realRequired("E", "Pa", "Young's modulus").above(0);
+  s.realRequired("nu", "", "Poisson's ratio").atLeast(0).below(0.5);
+  s.realRequired("density", "kg/m^3", "mass density").above(0);
+  s.real("damping", 0.0, "", "viscous damping ratio xi (about 1: critical for the smallest element's highest mode)")
+      .atLeast(0);
+  return s;
+}
+
+NeoHookean::NeoHookean(const Params& p)
+    : E_(p.real("E")), nu_(p.real("nu")), rho_(p.real("density")), xi_(p.real("damping")) {
+  lambda_ = E_ * nu_ / ((1 + nu_) * (1 - 2 * nu_));
+  mu_ = E_ / (2 * (1 + nu_));
+}
+
+double NeoHookean::pWaveSpeed() const { return std::sqrt((lambda_ + 2 * mu_) / rho_); }
+double NeoHookean::sWaveSpeed() const { return std::sqrt(mu_ / rho_); }
+
+double NeoHookean::stableTimeStep(const Model& m, Range r, Index& critical) const {
+  // dt = h_min / c_p, reduced for damping of the highest mode: (sqrt(1 + xi^2) - xi).
+  const double factor = (std::sqrt(1 + xi_ * xi_) - xi_) / pWaveSpeed();
+  double best = std::numeric_limits<double>::infinity();
+  const double* h = m.triangles.h.data();
+  for (Index t = r.begin; t < r.end; ++t)
+    if (h[t] * factor < best) {
+      best = h[t] * factor;
+      critical = t;
+    }
+  return best;
+}
+
+Index NeoHookean::addForces(Model& m, Range r) const {
+  Nodes& N = m.nodes;
+  Triangles& T = m.triangles;
+  const double* __restrict ux = N.ux.data();
+  const double* __restrict uy = N.uy.data();
+  const double* __restrict vx = N.vx.data();
+  const double* __restrict vy = N.vy.data();
+  double* __restrict fx = N.fx.data();
+  double* __restrict fy = N.fy.data();
+  const double damp = xi_ * std::sqrt(E_ * rho_);
+  const double lam = lambda_, mu = mu_;
+  Index inverted = 0;
+  for (Index t = r.begin; t < r.end; ++t) {
+    const auto& n = T.nodes[t];
+    const auto& G = T.inv_ref[t];  // column-major inverse of the reference edge matrix
+    const double g00 = G[0], g10 = G[1], g01 = G[2], g11 = G[3];
+    // Displacement gradient H = uh * G: F = I + H, accurate at small strain and exact under
+    // translation (no X + u cancellation).
+    const double du1x = ux[n[1]] - ux[n[0]], du2x = ux[n[2]] - ux[n[0]];
+    const double du1y = uy[n[1]] - uy[n[0]], du2y = uy[n[2]] - uy[n[0]];
+    const double H00 = du1x * g00 + du2x * g10, H01 = du1x * g01 + du2x * g11;
+    const double H10 = du1y * g00 + du2y * g10, H11 = du1y * g01 + du2y * g11;
+    const double Jm1 = H00 + H11 + H00 * H11 - H01 * H10;  // J - 1
+    const double J = 1 + Jm1;
+    if (!(J > 0)) {
+      ++inverted;
+      continue;
+    }
+    const double lnJ = std::log1p(Jm1);
+    // Kirchhoff stress tau = mu (B - I) + lambda ln J I, with B - I = H + H^T + H H^T.
+    const double bm00 = 2 * H00 + H00 * H00 + H01 * H01;
+    const double bm11 = 2 * H11 + H10 * H10 + H11 * H11;
+    const double bm01 = H01 + H10 + H00 * H10 + H01 * H11;
+    double t00 = mu * bm00 + lam * lnJ, t11 = mu * bm11 + lam * lnJ, t01 = mu * bm01;
+    const double tzz = lam * lnJ;
+    const double F00 = 1 + H00, F01 = H01, F10 = H10, F11 = 1 + H11;
+    const double iJ = 1 / J;
+    // Rate of deformation D = sym(Fdot F^-1); damping Kirchhoff stress J 2 eta D.
+    double s00v = 0, s11v = 0, s01v = 0;
+    if (damp > 0) {
+      const double dv1x = vx[n[1]] - vx[n[0]], dv2x = vx[n[2]] - vx[n[0]];
+      const double dv1y = vy[n[1]] - vy[n[0]], dv2y = vy[n[2]] - vy[n[0]];
+      const double Fd00 = dv1x * g00 + dv2x * g10, Fd01 = dv1x * g01 + dv2x * g11;
+      const double Fd10 = dv1y * g00 + dv2y * g10, Fd11 = dv1y * g01 + dv2y * g11;
+      // F^-1 = (1/J) [F11 -F01; -F10 F00]
+      const double L00 = (Fd00 * F11 - Fd01 * F10) * iJ, L01 = (-Fd00 * F01 + Fd01 * F00) * iJ;
+      const double L10 = (Fd10 * F11 - Fd11 * F10) * iJ, L11 = (-Fd10 * F01 + Fd11 * F00) * iJ;
+      const double eta = 2 * damp * T.h[t];
+      s00v = eta * L00;
+      s11v = eta * L11;
+      s01v = 0.5 * eta * (L01 + L10);
+    }
+    // Cauchy stress, including the in-situ stress.
+    const double sxx = t00 * iJ + s00v + T.s0xx[t];
+    const double syy = t11 * iJ + s11v + T.s0yy[t];
+    const double sxy = t01 * iJ + s01v + T.s0xy[t];
+    T.sxx[t] = sxx;
+    T.syy[t] = syy;
+    T.sxy[t] = sxy;
+    T.szz[t] = tzz * iJ;
+    // f_i = -A sigma grad_x N_i with A grad_x N_i = A0 J F^-T grad_X N_i = A0 cof(F) grad_X N_i.
+    const double A0 = T.area0[t];
+    const double c00 = F11, c01 = -F10, c10 = -F01, c11 = F00;  // cof(F) = J F^-T
+    // grad_X N1 = (g00, g01), grad_X N2 = (g10, g11).
+    const double a1x = A0 * (c00 * g00 + c01 * g01), a1y = A0 * (c10 * g00 + c11 * g01);
+    const double a2x = A0 * (c00 * g10 + c01 * g11), a2y = A0 * (c10 * g10 + c11 * g11);
+    const double f1x = -(sxx * a1x + sxy * a1y), f1y = -(sxy * a1x + syy * a1y);
+    const double f2x = -(sxx * a2x + sxy * a2y), f2y = -(sxy * a2x + syy * a2y);
+    fx[n[1]] += f1x;
+    fy[n[1]] += f1y;
+    fx[n[2]] += f2x;
+    fy[n[2]] += f2y;
+    fx[n[0]] -= f1x + f2x;
+    fy[n[0]] -= f1y + f2y;
+  }
+  return inverted;
+}
+
+double NeoHookean::strainEnergy(const Model& m, Range r) const {
+  const Nodes& N = m.nodes;
+  const Triangles& T = m.triangles;
+  double total = 0;
+  for (Index t = r.begin; t < r.end; ++t) {
+    const auto& n = T.nodes[t];
+    const auto& G = T.inv_ref[t];
+    const double du1x = N.ux[n[1]] - N.ux[n[0]], du2x = N.ux[n[2]] - N.ux[n[0]];
+    const double du1y = N.uy[n[1]] - N.uy[n[0]], du2y = N.uy[n[2]] - N.uy[n[0]];
+    const double H00 = du1x * G[0] + du2x * G[1], H01 = du1x * G[2] + du2x * G[3];
+    const double H10 = du1y * G[0] + du2y * G[1], H11 = du1y * G[2] + du2y * G[3];
+    const double lnJ = std::log1p(H00 + H11 + H00 * H11 - H01 * H10);
+    const double trBm2 = 2 * H00 + H00 * H00 + H01 * H01 + 2 * H11 + H10 * H10 + H11 * H11;
+    // W = mu/2 (tr B - 2) - mu ln J + lambda/2 (ln J)^2, plane strain (B33 = 1).
+    total += T.area0[t] * (0.5 * mu_ * trBm2 - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ);
+  }
+  return total;
+}
+
+}  // namespace crackle::elastic

@@ -1,0 +1,97 @@
+#pragma once
+// Loads and boundary conditions: each a `load` type acting on named boundary groups.
+#include <vector>
+
+#include "boundary_set.hpp"
+#include "crackle/process.hpp"
+#include "time_history.hpp"
+
+namespace crackle::loads {
+
+// Initial stress in every triangle (of the listed materials) with the matching tractions
+// sigma_0 n on the listed boundaries, so that the initial state is in equilibrium.
+class InSituStress final : public Load {
+ public:
+  static constexpr const char* kType = "in_situ_stress";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit InSituStress(const Params& p);
+  bool setup(Model& m, RunContext&) override;
+  void addForces(Model& m) override;
+
+ private:
+  Params p_;
+  double sxx_, syy_, sxy_;
+  std::vector<Index> nodes_;
+  std::vector<double> fx_, fy_;
+};
+
+// Fixed displacement (zero velocity) in x and/or y on boundary nodes.
+class FixedBoundary final : public Load {
+ public:
+  static constexpr const char* kType = "fixed";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit FixedBoundary(const Params& p);
+  bool setup(Model& m, RunContext&) override;
+  void constrain(Model& m) override;
+
+ private:
+  Params p_;
+  bool x_, y_;
+  std::vector<Index> nodes_;
+};
+
+// Prescribed velocity (times a history) on boundary nodes.
+class PrescribedVelocity final : public Load {
+ public:
+  static constexpr const char* kType = "prescribed_velocity";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit PrescribedVelocity(const Params& p);
+  bool setup(Model& m, RunContext&) override;
+  void constrain(Model& m) override;
+
+ private:
+  Params p_;
+  bool has_x_, has_y_;
+  double vx_, vy_;
+  TimeHistory history_;
+  std::vector<Index> nodes_;
+};
+
+// Pressure (follower, normal to the current edge) and/or a fixed traction vector, times a
+// history, on boundary edges.
+class BoundaryTraction final : public Load {
+ public:
+  static constexpr const char* kType = "boundary_traction";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit BoundaryTraction(const Params& p);
+  bool setup(Model& m, RunContext&) override;
+  void addForces(Model& m) override;
+
+ private:
+  Params p_;
+  double pressure_, tx_, ty_;
+  TimeHistory history_;
+  std::vector<std::array<Index, 2>> edges_;
+};
+
+// Lysmer-Kuhlemeyer absorbing boundary: tractions -rho c_p v_n n - rho c_s v_t t.
+class AbsorbingBoundary final : public Load {
+ public:
+  static constexpr const char* kType = "absorbing_boundary";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit AbsorbingBoundary(const Params& p);
+  bool setup(Model& m, RunContext&) override;
+  void constrain(Model& m) override;
+
+ private:
+  Params p_;
+  std::vector<Index> nodes_;
+  std::vector<double> cxx_, cxy_, cyy_;  // per node: f = -C v
+};
+
+}  // namespace crackle::loads

@@ -1,0 +1,42 @@
+crackle_add_test(test_kernel
+  test_waves.cpp test_objectivity.cpp test_patch.cpp test_energy.cpp test_in_situ.cpp
+  test_time_step.cpp test_discretise.cpp test_plugins.cpp)
+add_dependencies(test_kernel crackle_elastic crackle_loads)
+
+# A plugin built for another ABI: loading it must be refused with both numbers named.
+add_library(crackle_test_bad_abi MODULE bad_abi_plugin.cpp)
+target_link_libraries(crackle_test_bad_abi PRIVATE crackle::core)
+target_compile_definitions(crackle_test_bad_abi PRIVATE CRACKLE_PLUGIN_ABI=999)
+set_target_properties(crackle_test_bad_abi PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bad_abi_plugins)
+add_dependencies(test_kernel crackle_test_bad_abi)
+
+# Command-line refusals: exit status 2 and a message that names the place.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set(crackle_exe $<TARGET_FILE:crackle>)
+set(scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+function(crackle_cli_test name code regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCODE=${code} "-DREGEX=${regex}"
+    "-DCOMMAND=${ARGN}" -P ${expect})
+endfunction()
+crackle_cli_test(cli_misspelt_key 2 "bad_misspelt_key.yaml:[0-9]+:[0-9]+: error: .*did you mean 'density'"
+  ${crackle_exe} check ${scenes}/bad_misspelt_key.yaml)
+crackle_cli_test(cli_wrong_dimension 2 "bad_unit_dimension.yaml:[0-9]+:[0-9]+: error: .*'E'"
+  ${crackle_exe} check ${scenes}/bad_unit_dimension.yaml)
+crackle_cli_test(cli_negative_modulus 2 "bad_negative_modulus.yaml:[0-9]+:[0-9]+: error: .*'E'"
+  ${crackle_exe} check ${scenes}/bad_negative_modulus.yaml)
+crackle_cli_test(cli_poisson_half 2 "bad_poisson.yaml:[0-9]+:[0-9]+: error: .*'nu'"
+  ${crackle_exe} check ${scenes}/bad_poisson.yaml)
+crackle_cli_test(cli_unknown_type 2 "bad_unknown_type.yaml:[0-9]+:[0-9]+: error: unknown bulk_law type 'neo_hooken' \\(did you mean 'neo_hookean'\\?\\)"
+  ${crackle_exe} check ${scenes}/bad_unknown_type.yaml)
+crackle_cli_test(cli_step_above_limit 2 "bad_time_step.yaml:[0-9]+:[0-9]+: error: time step .* exceeds the stable limit"
+  ${crackle_exe} check ${scenes}/bad_time_step.yaml)
+crackle_cli_test(cli_bad_set 2 "did you mean 'density'"
+  ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/default.yaml --set materials.rock.densty=2000)
+crackle_cli_test(cli_missing_scene 2 "no_such_scene.yaml: error: no such scene file"
+  ${crackle_exe} check ${scenes}/no_such_scene.yaml)
+add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI 1"
+  "-DCOMMAND=${crackle_exe};plugins" -DENV=CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/bad_abi_plugins -P ${expect})
+crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
+crackle_cli_test(cli_check_default 0 "stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/default.yaml)

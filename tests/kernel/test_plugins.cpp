@@ -1,0 +1,61 @@
+// The plugin loader and registry: ABI refusal, duplicates, unknown types, lifetime.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "crackle/bulk_law.hpp"
+#include "crackle/plugin.hpp"
+#include "crackle_test.hpp"
+
+using namespace crackle;
+
+TEST_CASE("a plugin of another ABI is refused, naming both ABI numbers") {
+  PluginLoader loader;
+  try {
+    loader.loadDirectory(CRACKLE_BINARY_DIR "/tests/bad_abi_plugins");
+    FAIL("the plugin was loaded");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find("ABI 999") != std::string::npos);
+    CHECK(msg.find("has ABI " + std::to_string(kAbiVersion)) != std::string::npos);
+    CHECK(msg.find("libcrackle_test_bad_abi.so") != std::string::npos);
+  }
+}
+
+TEST_CASE("a library that is not a plugin, or does not load, is an error quoting the reason") {
+  PluginLoader loader;
+  CHECK_THROWS_WITH_AS(loader.loadLibrary(CRACKLE_SOURCE_DIR "/LICENSE"), doctest::Contains("cannot load plugin library"),
+                       InputError);
+}
+
+TEST_CASE("two types of one name are refused, naming both libraries") {
+  test::loadPlugins();
+  Registry& reg = Registry::instance();
+  const TypeEntry* nh = reg.find("bulk_law", "neo_hookean");
+  REQUIRE(nh != nullptr);
+  TypeEntry twin = *nh;
+  reg.beginLibrary("/tmp/libtwin.so", nullptr);
+  try {
+    reg.add(twin);
+    FAIL("a duplicate was registered");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find("libcrackle_elastic.so") != std::string::npos);
+    CHECK(msg.find("/tmp/libtwin.so") != std::string::npos);
+  }
+  reg.endLibrary();
+}
+
+TEST_CASE("an unknown type lists the known ones and the folders searched, with did-you-mean") {
+  test::loadPlugins();
+  const std::string msg = Registry::instance().unknownTypeMessage("bulk_law", "neo_hooke");
+  CHECK(msg.find("did you mean 'neo_hookean'") != std::string::npos);
+  CHECK(msg.find("lib/crackle") != std::string::npos);
+}
+
+TEST_CASE("an object keeps its library loaded and carries its type and instance names") {
+  auto law = test::make<BulkLaw>("neo_hookean", test::kRock);
+  CHECK(law->typeName() == "neo_hookean");
+  CHECK(law->density() == doctest::Approx(2700));
+  CHECK(law.use_count() == 1);
+}

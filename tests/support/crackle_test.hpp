@@ -1,0 +1,32 @@
+#pragma once
+// Helpers shared by the tests: plugins from the build tree, objects from YAML text, small
+// simulations built without a scene file.
+#include <memory>
+#include <string>
+#include <yaml-cpp/yaml.h>
+
+#include "crackle/discretise.hpp"
+#include "crackle/simulation.hpp"
+
+namespace crackle::test {
+
+// Loads every plugin of the build tree once.
+void loadPlugins();
+
+// A plugin object of kind Base::kKind made from YAML text such as "{E: 30 GPa, nu: 0.25}".
+std::shared_ptr<Object> makeObject(const std::string& kind, const std::string& type, const std::string& yaml);
+template <class Base>
+std::shared_ptr<Base> make(const std::string& type, const std::string& yaml) {
+  return std::static_pointer_cast<Base>(makeObject(Base::kKind, type, yaml));
+}
+
+// A simulation over `mesh` with one material (and crack elements everywhere when `crack_law`
+// is given), initialised, with the automatic step safety * stable limit.
+std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::string& material_yaml,
+                                           std::vector<std::shared_ptr<Process>> processes = {},
+                                           double safety = 0.5, const std::string& crack_type = {},
+                                           const std::string& crack_yaml = {});
+
+inline const char* kRock = "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3}";
+
+}  // namespace crackle::test
