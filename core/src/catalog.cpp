@@ -1,0 +1,114 @@
+// The event catalogue: names, Gutenberg's relation, row access.
+#include <cmath>
+#include <stdexcept>
+
+#include "crackle/catalog.hpp"
+
+namespace crackle {
+
+double magnitudeFromEnergy(double energy_J) { return (std::log10(energy_J) - 4.8) / 1.5; }
+double energyFromMagnitude(double magnitude) { return std::pow(10.0, 1.5 * magnitude + 4.8); }
+
+const char* modeName(FailureMode mode) {
+  switch (mode) {
+    case FailureMode::ModeI: return "I";
+    case FailureMode::ModeII: return "II";
+    case FailureMode::Mixed: return "I-II";
+    case FailureMode::None: break;
+  }
+  return "none";
+}
+
+const char* interfaceName(Interface iface) {
+  switch (iface) {
+    case Interface::Bedding: return "bedding";
+    case Interface::PreExisting: return "pre_existing";
+    case Interface::IntactRock: break;
+  }
+  return "intact_rock";
+}
+
+FailureMode parseMode(const std::string& text) {
+  if (text == "I") return FailureMode::ModeI;
+  if (text == "II") return FailureMode::ModeII;
+  if (text == "I-II" || text == "mixed") return FailureMode::Mixed;
+  if (text == "none" || text.empty()) return FailureMode::None;
+  throw std::invalid_argument("mode '" + text + "' is not one of I, II, I-II, none");
+}
+
+Interface parseInterface(const std::string& text) {
+  if (text == "intact_rock" || text.empty()) return Interface::IntactRock;
+  if (text == "bedding") return Interface::Bedding;
+  if (text == "pre_existing") return Interface::PreExisting;
+  throw std::invalid_argument("interface '" + text + "' is not one of intact_rock, bedding, pre_existing");
+}
+
+void Catalog::reserve(std::size_t n) {
+  id.reserve(n);
+  time.reserve(n);
+  x.reserve(n);
+  y.reserve(n);
+  z.reserve(n);
+  energy.reserve(n);
+  magnitude.reserve(n);
+  mode.reserve(n);
+  damage_I.reserve(n);
+  damage_II.reserve(n);
+  interface.reserve(n);
+  element.reserve(n);
+  vertex_1.reserve(n);
+  vertex_2.reserve(n);
+  length.reserve(n);
+  fracture_id.reserve(n);
+}
+
+void Catalog::push(const Event& e) {
+  id.push_back(e.id);
+  time.push_back(e.time);
+  x.push_back(e.x);
+  y.push_back(e.y);
+  z.push_back(e.z);
+  energy.push_back(e.energy);
+  magnitude.push_back(e.magnitude);
+  mode.push_back(e.mode);
+  damage_I.push_back(e.damage_I);
+  damage_II.push_back(e.damage_II);
+  interface.push_back(e.interface);
+  element.push_back(e.element);
+  vertex_1.push_back(e.vertex_1);
+  vertex_2.push_back(e.vertex_2);
+  length.push_back(e.length);
+  fracture_id.push_back(e.fracture_id);
+}
+
+Event Catalog::row(std::size_t i) const {
+  Event e;
+  e.id = id[i];
+  e.time = time[i];
+  e.x = x[i];
+  e.y = y[i];
+  e.z = z[i];
+  e.energy = energy[i];
+  e.magnitude = magnitude[i];
+  e.mode = mode[i];
+  e.damage_I = damage_I[i];
+  e.damage_II = damage_II[i];
+  e.interface = interface[i];
+  e.element = element[i];
+  e.vertex_1 = vertex_1[i];
+  e.vertex_2 = vertex_2[i];
+  e.length = length[i];
+  e.fracture_id = fracture_id[i];
+  return e;
+}
+
+Catalog Catalog::subset(const std::vector<std::size_t>& rows) const {
+  Catalog out;
+  out.dimensions = dimensions;
+  out.has_mesh = has_mesh;
+  out.reserve(rows.size());
+  for (std::size_t r : rows) out.push(row(r));
+  return out;
+}
+
+}  // namespace crackle

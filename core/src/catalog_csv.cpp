@@ -1,0 +1,335 @@
+// Catalogue CSV files: reading (with a column mapping, missing values, duplicates) and writing.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <optional>
+
+#include "crackle/catalog.hpp"
+#include "crackle/error.hpp"
+#include "crackle/params.hpp"
+
+namespace crackle {
+
+namespace {
+
+struct Field {
+  std::string text;  // trimmed
+  int column = 1;    // 1-based character column where the field starts
+};
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// Splits one CSV line; double quotes group commas and "" is a quote.
+std::vector<Field> splitCsv(const std::string& line) {
+  std::vector<Field> fields;
+  std::string cur;
+  int start = 1;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back({trim(cur), start});
+      cur.clear();
+      start = static_cast<int>(i) + 2;
+    } else {
+      cur += c;
+    }
+  }
+  fields.push_back({trim(cur), start});
+  return fields;
+}
+
+bool isMissing(const std::string& t) {
+  if (t.empty()) return true;
+  std::string l = t;
+  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return l == "nan" || l == "na" || l == "null" || l == "-nan";
+}
+
+std::optional<double> parseNumber(const std::string& t) {
+  double v = 0.0;
+  const char* b = t.data();
+  if (!t.empty() && t[0] == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, t.data() + t.size(), v);
+  if (ec != std::errc() || ptr != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
+// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
+long daysFromCivil(long y, long m, long d) {
+  y -= m <= 2;
+  const long era = (y >= 0 ? y : y - 399) / 400;
+  const long yoe = y - era * 400;
+  const long doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + doe - 719468;
+}
+
+class Reader {
+ public:
+  Reader(const std::string& path, std::vector<std::string> header) : path_(path), header_(std::move(header)) {
+    for (std::size_t i = 0; i < header_.size(); ++i) index_[header_[i]] = i;
+  }
+  std::optional<std::size_t> find(const std::string& name) const {
+    const auto it = index_.find(name);
+    if (it == index_.end()) return std::nullopt;
+    return it->second;
+  }
+  std::size_t require(const std::string& name, const std::string& what) const {
+    if (auto i = find(name)) return *i;
+    std::string msg = "missing column '" + name + "' (" + what + ")";
+    const std::string near = didYouMean(name, header_);
+    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    msg += "; the header has: ";
+    for (std::size_t i = 0; i < header_.size(); ++i) msg += (i ? ", " : "") + header_[i];
+    throw InputError(Place{path_, 1, 1}, msg);
+  }
+  // A needed number: nullopt when missing; InputError when it is text.
+  std::optional<double> number(const std::vector<Field>& row, std::size_t col, long line) const {
+    const Field& f = row[col];
+    if (isMissing(f.text)) return std::nullopt;
+    if (auto v = parseNumber(f.text)) return v;
+    throw InputError(Place{path_, static_cast<int>(line), f.column},
+                     "column '" + header_[col] + "': '" + f.text + "' is not a number");
+  }
+  // An optional number: `fallback` when the column is absent or the value missing.
+  double optional(const std::vector<Field>& row, std::optional<std::size_t> col, long line, double fallback) const {
+    if (!col) return fallback;
+    return number(row, *col, line).value_or(fallback);
+  }
+  Place place(long line, int column) const { return Place{path_, static_cast<int>(line), column}; }
+  const std::string& name(std::size_t col) const { return header_[col]; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> header_;
+  std::map<std::string, std::size_t> index_;
+};
+
+void markDuplicates(Catalog& cat, std::vector<long>& lines, const CatalogMapping& m, CatalogReport& report) {
+  std::vector<std::size_t> order(cat.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cat.time[a] < cat.time[b]; });
+  std::vector<char> dup(cat.size(), 0);
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const std::size_t i = order[a];
+    if (dup[i]) continue;
+    for (std::size_t b = a + 1; b < order.size() && cat.time[order[b]] - cat.time[i] <= m.duplicate_time; ++b) {
+      const std::size_t j = order[b];
+      const double dz = cat.dimensions == 3 ? cat.z[j] - cat.z[i] : 0.0;
+      const double d = std::hypot(cat.x[j] - cat.x[i], cat.y[j] - cat.y[i], dz);
+      if (!dup[j] && d <= m.duplicate_distance) dup[j] = 1;
+    }
+  }
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < cat.size(); ++i) {
+    if (dup[i]) {
+      ++report.duplicates;
+      if (report.duplicate_lines.size() < 20) report.duplicate_lines.push_back(lines[i]);
+    }
+    if (!dup[i] || !m.drop_duplicates) keep.push_back(i);
+  }
+  if (keep.size() != cat.size()) cat = cat.subset(keep);
+}
+
+}  // namespace
+
+Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, CatalogReport& report) {
+  report = CatalogReport{};
+  report.file = path;
+  std::ifstream in(path);
+  if (!in) throw InputError(Place{path, 0, 0}, "cannot open the catalogue");
+  std::string line;
+  if (!std::getline(in, line) || trim(line).empty())
+    throw InputError(Place{path, 1, 1}, "empty catalogue: no header row");
+  std::vector<std::string> header;
+  for (const Field& f : splitCsv(line)) header.push_back(f.text);
+  const Reader r(path, header);
+
+  std::vector<std::size_t> dt_cols;
+  std::optional<std::size_t> t_col;
+  if (!m.datetime.empty()) {
+    if (m.datetime.size() != 6)
+      throw InputError(Place{path, 0, 0}, "datetime needs six columns (year, month, day, hour, minute, second)");
+    for (const std::string& c : m.datetime) dt_cols.push_back(r.require(c, "date and time"));
+  } else {
+    t_col = r.require(m.time, "time in seconds");
+  }
+  const std::size_t x_col = r.require(m.x, "x in metres"), y_col = r.require(m.y, "y in metres");
+  const auto z_col = r.find(m.z);
+  auto mag_col = r.find(m.magnitude);
+  const auto energy_col = r.find(m.energy);
+  if (!mag_col && !energy_col) r.require(m.magnitude, "magnitude, or " + m.energy + " in J");
+  const auto id_col = r.find("id"), mode_col = r.find("mode"), iface_col = r.find("interface");
+  const auto dI_col = r.find("damage_I"), dII_col = r.find("damage_II"), el_col = r.find("element");
+  const auto v1_col = r.find("vertex_1"), v2_col = r.find("vertex_2"), len_col = r.find("length_m");
+  const auto frac_col = r.find("fracture_id");
+
+  Catalog cat;
+  cat.dimensions = z_col ? 3 : 2;
+  cat.has_mesh = v1_col && v2_col;
+  std::vector<long> lines;
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    ++report.rows;
+    const std::vector<Field> row = splitCsv(line);
+    if (row.size() != header.size())
+      throw InputError(r.place(line_no, 1), "expected " + std::to_string(header.size()) + " fields, found " +
+                                                std::to_string(row.size()));
+    Event e;
+    bool missing = false;
+    auto need = [&](std::size_t col) {
+      const auto v = r.number(row, col, line_no);
+      if (!v) missing = true;
+      return v.value_or(kNaN);
+    };
+    if (t_col) {
+      e.time = need(*t_col);
+    } else {
+      double part[6];
+      for (int k = 0; k < 6; ++k) part[k] = need(dt_cols[static_cast<std::size_t>(k)]);
+      if (!missing)
+        e.time = static_cast<double>(daysFromCivil(std::lround(part[0]), std::lround(part[1]), std::lround(part[2]))) * 86400.0 +
+                 part[3] * 3600.0 + part[4] * 60.0 + part[5];
+    }
+    e.x = need(x_col);
+    e.y = need(y_col);
+    if (z_col) e.z = need(*z_col);
+    if (mag_col) {
+      e.magnitude = need(*mag_col);
+      e.energy = r.optional(row, energy_col, line_no, kNaN);
+      if (!std::isfinite(e.energy) && std::isfinite(e.magnitude)) e.energy = energyFromMagnitude(e.magnitude);
+    } else {
+      e.energy = need(*energy_col);
+      if (!(e.energy > 0.0) && !missing)
+        throw InputError(r.place(line_no, row[*energy_col].column), "column '" + m.energy + "': energy must be > 0");
+      e.magnitude = magnitudeFromEnergy(e.energy);
+    }
+    if (missing) {
+      ++report.skipped_rows;
+      continue;
+    }
+    e.id = static_cast<long>(r.optional(row, id_col, line_no, static_cast<double>(cat.size() + 1)));
+    auto parsed = [&](std::optional<std::size_t> col, auto parse, auto fallback) {
+      if (!col) return fallback;
+      try {
+        return parse(row[*col].text);
+      } catch (const std::invalid_argument& err) {
+        throw InputError(r.place(line_no, row[*col].column), "column '" + r.name(*col) + "': " + err.what());
+      }
+    };
+    e.mode = parsed(mode_col, parseMode, FailureMode::None);
+    e.interface = parsed(iface_col, parseInterface, Interface::IntactRock);
+    e.damage_I = r.optional(row, dI_col, line_no, kNaN);
+    e.damage_II = r.optional(row, dII_col, line_no, kNaN);
+    e.element = static_cast<Index>(r.optional(row, el_col, line_no, kNone));
+    e.vertex_1 = static_cast<Index>(r.optional(row, v1_col, line_no, kNone));
+    e.vertex_2 = static_cast<Index>(r.optional(row, v2_col, line_no, kNone));
+    e.length = r.optional(row, len_col, line_no, kNaN);
+    e.fracture_id = static_cast<long>(r.optional(row, frac_col, line_no, -1));
+    cat.push(e);
+    lines.push_back(line_no);
+  }
+  if (cat.empty())
+    throw InputError(Place{path, static_cast<int>(std::min<long>(line_no, 2)), 1},
+                     report.rows == 0 ? "empty catalogue: no events after the header"
+                                      : "empty catalogue: all " + std::to_string(report.rows) +
+                                            " rows miss a needed value");
+  if (!t_col) {  // date-time: seconds since the first event
+    const double t0 = *std::min_element(cat.time.begin(), cat.time.end());
+    for (double& t : cat.time) t -= t0;
+  }
+  markDuplicates(cat, lines, m, report);
+  return cat;
+}
+
+Catalog readEventsCsv(const std::string& path, CatalogReport& report) {
+  return readCatalogCsv(path, CatalogMapping{}, report);
+}
+
+namespace {
+void appendNumber(std::string& out, double v) {
+  if (!std::isfinite(v)) return;
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+void appendInteger(std::string& out, long v) {
+  if (v < 0) return;
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+}  // namespace
+
+std::string eventsCsvHeader(bool with_z, bool with_fracture) {
+  std::string h = "id,time_s,x_m,y_m,mode,energy_J,magnitude,damage_I,damage_II,interface,element,vertex_1,vertex_2,length_m";
+  if (with_z) h += ",z_m";
+  if (with_fracture) h += ",fracture_id";
+  return h + "\n";
+}
+
+void appendEventsCsvRow(std::string& out, const Event& e, bool with_z, bool with_fracture) {
+  appendInteger(out, e.id);
+  for (double v : {e.time, e.x, e.y}) {
+    out += ',';
+    appendNumber(out, v);
+  }
+  out += ',';
+  out += modeName(e.mode);
+  for (double v : {e.energy, e.magnitude, e.damage_I, e.damage_II}) {
+    out += ',';
+    appendNumber(out, v);
+  }
+  out += ',';
+  out += interfaceName(e.interface);
+  for (long v : {static_cast<long>(e.element), static_cast<long>(e.vertex_1), static_cast<long>(e.vertex_2)}) {
+    out += ',';
+    appendInteger(out, v);
+  }
+  out += ',';
+  appendNumber(out, e.length);
+  if (with_z) {
+    out += ',';
+    appendNumber(out, e.z);
+  }
+  if (with_fracture) {
+    out += ',';
+    appendInteger(out, e.fracture_id);
+  }
+  out += '\n';
+}
+
+void writeEventsCsv(const std::string& path, const Catalog& cat) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  const bool with_z = cat.dimensions == 3;
+  const bool with_fracture = std::any_of(cat.fracture_id.begin(), cat.fracture_id.end(), [](long f) { return f >= 0; });
+  std::string text = eventsCsvHeader(with_z, with_fracture);
+  for (std::size_t i = 0; i < cat.size(); ++i) appendEventsCsvRow(text, cat.row(i), with_z, with_fracture);
+  out << text;
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace crackle

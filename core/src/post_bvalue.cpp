@@ -1,0 +1,163 @@
+// Gutenberg-Richter b-value by maximum likelihood (physics.md section 14). Magnitudes are
+// rounded to the bin grid first and handled as integer bin indices, so that "M >= Mc" never
+// depends on how 0.1 is rounded.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "crackle/error.hpp"
+#include "crackle/post.hpp"
+
+namespace crackle {
+
+namespace {
+
+long binIndex(double m, double bin) { return std::lround(m / bin); }
+
+struct Fit {
+  double b = 0, mean = 0, sigma = 0;
+  long n = 0;
+};
+
+// b and Shi-Bolt sigma over the events with bin index >= k_mc.
+Fit fitAbove(std::span<const double> binned, long k_mc, double bin, const std::string& method) {
+  Fit f;
+  double sum = 0.0;
+  for (double m : binned)
+    if (binIndex(m, bin) >= k_mc) {
+      sum += m;
+      ++f.n;
+    }
+  if (f.n < 2) return f;
+  f.mean = sum / static_cast<double>(f.n);
+  const double mc = static_cast<double>(k_mc) * bin;
+  if (method == "tinti_mulargia")
+    f.b = std::log(1.0 + bin / (f.mean - mc)) / bin / std::numbers::ln10;
+  else
+    f.b = std::numbers::log10e / (f.mean - (mc - bin / 2.0));
+  double ss = 0.0;
+  for (double m : binned)
+    if (binIndex(m, bin) >= k_mc) ss += (m - f.mean) * (m - f.mean);
+  const double n = static_cast<double>(f.n);
+  f.sigma = 2.30 * f.b * f.b * std::sqrt(ss / (n * (n - 1.0)));
+  return f;
+}
+
+}  // namespace
+
+double roundToBin(double m, double bin) { return static_cast<double>(binIndex(m, bin)) * bin; }
+
+double mcMaxCurvature(std::span<const double> binned, double bin, double correction) {
+  std::map<long, long> counts;
+  for (double m : binned) ++counts[binIndex(m, bin)];
+  long best = 0, best_count = -1;
+  for (const auto& [k, c] : counts)
+    if (c > best_count) {  // ties: the smaller magnitude
+      best = k;
+      best_count = c;
+    }
+  return static_cast<double>(best) * bin + correction;
+}
+
+double bMaxLikelihood(std::span<const double> binned, double mc, double bin, const std::string& method) {
+  return fitAbove(binned, binIndex(mc, bin), bin, method).b;
+}
+
+BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& o) {
+  if (!(o.bin > 0.0)) throw InputError("b-value: bin must be > 0");
+  if (o.method != "utsu" && o.method != "tinti_mulargia")
+    throw InputError("b-value: unknown method '" + o.method + "' (utsu, tinti_mulargia)");
+  std::vector<double> binned;
+  binned.reserve(magnitudes.size());
+  for (double m : magnitudes)
+    if (std::isfinite(m)) binned.push_back(roundToBin(m, o.bin));
+  if (binned.empty()) throw InputError("b-value: no magnitudes");
+
+  BValueResult r;
+  r.method = o.method;
+  r.mc_method = o.mc_method;
+  std::map<long, long> counts;
+  for (double m : binned) ++counts[binIndex(m, o.bin)];
+  const long k_lo = counts.begin()->first, k_hi = counts.rbegin()->first;
+  for (long k = k_lo; k <= k_hi; ++k) {
+    r.bin_magnitude.push_back(static_cast<double>(k) * o.bin);
+    const auto it = counts.find(k);
+    r.bin_count.push_back(it == counts.end() ? 0 : it->second);
+  }
+
+  const double mc_maxc = mcMaxCurvature(binned, o.bin, o.mc_correction);
+  long k_mc = binIndex(mc_maxc, o.bin);
+  if (o.mc_method == "fixed") {
+    k_mc = binIndex(o.mc_fixed, o.bin);
+  } else if (o.mc_method == "gft") {
+    // Wiemer and Wyss (2000): the lowest Mc whose GR fit explains gft_level percent of the
+    // cumulative FMD above it; else 90 percent; else MAXC.
+    std::vector<std::pair<long, double>> residuals;
+    for (long k = k_lo; k <= k_hi; ++k) {
+      const Fit f = fitAbove(binned, k, o.bin, o.method);
+      if (f.n < o.min_events) break;
+      const double a = std::log10(static_cast<double>(f.n)) + f.b * static_cast<double>(k) * o.bin;
+      double diff = 0.0, total = 0.0;
+      long cumulative = f.n;
+      for (long j = k; j <= k_hi; ++j) {
+        const double predicted = std::pow(10.0, a - f.b * static_cast<double>(j) * o.bin);
+        diff += std::abs(static_cast<double>(cumulative) - predicted);
+        total += static_cast<double>(cumulative);
+        cumulative -= r.bin_count[static_cast<std::size_t>(j - k_lo)];
+      }
+      residuals.emplace_back(k, 100.0 - 100.0 * diff / total);
+    }
+    bool found = false;
+    for (double level : {o.gft_level, 90.0}) {
+      for (const auto& [k, R] : residuals)
+        if (R >= level) {
+          k_mc = k;
+          r.gft_residual = R;
+          found = true;
+          break;
+        }
+      if (found) break;
+    }
+    if (!found) r.mc_method = "gft (no fit reached 90%: maxc)";
+  } else if (o.mc_method == "mbs") {
+    // Cao and Gao (2002), Woessner and Wiemer (2005): the lowest Mc where the mean b over the
+    // next mbs_window lies within one Shi-Bolt sigma of b(Mc).
+    const long window = std::max(1L, std::lround(o.mbs_window / o.bin));
+    bool found = false;
+    for (long k = k_lo; k <= k_hi && !found; ++k) {
+      const Fit f = fitAbove(binned, k, o.bin, o.method);
+      if (f.n < o.min_events) break;
+      double sum = 0.0;
+      long used = 0;
+      for (long j = k; j < k + window; ++j) {
+        const Fit g = fitAbove(binned, j, o.bin, o.method);
+        if (g.n < 2) break;
+        sum += g.b;
+        ++used;
+      }
+      if (used == window && std::abs(sum / static_cast<double>(window) - f.b) <= f.sigma) {
+        k_mc = k;
+        found = true;
+      }
+    }
+    if (!found) r.mc_method = "mbs (not stable: maxc)";
+  } else if (o.mc_method != "maxc") {
+    throw InputError("b-value: unknown mc method '" + o.mc_method + "' (maxc, gft, mbs, fixed)");
+  }
+
+  const Fit f = fitAbove(binned, k_mc, o.bin, o.method);
+  r.mc = static_cast<double>(k_mc) * o.bin;
+  if (f.n < std::max(2L, o.min_events))
+    throw InputError("b-value: " + std::to_string(f.n) + " events at or above Mc = " + std::to_string(r.mc) +
+                     ", need at least " + std::to_string(std::max(2L, o.min_events)));
+  r.b = f.b;
+  r.n = f.n;
+  r.mean = f.mean;
+  r.sigma_b = f.sigma;
+  r.sigma_b_aki = f.b / std::sqrt(static_cast<double>(f.n));
+  r.a = std::log10(static_cast<double>(f.n)) + f.b * r.mc;
+  return r;
+}
+
+}  // namespace crackle

@@ -1,0 +1,203 @@
+// The post-processing pipeline: validate every entry, select its population, run it.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "crackle/params.hpp"
+#include "crackle/post_processor.hpp"
+
+namespace crackle {
+
+namespace {
+
+ParamSpec filterSpec() {
+  ParamSpec s("Selects the population an entry works on; all given conditions must hold.");
+  s.stringList("interface", {}, "interfaces kept: intact_rock, bedding, pre_existing (empty: all)");
+  s.stringList("mode", {}, "failure modes kept: I, II, I-II (empty: all)");
+  s.realOptional("t_min", "s", "earliest event time kept");
+  s.realOptional("t_max", "s", "latest event time kept");
+  s.realOptional("m_min", "", "smallest magnitude kept");
+  s.realOptional("m_max", "", "largest magnitude kept");
+  return s;
+}
+
+struct Filter {
+  std::vector<Interface> interfaces;
+  std::vector<FailureMode> modes;
+  double t_min = -std::numeric_limits<double>::infinity(), t_max = std::numeric_limits<double>::infinity();
+  double m_min = -std::numeric_limits<double>::infinity(), m_max = std::numeric_limits<double>::infinity();
+  nlohmann::json describe = nlohmann::json::object();
+};
+
+Filter readFilter(const Params& entry, Diagnostics& diags) {
+  Filter f;
+  if (!entry.has("filter")) return f;
+  const Params& p = entry.block("filter");
+  for (const std::string& s : p.stringList("interface")) try {
+      f.interfaces.push_back(parseInterface(s));
+    } catch (const std::invalid_argument& e) {
+      diags.error(p.place("interface"), e.what());
+    }
+  for (const std::string& s : p.stringList("mode")) try {
+      f.modes.push_back(parseMode(s));
+    } catch (const std::invalid_argument& e) {
+      diags.error(p.place("mode"), e.what());
+    }
+  if (!f.interfaces.empty()) f.describe["interface"] = p.stringList("interface");
+  if (!f.modes.empty()) f.describe["mode"] = p.stringList("mode");
+  for (auto [key, slot] : {std::pair{"t_min", &f.t_min}, {"t_max", &f.t_max}, {"m_min", &f.m_min}, {"m_max", &f.m_max}})
+    if (p.has(key)) {
+      *slot = p.real(key);
+      f.describe[key] = *slot;
+    }
+  return f;
+}
+
+std::vector<std::size_t> select(const Catalog& c, const Filter& f) {
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!f.interfaces.empty() && std::find(f.interfaces.begin(), f.interfaces.end(), c.interface[i]) == f.interfaces.end())
+      continue;
+    if (!f.modes.empty() && std::find(f.modes.begin(), f.modes.end(), c.mode[i]) == f.modes.end()) continue;
+    if (c.time[i] < f.t_min || c.time[i] > f.t_max) continue;
+    if (c.magnitude[i] < f.m_min || c.magnitude[i] > f.m_max) continue;
+    rows.push_back(i);
+  }
+  return rows;
+}
+
+struct Entry {
+  std::string name, type;
+  Params params;
+  Place place;
+  Filter filter;
+  std::shared_ptr<PostProcessor> object;
+};
+
+std::string knownTypes(const Registry& reg) {
+  std::string s;
+  for (const TypeEntry* t : reg.ofKind(PostProcessor::kKind)) s += (s.empty() ? "" : ", ") + t->name;
+  return s.empty() ? "none loaded (searched: " + std::to_string(reg.searched().size()) + " folders)" : s;
+}
+
+}  // namespace
+
+YAML::Node defaultPipeline() {
+  return YAML::Load(
+      "- {name: b_value, type: b_value, bin: 0.1, mc: maxc, method: utsu}\n"
+      "- {name: d_value, type: d_value}\n"
+      "- {name: fmd, type: fmd_figure, b_value: b_value}\n");
+}
+
+nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std::string& file) {
+  Registry& reg = Registry::instance();
+  if (reg.ofKind(PostProcessor::kKind).empty()) PluginLoader(reg).loadDefault();
+  const bool given = pipeline.IsDefined() && !pipeline.IsNull();
+  const YAML::Node list = given ? pipeline : defaultPipeline();
+  const std::string source = given ? file : "<default pipeline>";
+  if (!list.IsSequence())
+    throw InputError(placeOf(list, source), "the post-processing pipeline must be a list of {name, type, ...}");
+
+  Diagnostics diags;
+  std::vector<Entry> entries;
+  std::set<std::string> names;
+  for (const YAML::Node& node : list) {
+    const Place where = placeOf(node, source);
+    if (!node.IsMap()) {
+      diags.error(where, "a pipeline entry must be a block {name, type, ...}");
+      continue;
+    }
+    const YAML::Node type_node = node["type"], name_node = node["name"];
+    if (!type_node || !type_node.IsScalar()) {
+      diags.error(where, "pipeline entry without 'type' (post-processor types: " + knownTypes(reg) + ")");
+      continue;
+    }
+    const std::string type = type_node.Scalar();
+    const std::string name = name_node && name_node.IsScalar() ? name_node.Scalar() : type;
+    if (!names.insert(name).second) {
+      diags.error(placeOf(name_node ? name_node : node, source), "duplicate pipeline entry name '" + name + "'");
+      continue;
+    }
+    const TypeEntry* te = reg.find(PostProcessor::kKind, type);
+    if (!te) {
+      std::vector<std::string> known;
+      for (const TypeEntry* t : reg.ofKind(PostProcessor::kKind)) known.push_back(t->name);
+      const std::string near = didYouMean(type, known);
+      diags.error(placeOf(type_node, source), "unknown post-processor type '" + type + "'" +
+                                                  (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                                  "; known: " + knownTypes(reg));
+      continue;
+    }
+    ParamSpec spec = te->params;
+    spec.allowKey("name");
+    spec.allowKey("type");
+    spec.block("filter", filterSpec(), "population this entry works on");
+    spec.choice("events", "auto", {"auto", "raw", "clustered"},
+                "raw events, equivalent events, or auto: equivalent events once an earlier entry made them");
+    Entry e{name, type, validate(spec, node, source, "post." + name, diags), where, {}, {}};
+    e.filter = readFilter(e.params, diags);
+    entries.push_back(std::move(e));
+  }
+  diags.throwIfAny();
+  for (Entry& e : entries) e.object = reg.create<PostProcessor>(e.type, e.params, e.name);
+
+  for (Entry& e : entries) {
+    const std::string events = e.params.string("events");
+    if (events == "clustered" && !st.clustered)
+      throw InputError(e.params.place("events"), "post." + e.name +
+                                                     ": 'events: clustered' needs an equivalent_events entry before it");
+    const bool clustered = events == "clustered" || (events == "auto" && st.clustered);
+    const Catalog& src = clustered ? st.clustered->events : st.raw;
+    const std::vector<std::size_t> rows = select(src, e.filter);
+    const Catalog population = src.subset(rows);
+    PostContext ctx{st, population, rows, clustered, e.name, e.place};
+    nlohmann::json result;
+    try {
+      result = e.object->run(ctx);
+    } catch (const InputError& err) {
+      std::cerr << e.place.str() << ": warning: post." << e.name << " (" << e.type << "): " << err.what() << "\n";
+      result = {{"error", err.what()}};
+    }
+    if (!result.is_object()) result = {{"value", result}};
+    result["type"] = e.type;
+    result["population"] = {{"source", clustered ? "clustered" : "raw"}, {"events", population.size()}};
+    if (!e.filter.describe.empty()) result["population"]["filter"] = e.filter.describe;
+    st.results[e.name] = std::move(result);
+  }
+  return st.results;
+}
+
+namespace {
+bool hasDataRows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipeline, const std::string& file,
+                              const std::string& out_dir, long& clustered_count) {
+  namespace fs = std::filesystem;
+  const std::string events = (fs::path(run_dir) / "events.csv").string();
+  if (!fs::exists(events)) throw InputError(Place{events}, "the run folder has no events.csv");
+  if (!hasDataRows(events)) return {{"note", "no events: nothing to post-process"}};
+  PostState st;
+  st.run_dir = run_dir;
+  st.out_dir = out_dir;
+  st.share_dir = shareDir();
+  fs::create_directories(out_dir);
+  CatalogReport report;
+  st.raw = readEventsCsv(events, report);
+  nlohmann::json post = runPipeline(st, pipeline, file);
+  if (st.clustered) clustered_count = static_cast<long>(st.clustered->events.size());
+  return post;
+}
+
+}  // namespace crackle
