@@ -82,6 +82,7 @@ nlohmann::json toJson(const ParamSpec& spec) {
                         {"type", toString(d.type)},
                         {"unit", d.unit},
                         {"default", defaultJson(d)},
+                        {"default_text", d.defaultText()},
                         {"range", d.rangeText()},
                         {"choices", d.choices},
                         {"doc", d.doc},
@@ -101,6 +102,8 @@ nlohmann::json toJson(const ParamSpec& spec) {
 std::string toText(const ParamSpec& spec, int indent) {
   std::vector<Row> rows;
   collectRows(spec, 0, "", false, rows);
+  const std::string margin(static_cast<std::size_t>(std::max(indent, 0)), ' ');
+  if (rows.empty()) return margin + "(no parameters)\n";
   const Row header{0, "name", "type", "unit", "default", "range", "doc"};
   std::array<std::size_t, 5> width{};
   const auto measure = [&](const Row& r) {
@@ -111,7 +114,6 @@ std::string toText(const ParamSpec& spec, int indent) {
   measure(header);
   for (const Row& r : rows) measure(r);
 
-  const std::string margin(static_cast<std::size_t>(std::max(indent, 0)), ' ');
   std::string out;
   const auto print = [&](const Row& r) {
     std::string line = margin + std::string(2 * static_cast<std::size_t>(r.depth), ' ') + r.name;

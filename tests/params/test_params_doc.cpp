@@ -63,6 +63,7 @@ TEST_CASE("json holds every field, nested under params") {
   CHECK(e["required"] == true);
   CHECK(e["doc"] == "Young's modulus");
   CHECK(j["params"][1]["default"] == 0.25);
+  CHECK(j["params"][2]["default_text"] == "30 deg");
   CHECK(j["params"][4]["default"] == std::vector<double>{0, 0});
   CHECK(j["params"][4]["size"] == 2);
   CHECK(j["params"][5]["choices"] == std::vector<std::string>{"maxc", "gof", "mbs"});
@@ -90,6 +91,8 @@ TEST_CASE("text table is aligned") {
   CHECK(rows[1].find("required") != std::string::npos);
   CHECK(rows[6].find("maxc | gof | mbs") != std::string::npos);
 }
+
+TEST_CASE("an empty spec says so") { CHECK(toText(ParamSpec("nothing"), 2) == "  (no parameters)\n"); }
 
 TEST_CASE("markdown table with dotted names") {
   const auto rows = lines(toMarkdown(docSpec()));

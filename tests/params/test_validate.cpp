@@ -336,4 +336,11 @@ TEST_CASE("places are 1-based") {
   CHECK(Diagnostic{Place{}, "m"}.str() == "error: m");
   CHECK(std::string(InputError(Place{"f.yaml", 2, 5}, "bad").what()) == "f.yaml:2:5: error: bad");
   CHECK(std::string(InputError("plain").what()) == "plain");
+  CHECK(InputError("plain").diagnostics().size() == 1);
+  const InputError two({Diagnostic{Place{"a", 1, 2}, "x"}, Diagnostic{Place{"b"}, "y"}});
+  CHECK(std::string(two.what()) == "a:1:2: error: x\nb: error: y");
+  CHECK(std::string(InstabilityError("NaN at node 3").what()) == "NaN at node 3");
+  Diagnostics none;
+  CHECK_NOTHROW(none.throwIfAny());
+  CHECK(none.str().empty());
 }

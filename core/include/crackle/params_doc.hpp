@@ -9,7 +9,8 @@
 
 namespace crackle {
 
-// {"doc": ..., "params": [{name, type, unit, default, range, choices, doc, required}, ...]};
+// {"doc": ..., "params": [{name, type, unit, default, default_text, range, choices, doc,
+// required}, ...]};
 // a block's or block list's own parameters sit under its "params". Defaults are in the
 // declared unit, as in the declaration.
 nlohmann::json toJson(const ParamSpec& spec);
