@@ -1,5 +1,6 @@
 // validate(): checks the user's YAML block against a spec, key by key, collecting every error.
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -311,6 +312,10 @@ bool Validator::read(const ParamDecl& d, const YAML::Node& node, const std::stri
       out.v = std::make_shared<Params>(block(*d.sub, node, qualified, place));
       return true;
     case ParamType::BlockList: {
+      if (node.IsNull()) {  // "holes:" with nothing: no blocks, as "rock:" is an empty block
+        out.v = std::vector<Params>{};
+        return true;
+      }
       if (!node.IsSequence()) {
         error(place, quoted(qualified) + " expects a list of blocks, got " + describeNode(node));
         return false;

@@ -244,6 +244,10 @@ TEST_CASE("blocks: absent, always present, empty") {
   const Checked empty_fluid = check(sceneSpec(), "fluid:\n");
   CHECK(empty_fluid.diags.empty());
   CHECK(empty_fluid.params.has("fluid"));
+  const Checked no_holes = check(sceneSpec(), "geometry:\n  holes:\n");
+  CHECK(no_holes.diags.empty());
+  CHECK(no_holes.params.block("geometry").blocks("holes").empty());
+  CHECK(no_holes.params.block("geometry").given("holes"));
   CHECK(only(check(sceneSpec(), "fluid: [1, 2]\n")) == "scene.yaml:1:8: error: 'fluid' expects a block of keys, got a list");
   CHECK(only(check(sceneSpec(), "geometry: {holes: 5}\n")) ==
         "scene.yaml:1:19: error: 'geometry.holes' expects a list of blocks, got '5'");
