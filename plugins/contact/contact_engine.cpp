@@ -1,0 +1,303 @@
+#include "contact_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crackle::contact {
+namespace {
+// Below this many pairs a parallel region costs more than it saves.
+constexpr Index kParallelPairs = 8192;
+
+bool inTriangle(const Model& m, Index node, Index tri) {
+  const auto& v = m.triangles.nodes[tri];
+  return v[0] == node || v[1] == node || v[2] == node;
+}
+
+// Squared distance from (px, py) to the segment a-b.
+double segmentDistance2(double px, double py, double ax, double ay, double bx, double by) {
+  const double tx = bx - ax, ty = by - ay, dx = px - ax, dy = py - ay;
+  const double l2 = tx * tx + ty * ty;
+  const double t = l2 > 0.0 ? std::clamp((dx * tx + dy * ty) / l2, 0.0, 1.0) : 0.0;
+  const double ex = dx - t * tx, ey = dy - t * ty;
+  return ex * ex + ey * ey;
+}
+}  // namespace
+
+void Pairs::clear() {
+  slave.clear();
+  face.clear();
+  active.clear();
+  anchor.clear();
+  fx.clear();
+  fy.clear();
+  xi.clear();
+}
+
+void Pairs::reserve(std::size_t n) {
+  slave.reserve(n);
+  face.reserve(n);
+  active.reserve(n);
+  anchor.reserve(n);
+  fx.reserve(n);
+  fy.reserve(n);
+  xi.reserve(n);
+}
+
+void Pairs::push(Index s, Index f) {
+  slave.push_back(s);
+  face.push_back(f);
+  active.push_back(0);
+  anchor.push_back(0.0);
+  fx.push_back(0.0);
+  fy.push_back(0.0);
+  xi.push_back(0.0);
+}
+
+template <class Visit>
+void Engine::forEachPotentialFace(const Model& m, Visit&& visit) const {
+  for (Index c = 0; c < m.cracks.size(); ++c) {
+    const auto& n = m.cracks.nodes[c];
+    visit(n[0], n[1], m.cracks.tri_a[c]);
+    visit(n[2], n[3], m.cracks.tri_b[c]);
+  }
+  for (Index e = 0; e < m.boundary.size(); ++e)
+    if (std::find(groups_.begin(), groups_.end(), m.boundary.group[e]) != groups_.end())
+      visit(m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
+}
+
+void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
+  groups_ = surface_groups;
+  Index potential = 0;
+  double total_length = 0.0;
+  forEachPotentialFace(m, [&](Index p, Index q, Index) {
+    ++potential;
+    total_length += std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
+  });
+  buffer_dist_ = potential > 0 ? s_.buffer * total_length / potential : 0.0;
+
+  surface_.reset(m, s_.max_depth, potential, std::min(m.nodes.size(), 2 * potential));
+  grid_.reserve(potential);
+  for (Index c = 0; c < m.cracks.size(); ++c)
+    if (m.cracks.interface[c] == Interface::PreExisting || m.cracks.broken[c])
+      surface_.addCrackFaces(m, c);
+  for (Index e = 0; e < m.boundary.size(); ++e)
+    if (std::find(groups_.begin(), groups_.end(), m.boundary.group[e]) != groups_.end())
+      surface_.addFace(m, m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
+
+  const std::size_t guess = 8 * static_cast<std::size_t>(surface_.slaves().count()) + 64;
+  pairs_.clear();
+  next_.clear();
+  pairs_.reserve(guess);
+  next_.reserve(guess);
+  near_.reserve(64);
+  dirty_ = true;
+  searches_ = 0;
+  work_ = 0.0;
+  forces_done_ = false;
+}
+
+bool Engine::canTouch(const Model& m) const {
+  return surface_.faces().size() > 0 || m.cracks.size() > 0;
+}
+
+void Engine::addBroken(const Model& m, const std::vector<Index>& cracks) {
+  for (Index c : cracks) dirty_ = surface_.addCrackFaces(m, c) || dirty_;
+}
+
+bool Engine::needsSearch(const Model& m) const {
+  if (dirty_) return true;
+  const Slaves& sl = surface_.slaves();
+  const double limit = 0.5 * buffer_dist_;
+  double worst = 0.0;
+  for (Index k = 0; k < sl.count(); ++k) {
+    const Index i = sl.node[k];
+    const double dx = m.nodes.ux[i] - sl.ux0[k], dy = m.nodes.uy[i] - sl.uy0[k];
+    worst = std::max(worst, dx * dx + dy * dy);
+  }
+  return worst > limit * limit;
+}
+
+void Engine::search(const Model& m) {
+  const Faces& f = surface_.faces();
+  Slaves& sl = surface_.slaves();
+  const auto& nd = m.nodes;
+  next_.clear();
+  if (f.size() > 0) {
+    // A slave within buffer + depth of a face lies within half its length plus that of its
+    // midpoint, so a cell of max(L)/2 + buffer + max(depth) keeps every candidate in 3 x 3 cells.
+    double longest = 0.0, deepest = 0.0;
+    for (Index e = 0; e < f.size(); ++e) {
+      const double tx = nd.x(f.n1[e]) - nd.x(f.n0[e]), ty = nd.y(f.n1[e]) - nd.y(f.n0[e]);
+      longest = std::max(longest, tx * tx + ty * ty);
+      deepest = std::max(deepest, f.depth[e]);
+    }
+    const double cell = 0.5 * std::sqrt(longest) + buffer_dist_ + deepest;
+    grid_.build(m, f, cell);
+    for (Index k = 0; k < sl.count(); ++k) {
+      const Index node = sl.node[k];
+      const double px = nd.x(node), py = nd.y(node);
+      near_.clear();
+      grid_.forNear(px, py, [&](Index e) {
+        if (inTriangle(m, node, f.tri[e])) return;  // no contact with its own triangle
+        const Index a = f.n0[e], b = f.n1[e];
+        const double reach = buffer_dist_ + f.depth[e];
+        if (segmentDistance2(px, py, nd.x(a), nd.y(a), nd.x(b), nd.y(b)) <= reach * reach)
+          near_.push_back(e);
+      });
+      std::sort(near_.begin(), near_.end());
+      for (Index e : near_) next_.push(k, e);
+    }
+  }
+  // Carry the friction history of pairs found again (both lists are sorted by slave, face).
+  Index j = 0;
+  for (Index i = 0; i < next_.size(); ++i) {
+    while (j < pairs_.size() && (pairs_.slave[j] < next_.slave[i] ||
+                                 (pairs_.slave[j] == next_.slave[i] && pairs_.face[j] < next_.face[i])))
+      ++j;
+    if (j < pairs_.size() && pairs_.slave[j] == next_.slave[i] && pairs_.face[j] == next_.face[i]) {
+      next_.active[i] = pairs_.active[j];
+      next_.anchor[i] = pairs_.anchor[j];
+    }
+  }
+  std::swap(pairs_, next_);
+  for (Index k = 0; k < sl.count(); ++k) {
+    sl.ux0[k] = nd.ux[sl.node[k]];
+    sl.uy0[k] = nd.uy[sl.node[k]];
+  }
+  dirty_ = false;
+  ++searches_;
+}
+
+void Engine::computePairForces(const Model& m) {
+  const Faces& f = surface_.faces();
+  const Slaves& sl = surface_.slaves();
+  const auto& nd = m.nodes;
+  const double pn = s_.normal_penalty, pt = s_.tangential_penalty, mu = s_.friction;
+  Pairs& P = pairs_;
+  const Index n = P.size();
+#pragma omp parallel for schedule(static) if (n > kParallelPairs)
+  for (Index k = 0; k < n; ++k) {
+    const Index s = P.slave[k], e = P.face[k];
+    const Index node = sl.node[s], a = f.n0[e], b = f.n1[e];
+    const double ax = nd.x(a), ay = nd.y(a);
+    const double tx = nd.x(b) - ax, ty = nd.y(b) - ay;
+    const double dx = nd.x(node) - ax, dy = nd.y(node) - ay;
+    const double l2 = tx * tx + ty * ty;
+    const double xi = (dx * tx + dy * ty) / l2;
+    const double gl = dx * ty - dy * tx;  // penetration g times length; outward normal (ty, -tx)/L
+    // Half-open [0, 1): a slave exactly on the joint of two faces touches one of them.
+    const bool touching = l2 > 0.0 && xi >= 0.0 && xi < 1.0 && gl < 0.0 &&
+                          gl * gl < f.depth[e] * f.depth[e] * l2;
+    if (!touching) {
+      P.active[k] = 0;
+      P.fx[k] = P.fy[k] = 0.0;
+      continue;
+    }
+    const double len = std::sqrt(l2);
+    const double ex = tx / len, ey = ty / len;  // unit tangent; normal is (ey, -ex)
+    const double fn = -pn * sl.stiffness[s] * gl / len;  // > 0, pushes the slave out
+    double ft = 0.0;
+    if (pt > 0.0) {
+      const double kt = pt * sl.stiffness[s];
+      if (!P.active[k]) P.anchor[k] = xi;  // first touch: the spring starts unstretched
+      ft = kt * (P.anchor[k] - xi) * len;
+      const double limit = mu * fn;
+      if (std::abs(ft) > limit) {  // Coulomb: slip, and move the anchor along with the slave
+        ft = std::copysign(limit, ft);
+        P.anchor[k] = xi + ft / (kt * len);
+      }
+    }
+    P.active[k] = 1;
+    P.xi[k] = xi;
+    P.fx[k] = fn * ey + ft * ex;
+    P.fy[k] = -fn * ex + ft * ey;
+  }
+}
+
+void Engine::assemble(Model& m) const {
+  // In pair order, so that the sums do not depend on the thread count.
+  const Faces& f = surface_.faces();
+  const Slaves& sl = surface_.slaves();
+  auto& nd = m.nodes;
+  for (Index k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.active[k]) continue;
+    const Index node = sl.node[pairs_.slave[k]], e = pairs_.face[k];
+    const double fx = pairs_.fx[k], fy = pairs_.fy[k], xi = pairs_.xi[k];
+    const double fx1 = xi * fx, fy1 = xi * fy;  // face nodes get -F by linear shape functions
+    nd.fx[node] += fx;
+    nd.fy[node] += fy;
+    nd.fx[f.n0[e]] -= fx - fx1;
+    nd.fy[f.n0[e]] -= fy - fy1;
+    nd.fx[f.n1[e]] -= fx1;
+    nd.fy[f.n1[e]] -= fy1;
+  }
+}
+
+void Engine::addForces(Model& m) {
+  if (surface_.faces().size() == 0) return;
+  if (needsSearch(m)) search(m);
+  computePairForces(m);
+  assemble(m);
+  // Second half of the trapezoidal work over the last step (velocities are still those that
+  // moved the nodes): the forward rule F(n) . dx alone gains k dx^2 / 2 per step.
+  if (forces_done_) work_ += 0.5 * m.dt * power(m);
+}
+
+double Engine::power(const Model& m) const {
+  const Faces& f = surface_.faces();
+  const Slaves& sl = surface_.slaves();
+  const auto& nd = m.nodes;
+  double w = 0.0;
+  for (Index k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.active[k]) continue;
+    const Index node = sl.node[pairs_.slave[k]], a = f.n0[pairs_.face[k]], b = f.n1[pairs_.face[k]];
+    const double xi = pairs_.xi[k];
+    const double rvx = nd.vx[node] - (1.0 - xi) * nd.vx[a] - xi * nd.vx[b];
+    const double rvy = nd.vy[node] - (1.0 - xi) * nd.vy[a] - xi * nd.vy[b];
+    w += pairs_.fx[k] * rvx + pairs_.fy[k] * rvy;
+  }
+  return w;
+}
+
+void Engine::accumulateWork(const Model& m) {
+  work_ += 0.5 * m.dt * power(m);
+  forces_done_ = true;
+}
+
+double Engine::stableTimeStep(const Model& m, Index& node) const {
+  // Two touching nodes of mass m each carry a spring k = p * length / h, and each is a face
+  // node of the other's spring: 2k between them on the reduced mass m/2, so omega^2 = 4k/m and
+  // the step 2/omega = sqrt(m/k).
+  const std::size_t n = static_cast<std::size_t>(m.nodes.size());
+  std::vector<double> length(n, 0.0), h(n, std::numeric_limits<double>::infinity());
+  forEachPotentialFace(m, [&](Index p, Index q, Index t) {
+    const double half = 0.5 * std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
+    const double ht = referenceAltitude(m, t);
+    for (Index i : {p, q}) {
+      length[i] += half;
+      h[i] = std::min(h[i], ht);
+    }
+  });
+  const double p = std::max(s_.normal_penalty, s_.tangential_penalty);
+  double best = std::numeric_limits<double>::infinity();
+  node = kNone;
+  if (p <= 0.0) return best;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
+    const double dt = std::sqrt(m.nodes.mass[i] * h[i] / (p * length[i]));
+    if (dt < best) {
+      best = dt;
+      node = static_cast<Index>(i);
+    }
+  }
+  return best;
+}
+
+Index Engine::activeCount() const {
+  Index n = 0;
+  for (std::uint8_t a : pairs_.active) n += a;
+  return n;
+}
+
+}  // namespace crackle::contact

@@ -1,0 +1,86 @@
+#pragma once
+// Node-to-face penalty contact with Coulomb friction, and its candidate search. Knows nothing of
+// parameters or plugins, so that tests drive it on hand-built models.
+#include <cstdint>
+#include <vector>
+
+#include "contact_surface.hpp"
+#include "face_grid.hpp"
+
+namespace crackle::contact {
+
+struct Settings {
+  double normal_penalty = 0.0;      // Pa: contact pressure = normal_penalty * penetration / h
+  double tangential_penalty = 0.0;  // Pa: same form for the elastic part of friction
+  double friction = 0.0;            // Coulomb coefficient mu_c
+  double buffer = 0.5;              // search margin, fraction of the mean face length
+  double max_depth = 0.25;          // deepest penetration treated as contact, fraction of h
+};
+
+// Candidate (slave, face) pairs, sorted by (slave, face), with the friction history of each.
+struct Pairs {
+  std::vector<Index> slave, face;
+  std::vector<std::uint8_t> active;  // in contact in the last step
+  std::vector<double> anchor;        // face coordinate at which the slave sticks
+  std::vector<double> fx, fy;        // force on the slave in the last step
+  std::vector<double> xi;            // slave's coordinate on the face in the last step
+  Index size() const { return static_cast<Index>(slave.size()); }
+  void clear();
+  void reserve(std::size_t n);
+  void push(Index s, Index f);
+};
+
+class Engine {
+ public:
+  explicit Engine(const Settings& s) : s_(s) {}
+
+  // Collects the faces that touch from the start: pre-existing and already broken crack
+  // elements, and the boundary edges of `surface_groups`. Reserves room for every crack
+  // element breaking, so that later additions do not allocate.
+  void setup(const Model& m, const std::vector<Index>& surface_groups);
+  // Whether anything can ever touch: faces now, or crack elements that may break.
+  bool canTouch(const Model& m) const;
+  // The two faces of each of these crack elements take part from the next step on.
+  void addBroken(const Model& m, const std::vector<Index>& cracks);
+  // Searches when needed, then adds the contact forces to nodes.fx/fy.
+  void addForces(Model& m);
+  // After the positions moved by dt * v: adds half the work of this step's contact forces
+  // (the trapezoidal rule; the next addForces adds the other half with the new forces).
+  void accumulateWork(const Model& m);
+  double work() const { return work_; }  // J per metre, since setup
+  // Smallest stable step of the penalty springs of every face that can exist; `node` is the
+  // node that sets it.
+  double stableTimeStep(const Model& m, Index& node) const;
+
+  // The candidate search, run by addForces when needed; public for tests.
+  bool needsSearch(const Model& m) const;
+  void search(const Model& m);
+
+  const Settings& settings() const { return s_; }
+  const Surface& surface() const { return surface_; }
+  const Pairs& pairs() const { return pairs_; }
+  double bufferDistance() const { return buffer_dist_; }
+  long searches() const { return searches_; }
+  Index activeCount() const;
+
+ private:
+  template <class Visit>
+  void forEachPotentialFace(const Model& m, Visit&& visit) const;
+  void computePairForces(const Model& m);
+  void assemble(Model& m) const;
+  double power(const Model& m) const;  // sum of the pair forces times relative velocities
+
+  Settings s_;
+  std::vector<Index> groups_;
+  Surface surface_;
+  FaceGrid grid_;
+  Pairs pairs_, next_;
+  std::vector<Index> near_;
+  double buffer_dist_ = 0.0;
+  bool dirty_ = true;
+  long searches_ = 0;
+  double work_ = 0.0;
+  bool forces_done_ = false;  // a step has been integrated since setup
+};
+
+}  // namespace crackle::contact

@@ -1,0 +1,35 @@
+#pragma once
+// `penalty_contact`: the contact stage of a scene (see docs/contact.md).
+#include <string>
+#include <vector>
+
+#include "contact_engine.hpp"
+#include "crackle/process.hpp"
+
+namespace crackle::contact {
+
+class PenaltyContact final : public Contact {
+ public:
+  static constexpr const char* kType = "penalty_contact";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit PenaltyContact(const Params& p);
+
+  bool setup(Model& m, RunContext& ctx) override;
+  double stableTimeStep(const Model& m, std::string& who) const override;
+  void addForces(Model& m) override { engine_.addForces(m); }
+  void afterStep(Model& m, RunContext& ctx) override;
+  void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
+  double externalWork() const override { return engine_.work(); }
+
+  const Engine& engine() const { return engine_; }
+
+ private:
+  Settings settings_;
+  bool normal_given_ = false, tangential_given_ = false;
+  std::vector<std::string> surfaces_;
+  Place surfaces_place_, block_place_;
+  Engine engine_{Settings{}};
+};
+
+}  // namespace crackle::contact
