@@ -161,7 +161,7 @@ struct CurveGroups {
   std::vector<std::string> names;
   std::map<std::string, std::vector<int>> curves;
   void add(const std::string& name, int curve) {
-    if (!curves.count(name)) names.push_back(name);
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
     curves[name].push_back(curve);
   }
 };
@@ -190,7 +190,7 @@ int gradingField(const std::vector<int>& curves, double size, const MeshOptions&
   return threshold;
 }
 
-MeshData meshGeometry(const Geometry& geo, const std::string& source) {
+MeshData meshGeometry(const Geometry& geo, const std::string& source, const std::string& save_msh) {
   gmsh_detail::Session session;
   namespace occ = gmsh::model::occ;
   gmsh::model::add("crackle");
@@ -367,12 +367,22 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source) {
   gmsh::model::mesh::generate(2);
   if (std::string errors = session.errors(); !errors.empty())
     throw InputError(source + ": meshing failed: " + errors);
+  if (!save_msh.empty()) {
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::write(save_msh);
+    if (std::string errors = session.errors(); !errors.empty())
+      throw InputError(save_msh + ": cannot write the mesh: " + errors);
+  }
   return gmsh_detail::extractMesh(source);
 }
 
 }  // namespace
 
 MeshData buildMesh(const Params& geometry, const std::string& scene_dir) {
+  return buildMesh(geometry, scene_dir, "");
+}
+
+MeshData buildMesh(const Params& geometry, const std::string& scene_dir, const std::string& save_msh) {
   const std::string& file = geometry.string("file");
   if (!file.empty()) {
     if (geometry.has("domain") || geometry.given("holes") || geometry.given("polylines"))
@@ -381,12 +391,14 @@ MeshData buildMesh(const Params& geometry, const std::string& scene_dir) {
                        "the other");
     std::filesystem::path path(file);
     if (path.is_relative() && !scene_dir.empty()) path = std::filesystem::path(scene_dir) / path;
-    return readMsh(path.string());
+    MeshData mesh = readMsh(path.string());
+    if (!save_msh.empty()) std::filesystem::copy_file(path, save_msh, std::filesystem::copy_options::overwrite_existing);
+    return mesh;
   }
   if (!geometry.has("domain"))
     throw InputError(geometry.where(), "geometry: give a `domain` (rectangle or disc) or a `file`");
   const Geometry geo = readGeometry(geometry);
-  return meshGeometry(geo, geometry.where().str() + ": geometry");
+  return meshGeometry(geo, geometry.where().str() + ": geometry", save_msh);
 }
 
 }  // namespace crackle

@@ -30,6 +30,9 @@ ParamSpec geometrySpec();
 // Meshes the geometry with the Gmsh API, or reads the .msh (4.1) it names (relative to the
 // scene's folder). Throws InputError naming the file for a missing or corrupt mesh.
 MeshData buildMesh(const Params& geometry, const std::string& scene_dir);
+// The same, and writes the mesh with its physical groups to `save_msh` (Gmsh .msh 4.1), e.g.
+// to look at it in Gmsh or to reuse it as `geometry.file`.
+MeshData buildMesh(const Params& geometry, const std::string& scene_dir, const std::string& save_msh);
 
 // Reads a Gmsh .msh file: 2-D triangles with physical surfaces as regions, physical curves
 // as edge groups.

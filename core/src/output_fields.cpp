@@ -1,0 +1,96 @@
+// The kernel's standard output fields, computed from the Model's arrays at output time.
+#include <cmath>
+#include <type_traits>
+
+#include "crackle/output.hpp"
+
+namespace crackle {
+namespace {
+
+void addIfAbsent(Model& model, FieldSource field) {
+  for (const FieldSource& f : model.fields)
+    if (f.name == field.name) return;
+  model.fields.push_back(std::move(field));
+}
+
+// Interleaves two node arrays as (a, b) pairs.
+FieldSource nodeVector(const Model& model, const char* name, const std::vector<double> Nodes::*a,
+                       const std::vector<double> Nodes::*b) {
+  const Model* m = &model;
+  return {FieldSource::On::Node, name, 2, [m, a, b](std::vector<double>& out) {
+            const auto &va = m->nodes.*a, &vb = m->nodes.*b;
+            for (std::size_t i = 0; i < va.size(); ++i) {
+              out[2 * i] = va[i];
+              out[2 * i + 1] = vb[i];
+            }
+          }};
+}
+
+// In-plane principal stress: centre +/- radius of Mohr's circle (tension positive).
+FieldSource principal(const Model& model, const char* name, double sign) {
+  const Model* m = &model;
+  return {FieldSource::On::Triangle, name, 1, [m, sign](std::vector<double>& out) {
+            const Triangles& t = m->triangles;
+            for (std::size_t i = 0; i < t.sxx.size(); ++i) {
+              const double centre = 0.5 * (t.sxx[i] + t.syy[i]);
+              const double radius = std::hypot(0.5 * (t.sxx[i] - t.syy[i]), t.sxy[i]);
+              out[i] = centre + sign * radius;
+            }
+          }};
+}
+
+template <class T>
+double asDouble(T v) {
+  if constexpr (std::is_enum_v<T>) return static_cast<double>(static_cast<std::underlying_type_t<T>>(v));
+  else return static_cast<double>(v);
+}
+
+template <class T>
+FieldSource crackScalar(const Model& model, const char* name, const std::vector<T> CrackElements::*array) {
+  const Model* m = &model;
+  return {FieldSource::On::Crack, name, 1, [m, array](std::vector<double>& out) {
+            const auto& values = m->cracks.*array;
+            for (std::size_t i = 0; i < values.size(); ++i) out[i] = asDouble(values[i]);
+          }};
+}
+
+template <class T>
+FieldSource triangleScalar(const Model& model, const char* name, const std::vector<T> Triangles::*array) {
+  const Model* m = &model;
+  return {FieldSource::On::Triangle, name, 1, [m, array](std::vector<double>& out) {
+            const auto& values = m->triangles.*array;
+            for (std::size_t i = 0; i < values.size(); ++i) out[i] = asDouble(values[i]);
+          }};
+}
+
+}  // namespace
+
+// The sources keep a pointer to `model`: it must stay where it is while they are used.
+void addStandardFields(Model& model) {
+  addIfAbsent(model, nodeVector(model, "displacement", &Nodes::ux, &Nodes::uy));
+  addIfAbsent(model, nodeVector(model, "velocity", &Nodes::vx, &Nodes::vy));
+  const Model* m = &model;
+  addIfAbsent(model, {FieldSource::On::Triangle, "stress", 4, [m](std::vector<double>& out) {
+                        const Triangles& t = m->triangles;
+                        for (std::size_t i = 0; i < t.sxx.size(); ++i) {
+                          out[4 * i] = t.sxx[i];
+                          out[4 * i + 1] = t.syy[i];
+                          out[4 * i + 2] = t.sxy[i];
+                          out[4 * i + 3] = t.szz[i];
+                        }
+                      }});
+  addIfAbsent(model, principal(model, "sigma_1", +1.0));
+  addIfAbsent(model, principal(model, "sigma_3", -1.0));
+  addIfAbsent(model, triangleScalar(model, "material", &Triangles::material));
+  addIfAbsent(model, triangleScalar(model, "region", &Triangles::region));
+  if (model.cracks.size() == 0) return;
+  addIfAbsent(model, crackScalar(model, "damage", &CrackElements::damage));
+  addIfAbsent(model, crackScalar(model, "damage_I", &CrackElements::damage_I));
+  addIfAbsent(model, crackScalar(model, "damage_II", &CrackElements::damage_II));
+  addIfAbsent(model, crackScalar(model, "broken", &CrackElements::broken));
+  addIfAbsent(model, crackScalar(model, "opening", &CrackElements::opening));
+  addIfAbsent(model, crackScalar(model, "slip", &CrackElements::slip));
+  addIfAbsent(model, crackScalar(model, "mode", &CrackElements::mode));
+}
+
+}  // namespace crackle

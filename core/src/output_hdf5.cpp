@@ -1,0 +1,227 @@
+// results.h5 (mesh once, fields per output) and results.xdmf, the light index ParaView reads.
+// Both are brought up to date after every output, so a stopped run can be opened.
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "crackle/error.hpp"
+#include "crackle/output.hpp"
+
+namespace crackle {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kH5Name = "results.h5";
+const char* kXdmfName = "results.xdmf";
+
+std::size_t entityCount(const Model& model, FieldSource::On on) {
+  switch (on) {
+    case FieldSource::On::Node: return static_cast<std::size_t>(model.nodes.size());
+    case FieldSource::On::Triangle: return static_cast<std::size_t>(model.triangles.size());
+    case FieldSource::On::Crack: return static_cast<std::size_t>(model.cracks.size());
+  }
+  return 0;
+}
+
+// Components as stored: 2-D vectors get z = 0 so that ParaView sees 3-vectors.
+int storedComponents(int components) { return components == 2 ? 3 : components; }
+
+template <class T>
+void writeDataset(H5::Group& group, const std::string& name, const H5::PredType& type,
+                  const T* data, hsize_t rows, hsize_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  H5::DataSpace space(cols == 1 ? 1 : 2, dims);
+  H5::DataSet set = group.createDataSet(name, type, space);
+  set.write(data, type);
+}
+
+// Shortest text that reads back as the same double.
+std::string formatNumber(double v) {
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
+}
+
+struct FieldOut {
+  const FieldSource* source;
+  std::size_t count;
+};
+
+}  // namespace
+
+struct ResultsWriter::Impl {
+  fs::path dir;
+  H5::H5File file;
+  std::vector<std::string> names;  // fields written, in order
+  std::vector<FieldOut> fields;
+  std::vector<double> times;
+  std::size_t n_nodes = 0, n_triangles = 0, n_cracks = 0;
+  std::vector<double> buffer, stored;  // reused at each output
+
+  void writeMesh(const Model& model);
+  void writeXdmf() const;
+  std::string xdmfGrid(std::size_t step, bool cracks) const;
+};
+
+void ResultsWriter::Impl::writeMesh(const Model& model) {
+  H5::Group mesh = file.createGroup("/mesh");
+  std::vector<double> xyz(3 * n_nodes, 0.0);
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    xyz[3 * i] = model.nodes.X[i];
+    xyz[3 * i + 1] = model.nodes.Y[i];
+  }
+  writeDataset(mesh, "nodes", H5::PredType::NATIVE_DOUBLE, xyz.data(), n_nodes, 3);
+  static_assert(sizeof(std::array<Index, 3>) == 3 * sizeof(Index));
+  writeDataset(mesh, "triangles", H5::PredType::NATIVE_INT32, reinterpret_cast<const Index*>(model.triangles.nodes.data()),
+               n_triangles, 3);
+  if (n_cracks > 0) {
+    std::vector<Index> lines(2 * n_cracks);
+    for (std::size_t c = 0; c < n_cracks; ++c) {
+      lines[2 * c] = model.cracks.nodes[c][0];
+      lines[2 * c + 1] = model.cracks.nodes[c][1];
+    }
+    writeDataset(mesh, "cracks", H5::PredType::NATIVE_INT32, lines.data(), n_cracks, 2);
+  }
+}
+
+std::string ResultsWriter::Impl::xdmfGrid(std::size_t step, bool cracks) const {
+  std::ostringstream x;
+  const std::string h5 = std::string(kH5Name) + ":";
+  auto item = [&](const std::string& dims, const char* type, int precision, const std::string& path) {
+    x << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
+      << precision << "\" Format=\"HDF\">" << h5 << path << "</DataItem>";
+  };
+  const std::size_t cells = cracks ? n_cracks : n_triangles;
+  x << "   <Grid Name=\"" << (cracks ? "cracks" : "bulk") << "\" GridType=\"Uniform\">\n"
+    << "    <Time Value=\"" << formatNumber(times[step]) << "\"/>\n    ";
+  if (cracks) {
+    x << "<Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << cells << "\">";
+    item(std::to_string(cells) + " 2", "Int", 4, "/mesh/cracks");
+  } else {
+    x << "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" << cells << "\">";
+    item(std::to_string(cells) + " 3", "Int", 4, "/mesh/triangles");
+  }
+  x << "</Topology>\n    <Geometry GeometryType=\"XYZ\">";
+  item(std::to_string(n_nodes) + " 3", "Float", 8, "/mesh/nodes");
+  x << "</Geometry>\n";
+  for (const FieldOut& f : fields) {
+    // Node fields on both grids (they share the nodes), cell fields on their own.
+    const FieldSource::On on = f.source->on;
+    if (on != FieldSource::On::Node && (on == FieldSource::On::Crack) != cracks) continue;
+    const int comps = storedComponents(f.source->components);
+    const char* type = comps == 1 ? "Scalar" : comps == 3 ? "Vector" : "Matrix";
+    const char* center = f.source->on == FieldSource::On::Node ? "Node" : "Cell";
+    std::string dims = std::to_string(f.count);
+    if (comps > 1) dims += " " + std::to_string(comps);
+    x << "    <Attribute Name=\"" << f.source->name << "\" AttributeType=\"" << type
+      << "\" Center=\"" << center << "\">";
+    item(dims, "Float", 8, "/steps/" + std::to_string(step) + "/" + f.source->name);
+    x << "</Attribute>\n";
+  }
+  x << "   </Grid>\n";
+  return x.str();
+}
+
+void ResultsWriter::Impl::writeXdmf() const {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+  for (bool cracks : {false, true}) {
+    if (cracks && n_cracks == 0) continue;
+    x << "  <Grid Name=\"" << (cracks ? "cracks" : "bulk")
+      << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t s = 0; s < times.size(); ++s) x << xdmfGrid(s, cracks);
+    x << "  </Grid>\n";
+  }
+  x << " </Domain>\n</Xdmf>\n";
+  // Written aside, then renamed over the old one: a reader never sees half a file.
+  const fs::path target = dir / kXdmfName, temp = dir / (std::string(kXdmfName) + ".tmp");
+  {
+    std::ofstream out(temp, std::ios::trunc);
+    out << x.str();
+    if (!out) throw std::runtime_error(temp.string() + ": cannot write");
+  }
+  fs::rename(temp, target);
+}
+
+ResultsWriter::ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.dir = out_dir;
+  w.n_nodes = static_cast<std::size_t>(model.nodes.size());
+  w.n_triangles = static_cast<std::size_t>(model.triangles.size());
+  w.n_cracks = static_cast<std::size_t>(model.cracks.size());
+  if (fields.empty())
+    for (const FieldSource& f : model.fields) fields.push_back(f.name);
+  for (const std::string& name : fields) {
+    auto it = std::find_if(model.fields.begin(), model.fields.end(),
+                           [&](const FieldSource& f) { return f.name == name; });
+    if (it == model.fields.end()) {
+      std::string known;
+      for (const FieldSource& f : model.fields) known += (known.empty() ? "" : ", ") + f.name;
+      throw InputError("output: unknown field '" + name + "'; available: " + known);
+    }
+    if (std::find(w.names.begin(), w.names.end(), name) != w.names.end()) continue;
+    const std::size_t count = entityCount(model, it->on);
+    if (count == 0) continue;  // e.g. crack fields of a model without crack elements
+    w.names.push_back(name);
+    w.fields.push_back({&*it, count});
+  }
+  std::error_code ec;
+  fs::create_directories(w.dir, ec);
+  try {
+    H5::Exception::dontPrint();
+    w.file = H5::H5File((w.dir / kH5Name).string(), H5F_ACC_TRUNC);
+    w.writeMesh(model);
+    w.file.createGroup("/steps");
+    w.file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error((w.dir / kH5Name).string() + ": " + e.getDetailMsg());
+  }
+}
+
+ResultsWriter::~ResultsWriter() = default;
+
+int ResultsWriter::outputs() const { return static_cast<int>(impl_->times.size()); }
+
+void ResultsWriter::write(const Model& model) {
+  Impl& w = *impl_;
+  const std::size_t step = w.times.size();
+  try {
+    H5::Group group = w.file.createGroup("/steps/" + std::to_string(step));
+    const double time = model.time;
+    H5::Attribute at = group.createAttribute("time", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+    at.write(H5::PredType::NATIVE_DOUBLE, &time);
+    const long step_number = model.step;
+    H5::Attribute as = group.createAttribute("step", H5::PredType::NATIVE_LONG, H5::DataSpace(H5S_SCALAR));
+    as.write(H5::PredType::NATIVE_LONG, &step_number);
+    for (const FieldOut& f : w.fields) {
+      const int comps = f.source->components;
+      w.buffer.assign(f.count * static_cast<std::size_t>(comps), 0.0);
+      f.source->fill(w.buffer);
+      const double* data = w.buffer.data();
+      if (comps == 2) {
+        w.stored.assign(3 * f.count, 0.0);
+        for (std::size_t i = 0; i < f.count; ++i) {
+          w.stored[3 * i] = w.buffer[2 * i];
+          w.stored[3 * i + 1] = w.buffer[2 * i + 1];
+        }
+        data = w.stored.data();
+      }
+      writeDataset(group, f.source->name, H5::PredType::NATIVE_DOUBLE, data, f.count,
+                   static_cast<hsize_t>(storedComponents(comps)));
+    }
+    w.file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error((w.dir / kH5Name).string() + ": " + e.getDetailMsg());
+  }
+  w.times.push_back(model.time);
+  w.writeXdmf();
+}
+
+}  // namespace crackle

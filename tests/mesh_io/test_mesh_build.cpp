@@ -1,0 +1,232 @@
+// buildMesh: areas, boundary groups, orientation, sizes, rings and conforming polylines.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "mesh_test_util.hpp"
+
+using namespace crackle;
+using namespace crackle::test;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+bool hasGroup(const MeshData& m, const std::string& name) {
+  return std::find(m.edge_group_names.begin(), m.edge_group_names.end(), name) != m.edge_group_names.end();
+}
+
+// Every vertex used, every triangle counter-clockwise with positive area.
+void checkWellFormed(const MeshData& m) {
+  REQUIRE(m.x.size() == m.y.size());
+  REQUIRE(m.triangle_region.size() == m.triangles.size());
+  std::vector<char> used(m.x.size(), 0);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    for (Index v : m.triangles[t]) {
+      REQUIRE(v >= 0);
+      REQUIRE(static_cast<std::size_t>(v) < m.x.size());
+      used[v] = 1;
+    }
+    CHECK(triangleArea(m, t) > 0);
+  }
+  CHECK(std::count(used.begin(), used.end(), 0) == 0);
+}
+
+// The triangulation's boundary edges (on one triangle only), as sorted pairs.
+std::set<std::pair<Index, Index>> boundaryEdges(const MeshData& m) {
+  std::set<std::pair<Index, Index>> out;
+  for (const auto& [edge, tris] : edgeTriangles(m))
+    if (tris.size() == 1) out.insert(edge);
+  return out;
+}
+
+std::set<std::pair<Index, Index>> edgeSet(const MeshData& m, const std::vector<std::string>& groups) {
+  std::set<std::pair<Index, Index>> out;
+  for (const auto& g : groups)
+    for (const auto& e : groupEdges(m, g)) out.insert({std::min(e[0], e[1]), std::max(e[0], e[1])});
+  return out;
+}
+
+double distanceToSegment(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay;
+  const double s = std::clamp(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return std::hypot(px - ax - s * dx, py - ay - s * dy);
+}
+
+const char* kPlateWithHole = R"({
+  domain: {rectangle: {min: [-0.5, -0.5], max: [0.5 m, 500 mm]}},
+  holes: [{name: borehole, center: [0.1, 0], radius: 0.1, size: 10 mm}],
+  mesh: {size: 0.05, near_distance: 0.2}})";
+}  // namespace
+
+TEST_CASE("a rectangle with a hole: area, boundary groups, orientation and sizes") {
+  const MeshData m = buildMesh(geometryParams(kPlateWithHole), "");
+  checkWellFormed(m);
+  CHECK(m.region_names == std::vector<std::string>{"rock"});
+  for (const char* g : {"outer", "left", "right", "bottom", "top", "hole", "borehole"})
+    CHECK_MESSAGE(hasGroup(m, g), g);
+
+  // The hole is a polygon with its vertices on the circle; the mesh fills the rest exactly.
+  for (const auto& e : groupEdges(m, "hole"))
+    for (Index v : e) CHECK(std::abs(std::hypot(m.x[v] - 0.1, m.y[v]) - 0.1) < 1e-9);
+  const double hole_area = enclosedArea(m, "hole");
+  CHECK(std::abs(totalArea(m) - (1.0 - hole_area)) < 1e-12);
+  CHECK(hole_area < kPi * 0.01);
+  CHECK(hole_area > 0.99 * kPi * 0.01);
+
+  // Boundary groups: the outer ones and the hole make up the whole boundary, with the
+  // rectangle's exact perimeter.
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer", "hole"}));
+  CHECK(edgeSet(m, {"outer"}) == edgeSet(m, {"left", "right", "bottom", "top"}));
+  CHECK(groupLength(m, "outer") == doctest::Approx(4.0).epsilon(1e-12));
+  for (const char* side : {"left", "right", "bottom", "top"})
+    CHECK(groupLength(m, side) == doctest::Approx(1.0).epsilon(1e-12));
+  for (const auto& e : groupEdges(m, "left")) CHECK((std::abs(m.x[e[0]] + 0.5) < 1e-12 && std::abs(m.x[e[1]] + 0.5) < 1e-12));
+  CHECK(groupLength(m, "borehole") == doctest::Approx(groupLength(m, "hole")).epsilon(1e-15));
+  CHECK(groupLength(m, "hole") < 2 * kPi * 0.1);
+  CHECK(groupLength(m, "hole") > 0.995 * 2 * kPi * 0.1);
+
+  // Sizes: the hole's size on it, the far size away from it (within a factor 1.5).
+  const double on_hole = groupLength(m, "hole") / static_cast<double>(groupEdges(m, "hole").size());
+  CHECK(on_hole == doctest::Approx(0.01).epsilon(0.5));
+  const double on_sides = groupLength(m, "left") / static_cast<double>(groupEdges(m, "left").size());
+  CHECK(on_sides == doctest::Approx(0.05).epsilon(0.5));
+  const double far = meanEdgeLength(m, [](double x, double y) { return std::hypot(x - 0.1, y) > 0.35; });
+  CHECK(far == doctest::Approx(0.05).epsilon(0.5));
+  const double near = meanEdgeLength(m, [](double x, double y) { return std::hypot(x - 0.1, y) < 0.115; });
+  CHECK(near == doctest::Approx(0.01).epsilon(0.5));
+  CHECK(far / near > 3.0);
+
+  SUBCASE("the same scene gives the same mesh") {
+    const MeshData again = buildMesh(geometryParams(kPlateWithHole), "");
+    CHECK(again.x == m.x);
+    CHECK(again.y == m.y);
+    CHECK(again.triangles == m.triangles);
+    CHECK(again.edges == m.edges);
+  }
+}
+
+TEST_CASE("rings around a hole are annular regions with their own materials") {
+  const MeshData m = buildMesh(geometryParams(R"({
+    domain: {rectangle: {min: [-0.4, -0.4], max: [0.4, 0.4]}},
+    region: granite,
+    holes: [{name: well, center: [0, 0], radius: 0.1, size: 4 mm,
+             rings: [{material: steel, thickness: 10 mm}, {material: cement, thickness: 20 mm}]}],
+    mesh: {size: 0.04}})"), "");
+  checkWellFormed(m);
+  CHECK(m.region_names == std::vector<std::string>{"granite", "steel", "cement"});
+  for (const char* g : {"hole", "well", "well_ring1", "well_ring2"}) CHECK_MESSAGE(hasGroup(m, g), g);
+
+  const auto onCircle = [&](const std::string& group, double r) {
+    for (const auto& e : groupEdges(m, group))
+      for (Index v : e) CHECK(std::abs(std::hypot(m.x[v], m.y[v]) - r) < 1e-9);
+  };
+  onCircle("hole", 0.1);
+  onCircle("well_ring1", 0.11);
+  onCircle("well_ring2", 0.13);
+  // Region areas are the polygonal annuli between the circles' inscribed polygons.
+  CHECK(regionArea(m, "steel") == doctest::Approx(enclosedArea(m, "well_ring1") - enclosedArea(m, "hole")).epsilon(1e-12));
+  CHECK(regionArea(m, "cement") == doctest::Approx(enclosedArea(m, "well_ring2") - enclosedArea(m, "well_ring1")).epsilon(1e-12));
+  CHECK(regionArea(m, "steel") == doctest::Approx(kPi * (0.11 * 0.11 - 0.01)).epsilon(0.01));
+  CHECK(regionArea(m, "cement") == doctest::Approx(kPi * (0.13 * 0.13 - 0.11 * 0.11)).epsilon(0.01));
+  CHECK(totalArea(m) == doctest::Approx(0.64 - enclosedArea(m, "hole")).epsilon(1e-12));
+
+  // An interface edge lies between a triangle of each ring.
+  const auto shared = edgeTriangles(m);
+  const auto steel = Index{1}, cement = Index{2};
+  for (const auto& e : groupEdges(m, "well_ring1")) {
+    const auto& tris = shared.at({std::min(e[0], e[1]), std::max(e[0], e[1])});
+    REQUIRE(tris.size() == 2);
+    std::set<Index> regions{m.triangle_region[tris[0]], m.triangle_region[tris[1]]};
+    CHECK(regions == std::set<Index>{steel, cement});
+  }
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer", "hole"}));
+}
+
+TEST_CASE("a disc domain: one outer group, the inscribed polygon's area") {
+  const MeshData m = buildMesh(geometryParams(
+      "{domain: {disc: {center: [1, 2], radius: 25 mm}}, mesh: {size: 2 mm}}"), "");
+  checkWellFormed(m);
+  CHECK(m.edge_group_names == std::vector<std::string>{"outer"});
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer"}));
+  CHECK(totalArea(m) == doctest::Approx(enclosedArea(m, "outer")).epsilon(1e-12));
+  CHECK(totalArea(m) == doctest::Approx(kPi * 0.025 * 0.025).epsilon(0.005));
+  const double on_outer = groupLength(m, "outer") / static_cast<double>(groupEdges(m, "outer").size());
+  CHECK(on_outer == doctest::Approx(0.002).epsilon(0.5));
+}
+
+TEST_CASE("polylines are conforming, cut where they cross and clipped to the domain") {
+  const MeshData m = buildMesh(geometryParams(R"({
+    domain: {rectangle: {min: [-1, -1], max: [1, 1]}},
+    polylines: [{name: bedding, points: [-1.5, 0.2, 1.5, 0.2]},
+                {name: fault, points: [-0.5, -0.5, 0.5, 0.5]},
+                {name: vee, points: [0.3, -0.8, 0.6, -0.2, 0.9, -0.8], size: 0.02}],
+    mesh: {size: 0.1, near_distance: 0.3}})"), "");
+  checkWellFormed(m);
+  CHECK(totalArea(m) == doctest::Approx(4.0).epsilon(1e-12));
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer"}));
+
+  struct Expect {
+    const char* name;
+    std::vector<double> pts;
+    double length;
+  };
+  const std::vector<Expect> lines{{"bedding", {-1.0, 0.2, 1.0, 0.2}, 2.0},
+                                  {"fault", {-0.5, -0.5, 0.5, 0.5}, std::sqrt(2.0)},
+                                  {"vee", {0.3, -0.8, 0.6, -0.2, 0.9, -0.8}, 2 * std::hypot(0.3, 0.6)}};
+  const auto shared = edgeTriangles(m);
+  for (const auto& line : lines) {
+    INFO(line.name);
+    const auto edges = groupEdges(m, line.name);
+    REQUIRE(!edges.empty());
+    CHECK(groupLength(m, line.name) == doctest::Approx(line.length).epsilon(1e-12));
+    for (const auto& e : edges) {
+      // A mesh edge inside the solid (two triangles), on the polyline.
+      const auto it = shared.find({std::min(e[0], e[1]), std::max(e[0], e[1])});
+      REQUIRE(it != shared.end());
+      CHECK(it->second.size() == 2);
+      for (Index v : e) {
+        double d = 1e300;
+        for (std::size_t i = 0; i + 3 < line.pts.size(); i += 2)
+          d = std::min(d, distanceToSegment(m.x[v], m.y[v], line.pts[i], line.pts[i + 1],
+                                            line.pts[i + 2], line.pts[i + 3]));
+        CHECK(d < 1e-9);
+      }
+    }
+  }
+  // Crossing polylines share the crossing point as a vertex.
+  const auto isVertexAt = [&](const std::string& group, double x, double y) {
+    for (const auto& e : groupEdges(m, group))
+      for (Index v : e)
+        if (std::hypot(m.x[v] - x, m.y[v] - y) < 1e-12) return true;
+    return false;
+  };
+  CHECK(isVertexAt("bedding", 0.2, 0.2));
+  CHECK(isVertexAt("fault", 0.2, 0.2));
+  CHECK(isVertexAt("vee", 0.6, -0.2));
+  const double on_vee = groupLength(m, "vee") / static_cast<double>(groupEdges(m, "vee").size());
+  CHECK(on_vee == doctest::Approx(0.02).epsilon(0.5));
+}
+
+TEST_CASE("geometry errors are InputErrors at the block's place") {
+  const auto fails = [](const std::string& yaml, const std::string& words) {
+    try {
+      buildMesh(geometryParams(yaml), "");
+      FAIL("no error for " << yaml);
+    } catch (const InputError& e) {
+      CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, e.what());
+    }
+  };
+  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, holes: [{center: [0.95, 0.5], radius: 0.1}]}",
+        "strictly inside");
+  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}, disc: {radius: 1}}}", "exactly one");
+  fails("{domain: {rectangle: {min: [1, 0], max: [0, 1]}}}", "must exceed");
+  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, polylines: [{name: a, points: [0, 0, 1]}]}",
+        "pairs");
+  fails("{domain: {rectangle: {min: [0, 0], max: [4, 1]}}, holes: [{center: [1, 0.5], radius: 0.2},"
+        " {center: [1.3, 0.5], radius: 0.2}]}", "overlaps");
+  fails("{domain: {disc: {radius: 1}}, polylines: [{name: outer, points: [0, 0, 0.5, 0]}]}", "used twice");
+  fails("{mesh: {size: 0.1}}", "domain");
+}

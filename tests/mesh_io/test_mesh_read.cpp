@@ -1,0 +1,161 @@
+// readMsh and geometry.file: hand-written and Gmsh-written files, and broken ones.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "mesh_test_util.hpp"
+
+using namespace crackle;
+using namespace crackle::test;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(CRACKLE_BINARY_DIR) / "tests" / "mesh_io_scratch";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+}
+
+// A unit square of two triangles (the second written clockwise), sparse node tags, a
+// physical surface "rock" and a physical curve "base" on y = 0.
+const char* kSquareMsh = R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$PhysicalNames
+2
+1 7 "base"
+2 3 "rock"
+$EndPhysicalNames
+$Entities
+0 1 1 0
+1 0 0 0 1 0 0 1 7 0
+1 0 0 0 1 1 0 1 3 0
+$EndEntities
+$Nodes
+2 4 10 40
+1 1 0 2
+10
+20
+0 0 0
+1 0 0
+2 1 0 2
+30
+40
+1 1 0
+0 1 0
+$EndNodes
+$Elements
+2 3 1 3
+1 1 1 1
+1 10 20
+2 1 2 2
+2 10 20 30
+3 10 40 30
+$EndElements
+)";
+
+void expectInputError(const std::string& file, const std::string& words) {
+  try {
+    readMsh(file);
+    FAIL("no error for " << file);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    CHECK_MESSAGE(what.find(file) != std::string::npos, what);
+    CHECK_MESSAGE(what.find(words) != std::string::npos, what);
+  }
+}
+}  // namespace
+
+TEST_CASE("a hand-written .msh: regions, groups, compact numbering, counter-clockwise") {
+  const fs::path file = scratch("square.msh");
+  writeText(file, kSquareMsh);
+  const MeshData m = readMsh(file.string());
+  CHECK(m.x == std::vector<double>{0, 1, 1, 0});  // node tags 10..40 in order
+  CHECK(m.y == std::vector<double>{0, 0, 1, 1});
+  REQUIRE(m.triangles.size() == 2);
+  CHECK(m.triangles[0] == std::array<Index, 3>{0, 1, 2});
+  CHECK(m.triangles[1] == std::array<Index, 3>{0, 2, 3});  // reoriented
+  CHECK(triangleArea(m, 1) == doctest::Approx(0.5).epsilon(1e-15));
+  CHECK(m.region_names == std::vector<std::string>{"rock"});
+  CHECK(m.triangle_region == std::vector<Index>{0, 0});
+  CHECK(m.edge_group_names == std::vector<std::string>{"base"});
+  CHECK(m.edges == std::vector<std::array<Index, 2>>{{0, 1}});
+}
+
+TEST_CASE("a mesh written by Gmsh reads back the same") {
+  const fs::path file = scratch("plate.msh");
+  const Params g = geometryParams(R"({
+    domain: {rectangle: {min: [0, 0], max: [1, 0.5]}},
+    holes: [{name: bore, center: [0.5, 0.25], radius: 0.05, size: 0.01,
+             rings: [{material: steel, thickness: 0.01}]}],
+    polylines: [{name: joint, points: [0.1, 0.1, 0.9, 0.4]}],
+    mesh: {size: 0.05}})");
+  const MeshData built = buildMesh(g, "", file.string());
+  const MeshData read = readMsh(file.string());
+  CHECK(read.x.size() == built.x.size());
+  CHECK(read.triangles == built.triangles);
+  CHECK(read.triangle_region == built.triangle_region);
+  CHECK(read.region_names == built.region_names);
+  CHECK(read.edge_group_names == built.edge_group_names);
+  CHECK(read.edges == built.edges);
+  CHECK(read.edge_group == built.edge_group);
+  double max_diff = 0;
+  for (std::size_t i = 0; i < read.x.size() && i < built.x.size(); ++i)
+    max_diff = std::max({max_diff, std::abs(read.x[i] - built.x[i]), std::abs(read.y[i] - built.y[i])});
+  CHECK(max_diff < 1e-14);
+
+  SUBCASE("through geometry.file, relative to the scene's folder") {
+    const MeshData via_scene = buildMesh(geometryParams("{file: plate.msh}"), file.parent_path().string());
+    CHECK(via_scene.triangles == built.triangles);
+    CHECK(via_scene.edge_group_names == built.edge_group_names);
+  }
+  SUBCASE("a truncated copy is refused, naming the file") {
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const fs::path cut = scratch("truncated.msh");
+    writeText(cut, text.substr(0, text.size() / 2));
+    expectInputError(cut.string(), "cannot read");
+  }
+}
+
+TEST_CASE("missing, corrupt and triangle-free .msh files are InputErrors naming the file") {
+  expectInputError(scratch("does_not_exist.msh").string(), "no such mesh file");
+
+  const fs::path garbage = scratch("garbage.msh");
+  writeText(garbage, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\nnot numbers\n");
+  expectInputError(garbage.string(), "cannot read");
+
+  const fs::path lines_only = scratch("lines_only.msh");
+  writeText(lines_only, R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$Nodes
+1 2 1 2
+1 1 0 2
+1
+2
+0 0 0
+1 0 0
+$EndNodes
+$Elements
+1 1 1 1
+1 1 1 1
+1 1 2
+$EndElements
+)");
+  expectInputError(lines_only.string(), "no triangles");
+
+  // A file named by the scene but absent: the error names the resolved path.
+  try {
+    buildMesh(geometryParams("{file: nowhere.msh}"), "/tmp/crackle_scene_dir");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("/tmp/crackle_scene_dir/nowhere.msh") != std::string::npos);
+  }
+}
