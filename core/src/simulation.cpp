@@ -30,7 +30,7 @@ template <class F>
 double chunkedSum(Index n, F f) {
   const Index nchunks = (n + kChunk - 1) / kChunk;
   std::vector<double> partial(nchunks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nchunks > 1)
   for (Index c = 0; c < nchunks; ++c) {
     double s = 0;
     for (Index i = c * kChunk; i < std::min<Index>(n, (c + 1) * kChunk); ++i) s += f(i);
@@ -167,14 +167,15 @@ void Simulation::step(RunContext& ctx) {
 
   double* fx = N.fx.data();
   double* fy = N.fy.data();
-#pragma omp parallel for schedule(static)
+  const bool parallel_nodes = nn > 4 * kChunk;  // below that, threads cost more than they give
+#pragma omp parallel for schedule(static) if (parallel_nodes)
   for (Index i = 0; i < nn; ++i) fx[i] = fy[i] = 0.0;
 
   // Bulk forces, colour by colour: no two triangles of a colour share a node.
   Index inverted = 0;
   for (const auto& tasks : bulk_tasks_) {
     const Index nt = static_cast<Index>(tasks.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nt > 1)
     for (Index k = 0; k < nt; ++k) inverted_per_task_[k] = bulk_[tasks[k].law]->addForces(m, tasks[k].range);
     for (Index k = 0; k < nt; ++k) inverted += inverted_per_task_[k];
   }
@@ -190,7 +191,7 @@ void Simulation::step(RunContext& ctx) {
   if (!crack_tasks_.empty()) {
     for (const auto& tasks : crack_tasks_) {
       const Index nt = static_cast<Index>(tasks.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nt > 1)
       for (Index k = 0; k < nt; ++k) {
         broke_per_task_[k].clear();
         crack_[tasks[k].law]->addForces(m, tasks[k].range, broke_per_task_[k]);
@@ -212,7 +213,7 @@ void Simulation::step(RunContext& ctx) {
   double* vx = N.vx.data();
   double* vy = N.vy.data();
   const double* mass = N.mass.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_nodes)
   for (Index i = 0; i < nn; ++i) {
     const double a = dt / mass[i];
     vx[i] += a * fx[i];
@@ -226,7 +227,7 @@ void Simulation::step(RunContext& ctx) {
   double* ux = N.ux.data();
   double* uy = N.uy.data();
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad)
+#pragma omp parallel for schedule(static) reduction(| : bad) if (parallel_nodes)
   for (Index i = 0; i < nn; ++i) {
     ux[i] += dt * vx[i];
     uy[i] += dt * vy[i];

@@ -41,7 +41,7 @@ double measureSpeed(bool p_wave) {
   MeshData mesh = structuredRectangle(nx, ny, 0, 0, L, W);
   const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
   const double c = p_wave ? std::sqrt((lambda + 2 * mu) / rho) : std::sqrt(mu / rho);
-  const double duration = 16 * h / c;  // a pulse sixteen elements long: dispersion well below 1 %
+  const double duration = 32 * h / c;  // a pulse 32 elements long: dispersion well below 1 %
   auto drive = test::make<Load>("prescribed_velocity",
                                 std::string("{boundary: [left], ") + (p_wave ? "vx" : "vy") +
                                     ": 0.01 m/s, history: {shape: half_sine, duration: " + std::to_string(duration) + "}}");
