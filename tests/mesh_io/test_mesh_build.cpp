@@ -210,6 +210,23 @@ TEST_CASE("polylines are conforming, cut where they cross and clipped to the dom
   CHECK(on_vee == doctest::Approx(0.02).epsilon(0.5));
 }
 
+TEST_CASE("polylines from a hole's wall and across a hole with a ring") {
+  const MeshData m = buildMesh(geometryParams(R"({
+    domain: {rectangle: {min: [-1, -1], max: [1, 1]}},
+    holes: [{name: bh, center: [0, 0], radius: 0.1, size: 0.01, rings: [{material: steel, thickness: 0.02}]}],
+    polylines: [{name: frac, points: [0.1, 0, 0.6, 0]}, {name: through, points: [-0.5, -0.5, 0.5, 0.5]}],
+    mesh: {size: 0.1}})"), "");
+  checkWellFormed(m);
+  CHECK(groupLength(m, "frac") == doctest::Approx(0.5).epsilon(1e-12));
+  // The part inside the empty hole is dropped; the parts in the ring and the rock stay.
+  CHECK(groupLength(m, "through") == doctest::Approx(2 * (std::sqrt(0.5) - 0.1)).epsilon(1e-12));
+  for (const auto& e : groupEdges(m, "through"))
+    for (Index v : e) CHECK(std::hypot(m.x[v], m.y[v]) > 0.1 - 1e-9);
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer", "hole"}));
+  CHECK(totalArea(m) == doctest::Approx(4.0 - enclosedArea(m, "hole")).epsilon(1e-12));
+  CHECK(regionArea(m, "steel") == doctest::Approx(enclosedArea(m, "bh_ring1") - enclosedArea(m, "hole")).epsilon(1e-12));
+}
+
 TEST_CASE("geometry errors are InputErrors at the block's place") {
   const auto fails = [](const std::string& yaml, const std::string& words) {
     try {
