@@ -100,13 +100,8 @@ Params::Value Validator::defaultValue(const ParamDecl& d, const std::string& qua
         v.v = std::make_shared<Params>(block(*d.sub, YAML::Node(), qualified, where));
       break;
     case ParamType::BlockList: v.v = std::vector<Params>{}; break;
-    case ParamType::Integer: v.v = std::get<long>(d.default_value); break;
-    case ParamType::Boolean: v.v = std::get<bool>(d.default_value); break;
-    case ParamType::String:
-    case ParamType::Choice:
-      if (!d.required) v.v = std::get<std::string>(d.default_value);
-      break;
-    case ParamType::StringList: v.v = std::get<std::vector<std::string>>(d.default_value); break;
+    default:  // the other types are stored as declared; none when there is no default
+      std::visit([&v](const auto& x) { v.v = x; }, d.default_value);
   }
   return v;
 }
