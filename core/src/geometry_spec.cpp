@@ -9,9 +9,15 @@ ParamSpec geometrySpec() {
   rectangle.realListRequired("min", "m", "lower-left corner [x, y]").size(2);
   rectangle.realListRequired("max", "m", "upper-right corner [x, y]").size(2);
 
+  ParamSpec arc("A named part of a disc's rim, from one angle counter-clockwise to another.");
+  arc.stringRequired("name", "edge group of the arc (besides `outer`)");
+  arc.realRequired("from", "deg", "start angle, counter-clockwise from +x");
+  arc.realRequired("to", "deg", "end angle, counter-clockwise from +x");
+
   ParamSpec disc("A disc, e.g. a Brazilian test specimen.");
   disc.realList("center", {0.0, 0.0}, "m", "centre [x, y]").size(2);
   disc.realRequired("radius", "m", "radius").above(0.0);
+  disc.blockList("arcs", arc, "named parts of the rim, e.g. where loading platens press");
 
   ParamSpec domain("The solid's outline: give exactly one shape.");
   domain.block("rectangle", rectangle,

@@ -14,10 +14,22 @@
 namespace crackle {
 namespace {
 
+constexpr double kTwoPi = 6.283185307179586;
+
+// A named part of a disc's rim: angles in radians, 0 <= from < 2 pi, from < to <= from + 2 pi.
+struct Arc {
+  std::string name;
+  double from = 0, to = 0;
+  bool holds(double angle) const {
+    return std::fmod(angle - from + 2 * kTwoPi, kTwoPi) < to - from;
+  }
+};
+
 struct Domain {
   bool disc = false;
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // rectangle
   double cx = 0, cy = 0, r = 0;           // disc
+  std::vector<Arc> arcs;                  // disc
   double extent() const { return disc ? 2 * r : std::min(x1 - x0, y1 - y0); }
   double scale() const { return disc ? std::hypot(cx, cy) + r : std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1)}); }
   bool contains(double x, double y, double tol) const {
@@ -65,13 +77,21 @@ Geometry readGeometry(const Params& g) {
   if (rect) {
     const Params& r = dom.block("rectangle");
     const auto &lo = r.realList("min"), &hi = r.realList("max");
-    geo.domain = Domain{false, lo[0], lo[1], hi[0], hi[1], 0, 0, 0};
+    geo.domain = Domain{false, lo[0], lo[1], hi[0], hi[1], 0, 0, 0, {}};
     if (!(hi[0] > lo[0] && hi[1] > lo[1]))
       diags.error(r.where(), "geometry.domain.rectangle: `max` must exceed `min` in x and y");
   } else {
     const Params& d = dom.block("disc");
     const auto& c = d.realList("center");
-    geo.domain = Domain{true, 0, 0, 0, 0, c[0], c[1], d.real("radius")};
+    geo.domain = Domain{true, 0, 0, 0, 0, c[0], c[1], d.real("radius"), {}};
+    if (d.has("arcs")) {
+      for (const Params& a : d.blocks("arcs")) {
+        const double from = std::fmod(std::fmod(a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
+        double span = std::fmod(std::fmod(a.real("to") - a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
+        if (span < 1e-9) span = kTwoPi;  // from == to: the whole rim
+        geo.domain.arcs.push_back({a.string("name"), from, from + span});
+      }
+    }
   }
   geo.region = g.string("region");
 
@@ -82,12 +102,16 @@ Geometry readGeometry(const Params& g) {
   geo.mesh.algorithm = algorithm == "meshadapt" ? 1 : algorithm == "delaunay" ? 5 : 6;
   geo.mesh.seed = static_cast<int>(m.integer("seed"));
 
-  std::vector<std::string> names{"outer", "left", "right", "bottom", "top", "hole"};
+  std::vector<std::string> names{"outer", "hole"};
+  if (rect) names.insert(names.end(), {"left", "right", "bottom", "top"});
   auto claimName = [&](const std::string& name, const Place& place) {
     if (std::find(names.begin(), names.end(), name) != names.end())
       diags.error(place, "geometry: the edge group name '" + name + "' is used twice");
     names.push_back(name);
   };
+  if (disc)
+    for (std::size_t i = 0; i < geo.domain.arcs.size(); ++i)
+      claimName(geo.domain.arcs[i].name, dom.block("disc").blocks("arcs")[i].where());
 
   if (g.has("holes")) {
     const auto& holes = g.blocks("holes");
@@ -190,13 +214,45 @@ int gradingField(const std::vector<int>& curves, double size, const MeshOptions&
   return threshold;
 }
 
+// A disc whose rim is split at the ends of its named arcs (pieces under a quarter turn).
+int discWithArcs(const Domain& d) {
+  std::vector<double> breaks;
+  for (const Arc& a : d.arcs) {
+    breaks.push_back(a.from);
+    breaks.push_back(std::fmod(a.to, kTwoPi));
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end(),
+                           [](double a, double b) { return b - a < 1e-9; }),
+               breaks.end());
+  if (breaks.size() > 1 && breaks.back() - breaks.front() > kTwoPi - 1e-9) breaks.pop_back();
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < breaks.size(); ++i) {
+    const double start = breaks[i];
+    const double end = i + 1 < breaks.size() ? breaks[i + 1] : breaks[0] + kTwoPi;
+    const int pieces = static_cast<int>(std::ceil((end - start) / (0.25 * kTwoPi)));
+    for (int k = 0; k < pieces; ++k) angles.push_back(start + (end - start) * k / pieces);
+  }
+  // Arcs through shared points, so that the rim is one closed wire.
+  namespace occ = gmsh::model::occ;
+  const int centre = occ::addPoint(d.cx, d.cy, 0);
+  std::vector<int> points, arcs;
+  for (double a : angles) points.push_back(occ::addPoint(d.cx + d.r * std::cos(a), d.cy + d.r * std::sin(a), 0));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    arcs.push_back(occ::addCircleArc(points[i], centre, points[(i + 1) % points.size()]));
+  const int surface = occ::addPlaneSurface({occ::addCurveLoop(arcs)});
+  occ::remove({{0, centre}});
+  return surface;
+}
+
 MeshData meshGeometry(const Geometry& geo, const std::string& source, const std::string& save_msh) {
   gmsh_detail::Session session;
   namespace occ = gmsh::model::occ;
   gmsh::model::add("crackle");
   const Domain& d = geo.domain;
-  const int domain = d.disc ? occ::addDisk(d.cx, d.cy, 0, d.r, d.r)
-                            : occ::addRectangle(d.x0, d.y0, 0, d.x1 - d.x0, d.y1 - d.y0);
+  const int domain = !d.disc ? occ::addRectangle(d.x0, d.y0, 0, d.x1 - d.x0, d.y1 - d.y0)
+                   : d.arcs.empty() ? occ::addDisk(d.cx, d.cy, 0, d.r, d.r)
+                                    : discWithArcs(d);
   gmsh::vectorpair tools;
   std::vector<std::vector<std::size_t>> hole_disks(geo.holes.size());  // index into tools
   for (std::size_t h = 0; h < geo.holes.size(); ++h) {
@@ -281,7 +337,10 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source, const std:
   std::vector<std::vector<int>> hole_curves(geo.holes.size());
   gmsh::vectorpair curves;
   gmsh::model::getEntities(curves, 1);
-  if (d.disc) groups.names = {"outer"};
+  if (d.disc) {
+    groups.names = {"outer"};
+    for (const Arc& a : d.arcs) groups.names.push_back(a.name);
+  }
   else groups.names = {"outer", "left", "right", "bottom", "top"};
   for (const Hole& h : geo.holes) {
     if (std::find(groups.names.begin(), groups.names.end(), "hole") == groups.names.end())
@@ -295,7 +354,12 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source, const std:
     if (std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end()) continue;
     const auto m = midpoint(tag);
     if (d.disc) {
-      if (std::abs(std::hypot(m[0] - d.cx, m[1] - d.cy) - d.r) < tol) groups.add("outer", tag);
+      if (std::abs(std::hypot(m[0] - d.cx, m[1] - d.cy) - d.r) < tol) {
+        groups.add("outer", tag);
+        const double angle = std::atan2(m[1] - d.cy, m[0] - d.cx);
+        for (const Arc& a : d.arcs)
+          if (a.holds(angle)) groups.add(a.name, tag);
+      }
     } else {
       const bool left = std::abs(m[0] - d.x0) < tol, right = std::abs(m[0] - d.x1) < tol;
       const bool bottom = std::abs(m[1] - d.y0) < tol, top = std::abs(m[1] - d.y1) < tol;

@@ -157,6 +157,38 @@ TEST_CASE("a disc domain: one outer group, the inscribed polygon's area") {
   CHECK(on_outer == doctest::Approx(0.002).epsilon(0.5));
 }
 
+TEST_CASE("a disc with named arcs of its rim (loading platens)") {
+  const MeshData m = buildMesh(geometryParams(R"({
+    domain: {disc: {radius: 25 mm, arcs: [{name: top, from: 84 deg, to: 96 deg},
+                                         {name: bottom, from: 264 deg, to: 276 deg},
+                                         {name: east, from: -10 deg, to: 10 deg}]}},
+    mesh: {size: 2 mm}})"), "");
+  checkWellFormed(m);
+  CHECK(m.edge_group_names == std::vector<std::string>{"outer", "top", "bottom", "east"});
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer"}));
+  const double deg = kPi / 180;
+  const auto spans = [&](const std::string& group, double from, double to) {
+    INFO(group);
+    bool start = false, end = false;
+    for (const auto& e : groupEdges(m, group))
+      for (Index v : e) {
+        const double a = std::atan2(m.y[v], m.x[v]);
+        const double rel = std::fmod(a - from + 4 * kPi, 2 * kPi);
+        CHECK(rel < to - from + 1e-9);
+        start = start || std::abs(rel) < 1e-9 || std::abs(rel - 2 * kPi) < 1e-9;
+        end = end || std::abs(rel - (to - from)) < 1e-9;
+      }
+    CHECK(start);
+    CHECK(end);
+    // A polygon inscribed in the arc: shorter than it, by less than 0.1 %.
+    CHECK(groupLength(m, group) < 0.025 * (to - from));
+    CHECK(groupLength(m, group) > 0.999 * 0.025 * (to - from));
+  };
+  spans("top", 84 * deg, 96 * deg);
+  spans("bottom", 264 * deg, 276 * deg);
+  spans("east", -10 * deg, 10 * deg);
+}
+
 TEST_CASE("polylines are conforming, cut where they cross and clipped to the domain") {
   const MeshData m = buildMesh(geometryParams(R"({
     domain: {rectangle: {min: [-1, -1], max: [1, 1]}},
