@@ -1,6 +1,5 @@
 // validate(): checks the user's YAML block against a spec, key by key, collecting every error.
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -25,13 +24,6 @@ std::string describeNode(const YAML::Node& node) {
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a block of keys";
   return quoted(node.Scalar());
-}
-
-bool equalsIgnoringCase(const std::string& a, const char* b) {
-  std::size_t i = 0;
-  for (; i < a.size() && b[i]; ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != b[i]) return false;
-  return i == a.size() && !b[i];
 }
 
 // Bounds are in the declared unit; NaN is out of any range.
@@ -247,9 +239,9 @@ bool Validator::read(const ParamDecl& d, const YAML::Node& node, const std::stri
     case ParamType::Boolean: {
       if (!needScalar("true or false")) return false;
       const std::string& s = node.Scalar();
-      if (equalsIgnoringCase(s, "true") || equalsIgnoringCase(s, "yes")) {
+      if (detail::equalIgnoringCase(s, "true") || detail::equalIgnoringCase(s, "yes")) {
         out.v = true;
-      } else if (equalsIgnoringCase(s, "false") || equalsIgnoringCase(s, "no")) {
+      } else if (detail::equalIgnoringCase(s, "false") || detail::equalIgnoringCase(s, "no")) {
         out.v = false;
       } else {
         error(place, quoted(qualified) + " expects true or false, got " + quoted(s));

@@ -1,5 +1,6 @@
 #include "crackle/units.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -130,15 +131,6 @@ double applyDecade(double x, int decade) {
   return decade >= 0 ? x * pow10(decade) : x / pow10(-decade);
 }
 
-bool equalIgnoringCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
-    if (lower(a[i]) != lower(b[i])) return false;
-  }
-  return true;
-}
-
 std::vector<std::string> knownSymbols() {
   std::vector<std::string> all;
   for (const Symbol& s : kSymbols)
@@ -157,7 +149,7 @@ std::string suggestSymbol(std::string_view word) {
   std::string best;
   int best_diff = 1 << 30;
   for (const std::string& candidate : all) {
-    if (!equalIgnoringCase(candidate, word)) continue;
+    if (!detail::equalIgnoringCase(candidate, word)) continue;
     int diff = 0;
     for (std::size_t i = 0; i < word.size(); ++i) diff += candidate[i] != word[i];
     if (diff < best_diff) best = candidate, best_diff = diff;
@@ -283,6 +275,13 @@ std::string_view trimmed(std::string_view s) {
 }
 
 }  // namespace
+
+namespace detail {
+bool equalIgnoringCase(std::string_view a, std::string_view b) {
+  const auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [&](char x, char y) { return lower(x) == lower(y); });
+}
+}  // namespace detail
 
 Unit parseUnit(std::string_view text) {
   const std::string_view unit = trimmed(text);

@@ -19,4 +19,7 @@ Quantity convert(double number, std::string_view unit, std::string_view context)
 // "a pressure", "an angle", ... or "" for a dimension without a common name.
 std::string_view dimensionName(const Dimension& dim);
 
+// ASCII letters compared without case: "MPa" and "mpa".
+bool equalIgnoringCase(std::string_view a, std::string_view b);
+
 }  // namespace crackle::detail
