@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,7 +18,12 @@ namespace crackle {
 namespace fs = std::filesystem;
 
 int setThreads(int n) {
-  if (n > 0) omp_set_num_threads(n);
+  // Always set it: Gmsh sets OpenMP's thread count to 1 when it initialises.
+  if (n <= 0) {
+    const char* env = std::getenv("OMP_NUM_THREADS");
+    n = env && std::atoi(env) > 0 ? std::atoi(env) : omp_get_num_procs();
+  }
+  omp_set_num_threads(n);
   return omp_get_max_threads();
 }
 

@@ -37,13 +37,14 @@ class Object {
 };
 
 struct TypeEntry {
+  // First member, so destroyed last: `make` and `params` may hold code of the library.
+  std::shared_ptr<void> library_handle;  // keeps the library loaded while objects live
   std::string kind;     // "bulk_law", "crack_law", "load", "contact", "fluid", ...
   std::string name;     // the `type:` a scene writes
   std::string doc;
   std::string library;  // file it came from ("<core>" for built-ins)
   ParamSpec params;
   std::function<Object*(const Params&)> make;
-  std::shared_ptr<void> library_handle;  // keeps the library loaded while objects live
 };
 
 class Registry {
