@@ -2,6 +2,7 @@
 // The post-processor plugin kind and the pipeline that chains them. Each pipeline entry is
 // {name, type, filter: {...}, events: raw|clustered|auto, the type's own parameters}; the
 // pipeline handles `filter` and `events`, so that every type works on any population.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -26,7 +27,7 @@ struct PostState {
   std::string python = "/usr/bin/python3";
   Catalog raw;                          // every event, as read
   std::vector<long> fracture, segment;  // per raw event, once spatial / temporal clustering ran
-  std::vector<KdeResult> fracture_kde;  // per fracture with a density (temporal clustering)
+  std::map<long, KdeResult> fracture_kde;  // fracture id -> density of its failure times
   std::optional<EquivalentEvents> clustered;
   nlohmann::json results = nlohmann::json::object();  // keyed by entry name
 };

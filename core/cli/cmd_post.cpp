@@ -1,0 +1,160 @@
+// crackle post RUN_DIR | --catalog FILE.csv [--pipeline POST.yaml] [--out DIR]
+#include <yaml-cpp/yaml.h>
+
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "crackle/params.hpp"
+#include "crackle/post_processor.hpp"
+#include "errors.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace crackle::cli {
+
+namespace {
+
+struct PostFile {
+  YAML::Node pipeline;  // null: the default pipeline
+  YAML::Node catalog;   // null: the default columns
+};
+
+// POST.yaml is either a list of entries, or {catalog: {...}, post: [...]}.
+PostFile readPostFile(const std::string& file) {
+  PostFile pf;
+  if (file.empty()) return pf;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(Place{file}, "cannot read the pipeline file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(Place{file, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (root.IsSequence()) {
+    pf.pipeline = root;
+    return pf;
+  }
+  if (!root.IsMap()) throw InputError(placeOf(root, file), "expected a list of post-processors or {catalog, post}");
+  Diagnostics diags;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "post") {
+      pf.pipeline = kv.second;
+    } else if (key == "catalog") {
+      pf.catalog = kv.second;
+    } else {
+      const std::string near = didYouMean(key, {"post", "catalog"});
+      diags.error(placeOf(kv.first, file), "unknown key '" + key + "'" +
+                                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                               "; a POST.yaml holds 'catalog' and 'post'");
+    }
+  }
+  diags.throwIfAny();
+  return pf;
+}
+
+void writeSummary(const fs::path& out_dir, const nlohmann::json& summary) {
+  std::ofstream out(out_dir / "summary.json");
+  out << summary.dump(2) << "\n";
+  if (!out) throw std::runtime_error((out_dir / "summary.json").string() + ": cannot write");
+}
+
+int postCatalog(const std::string& csv, const std::string& pipeline_file, std::string out_dir) {
+  const PostFile pf = readPostFile(pipeline_file);
+  const CatalogMapping mapping = pf.catalog ? readCatalogMapping(pf.catalog, pipeline_file) : CatalogMapping{};
+  if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(csv).stem()).string();
+  PostState st;
+  CatalogReport report;
+  st.raw = readCatalogCsv(csv, mapping, report);
+  st.out_dir = out_dir;
+  st.share_dir = shareDir();
+  fs::create_directories(out_dir);
+  nlohmann::json summary = {{"source", csv},
+                            {"rows", report.rows},
+                            {"events", st.raw.size()},
+                            {"dimensions", st.raw.dimensions},
+                            {"skipped_rows", report.skipped_rows},
+                            {"duplicates", report.duplicates},
+                            {"duplicate_lines", report.duplicate_lines}};
+  summary["post"] = runPipeline(st, pf.pipeline, pipeline_file);
+  if (st.clustered) summary["clustered_events"] = st.clustered->events.size();
+  writeSummary(out_dir, summary);
+  std::cout << "crackle post: " << st.raw.size() << " events from " << csv << " (" << report.skipped_rows
+            << " rows skipped, " << report.duplicates << " duplicates) -> " << out_dir << "/summary.json\n";
+  return 0;
+}
+
+int postRun(const std::string& run_dir, const std::string& pipeline_file, std::string out_dir) {
+  if (!fs::is_directory(run_dir)) throw InputError(Place{run_dir}, "not a run folder");
+  const PostFile pf = readPostFile(pipeline_file);
+  if (pf.catalog) throw InputError(placeOf(pf.catalog, pipeline_file), "'catalog' applies to --catalog only");
+  YAML::Node pipeline = pf.pipeline;
+  std::string source = pipeline_file;
+  const fs::path old_summary = fs::path(run_dir) / "summary.json";
+  nlohmann::json summary = nlohmann::json::object();
+  if (fs::exists(old_summary)) {
+    std::ifstream in(old_summary);
+    summary = nlohmann::json::parse(in, nullptr, false);
+    if (summary.is_discarded()) summary = nlohmann::json::object();
+  }
+  // Without --pipeline, the run's own scene pipeline when summary.json names the scene.
+  if (pipeline_file.empty() && summary.contains("scene") && summary["scene"].is_string() &&
+      fs::exists(summary["scene"].get<std::string>())) {
+    source = summary["scene"].get<std::string>();
+    pipeline = YAML::LoadFile(source)["post"];
+  }
+  if (out_dir.empty()) out_dir = run_dir;
+  long clustered = 0;
+  nlohmann::json post = postProcessRun(run_dir, pipeline, source, out_dir, clustered);
+  if (fs::path(out_dir) != fs::path(run_dir)) summary = {{"run", run_dir}};
+  summary["post"] = post;
+  if (!summary.contains("events") || !summary["events"].is_object()) summary["events"] = nlohmann::json::object();
+  summary["events"]["clustered"] = clustered;
+  writeSummary(out_dir, summary);
+  std::cout << "crackle post: " << run_dir << " -> " << out_dir << "/summary.json\n";
+  return 0;
+}
+
+}  // namespace
+
+int cmdPost(int argc, char** argv) {
+  return guarded([&] {
+    std::string run_dir, catalog, pipeline, out;
+    po::options_description opts(
+        "crackle post RUN_DIR [--pipeline POST.yaml] [--out DIR]\n"
+        "crackle post --catalog FILE.csv [--pipeline POST.yaml] [--out DIR]\n\n"
+        "Post-processes a finished run's events.csv, or an event catalogue (simulated or field),\n"
+        "with a pipeline of post-processors (default: b-value, D-value, FMD figure)");
+    opts.add_options()("help,h", "this help")("catalog", po::value(&catalog), "event catalogue CSV")(
+        "pipeline", po::value(&pipeline), "POST.yaml: a list of {name, type, ...}, or {catalog: {...}, post: [...]}")(
+        "out", po::value(&out), "output folder (default: RUN_DIR, or out/<catalogue stem>)");
+    po::options_description hidden;
+    hidden.add_options()("run", po::value(&run_dir));
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::positional_options_description pos;
+    pos.add("run", 1);
+    po::variables_map vm;
+    try {
+      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+      po::notify(vm);
+    } catch (const po::error& e) {
+      throw InputError(Place{"crackle post"}, e.what());
+    }
+    if (vm.count("help")) {
+      std::cout << opts << "\n";
+      return 0;
+    }
+    if (run_dir.empty() == catalog.empty())
+      throw InputError(Place{"crackle post"}, "give either RUN_DIR or --catalog FILE.csv (see --help)");
+    return catalog.empty() ? postRun(run_dir, pipeline, out) : postCatalog(catalog, pipeline, out);
+  });
+}
+
+}  // namespace crackle::cli

@@ -1,0 +1,18 @@
+#include "crackle/plugin_export.hpp"
+#include "seismicity.hpp"
+
+CRACKLE_PLUGIN("crackle_seismicity", "0.1.0")
+
+void crackle_register(crackle::Registry& r) {
+  using namespace crackle::seismicity;
+  r.add<CrackBreak>();
+  r.add<SpatialClustering>();
+  r.add<KdeTemporalClustering>();
+  r.add<EquivalentEventsPost>();
+  r.add<BValuePost>();
+  r.add<DValuePost>();
+  r.add<FmdFigure>();
+  r.add<DensityFigure>();
+  r.add<FractureMapFigure>();
+  r.add<CorrelationFigure>();
+}

@@ -1,0 +1,66 @@
+#pragma once
+// The seismicity plugin: the crack_break event detector and the post-processor types.
+// One source file per type; the statistics themselves live in the core (crackle/post.hpp).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "crackle/post_processor.hpp"
+#include "crackle/process.hpp"
+
+namespace crackle::seismicity {
+
+// Every crack element that breaks is one raw event (physics.md section 11), appended to
+// events.csv as the run goes.
+class CrackBreak final : public EventDetector {
+ public:
+  static constexpr const char* kType = "crack_break";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit CrackBreak(const Params& p);
+  ~CrackBreak() override;
+  bool setup(Model& model, RunContext& ctx) override;
+  void afterStep(Model& model, RunContext& ctx) override;
+  void finish(Model& model, RunContext& ctx, nlohmann::json& summary) override;
+
+ private:
+  double thickness_;
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;  // one step's rows; its capacity is kept between steps
+  long count_ = 0;
+  double energy_sum_ = 0.0, magnitude_min_, magnitude_max_;
+};
+
+// A post-processor type with no state but its parameters.
+#define CRACKLE_POST_TYPE(Class, type_name)                   \
+  class Class final : public PostProcessor {                  \
+   public:                                                    \
+    static constexpr const char* kType = type_name;           \
+    static std::string doc();                                 \
+    static ParamSpec validParams();                           \
+    explicit Class(const Params& p) : p_(p) {}                \
+    nlohmann::json run(PostContext& ctx) override;            \
+                                                              \
+   private:                                                   \
+    Params p_;                                                \
+  };
+
+CRACKLE_POST_TYPE(SpatialClustering, "spatial_clustering")
+CRACKLE_POST_TYPE(KdeTemporalClustering, "kde_temporal_clustering")
+CRACKLE_POST_TYPE(EquivalentEventsPost, "equivalent_events")
+CRACKLE_POST_TYPE(BValuePost, "b_value")
+CRACKLE_POST_TYPE(DValuePost, "d_value")
+CRACKLE_POST_TYPE(FmdFigure, "fmd_figure")
+CRACKLE_POST_TYPE(DensityFigure, "density_figure")
+CRACKLE_POST_TYPE(FractureMapFigure, "fracture_map_figure")
+CRACKLE_POST_TYPE(CorrelationFigure, "correlation_figure")
+
+#undef CRACKLE_POST_TYPE
+
+// The result object of an earlier pipeline entry named by the parameter `key`.
+const nlohmann::json& earlierResult(const PostContext& ctx, const Params& p, const std::string& key);
+// Writes `data` as <out>/<stem>.json for a plotting script and returns the path.
+std::string writeFigureInput(const PostContext& ctx, const std::string& stem, const nlohmann::json& data);
+
+}  // namespace crackle::seismicity
