@@ -15,6 +15,7 @@ namespace crackle {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+constexpr double kMaxTriangles = 5e7;
 
 // A named part of a disc's rim: angles in radians, 0 <= from < 2 pi, from < to <= from + 2 pi.
 struct Arc {
@@ -153,12 +154,28 @@ Geometry readGeometry(const Params& g) {
       Polyline line{p.string("name"), p.realList("points"),
                     p.has("size") ? p.real("size") : geo.mesh.size};
       claimName(line.name, p.where());
-      if (line.points.size() < 4 || line.points.size() % 2 != 0)
+      const auto& pts = line.points;
+      if (pts.size() < 4 || pts.size() % 2 != 0)
         diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
                                            "' needs x, y pairs of two points or more");
+      for (std::size_t i = 2; i + 1 < pts.size(); i += 2)
+        if (std::hypot(pts[i] - pts[i - 2], pts[i + 1] - pts[i - 1]) <= 1e-12 * geo.domain.extent())
+          diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
+                                             "' repeats the point (" + std::to_string(pts[i]) + ", " +
+                                             std::to_string(pts[i + 1]) + ")");
       geo.polylines.push_back(std::move(line));
     }
   }
+  // Refuse what would exhaust memory rather than let Gmsh try (an equilateral triangle of
+  // side h has area 0.433 h^2).
+  const Domain& d = geo.domain;
+  const double area = d.disc ? 3.14159 * d.r * d.r : (d.x1 - d.x0) * (d.y1 - d.y0);
+  const double estimate = area / (0.433 * geo.mesh.size * geo.mesh.size);
+  if (estimate > kMaxTriangles)
+    diags.error(m.place("size"), "geometry.mesh.size: " + std::to_string(geo.mesh.size) +
+                                     " m would make about " + std::to_string(static_cast<long>(estimate)) +
+                                     " triangles (at most " + std::to_string(static_cast<long>(kMaxTriangles)) +
+                                     ")");
   diags.throwIfAny();
   return geo;
 }

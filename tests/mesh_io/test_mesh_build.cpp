@@ -278,4 +278,7 @@ TEST_CASE("geometry errors are InputErrors at the block's place") {
         " {center: [1.3, 0.5], radius: 0.2}]}", "overlaps");
   fails("{domain: {disc: {radius: 1}}, polylines: [{name: outer, points: [0, 0, 0.5, 0]}]}", "used twice");
   fails("{mesh: {size: 0.1}}", "domain");
+  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, polylines: [{name: a, points: [0, 0, 0, 0, 1, 1]}]}",
+        "repeats the point");
+  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, mesh: {size: 10 um}}", "would make about");
 }
