@@ -69,8 +69,25 @@ struct ResultsWriter::Impl {
   std::string xdmfGrid(std::size_t step, bool cracks) const;
 };
 
+// A text attribute, e.g. the names that the `region` and `material` indices refer to.
+void writeText(H5::Group& group, const std::string& name, const std::string& text) {
+  H5::StrType type(H5::PredType::C_S1, std::max<std::size_t>(text.size(), 1));
+  H5::Attribute attribute = group.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+  attribute.write(type, text.empty() ? std::string(" ") : text);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
 void ResultsWriter::Impl::writeMesh(const Model& model) {
   H5::Group mesh = file.createGroup("/mesh");
+  std::vector<std::string> materials;
+  for (const MaterialGroup& g : model.materials) materials.push_back(g.name);
+  writeText(mesh, "region_names", joined(model.region_names));
+  writeText(mesh, "material_names", joined(materials));
   std::vector<double> xyz(3 * n_nodes, 0.0);
   for (std::size_t i = 0; i < n_nodes; ++i) {
     xyz[3 * i] = model.nodes.X[i];

@@ -31,6 +31,10 @@ Model twoTriangles() {
   m.triangles.resize(2);
   m.triangles.nodes = {{0, 1, 2}, {4, 5, 3}};
   m.triangles.material = {0, 1};
+  m.region_names = {"rock", "steel"};
+  m.materials.resize(2);
+  m.materials[0].name = "granite";
+  m.materials[1].name = "steel";
   m.triangles.region = {0, 1};
   m.triangles.sxx = {-10e6, 2e6};
   m.triangles.syy = {-20e6, 2e6};
@@ -149,6 +153,13 @@ TEST_CASE("ResultsWriter: HDF5 values read back, XDMF references existing datase
     std::vector<std::int32_t> c(2);
     cracks.read(c.data(), H5::PredType::NATIVE_INT32);
     CHECK(c == std::vector<std::int32_t>{0, 2});
+    std::string names;
+    H5::Attribute regions = f.openGroup("/mesh").openAttribute("region_names");
+    regions.read(regions.getStrType(), names);
+    CHECK(names == "rock,steel");
+    H5::Attribute materials = f.openGroup("/mesh").openAttribute("material_names");
+    materials.read(materials.getStrType(), names);
+    CHECK(names == "granite,steel");
     double time = 0;
     f.openGroup("/steps/1").openAttribute("time").read(H5::PredType::NATIVE_DOUBLE, &time);
     CHECK(time == 2e-4);
