@@ -98,6 +98,17 @@ TEST_CASE("a rectangle with a hole: area, boundary groups, orientation and sizes
   const double near = meanEdgeLength(m, [](double x, double y) { return std::hypot(x - 0.1, y) < 0.115; });
   CHECK(near == doctest::Approx(0.01).epsilon(0.5));
   CHECK(far / near > 3.0);
+  // Frontal-Delaunay gives well-shaped triangles: the explicit step scales with the smallest
+  // altitude, so a sliver would cost the whole run.
+  double min_angle = kPi;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Index a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      const double ux = m.x[b] - m.x[a], uy = m.y[b] - m.y[a], vx = m.x[c] - m.x[a], vy = m.y[c] - m.y[a];
+      min_angle = std::min(min_angle, std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+    }
+  MESSAGE("smallest angle ", min_angle * 180 / kPi, " deg");
+  CHECK(min_angle > 25 * kPi / 180);
 
   SUBCASE("the same scene gives the same mesh") {
     const MeshData again = buildMesh(geometryParams(kPlateWithHole), "");
