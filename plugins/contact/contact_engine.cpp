@@ -61,13 +61,24 @@ void Engine::forEachPotentialFace(const Model& m, Visit&& visit) const {
     visit(n[0], n[1], m.cracks.tri_a[c]);
     visit(n[2], n[3], m.cracks.tri_b[c]);
   }
-  for (Index e = 0; e < m.boundary.size(); ++e)
-    if (std::find(groups_.begin(), groups_.end(), m.boundary.group[e]) != groups_.end())
-      visit(m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
+  for (Index e : surface_edges_) visit(m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
 }
 
 void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
-  groups_ = surface_groups;
+  // Boundary edges of the listed groups, each once: an edge may sit in several groups
+  // ("outer", "left", "boundary"), and a second copy would double its contact force.
+  std::vector<std::array<Index, 3>> edges;  // lower node, higher node, edge
+  for (Index e = 0; e < m.boundary.size(); ++e)
+    if (std::find(surface_groups.begin(), surface_groups.end(), m.boundary.group[e]) != surface_groups.end()) {
+      const auto& n = m.boundary.nodes[e];
+      edges.push_back({std::min(n[0], n[1]), std::max(n[0], n[1]), e});
+    }
+  std::sort(edges.begin(), edges.end());
+  surface_edges_.clear();
+  for (std::size_t k = 0; k < edges.size(); ++k)
+    if (k == 0 || edges[k][0] != edges[k - 1][0] || edges[k][1] != edges[k - 1][1]) surface_edges_.push_back(edges[k][2]);
+  std::sort(surface_edges_.begin(), surface_edges_.end());
+
   Index potential = 0;
   double total_length = 0.0;
   forEachPotentialFace(m, [&](Index p, Index q, Index) {
@@ -81,9 +92,7 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   for (Index c = 0; c < m.cracks.size(); ++c)
     if (m.cracks.interface[c] == Interface::PreExisting || m.cracks.broken[c])
       surface_.addCrackFaces(m, c);
-  for (Index e = 0; e < m.boundary.size(); ++e)
-    if (std::find(groups_.begin(), groups_.end(), m.boundary.group[e]) != groups_.end())
-      surface_.addFace(m, m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
+  for (Index e : surface_edges_) surface_.addFace(m, m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
 
   const std::size_t guess = 8 * static_cast<std::size_t>(surface_.slaves().count()) + 64;
   pairs_.clear();

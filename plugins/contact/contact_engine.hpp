@@ -71,7 +71,7 @@ class Engine {
   double power(const Model& m) const;  // sum of the pair forces times relative velocities
 
   Settings s_;
-  std::vector<Index> groups_;
+  std::vector<Index> surface_edges_;  // boundary edges that take part, each once
   Surface surface_;
   FaceGrid grid_;
   Pairs pairs_, next_;

@@ -186,4 +186,10 @@ TEST_CASE("a scene with no crack elements and no contact surfaces cannot touch")
   outer.setup(m, {0});
   CHECK(outer.canTouch(m));
   CHECK(outer.surface().faces().size() == 8);
+  // The kernel lists an edge once per group it is in: listed twice, it is still one face.
+  const Index all = boundaryGroup(m, "boundary");
+  for (Index e = 0; e < 8; ++e) addBoundaryEdge(m, m.boundary.nodes[e][1], m.boundary.nodes[e][0], m.boundary.tri[e], all);
+  Engine both(penalties());
+  both.setup(m, {0, all});
+  CHECK(both.surface().faces().size() == 8);
 }
