@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crackle/post_processor.hpp"
+#include "plugin_fixture.hpp"
 
 using namespace crackle;
 
@@ -74,12 +75,6 @@ std::string freshDir(const std::string& name) {
   return dir.string();
 }
 
-void loadPlugin() {
-  static bool loaded = false;
-  if (loaded) return;
-  PluginLoader(Registry::instance()).loadLibrary(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle/libcrackle_seismicity.so");
-  loaded = true;
-}
 }  // namespace
 
 TEST_CASE("three bursts on one fracture give three equivalent events") {
@@ -124,7 +119,7 @@ TEST_CASE("three-burst clusters do not change with the unit of time") {
 }
 
 TEST_CASE("the pipeline clusters a run folder's events.csv and filters populations") {
-  loadPlugin();
+  test::loadSeismicityPlugin();
   const std::string run = freshDir("run_three_bursts");
   writeEventsCsv(run + "/events.csv", threeBursts());
   const YAML::Node pipeline = YAML::Load(
@@ -148,7 +143,7 @@ TEST_CASE("the pipeline clusters a run folder's events.csv and filters populatio
 }
 
 TEST_CASE("the pipeline refuses unknown keys and types with did-you-mean, all at once") {
-  loadPlugin();
+  test::loadSeismicityPlugin();
   const std::string run = freshDir("run_bad_pipeline");
   writeEventsCsv(run + "/events.csv", threeBursts());
   const YAML::Node pipeline = YAML::Load(
@@ -169,7 +164,7 @@ TEST_CASE("the pipeline refuses unknown keys and types with did-you-mean, all at
 }
 
 TEST_CASE("the FMD figure is a PNG") {
-  loadPlugin();
+  test::loadSeismicityPlugin();
   const std::string run = freshDir("run_fmd");
   writeEventsCsv(run + "/events.csv", threeBursts());
   const YAML::Node pipeline = YAML::Load("- {name: b, type: b_value, min_events: 2}\n- {name: fmd, type: fmd_figure, b_value: b}\n");
