@@ -1,0 +1,89 @@
+// The Brazilian disc scene (configs/brazilian_disc.yaml) through the kernel: the tensile stress
+// at the centre at peak load, 2P/(pi D t), is within 15 % of the tensile strength, and the disc
+// splits along the loaded (vertical) diameter, which the mesh embeds (see brazilian_disc.geo).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "crackle/scene.hpp"
+
+namespace {
+
+std::vector<crackle::Index> groupNodes(const crackle::Model& m, const std::string& name) {
+  const crackle::Index g = m.boundaryGroup(name);
+  REQUIRE(g != crackle::kNone);
+  std::vector<crackle::Index> nodes;
+  for (crackle::Index e = 0; e < m.boundary.size(); ++e)
+    if (m.boundary.group[e] == g)
+      for (crackle::Index n : m.boundary.nodes[e]) nodes.push_back(n);
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+}  // namespace
+
+TEST_CASE("Brazilian disc: peak load gives 2P/(pi D t) = f_t within 15 %, split along the loaded diameter") {
+  const double radius = 0.025, f_t = 5e6;
+  crackle::PluginLoader loader;
+  loader.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
+  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "out_brazilian_disc";
+  std::filesystem::create_directories(out);
+  auto scene = crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/configs/brazilian_disc.yaml",
+                                  {"output.enabled=false"}, out.string(), loader);
+  crackle::Simulation& sim = *scene->sim;
+  const crackle::Model& m = sim.model();
+  const auto top = groupNodes(m, "top"), bottom = groupNodes(m, "bottom");
+
+  // Load P per metre: the mean of the two platens' reactions (the internal force on their nodes).
+  double peak = 0.0;
+  long peak_step = 0;
+  for (long k = 0; k < scene->max_steps; ++k) {
+    sim.step(scene->ctx);
+    double on_top = 0.0, on_bottom = 0.0;
+    for (auto n : top) on_top += m.nodes.fy[n];
+    for (auto n : bottom) on_bottom -= m.nodes.fy[n];
+    const double P = 0.5 * (on_top + on_bottom);
+    if (P > peak) {
+      peak = P;
+      peak_step = k;
+    }
+    if (P < 0.2 * peak) break;  // past the peak: split through
+  }
+  const double sigma_centre = 2.0 * peak / (std::numbers::pi * 2.0 * radius * m.thickness);
+  MESSAGE("peak load " << peak << " N/m at t = " << (static_cast<double>(peak_step) + 1) * m.dt
+                       << " s; 2P/(pi D t) = " << sigma_centre / 1e6 << " MPa; broken " << sim.brokenCount());
+  CHECK(sigma_centre == doctest::Approx(f_t).epsilon(0.15));
+
+  // The split: it starts at the centre in Mode I, runs along x = 0 from y = -0.8 R to 0.8 R, and
+  // nothing else breaks within 0.2 R of the centre line y = 0 (wedges from the arcs may form).
+  const crackle::CrackElements& ce = m.cracks;
+  auto centre = [&](crackle::Index e) {
+    const auto& c = ce.nodes[e];
+    return std::array<double, 2>{0.5 * (m.nodes.X[c[0]] + m.nodes.X[c[1]]) / radius,
+                                 0.5 * (m.nodes.Y[c[0]] + m.nodes.Y[c[1]]) / radius};
+  };
+  crackle::Index first = crackle::kNone;
+  std::vector<char> band_hit(16, 0);
+  long off_axis_in_middle = 0;
+  for (crackle::Index e = 0; e < ce.size(); ++e) {
+    if (!ce.broken[e]) continue;
+    if (first == crackle::kNone || ce.t_break[e] < ce.t_break[first]) first = e;
+    const auto [x, y] = centre(e);
+    if (std::abs(x) < 0.05) {
+      const int band = static_cast<int>(std::floor((y + 0.8) / 0.1));
+      if (band >= 0 && band < 16) band_hit[band] = 1;
+    } else if (std::abs(y) < 0.2) {
+      ++off_axis_in_middle;
+    }
+  }
+  REQUIRE(first != crackle::kNone);
+  CHECK(std::hypot(centre(first)[0], centre(first)[1]) < 0.1);
+  CHECK(std::string(crackle::toString(ce.mode[first])) == crackle::toString(crackle::FailureMode::ModeI));
+  CHECK(std::count(band_hit.begin(), band_hit.end(), 1) == 16);
+  CHECK(off_axis_in_middle == 0);
+}
