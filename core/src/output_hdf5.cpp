@@ -32,13 +32,22 @@ std::size_t entityCount(const Model& model, FieldSource::On on) {
 // Components as stored: 2-D vectors get z = 0 so that ParaView sees 3-vectors.
 int storedComponents(int components) { return components == 2 ? 3 : components; }
 
+// Creates the dataset, or overwrites it when `replace` (same name, same shape).
 template <class T>
 void writeDataset(H5::Group& group, const std::string& name, const H5::PredType& type,
-                  const T* data, hsize_t rows, hsize_t cols) {
+                  const T* data, hsize_t rows, hsize_t cols, bool replace = false) {
   const hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
-  H5::DataSet set = group.createDataSet(name, type, space);
+  H5::DataSet set = replace ? group.openDataSet(name) : group.createDataSet(name, type, space);
   set.write(data, type);
+}
+
+template <class T>
+void writeScalarAttribute(H5::Group& group, const std::string& name, const H5::PredType& type,
+                          const T& value, bool replace) {
+  H5::Attribute a = replace ? group.openAttribute(name)
+                            : group.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+  a.write(type, &value);
 }
 
 // Shortest text that reads back as the same double.
@@ -208,15 +217,15 @@ int ResultsWriter::outputs() const { return static_cast<int>(impl_->times.size()
 
 void ResultsWriter::write(const Model& model) {
   Impl& w = *impl_;
-  const std::size_t step = w.times.size();
+  // A second output at the time of the last one replaces it: a temporal collection with two
+  // grids at one time shows ParaView an empty data set.
+  const bool replace = !w.times.empty() && model.time == w.times.back();
+  const std::size_t step = replace ? w.times.size() - 1 : w.times.size();
   try {
-    H5::Group group = w.file.createGroup("/steps/" + std::to_string(step));
-    const double time = model.time;
-    H5::Attribute at = group.createAttribute("time", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
-    at.write(H5::PredType::NATIVE_DOUBLE, &time);
-    const long step_number = model.step;
-    H5::Attribute as = group.createAttribute("step", H5::PredType::NATIVE_LONG, H5::DataSpace(H5S_SCALAR));
-    as.write(H5::PredType::NATIVE_LONG, &step_number);
+    const std::string path = "/steps/" + std::to_string(step);
+    H5::Group group = replace ? w.file.openGroup(path) : w.file.createGroup(path);
+    writeScalarAttribute(group, "time", H5::PredType::NATIVE_DOUBLE, model.time, replace);
+    writeScalarAttribute(group, "step", H5::PredType::NATIVE_LONG, model.step, replace);
     for (const FieldOut& f : w.fields) {
       const int comps = f.source->components;
       w.buffer.assign(f.count * static_cast<std::size_t>(comps), 0.0);
@@ -231,13 +240,13 @@ void ResultsWriter::write(const Model& model) {
         data = w.stored.data();
       }
       writeDataset(group, f.source->name, H5::PredType::NATIVE_DOUBLE, data, f.count,
-                   static_cast<hsize_t>(storedComponents(comps)));
+                   static_cast<hsize_t>(storedComponents(comps)), replace);
     }
     w.file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
     throw std::runtime_error((w.dir / kH5Name).string() + ": " + e.getDetailMsg());
   }
-  w.times.push_back(model.time);
+  if (!replace) w.times.push_back(model.time);
   w.writeXdmf();
 }
 

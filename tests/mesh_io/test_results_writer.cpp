@@ -122,6 +122,10 @@ TEST_CASE("ResultsWriter: HDF5 values read back, XDMF references existing datase
     m.cracks.damage[0] = 0.75;
     writer.write(m);
     CHECK(writer.outputs() == 2);
+    m.cracks.damage[0] = 0.875;  // again at 2e-4: replaces the second output
+    m.step = 21;
+    writer.write(m);
+    CHECK(writer.outputs() == 2);
 
     // Readable while the writer is alive (a run stopped at this point opens).
     H5::H5File f((dir / "results.h5").string(), H5F_ACC_RDONLY);
@@ -142,7 +146,11 @@ TEST_CASE("ResultsWriter: HDF5 values read back, XDMF references existing datase
     CHECK(dims == std::vector<hsize_t>{2, 4});
     CHECK(stress == std::vector<double>{-10e6, -20e6, 5e6, -7e6, 2e6, 2e6, 0, 1e6});
     CHECK(readDoubles(f, "/steps/0/damage", dims) == std::vector<double>{0.25});
-    CHECK(readDoubles(f, "/steps/1/damage", dims) == std::vector<double>{0.75});
+    CHECK(readDoubles(f, "/steps/1/damage", dims) == std::vector<double>{0.875});
+    CHECK(!f.nameExists("/steps/2"));
+    long step = 0;
+    f.openGroup("/steps/1").openAttribute("step").read(H5::PredType::NATIVE_LONG, &step);
+    CHECK(step == 21);
     CHECK(readDoubles(f, "/steps/1/mode", dims) == std::vector<double>{3.0});
 
     H5::DataSet tris = f.openDataSet("/mesh/triangles");

@@ -15,7 +15,8 @@ class ResultsWriter {
   // crack elements as line cells when there are any).
   ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields);
   ~ResultsWriter();
-  void write(const Model& model);  // one output at model.time
+  // One output at model.time; one at the time of the previous output replaces that one.
+  void write(const Model& model);
   int outputs() const;
 
  private:
