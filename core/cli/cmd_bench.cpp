@@ -1,4 +1,7 @@
 // crackle bench: deterministic performance cases on structured plates (issue 5).
+#include <unistd.h>
+
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
@@ -9,6 +12,7 @@
 
 #include "commands.hpp"
 #include "crackle/discretise.hpp"
+#include "crackle/process.hpp"
 #include "crackle/runner.hpp"
 #include "crackle/simulation.hpp"
 #include "crackle/structured_mesh.hpp"
@@ -30,6 +34,7 @@ std::size_t residentBytes() {
 struct Case {
   std::string name;
   bool cracks;
+  bool fragmenting;  // weak rock pulled apart: breakage and contact active
 };
 
 template <class Base>
@@ -63,17 +68,27 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
   discretise(mesh, opt, m);
   mesh = MeshData{};
   sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
-  if (c.cracks)
+  if (c.cracks && !c.fragmenting)
     // Strong enough that nothing breaks: the intact FDEM cost.
     sim.setCrackLaws({make<CrackLaw>("mixed_mode",
                                      "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
                                      "G_II: 1e5 J/m^2, penalty_factor: 10}")});
+  if (c.fragmenting) {
+    // Weak rock, its left and right edges pulled apart fast: it breaks up, and the broken faces
+    // touch and slide through the contact stage.
+    sim.setCrackLaws({make<CrackLaw>("mixed_mode",
+                                     "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: 2 J/m^2, "
+                                     "G_II: 10 J/m^2, penalty_factor: 10}")});
+    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [left], vx: -2 m/s}"));
+    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [right], vx: 2 m/s}"));
+    sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
+  }
   RunContext ctx;
   sim.initialise(ctx);
   std::string who;
   sim.setTimeStep(0.5 * sim.stableTimeStep(who));
   // A smooth initial velocity field, so that every element deforms.
-  for (Index i = 0; i < m.nodes.size(); ++i) {
+  for (Index i = 0; i < m.nodes.size() && !c.fragmenting; ++i) {
     m.nodes.vx[i] = 0.01 * std::sin(3.1 * m.nodes.X[i] / size) * std::cos(2.3 * m.nodes.Y[i] / size);
     m.nodes.vy[i] = 0.01 * std::cos(1.7 * m.nodes.X[i] / size) * std::sin(2.9 * m.nodes.Y[i] / size);
   }
@@ -87,7 +102,10 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
   nlohmann::json stages;
   for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
     stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
+  long contact_active = 0;
+  for (const auto& p : sim.processes()) contact_active += p->stage() == Stage::Contact;
   return {{"name", c.name},
+          {"contact_stage", contact_active > 0},
           {"triangles", nt},
           {"crack_elements", m.cracks.size()},
           {"nodes", m.nodes.size()},
@@ -113,7 +131,7 @@ int cmdBench(int argc, char** argv) {
     opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
         "threads,t", po::value(&threads), "OpenMP threads (default 1)")(
         "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
-        "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem)");
+        "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem, fragmenting_contact)");
     po::variables_map vm;
     try {
       po::store(po::parse_command_line(argc, argv, opts), vm);
@@ -132,7 +150,8 @@ int cmdBench(int argc, char** argv) {
     PluginLoader loader;
     loader.loadDefault();
     threads = setThreads(threads);
-    const std::vector<Case> cases = {{"elastic", false}, {"intact_fdem", true}};
+    const std::vector<Case> cases = {{"elastic", false, false}, {"intact_fdem", true, false},
+                                     {"fragmenting_contact", true, true}};
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {
       if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;

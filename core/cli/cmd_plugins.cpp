@@ -76,7 +76,7 @@ int cmdPlugins(int argc, char** argv) {
       out["plugins"] = nlohmann::json::array();
       for (const auto* e : shown)
         out["plugins"].push_back(
-            {{"name", e->name}, {"kind", e->kind}, {"doc", e->doc}, {"library", e->library}, {"params", toJson(e->params)}});
+            {{"name", e->name}, {"kind", e->kind}, {"doc", e->doc}, {"library", e->library}, {"params", toJson(e->params)["params"]}});
       std::cout << out.dump(2) << "\n";
       return 0;
     }

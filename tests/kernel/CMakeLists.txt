@@ -21,11 +21,11 @@ function(crackle_cli_test name code regex)
 endfunction()
 crackle_cli_test(cli_misspelt_key 2 "bad_misspelt_key.yaml:[0-9]+:[0-9]+: error: .*did you mean 'density'"
   ${crackle_exe} check ${scenes}/bad_misspelt_key.yaml)
-crackle_cli_test(cli_wrong_dimension 2 "bad_unit_dimension.yaml:[0-9]+:[0-9]+: error: .*'E'"
+crackle_cli_test(cli_wrong_dimension 2 "bad_unit_dimension.yaml:[0-9]+:[0-9]+: error: 'materials.rock.E' expects a pressure"
   ${crackle_exe} check ${scenes}/bad_unit_dimension.yaml)
-crackle_cli_test(cli_negative_modulus 2 "bad_negative_modulus.yaml:[0-9]+:[0-9]+: error: .*'E'"
+crackle_cli_test(cli_negative_modulus 2 "bad_negative_modulus.yaml:[0-9]+:[0-9]+: error: 'materials.rock.E' = -30 GPa .*out of range"
   ${crackle_exe} check ${scenes}/bad_negative_modulus.yaml)
-crackle_cli_test(cli_poisson_half 2 "bad_poisson.yaml:[0-9]+:[0-9]+: error: .*'nu'"
+crackle_cli_test(cli_poisson_half 2 "bad_poisson.yaml:[0-9]+:[0-9]+: error: .*'materials.rock.nu' = 0.5 is out of range"
   ${crackle_exe} check ${scenes}/bad_poisson.yaml)
 crackle_cli_test(cli_unknown_type 2 "bad_unknown_type.yaml:[0-9]+:[0-9]+: error: unknown bulk_law type 'neo_hooken' \\(did you mean 'neo_hookean'\\?\\)"
   ${crackle_exe} check ${scenes}/bad_unknown_type.yaml)
