@@ -117,7 +117,7 @@ KdeResult diffusionKde(std::span<const double> data, int grid_power, double min_
   for (double& p : prop) p /= static_cast<double>(data.size());
 
   const int ni = static_cast<int>(n);
-  fftw_plan fwd = fftw_plan_r2r_1d(ni, prop.data(), a.data(), FFTW_REDFT10, FFTW_ESTIMATE);
+  fftw_plan fwd = fftw_plan_r2r_1d(ni, prop.data(), a.data(), FFTW_REDFT10, FFTW_ESTIMATE | FFTW_PRESERVE_INPUT);
   fftw_execute(fwd);
   fftw_destroy_plan(fwd);
   // REDFT10 is 2 sum x cos(...): Botev's a_k for k >= 1, and 2 a_0.
@@ -182,6 +182,19 @@ KdeResult diffusionKde(std::span<const double> data, int grid_power, double min_
       left_start = j;
     }
   }
+  // Keep the minima that divide data: the lowest one between each pair of occupied bins.
+  std::vector<std::size_t> occupied;
+  for (std::size_t j = 0; j < n; ++j)
+    if (prop[j] > 0.0) occupied.push_back(j);
+  std::vector<std::size_t> dividing;
+  std::size_t next = 0;
+  for (std::size_t b = 0; b + 1 < occupied.size(); ++b) {
+    std::size_t best = n;
+    for (; next < out.minima.size() && out.minima[next] < occupied[b + 1]; ++next)
+      if (out.minima[next] > occupied[b] && (best == n || d[out.minima[next]] < d[best])) best = out.minima[next];
+    if (best != n) dividing.push_back(best);
+  }
+  out.minima = std::move(dividing);
   return out;
 }
 

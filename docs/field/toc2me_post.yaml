@@ -1,5 +1,5 @@
 # crackle post --catalog ../shared/data/field/ToC2ME_Eaton2018_SRL.csv \
-#   --pipeline docs/field/toc2me_post.yaml --out docs/field/out
+#   --pipeline docs/field/toc2me_post.yaml --out docs/figures/toc2me
 # The ToC2ME catalogue (Eaton et al. 2018) as a user's field data: see docs/field-data.md.
 catalog:
   datetime: [Year, Month, Day, Hour, minute, second]

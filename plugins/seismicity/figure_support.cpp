@@ -17,7 +17,7 @@ const nlohmann::json& earlierResult(const PostContext& ctx, const Params& p, con
 }
 
 std::string writeFigureInput(const PostContext& ctx, const std::string& stem, const nlohmann::json& data) {
-  const std::string path = ctx.outPath(stem + ".json");
+  const std::string path = ctx.outPath(stem + ".plot.json");
   std::ofstream out(path);
   out << data.dump();
   if (!out) throw std::runtime_error(path + ": cannot write");

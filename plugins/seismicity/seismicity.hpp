@@ -60,7 +60,7 @@ CRACKLE_POST_TYPE(CorrelationFigure, "correlation_figure")
 
 // The result object of an earlier pipeline entry named by the parameter `key`.
 const nlohmann::json& earlierResult(const PostContext& ctx, const Params& p, const std::string& key);
-// Writes `data` as <out>/<stem>.json for a plotting script and returns the path.
+// Writes `data` as <out>/<stem>.plot.json for a plotting script and returns the path.
 std::string writeFigureInput(const PostContext& ctx, const std::string& stem, const nlohmann::json& data);
 
 }  // namespace crackle::seismicity

@@ -17,6 +17,7 @@ ax.semilogy(m[fit], 10 ** (b["a"] - b["b"] * m[fit]), "-", color="tab:red",
 mc_count = cumulative[np.argmin(np.abs(m - b["mc"]))]
 ax.semilogy([b["mc"]], [mc_count], "s", ms=10, color="tab:green",
             label="Mc = %.2f (%s)" % (b["mc"], b["mc_method"]))
+ax.set_ylim(bottom=0.5)
 ax.set_xlabel("magnitude (bin %.2g)" % b["bin"])
 ax.set_ylabel("number of events")
 ax.set_title(data.get("title") or "Frequency-magnitude distribution, n = %d above Mc" % b["n"])
