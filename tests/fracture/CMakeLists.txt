@@ -2,7 +2,7 @@
 # The laws are compiled in (a MODULE cannot be linked); the plugin library is loaded as well.
 set(fracture_dir ${PROJECT_SOURCE_DIR}/plugins/fracture)
 crackle_add_test(test_fracture
-  test_curves.cpp test_energy.cpp test_damage.cpp test_time_step.cpp test_plugin.cpp test_brazilian.cpp
+  test_curves.cpp test_energy.cpp test_damage.cpp test_time_step.cpp test_plugin.cpp test_brazilian.cpp test_scenes.cpp
   ${fracture_dir}/cohesive_law.cpp ${fracture_dir}/mode_I_cohesive.cpp
   ${fracture_dir}/mode_II_slip_weakening.cpp ${fracture_dir}/mixed_mode.cpp)
 target_include_directories(test_fracture PRIVATE ${fracture_dir} ${CMAKE_CURRENT_SOURCE_DIR})

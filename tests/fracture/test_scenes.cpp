@@ -1,0 +1,58 @@
+// Verification scenes of configs/verification/fracture_* through the kernel.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "crackle/scene.hpp"
+
+TEST_CASE("bedding tension: the bar breaks on the bedding plane only, in Mode I, at P/H = f_t") {
+  const double height = 0.01, f_t = 3e6, x_bedding = 0.02;
+  crackle::PluginLoader loader;
+  loader.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
+  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "out_fracture_bedding_tension";
+  std::filesystem::create_directories(out);
+  auto scene = crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/configs/verification/fracture_bedding_tension.yaml",
+                                  {"output.enabled=false"}, out.string(), loader);
+  crackle::Simulation& sim = *scene->sim;
+  const crackle::Model& m = sim.model();
+  const crackle::Index right = m.boundaryGroup("right");
+  REQUIRE(right != crackle::kNone);
+  std::vector<crackle::Index> pulled;
+  for (crackle::Index e = 0; e < m.boundary.size(); ++e)
+    if (m.boundary.group[e] == right)
+      for (crackle::Index n : m.boundary.nodes[e]) pulled.push_back(n);
+  std::sort(pulled.begin(), pulled.end());
+  pulled.erase(std::unique(pulled.begin(), pulled.end()), pulled.end());
+
+  // The bar's pull P per metre: minus the internal force on the driven nodes.
+  double peak = 0.0;
+  for (long k = 0; k < scene->max_steps; ++k) {
+    sim.step(scene->ctx);
+    double P = 0.0;
+    for (auto n : pulled) P -= m.nodes.fx[n];
+    peak = std::max(peak, P);
+    if (P < 0.05 * peak) break;  // separated
+  }
+  MESSAGE("peak mean stress " << peak / height / 1e6 << " MPa, broken " << sim.brokenCount());
+  CHECK(peak / height == doctest::Approx(f_t).epsilon(0.05));
+
+  const crackle::CrackElements& ce = m.cracks;
+  long broken = 0, on_bedding = 0;
+  double broken_length = 0.0;
+  for (crackle::Index e = 0; e < ce.size(); ++e) {
+    if (!ce.broken[e]) continue;
+    ++broken;
+    const auto& c = ce.nodes[e];
+    const bool on_plane = std::abs(m.nodes.X[c[0]] - x_bedding) < 1e-9 && std::abs(m.nodes.X[c[1]] - x_bedding) < 1e-9;
+    if (on_plane && ce.interface[e] == crackle::Interface::Bedding &&
+        std::string(crackle::toString(ce.mode[e])) == crackle::toString(crackle::FailureMode::ModeI)) {
+      ++on_bedding;
+      broken_length += ce.length0[e];
+    }
+  }
+  CHECK(broken > 0);
+  CHECK(on_bedding == broken);
+  CHECK(broken_length == doctest::Approx(height).epsilon(1e-9));
+}
