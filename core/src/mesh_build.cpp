@@ -10,175 +10,11 @@
 #include <map>
 
 #include "gmsh_session.hpp"
+#include "mesh_geometry.hpp"
 
 namespace crackle {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
-constexpr double kMaxTriangles = 5e7;
-
-// A named part of a disc's rim: angles in radians, 0 <= from < 2 pi, from < to <= from + 2 pi.
-struct Arc {
-  std::string name;
-  double from = 0, to = 0;
-  bool holds(double angle) const {
-    return std::fmod(angle - from + 2 * kTwoPi, kTwoPi) < to - from;
-  }
-};
-
-struct Domain {
-  bool disc = false;
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // rectangle
-  double cx = 0, cy = 0, r = 0;           // disc
-  std::vector<Arc> arcs;                  // disc
-  double extent() const { return disc ? 2 * r : std::min(x1 - x0, y1 - y0); }
-  double scale() const { return disc ? std::hypot(cx, cy) + r : std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1)}); }
-  bool contains(double x, double y, double tol) const {
-    if (disc) return std::hypot(x - cx, y - cy) <= r + tol;
-    return x >= x0 - tol && x <= x1 + tol && y >= y0 - tol && y <= y1 + tol;
-  }
-};
-
-struct Hole {
-  std::string name;
-  double cx = 0, cy = 0;
-  std::vector<double> radii;            // hole, then the outer radius of each ring
-  std::vector<std::string> materials;   // one per ring
-  double size = 0;
-};
-
-struct Polyline {
-  std::string name;
-  std::vector<double> points;
-  double size = 0;
-};
-
-struct MeshOptions {
-  double size = 0, near_distance = 0;
-  int algorithm = 6;
-  int seed = 1;
-};
-
-struct Geometry {
-  Domain domain;
-  std::string region;
-  std::vector<Hole> holes;
-  std::vector<Polyline> polylines;
-  MeshOptions mesh;
-};
-
-Geometry readGeometry(const Params& g) {
-  Diagnostics diags;
-  Geometry geo;
-  const Params& dom = g.block("domain");
-  const bool rect = dom.has("rectangle"), disc = dom.has("disc");
-  if (rect == disc) {
-    throw InputError(dom.where(), "geometry.domain: give exactly one of `rectangle` or `disc`");
-  }
-  if (rect) {
-    const Params& r = dom.block("rectangle");
-    const auto &lo = r.realList("min"), &hi = r.realList("max");
-    geo.domain = Domain{false, lo[0], lo[1], hi[0], hi[1], 0, 0, 0, {}};
-    if (!(hi[0] > lo[0] && hi[1] > lo[1]))
-      diags.error(r.where(), "geometry.domain.rectangle: `max` must exceed `min` in x and y");
-  } else {
-    const Params& d = dom.block("disc");
-    const auto& c = d.realList("center");
-    geo.domain = Domain{true, 0, 0, 0, 0, c[0], c[1], d.real("radius"), {}};
-    if (d.has("arcs")) {
-      for (const Params& a : d.blocks("arcs")) {
-        const double from = std::fmod(std::fmod(a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
-        double span = std::fmod(std::fmod(a.real("to") - a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
-        if (span < 1e-9) span = kTwoPi;  // from == to: the whole rim
-        geo.domain.arcs.push_back({a.string("name"), from, from + span});
-      }
-    }
-  }
-  geo.region = g.string("region");
-
-  const Params& m = g.block("mesh");
-  geo.mesh.size = m.real("size") > 0 ? m.real("size") : geo.domain.extent() / 40.0;
-  geo.mesh.near_distance = m.real("near_distance");
-  const std::string& algorithm = m.string("algorithm");
-  geo.mesh.algorithm = algorithm == "meshadapt" ? 1 : algorithm == "delaunay" ? 5 : 6;
-  geo.mesh.seed = static_cast<int>(m.integer("seed"));
-
-  std::vector<std::string> names{"outer", "hole"};
-  if (rect) names.insert(names.end(), {"left", "right", "bottom", "top"});
-  auto claimName = [&](const std::string& name, const Place& place) {
-    if (std::find(names.begin(), names.end(), name) != names.end())
-      diags.error(place, "geometry: the edge group name '" + name + "' is used twice");
-    names.push_back(name);
-  };
-  if (disc)
-    for (std::size_t i = 0; i < geo.domain.arcs.size(); ++i)
-      claimName(geo.domain.arcs[i].name, dom.block("disc").blocks("arcs")[i].where());
-
-  if (g.has("holes")) {
-    const auto& holes = g.blocks("holes");
-    for (std::size_t i = 0; i < holes.size(); ++i) {
-      const Params& h = holes[i];
-      Hole hole;
-      hole.name = h.string("name").empty() ? "hole" + std::to_string(i + 1) : h.string("name");
-      hole.cx = h.realList("center")[0];
-      hole.cy = h.realList("center")[1];
-      hole.radii.push_back(h.real("radius"));
-      hole.size = h.has("size") ? h.real("size") : geo.mesh.size;
-      if (h.has("rings")) {
-        for (const Params& ring : h.blocks("rings")) {
-          hole.radii.push_back(hole.radii.back() + ring.real("thickness"));
-          hole.materials.push_back(ring.string("material"));
-        }
-      }
-      claimName(hole.name, h.where());
-      for (std::size_t k = 1; k < hole.radii.size(); ++k)
-        claimName(hole.name + "_ring" + std::to_string(k), h.where());
-      const double outer = hole.radii.back();
-      const Domain& d = geo.domain;
-      const bool inside = d.disc ? std::hypot(hole.cx - d.cx, hole.cy - d.cy) + outer < d.r
-                                 : hole.cx - outer > d.x0 && hole.cx + outer < d.x1 &&
-                                       hole.cy - outer > d.y0 && hole.cy + outer < d.y1;
-      if (!inside)
-        diags.error(h.where(), "geometry.holes: hole '" + hole.name +
-                                   "' (with its rings) must lie strictly inside the domain");
-      for (const Hole& other : geo.holes) {
-        if (std::hypot(hole.cx - other.cx, hole.cy - other.cy) <= outer + other.radii.back())
-          diags.error(h.where(), "geometry.holes: hole '" + hole.name + "' overlaps hole '" +
-                                     other.name + "'");
-      }
-      geo.holes.push_back(std::move(hole));
-    }
-  }
-  if (g.has("polylines")) {
-    for (const Params& p : g.blocks("polylines")) {
-      Polyline line{p.string("name"), p.realList("points"),
-                    p.has("size") ? p.real("size") : geo.mesh.size};
-      claimName(line.name, p.where());
-      const auto& pts = line.points;
-      if (pts.size() < 4 || pts.size() % 2 != 0)
-        diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
-                                           "' needs x, y pairs of two points or more");
-      for (std::size_t i = 2; i + 1 < pts.size(); i += 2)
-        if (std::hypot(pts[i] - pts[i - 2], pts[i + 1] - pts[i - 1]) <= 1e-12 * geo.domain.extent())
-          diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
-                                             "' repeats the point (" + std::to_string(pts[i]) + ", " +
-                                             std::to_string(pts[i + 1]) + ")");
-      geo.polylines.push_back(std::move(line));
-    }
-  }
-  // Refuse what would exhaust memory rather than let Gmsh try (an equilateral triangle of
-  // side h has area 0.433 h^2).
-  const Domain& d = geo.domain;
-  const double area = d.disc ? 3.14159 * d.r * d.r : (d.x1 - d.x0) * (d.y1 - d.y0);
-  const double estimate = area / (0.433 * geo.mesh.size * geo.mesh.size);
-  if (estimate > kMaxTriangles)
-    diags.error(m.place("size"), "geometry.mesh.size: " + std::to_string(geo.mesh.size) +
-                                     " m would make about " + std::to_string(static_cast<long>(estimate)) +
-                                     " triangles (at most " + std::to_string(static_cast<long>(kMaxTriangles)) +
-                                     ")");
-  diags.throwIfAny();
-  return geo;
-}
+using namespace mesh_detail;
 
 std::array<double, 3> midpoint(int curve) {
   std::vector<double> lo, hi, xyz;
@@ -262,129 +98,149 @@ int discWithArcs(const Domain& d) {
   return surface;
 }
 
-MeshData meshGeometry(const Geometry& geo, const std::string& source, const std::string& save_msh) {
-  gmsh_detail::Session session;
+// The Gmsh shapes after fragmenting: `pieces[0]` are the pieces of the domain, `pieces[1 + t]`
+// those of tool t (hole disks, then polyline segments).
+struct Shapes {
+  std::vector<std::vector<std::size_t>> hole_disks;  // per hole and radius: tool index
+  std::vector<std::vector<std::size_t>> line_tools;  // per polyline and segment: tool index
+  std::vector<gmsh::vectorpair> pieces;
+};
+
+Shapes addShapes(const Geometry& geo) {
   namespace occ = gmsh::model::occ;
-  gmsh::model::add("crackle");
   const Domain& d = geo.domain;
   const int domain = !d.disc ? occ::addRectangle(d.x0, d.y0, 0, d.x1 - d.x0, d.y1 - d.y0)
                    : d.arcs.empty() ? occ::addDisk(d.cx, d.cy, 0, d.r, d.r)
                                     : discWithArcs(d);
+  Shapes shapes;
   gmsh::vectorpair tools;
-  std::vector<std::vector<std::size_t>> hole_disks(geo.holes.size());  // index into tools
+  shapes.hole_disks.resize(geo.holes.size());
   for (std::size_t h = 0; h < geo.holes.size(); ++h) {
     for (double radius : geo.holes[h].radii) {
-      hole_disks[h].push_back(tools.size());
+      shapes.hole_disks[h].push_back(tools.size());
       tools.emplace_back(2, occ::addDisk(geo.holes[h].cx, geo.holes[h].cy, 0, radius, radius));
     }
   }
-  std::vector<std::vector<std::size_t>> line_tools(geo.polylines.size());
+  shapes.line_tools.resize(geo.polylines.size());
   for (std::size_t p = 0; p < geo.polylines.size(); ++p) {
     const auto& pts = geo.polylines[p].points;
     int previous = occ::addPoint(pts[0], pts[1], 0);
     for (std::size_t i = 2; i + 1 < pts.size(); i += 2) {
       const int next = occ::addPoint(pts[i], pts[i + 1], 0);
-      line_tools[p].push_back(tools.size());
+      shapes.line_tools[p].push_back(tools.size());
       tools.emplace_back(1, occ::addLine(previous, next));
       previous = next;
     }
   }
+  shapes.pieces = {{{2, domain}}};
   gmsh::vectorpair out;
-  std::vector<gmsh::vectorpair> pieces{{{2, domain}}};  // per input: domain, then tools
-  if (!tools.empty()) occ::fragment({{2, domain}}, tools, out, pieces);
+  if (!tools.empty()) occ::fragment({{2, domain}}, tools, out, shapes.pieces);
   occ::synchronize();
-  if (std::string errors = session.errors(); !errors.empty())
-    throw InputError(source + ": the geometry could not be built: " + errors);
+  return shapes;
+}
 
-  // Regions: a piece of the domain belongs to the innermost disk of a hole that holds it.
+// What each piece is: a region's surface, an edge group's curve, or to be removed.
+struct Classified {
+  std::vector<std::string> region_order;
   std::map<std::string, std::vector<int>> region_surfaces;
-  std::vector<std::string> region_order{geo.region};
-  gmsh::vectorpair discard;
+  CurveGroups groups;
+  std::vector<std::vector<int>> hole_curves, polyline_curves;
+  gmsh::vectorpair discard;  // hole interiors, polyline parts outside the solid
+};
+
+// A piece of the domain belongs to the innermost disk of a hole that holds it: the region
+// around the holes, a ring, or the empty hole.
+void classifySurfaces(const Geometry& geo, const Shapes& shapes, Classified& c) {
+  c.region_order = {geo.region};
   gmsh::vectorpair surfaces;
   gmsh::model::getEntities(surfaces, 2);
   for (const auto& [dim, tag] : surfaces) {
-    if (!contains(pieces[0], dim, tag)) {
-      discard.emplace_back(dim, tag);
-      continue;
-    }
+    bool empty = !contains(shapes.pieces[0], dim, tag);
     std::string region = geo.region;
-    bool empty = false;
-    for (std::size_t h = 0; h < geo.holes.size(); ++h) {
-      for (std::size_t k = 0; k < hole_disks[h].size(); ++k) {
-        if (!contains(pieces[1 + hole_disks[h][k]], dim, tag)) continue;
+    for (std::size_t h = 0; h < geo.holes.size() && !empty; ++h) {
+      for (std::size_t k = 0; k < shapes.hole_disks[h].size(); ++k) {
+        if (!contains(shapes.pieces[1 + shapes.hole_disks[h][k]], dim, tag)) continue;
         empty = k == 0;
         if (!empty) region = geo.holes[h].materials[k - 1];
         break;
       }
     }
     if (empty) {
-      discard.emplace_back(dim, tag);
+      c.discard.emplace_back(dim, tag);
       continue;
     }
-    if (std::find(region_order.begin(), region_order.end(), region) == region_order.end())
-      region_order.push_back(region);
-    region_surfaces[region].push_back(tag);
+    if (std::find(c.region_order.begin(), c.region_order.end(), region) == c.region_order.end())
+      c.region_order.push_back(region);
+    c.region_surfaces[region].push_back(tag);
   }
+}
 
-  // Edge groups: polyline pieces by origin, the rest by where their midpoint lies.
+// Edge group names in a fixed order: outline, holes and rings, polylines.
+std::vector<std::string> groupNames(const Geometry& geo) {
+  std::vector<std::string> names{"outer"};
+  if (geo.domain.disc)
+    for (const Arc& a : geo.domain.arcs) names.push_back(a.name);
+  else
+    names.insert(names.end(), {"left", "right", "bottom", "top"});
+  if (!geo.holes.empty()) names.push_back("hole");
+  for (const Hole& h : geo.holes) {
+    names.push_back(h.name);
+    for (std::size_t k = 1; k < h.radii.size(); ++k) names.push_back(h.name + "_ring" + std::to_string(k));
+  }
+  for (const Polyline& p : geo.polylines) names.push_back(p.name);
+  return names;
+}
+
+// Polyline pieces by origin (kept where they lie in the solid), every other curve by where
+// its midpoint lies: on the outline, on a hole or on a ring's outer circle.
+void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
+  const Domain& d = geo.domain;
   const double tol = 1e-9 * std::max(d.scale(), 1e-3);
   auto inHole = [&](const std::array<double, 3>& m) {
     for (const Hole& h : geo.holes)
       if (std::hypot(m[0] - h.cx, m[1] - h.cy) < h.radii[0] - tol) return true;
     return false;
   };
-  CurveGroups groups;
-  std::vector<std::vector<int>> polyline_curves(geo.polylines.size());
+  c.groups.names = groupNames(geo);
+  c.polyline_curves.resize(geo.polylines.size());
   std::vector<int> line_pieces;
   for (std::size_t p = 0; p < geo.polylines.size(); ++p) {
-    for (std::size_t t : line_tools[p]) {
-      for (const auto& [dim, tag] : pieces[1 + t]) {
+    for (std::size_t t : shapes.line_tools[p]) {
+      for (const auto& [dim, tag] : shapes.pieces[1 + t]) {
         if (dim != 1 || std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end())
           continue;
         line_pieces.push_back(tag);
         const auto m = midpoint(tag);
         if (!d.contains(m[0], m[1], tol) || inHole(m)) {
-          discard.emplace_back(1, tag);
+          c.discard.emplace_back(1, tag);
           continue;
         }
-        polyline_curves[p].push_back(tag);
+        c.polyline_curves[p].push_back(tag);
+        c.groups.add(geo.polylines[p].name, tag);
       }
     }
   }
-  std::vector<std::vector<int>> hole_curves(geo.holes.size());
+  c.hole_curves.resize(geo.holes.size());
   gmsh::vectorpair curves;
   gmsh::model::getEntities(curves, 1);
-  if (d.disc) {
-    groups.names = {"outer"};
-    for (const Arc& a : d.arcs) groups.names.push_back(a.name);
-  }
-  else groups.names = {"outer", "left", "right", "bottom", "top"};
-  for (const Hole& h : geo.holes) {
-    if (std::find(groups.names.begin(), groups.names.end(), "hole") == groups.names.end())
-      groups.names.push_back("hole");
-    groups.names.push_back(h.name);
-    for (std::size_t k = 1; k < h.radii.size(); ++k)
-      groups.names.push_back(h.name + "_ring" + std::to_string(k));
-  }
-  for (const Polyline& p : geo.polylines) groups.names.push_back(p.name);
   for (const auto& [dim, tag] : curves) {
     if (std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end()) continue;
     const auto m = midpoint(tag);
     if (d.disc) {
       if (std::abs(std::hypot(m[0] - d.cx, m[1] - d.cy) - d.r) < tol) {
-        groups.add("outer", tag);
+        c.groups.add("outer", tag);
         const double angle = std::atan2(m[1] - d.cy, m[0] - d.cx);
         for (const Arc& a : d.arcs)
-          if (a.holds(angle)) groups.add(a.name, tag);
+          if (a.holds(angle)) c.groups.add(a.name, tag);
       }
     } else {
       const bool left = std::abs(m[0] - d.x0) < tol, right = std::abs(m[0] - d.x1) < tol;
       const bool bottom = std::abs(m[1] - d.y0) < tol, top = std::abs(m[1] - d.y1) < tol;
-      if (left || right || bottom || top) groups.add("outer", tag);
-      if (left) groups.add("left", tag);
-      if (right) groups.add("right", tag);
-      if (bottom) groups.add("bottom", tag);
-      if (top) groups.add("top", tag);
+      if (left || right || bottom || top) c.groups.add("outer", tag);
+      if (left) c.groups.add("left", tag);
+      if (right) c.groups.add("right", tag);
+      if (bottom) c.groups.add("bottom", tag);
+      if (top) c.groups.add("top", tag);
     }
     for (std::size_t h = 0; h < geo.holes.size(); ++h) {
       const Hole& hole = geo.holes[h];
@@ -392,43 +248,42 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source, const std:
       for (std::size_t k = 0; k < hole.radii.size(); ++k) {
         if (std::abs(rho - hole.radii[k]) >= tol) continue;
         if (k == 0) {
-          groups.add("hole", tag);
-          groups.add(hole.name, tag);
-          hole_curves[h].push_back(tag);
+          c.groups.add("hole", tag);
+          c.groups.add(hole.name, tag);
+          c.hole_curves[h].push_back(tag);
         } else {
-          groups.add(hole.name + "_ring" + std::to_string(k), tag);
+          c.groups.add(hole.name + "_ring" + std::to_string(k), tag);
         }
       }
     }
   }
-  for (std::size_t p = 0; p < geo.polylines.size(); ++p)
-    for (int c : polyline_curves[p]) groups.add(geo.polylines[p].name, c);
+}
 
-  if (!discard.empty()) {
-    occ::remove(discard, false);
-    occ::synchronize();
-  }
-  for (const std::string& region : region_order) {
-    if (!region_surfaces.count(region)) continue;
-    const int tag = gmsh::model::addPhysicalGroup(2, region_surfaces[region]);
+void addPhysicalGroups(Classified& c) {
+  for (const std::string& region : c.region_order) {
+    if (!c.region_surfaces.count(region)) continue;
+    const int tag = gmsh::model::addPhysicalGroup(2, c.region_surfaces[region]);
     gmsh::model::setPhysicalName(2, tag, region);
   }
-  for (const std::string& name : groups.names) {
-    if (!groups.curves.count(name)) continue;
-    const int tag = gmsh::model::addPhysicalGroup(1, groups.curves[name]);
+  for (const std::string& name : c.groups.names) {
+    if (!c.groups.curves.count(name)) continue;
+    const int tag = gmsh::model::addPhysicalGroup(1, c.groups.curves[name]);
     gmsh::model::setPhysicalName(1, tag, name);
   }
+}
 
+// The background size: the smallest of the features' graded sizes, `mesh.size` elsewhere.
+void setSizes(const Geometry& geo, const Classified& c) {
   std::vector<double> thresholds;
   double smallest = geo.mesh.size;
   for (std::size_t h = 0; h < geo.holes.size(); ++h) {
     smallest = std::min(smallest, geo.holes[h].size);
-    if (int f = gradingField(hole_curves[h], geo.holes[h].size, geo.mesh); f > 0)
+    if (int f = gradingField(c.hole_curves[h], geo.holes[h].size, geo.mesh); f > 0)
       thresholds.push_back(f);
   }
   for (std::size_t p = 0; p < geo.polylines.size(); ++p) {
     smallest = std::min(smallest, geo.polylines[p].size);
-    if (int f = gradingField(polyline_curves[p], geo.polylines[p].size, geo.mesh); f > 0)
+    if (int f = gradingField(c.polyline_curves[p], geo.polylines[p].size, geo.mesh); f > 0)
       thresholds.push_back(f);
   }
   if (!thresholds.empty()) {
@@ -437,10 +292,27 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source, const std:
     gmsh::model::mesh::field::setAsBackgroundMesh(least);
   }
   gmsh::option::setNumber("Mesh.MeshSizeMax", geo.mesh.size);
-  gmsh::option::setNumber("Mesh.MeshSizeMin", std::min(smallest, geo.mesh.size));
+  gmsh::option::setNumber("Mesh.MeshSizeMin", smallest);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+}
+
+MeshData meshGeometry(const Geometry& geo, const std::string& source, const std::string& save_msh) {
+  gmsh_detail::Session session;
+  gmsh::model::add("crackle");
+  const Shapes shapes = addShapes(geo);
+  if (std::string errors = session.errors(); !errors.empty())
+    throw InputError(source + ": the geometry could not be built: " + errors);
+  Classified classified;
+  classifySurfaces(geo, shapes, classified);
+  classifyCurves(geo, shapes, classified);
+  if (!classified.discard.empty()) {
+    gmsh::model::occ::remove(classified.discard, false);
+    gmsh::model::occ::synchronize();
+  }
+  addPhysicalGroups(classified);
+  setSizes(geo, classified);
   gmsh::option::setNumber("Mesh.Algorithm", geo.mesh.algorithm);
   gmsh::option::setNumber("Mesh.RandomSeed", geo.mesh.seed);
   gmsh::option::setNumber("Mesh.ElementOrder", 1);
