@@ -79,8 +79,8 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
     sim.setCrackLaws({make<CrackLaw>("mixed_mode",
                                      "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: 2 J/m^2, "
                                      "G_II: 10 J/m^2, penalty_factor: 10}")});
-    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [left], vx: -2 m/s}"));
-    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [right], vx: 2 m/s}"));
+    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [left], vx: -0.5 m/s}"));
+    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [right], vx: 0.5 m/s}"));
     sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
   }
   RunContext ctx;

@@ -29,6 +29,7 @@ Load::~Load() = default;
 Contact::~Contact() = default;
 FluidDriver::~FluidDriver() = default;
 EventDetector::~EventDetector() = default;
+Monitor::~Monitor() = default;
 
 Registry& Registry::instance() {
   static Registry registry;

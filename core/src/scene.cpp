@@ -49,8 +49,8 @@ ParamSpec topSpec() {
   s.string("description", "", "free text");
   s.real("thickness", 1.0, "m", "out-of-plane thickness: energies in J are per metre times this").above(0);
   ParamSpec dyn("see the block's own reference");
-  for (const char* b : {"geometry", "materials", "cracks", "contact", "fluid", "loads", "events", "time", "output",
-                        "post", "plugins"})
+  for (const char* b : {"geometry", "materials", "cracks", "contact", "fluid", "loads", "events", "monitors", "time",
+                        "output", "post", "plugins"})
     s.block(b, dyn, "");
   return s;
 }
@@ -268,6 +268,17 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
       for (const auto& l : R["loads"]) {
         const std::string path = "loads[" + std::to_string(k++) + "]";
         processes.push_back(makePlugin<Load>(l, file, path, path, diags));
+      }
+    }
+  }
+  if (R["monitors"]) {
+    if (!R["monitors"].IsSequence()) {
+      diags.error(placeOf(R["monitors"], file), "'monitors' is a list of {type: ..., ...}");
+    } else {
+      size_t k = 0;
+      for (const auto& l : R["monitors"]) {
+        const std::string path = "monitors[" + std::to_string(k++) + "]";
+        processes.push_back(makePlugin<Monitor>(l, file, path, path, diags));
       }
     }
   }

@@ -72,4 +72,13 @@ class EventDetector : public Process {
   Stage stage() const override { return Stage::Events; }
 };
 
+// Observes the run and reports measurements (wave arrivals, openings against a closed form)
+// into summary.json in finish(); it changes nothing.
+class Monitor : public Process {
+ public:
+  static constexpr const char* kKind = "monitor";
+  ~Monitor() override;
+  Stage stage() const override { return Stage::Events; }
+};
+
 }  // namespace crackle
