@@ -345,7 +345,9 @@ MeshData buildMesh(const Params& geometry, const std::string& scene_dir, const s
     std::filesystem::path path(file);
     if (path.is_relative() && !scene_dir.empty()) path = std::filesystem::path(scene_dir) / path;
     MeshData mesh = readMsh(path.string());
-    if (!save_msh.empty()) std::filesystem::copy_file(path, save_msh, std::filesystem::copy_options::overwrite_existing);
+    std::error_code ec;
+    if (!save_msh.empty() && !std::filesystem::equivalent(path, save_msh, ec))
+      std::filesystem::copy_file(path, save_msh, std::filesystem::copy_options::overwrite_existing);
     return mesh;
   }
   if (!geometry.has("domain"))

@@ -88,6 +88,18 @@ TEST_CASE("a hand-written .msh: regions, groups, compact numbering, counter-cloc
   CHECK(m.edges == std::vector<std::array<Index, 2>>{{0, 1}});
 }
 
+TEST_CASE("unnamed physical groups are named by their tags") {
+  std::string text = kSquareMsh;
+  const auto from = text.find("$PhysicalNames"), to = text.find("$EndPhysicalNames\n");
+  text.erase(from, to + std::string("$EndPhysicalNames\n").size() - from);
+  const fs::path file = scratch("unnamed.msh");
+  writeText(file, text);
+  const MeshData m = readMsh(file.string());
+  CHECK(m.region_names == std::vector<std::string>{"region3"});
+  CHECK(m.edge_group_names == std::vector<std::string>{"curve7"});
+  CHECK(m.triangles.size() == 2);
+}
+
 TEST_CASE("a mesh written by Gmsh reads back the same") {
   const fs::path file = scratch("plate.msh");
   const Params g = geometryParams(R"({
