@@ -6,38 +6,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <numbers>
 
-#include "crackle/scene.hpp"
-
-namespace {
-
-std::vector<crackle::Index> groupNodes(const crackle::Model& m, const std::string& name) {
-  const crackle::Index g = m.boundaryGroup(name);
-  REQUIRE(g != crackle::kNone);
-  std::vector<crackle::Index> nodes;
-  for (crackle::Index e = 0; e < m.boundary.size(); ++e)
-    if (m.boundary.group[e] == g)
-      for (crackle::Index n : m.boundary.nodes[e]) nodes.push_back(n);
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  return nodes;
-}
-
-}  // namespace
+#include "scene_fixture.hpp"
 
 TEST_CASE("Brazilian disc: peak load gives 2P/(pi D t) = f_t within 15 %, split along the loaded diameter") {
   const double radius = 0.025, f_t = 5e6;
-  crackle::PluginLoader loader;
-  loader.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
-  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "out_brazilian_disc";
-  std::filesystem::create_directories(out);
-  auto scene = crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/configs/brazilian_disc.yaml",
-                                  {"output.enabled=false"}, out.string(), loader);
+  auto scene = scene_fixture::load("configs/brazilian_disc.yaml", "out_brazilian_disc");
   crackle::Simulation& sim = *scene->sim;
   const crackle::Model& m = sim.model();
-  const auto top = groupNodes(m, "top"), bottom = groupNodes(m, "bottom");
+  const auto top = scene_fixture::groupNodes(m, "top"), bottom = scene_fixture::groupNodes(m, "bottom");
 
   // Load P per metre: the mean of the two platens' reactions (the internal force on their nodes).
   double peak = 0.0;

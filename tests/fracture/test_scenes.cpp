@@ -3,28 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
-#include "crackle/scene.hpp"
+#include "scene_fixture.hpp"
 
 TEST_CASE("bedding tension: the bar breaks on the bedding plane only, in Mode I, at P/H = f_t") {
   const double height = 0.01, f_t = 3e6, x_bedding = 0.02;
-  crackle::PluginLoader loader;
-  loader.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
-  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "out_fracture_bedding_tension";
-  std::filesystem::create_directories(out);
-  auto scene = crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/configs/verification/fracture_bedding_tension.yaml",
-                                  {"output.enabled=false"}, out.string(), loader);
+  auto scene = scene_fixture::load("configs/verification/fracture_bedding_tension.yaml", "out_fracture_bedding_tension");
   crackle::Simulation& sim = *scene->sim;
   const crackle::Model& m = sim.model();
-  const crackle::Index right = m.boundaryGroup("right");
-  REQUIRE(right != crackle::kNone);
-  std::vector<crackle::Index> pulled;
-  for (crackle::Index e = 0; e < m.boundary.size(); ++e)
-    if (m.boundary.group[e] == right)
-      for (crackle::Index n : m.boundary.nodes[e]) pulled.push_back(n);
-  std::sort(pulled.begin(), pulled.end());
-  pulled.erase(std::unique(pulled.begin(), pulled.end()), pulled.end());
+  const auto pulled = scene_fixture::groupNodes(m, "right");
 
   // The bar's pull P per metre: minus the internal force on the driven nodes.
   double peak = 0.0;
