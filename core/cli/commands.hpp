@@ -7,4 +7,5 @@ int cmdCheck(int argc, char** argv);
 int cmdPlugins(int argc, char** argv);
 int cmdPost(int argc, char** argv);
 int cmdBench(int argc, char** argv);
+int cmdSweep(int argc, char** argv);
 }  // namespace crackle::cli

@@ -16,7 +16,8 @@ void usage(std::ostream& os) {
      << "  check SCENE.yaml    validate a scene and its pipeline without running it\n"
      << "  plugins [NAME]      list the plugin types found, with their parameters (--json)\n"
      << "  post RUN_DIR        post-process a finished run; or --catalog FILE.csv\n"
-     << "  bench               the performance benchmark (--json, --threads N, --size S)\n";
+     << "  bench               the performance benchmark (--json, --threads N, --size S)\n"
+     << "  sweep SWEEP.yaml    run a scene over parameter values: metrics in sweep.csv, sweep.png\n";
 }
 
 }  // namespace
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   if (cmd == "plugins") return crackle::cli::cmdPlugins(argc - 1, argv + 1);
   if (cmd == "post") return crackle::cli::cmdPost(argc - 1, argv + 1);
   if (cmd == "bench") return crackle::cli::cmdBench(argc - 1, argv + 1);
+  if (cmd == "sweep") return crackle::cli::cmdSweep(argc - 1, argv + 1);
   std::cerr << "crackle: error: unknown command '" << cmd << "'\n";
   usage(std::cerr);
   return 2;

@@ -1,0 +1,378 @@
+// crackle sweep: runs one scene for every combination of parameter values, each in its own
+// folder, and collects the metrics (error against the closed form, wall time, steps, element
+// counts) into one CSV and one figure.
+#include <sys/wait.h>
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+#include "commands.hpp"
+#include "crackle/post_processor.hpp"
+#include "crackle/runner.hpp"
+#include "errors.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace crackle::cli {
+namespace {
+
+struct SweepParameter {
+  std::string key;                  // dotted path into the scene
+  std::vector<std::string> values;  // YAML text of each value, as --set takes it
+  Place place;                      // of the key in the sweep file
+};
+
+struct SweepFile {
+  std::string file, scene;
+  bool zip = false;
+  std::vector<SweepParameter> parameters;
+};
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// "5 mm" -> 5 and "mm"; false when the text does not start with a number.
+bool splitQuantity(const std::string& text, double& value, std::string& unit) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  value = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(value)) return false;
+  unit = std::string(end);
+  unit.erase(0, unit.find_first_not_of(" \t"));
+  unit.erase(unit.find_last_not_of(" \t") + 1);
+  return true;
+}
+
+// {from, to, count, scale}: evenly spaced values, in linear or logarithmic steps.
+std::vector<std::string> rangeValues(const YAML::Node& node, const std::string& file, const std::string& key,
+                                     Diagnostics& diags) {
+  static const std::vector<std::string> keys = {"from", "to", "count", "scale"};
+  for (const auto& kv : node) {
+    const std::string k = kv.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      const std::string near = didYouMean(k, keys);
+      diags.error(placeOf(kv.first, file), "unknown key '" + k + "' in the range of '" + key + "'" +
+                                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                               "; a range is {from, to, count, scale: linear|log}");
+    }
+  }
+  for (const char* k : {"from", "to", "count"})
+    if (!node[k] || !node[k].IsScalar()) {
+      diags.error(placeOf(node, file), "the range of '" + key + "' needs '" + k + "'");
+      return {};
+    }
+  double from = 0, to = 0, count_value = 0;
+  std::string from_unit, to_unit, count_unit;
+  if (!splitQuantity(node["from"].Scalar(), from, from_unit)) {
+    diags.error(placeOf(node["from"], file), "'" + key + ".from' must be a number (with a unit or none)");
+    return {};
+  }
+  if (!splitQuantity(node["to"].Scalar(), to, to_unit)) {
+    diags.error(placeOf(node["to"], file), "'" + key + ".to' must be a number (with a unit or none)");
+    return {};
+  }
+  if (from_unit != to_unit) {
+    diags.error(placeOf(node["to"], file), "'" + key + "': 'from' and 'to' must be written in one unit ('" +
+                                               from_unit + "' and '" + to_unit + "')");
+    return {};
+  }
+  if (!splitQuantity(node["count"].Scalar(), count_value, count_unit) || !count_unit.empty() || count_value < 1 ||
+      count_value != std::floor(count_value)) {
+    diags.error(placeOf(node["count"], file), "'" + key + ".count' must be a whole number >= 1");
+    return {};
+  }
+  std::string scale = node["scale"] ? node["scale"].Scalar() : "linear";
+  if (scale != "linear" && scale != "log") {
+    diags.error(placeOf(node["scale"], file), "'" + key + ".scale' is 'linear' or 'log', not '" + scale + "'");
+    return {};
+  }
+  if (scale == "log" && !(from > 0 && to > 0)) {
+    diags.error(placeOf(node, file), "'" + key + "': a log range needs 'from' and 'to' above 0");
+    return {};
+  }
+  const auto count = static_cast<long>(count_value);
+  std::vector<std::string> values;
+  for (long k = 0; k < count; ++k) {
+    const double f = count == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);
+    const double v = scale == "log" ? from * std::pow(to / from, f) : from + f * (to - from);
+    values.push_back(formatNumber(v) + (from_unit.empty() ? "" : " " + from_unit));
+  }
+  return values;
+}
+
+SweepFile readSweep(const std::string& file) {
+  if (!fs::exists(file)) throw InputError(Place{file}, "no such sweep file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(Place{file, e.mark.line + 1, e.mark.column + 1}, "cannot read the sweep file: " + e.msg);
+  }
+  Diagnostics diags;
+  if (!root.IsMap()) throw InputError(placeOf(root, file), "a sweep file is a mapping {scene, parameters, mode}");
+  static const std::vector<std::string> top = {"scene", "parameters", "mode", "description"};
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (std::find(top.begin(), top.end(), k) == top.end()) {
+      const std::string near = didYouMean(k, top);
+      diags.error(placeOf(kv.first, file), "unknown key '" + k + "' in a sweep file" +
+                                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                               "; known: scene, parameters, mode, description");
+    }
+  }
+  SweepFile S;
+  S.file = file;
+  if (!root["scene"] || !root["scene"].IsScalar()) {
+    diags.error(placeOf(root, file), "a sweep file needs 'scene: PATH' (relative to the sweep file)");
+  } else {
+    S.scene = (fs::path(file).parent_path() / root["scene"].Scalar()).lexically_normal().string();
+    if (!fs::exists(S.scene)) diags.error(placeOf(root["scene"], file), "no such scene file '" + S.scene + "'");
+  }
+  if (root["mode"]) {
+    const std::string mode = root["mode"].IsScalar() ? root["mode"].Scalar() : "";
+    if (mode != "grid" && mode != "zip")
+      diags.error(placeOf(root["mode"], file), "'mode' is 'grid' (every combination) or 'zip' (the i-th values together)");
+    S.zip = mode == "zip";
+  }
+  const YAML::Node params = root["parameters"];
+  if (!params || !params.IsMap() || params.size() == 0) {
+    diags.error(placeOf(params ? params : root, file),
+                "'parameters' is a mapping {dotted.key: [values...]} or {dotted.key: {from, to, count, scale}}");
+  } else {
+    for (const auto& kv : params) {
+      SweepParameter p;
+      p.key = kv.first.as<std::string>();
+      p.place = placeOf(kv.first, file);
+      const YAML::Node& v = kv.second;
+      if (v.IsSequence()) {
+        for (const auto& item : v) {
+          if (item.IsScalar()) {
+            p.values.push_back(item.Scalar());
+          } else {
+            diags.error(placeOf(item, file), "values of '" + p.key + "' must be scalars (numbers with or without a unit)");
+          }
+        }
+      } else if (v.IsMap()) {
+        p.values = rangeValues(v, file, p.key, diags);
+      } else {
+        diags.error(placeOf(v, file), "'" + p.key + "' takes a list of values or a range {from, to, count, scale}");
+      }
+      if (v.IsSequence() && v.size() == 0) diags.error(placeOf(v, file), "'" + p.key + "' has no values");
+      S.parameters.push_back(std::move(p));
+    }
+  }
+  if (diags.empty() && S.zip)
+    for (const auto& p : S.parameters)
+      if (p.values.size() != S.parameters.front().values.size())
+        diags.error(p.place, "mode zip: '" + p.key + "' has " + std::to_string(p.values.size()) + " values, '" +
+                                 S.parameters.front().key + "' has " +
+                                 std::to_string(S.parameters.front().values.size()));
+  diags.throwIfAny();
+  return S;
+}
+
+// The values of each variant, one per parameter: the cartesian product (grid, the last
+// parameter varying fastest) or the i-th values together (zip).
+std::vector<std::vector<std::string>> variants(const SweepFile& S) {
+  std::vector<std::vector<std::string>> out;
+  if (S.zip) {
+    for (size_t i = 0; i < S.parameters.front().values.size(); ++i) {
+      out.emplace_back();
+      for (const auto& p : S.parameters) out.back().push_back(p.values[i]);
+    }
+    return out;
+  }
+  out.emplace_back();
+  for (const auto& p : S.parameters) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& partial : out)
+      for (const auto& v : p.values) {
+        next.push_back(partial);
+        next.back().push_back(v);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::string csvCell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string jsonCell(const nlohmann::json& j) {
+  if (j.is_null()) return "";
+  if (j.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", j.get<double>());
+    return buf;
+  }
+  if (j.is_string()) return csvCell(j.get<std::string>());
+  return csvCell(j.dump());
+}
+
+struct Row {
+  std::vector<std::string> values;
+  std::string status = "ok";
+  nlohmann::json summary;
+};
+
+// Written after each variant, so that a sweep stopped half way keeps what it ran.
+void writeCsv(const std::string& path, const SweepFile& S, const std::vector<Row>& rows) {
+  bool verified = false;
+  for (const auto& r : rows) verified |= r.summary.contains("verification");
+  std::ofstream os(path);
+  os << "variant";
+  for (const auto& p : S.parameters) os << "," << csvCell(p.key);
+  os << ",status,steps,dt_s,triangles,crack_elements,wall_time_s,simulated_time_s";
+  if (verified) os << ",quantity,measured,expected,error";
+  os << "\n";
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const nlohmann::json& s = r.summary;
+    auto field = [&](const nlohmann::json& obj, const char* key) { return obj.contains(key) ? jsonCell(obj[key]) : ""; };
+    const nlohmann::json counts = s.contains("counts") ? s["counts"] : nlohmann::json::object();
+    os << k;
+    for (const auto& v : r.values) os << "," << csvCell(v);
+    os << "," << csvCell(r.status) << "," << field(s, "steps") << "," << field(s, "dt_s") << ","
+       << field(counts, "triangles") << "," << field(counts, "crack_elements") << "," << field(s, "wall_time_s") << ","
+       << field(s, "simulated_time_s");
+    if (verified) {
+      const nlohmann::json v = s.contains("verification") ? s["verification"] : nlohmann::json::object();
+      os << "," << field(v, "quantity") << "," << field(v, "measured") << "," << field(v, "expected") << ","
+         << field(v, "error");
+    }
+    os << "\n";
+  }
+}
+
+// The figure is a convenience: a missing python or matplotlib is reported, not fatal.
+void plot(const std::string& csv, const std::string& png, bool quiet) {
+  const fs::path script = fs::path(shareDir()) / "plot_sweep.py";
+  const std::string python = "/usr/bin/python3";
+  if (!fs::exists(script) || !fs::exists(python)) {
+    std::cerr << "crackle sweep: warning: no figure (needs " << python << " and " << script.string() << ")\n";
+    return;
+  }
+  const std::string command = "'" + python + "' '" + script.string() + "' '" + csv + "' '" + png + "'";
+  const int status = std::system(command.c_str());
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    std::cerr << "crackle sweep: warning: plot_sweep.py failed; " << csv << " is complete\n";
+  else if (!quiet)
+    std::cout << "wrote " << png << "\n";
+}
+
+}  // namespace
+
+int cmdSweep(int argc, char** argv) {
+  return guarded([&] {
+    std::string sweep_file, out;
+    int threads = 0;
+    po::options_description opts("crackle sweep SWEEP.yaml [options]");
+    opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
+        "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
+        "quiet,q", "no progress output");
+    po::options_description hidden;
+    hidden.add_options()("sweep", po::value(&sweep_file));
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::positional_options_description pos;
+    pos.add("sweep", 1);
+    po::variables_map vm;
+    try {
+      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+      po::notify(vm);
+    } catch (const po::error& e) {
+      throw InputError(Place{"crackle sweep"}, e.what());
+    }
+    if (vm.count("help")) {
+      std::cout << opts << "\n"
+                << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
+                << "  parameters: {dotted.key: [v1, v2, ...] | {from, to, count, scale: linear|log}}}\n"
+                << "Writes OUT/variant_<k>/ (one run each), OUT/sweep.csv and OUT/sweep.png.\n";
+      return 0;
+    }
+    if (sweep_file.empty()) throw InputError(Place{"crackle sweep"}, "no sweep file given (crackle sweep SWEEP.yaml)");
+    const bool quiet = vm.count("quiet") > 0;
+    const SweepFile S = readSweep(sweep_file);
+    if (out.empty()) out = (fs::path("out") / fs::path(sweep_file).stem()).string();
+    fs::create_directories(out);
+    const auto all_values = variants(S);
+    const std::string csv = (fs::path(out) / "sweep.csv").string();
+
+    PluginLoader loader;
+    std::vector<Row> rows;
+    bool all_ok = true;
+    for (size_t k = 0; k < all_values.size(); ++k) {
+      Row row;
+      row.values = all_values[k];
+      std::vector<std::string> sets;
+      std::string label;
+      for (size_t i = 0; i < S.parameters.size(); ++i) {
+        sets.push_back(S.parameters[i].key + "=" + row.values[i]);
+        label += (label.empty() ? "" : ", ") + S.parameters[i].key + " = " + row.values[i];
+      }
+      const std::string dir = (fs::path(out) / ("variant_" + std::to_string(k))).string();
+      if (!quiet) std::cout << "variant " << k << "/" << all_values.size() << ": " << label << std::endl;
+      try {
+        auto scene = loadScene(S.scene, sets, dir, loader);
+        RunOptions ro;
+        ro.out_dir = dir;
+        ro.quiet = true;
+        ro.threads = threads;
+        row.summary = runScene(*scene, ro);
+      } catch (const InputError& e) {
+        // Bad values of the sweep: name the sweep file's place first, then the scene's messages.
+        std::vector<Diagnostic> diags{{S.parameters.front().place, "variant " + std::to_string(k) + " (" + label +
+                                                                       ") of the sweep is not a valid scene:"}};
+        std::string messages = e.what();
+        for (const auto& d : e.diagnostics()) {
+          diags.push_back(d);
+          messages += d.message;
+        }
+        for (auto it = S.parameters.rbegin(); it != S.parameters.rend(); ++it)
+          if (messages.find(it->key) != std::string::npos) diags.front().place = it->place;
+        if (e.diagnostics().empty()) diags.push_back({Place{S.scene}, e.what()});
+        throw InputError(std::move(diags));
+      } catch (const InstabilityError& e) {
+        row.status = std::string("unstable: ") + e.what();
+        all_ok = false;
+      } catch (const std::exception& e) {
+        row.status = std::string("failed: ") + e.what();
+        all_ok = false;
+      }
+      if (!quiet) {
+        if (row.status == "ok") {
+          std::cout << "  " << row.summary["steps"] << " steps, " << row.summary["counts"]["triangles"]
+                    << " triangles, " << row.summary["wall_time_s"].get<double>() << " s";
+          if (row.summary.contains("verification"))
+            std::cout << ", error " << 100 * row.summary["verification"]["error"].get<double>() << " %";
+          std::cout << std::endl;
+        } else {
+          std::cout << "  " << row.status << std::endl;
+        }
+      }
+      rows.push_back(std::move(row));
+      writeCsv(csv, S, rows);
+    }
+    if (!quiet) std::cout << "wrote " << csv << " (" << rows.size() << " variants)" << std::endl;
+    plot(csv, (fs::path(out) / "sweep.png").string(), quiet);
+    return all_ok ? 0 : 1;
+  });
+}
+
+}  // namespace crackle::cli

@@ -1,0 +1,6 @@
+#include "crackle/plugin_export.hpp"
+#include "wave_speed_probe.hpp"
+
+CRACKLE_PLUGIN("crackle_verification", "0.1.0")
+
+void crackle_register(crackle::Registry& r) { r.add<crackle::verification::WaveSpeedProbe>(); }
