@@ -22,6 +22,7 @@ namespace {
 struct PostFile {
   YAML::Node pipeline;  // null: the default pipeline
   YAML::Node catalog;   // null: the default columns
+  bool has_catalog = false;
 };
 
 // POST.yaml is either a list of entries, or {catalog: {...}, post: [...]}.
@@ -48,6 +49,7 @@ PostFile readPostFile(const std::string& file) {
       pf.pipeline = kv.second;
     } else if (key == "catalog") {
       pf.catalog = kv.second;
+      pf.has_catalog = true;
     } else {
       const std::string near = didYouMean(key, {"post", "catalog"});
       diags.error(placeOf(kv.first, file), "unknown key '" + key + "'" +
@@ -67,7 +69,7 @@ void writeSummary(const fs::path& out_dir, const nlohmann::json& summary) {
 
 int postCatalog(const std::string& csv, const std::string& pipeline_file, std::string out_dir) {
   const PostFile pf = readPostFile(pipeline_file);
-  const CatalogMapping mapping = pf.catalog ? readCatalogMapping(pf.catalog, pipeline_file) : CatalogMapping{};
+  const CatalogMapping mapping = pf.has_catalog ? readCatalogMapping(pf.catalog, pipeline_file) : CatalogMapping{};
   if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(csv).stem()).string();
   PostState st;
   CatalogReport report;
@@ -93,7 +95,7 @@ int postCatalog(const std::string& csv, const std::string& pipeline_file, std::s
 int postRun(const std::string& run_dir, const std::string& pipeline_file, std::string out_dir) {
   if (!fs::is_directory(run_dir)) throw InputError(Place{run_dir}, "not a run folder");
   const PostFile pf = readPostFile(pipeline_file);
-  if (pf.catalog) throw InputError(placeOf(pf.catalog, pipeline_file), "'catalog' applies to --catalog only");
+  if (pf.has_catalog) throw InputError(placeOf(pf.catalog, pipeline_file), "'catalog' applies to --catalog only");
   YAML::Node pipeline = pf.pipeline;
   std::string source = pipeline_file;
   const fs::path old_summary = fs::path(run_dir) / "summary.json";

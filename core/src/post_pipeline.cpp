@@ -157,6 +157,7 @@ nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std:
     PostContext ctx{st, population, rows, clustered, e.name, e.place};
     nlohmann::json result;
     try {
+      if (population.empty()) throw InputError("no events in this population");
       result = e.object->run(ctx);
     } catch (const InputError& err) {
       std::cerr << e.place.str() << ": warning: post." << e.name << " (" << e.type << "): " << err.what() << "\n";

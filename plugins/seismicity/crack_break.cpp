@@ -35,6 +35,7 @@ bool CrackBreak::setup(Model& model, RunContext& ctx) {
   if (!(thickness_ > 0.0)) thickness_ = model.thickness;
   buffer_.reserve(1 << 16);
   if (ctx.out_dir.empty()) return true;
+  std::filesystem::create_directories(ctx.out_dir);  // setup may run before the kernel's writer
   path_ = (std::filesystem::path(ctx.out_dir) / "events.csv").string();
   file_ = std::fopen(path_.c_str(), "w");
   if (!file_) throw std::runtime_error(path_ + ": cannot write");

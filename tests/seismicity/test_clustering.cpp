@@ -127,7 +127,8 @@ TEST_CASE("the pipeline clusters a run folder's events.csv and filters populatio
       "- {name: segments, type: kde_temporal_clustering}\n"
       "- {name: clusters, type: equivalent_events}\n"
       "- {name: b_dfn, type: b_value, events: raw, min_events: 2, filter: {interface: [pre_existing]}}\n"
-      "- {name: b_all, type: b_value, min_events: 2}\n");
+      "- {name: b_all, type: b_value, min_events: 2}\n"
+      "- {name: b_bedding, type: b_value, events: raw, filter: {interface: [bedding]}}\n");
   long clustered = -1;
   const nlohmann::json post = postProcessRun(run, pipeline, "test.yaml", run, clustered);
   CHECK(clustered == 4);
@@ -136,6 +137,8 @@ TEST_CASE("the pipeline clusters a run folder's events.csv and filters populatio
   CHECK(post["b_dfn"]["population"]["events"] == 4);
   CHECK(post["b_dfn"]["population"]["source"] == "raw");
   CHECK(post["b_all"]["population"]["source"] == "clustered");  // auto: after equivalent_events
+  CHECK(post["b_bedding"]["population"]["events"] == 0);           // recorded, not fatal
+  CHECK(post["b_bedding"]["error"] == "no events in this population");
   CatalogReport rep;
   const Catalog back = readCatalogCsv(run + "/clustered_events.csv", CatalogMapping{}, rep);
   REQUIRE(back.size() == 4);

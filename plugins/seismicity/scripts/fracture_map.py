@@ -21,6 +21,8 @@ if "results_h5" in data:
     if field is not None and field.size == len(tri):
         pc = ax.tripcolor(nodes[:, 0], nodes[:, 1], tri, facecolors=field / 1e6, cmap="viridis")
         fig.colorbar(pc, ax=ax, label="%s (MPa)" % data["field"])
+    else:  # no such triangle field in the last output: the mesh alone
+        ax.triplot(nodes[:, 0], nodes[:, 1], tri, color="0.85", lw=0.2)
 x, y, e = (np.asarray(data[k], float) for k in ("x", "y", "energy"))
 if e.size:
     size = 10 + 290 * (np.log10(e) - np.log10(e).min()) / max(np.ptp(np.log10(e)), 1e-12)
