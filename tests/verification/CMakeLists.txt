@@ -1,0 +1,25 @@
+crackle_add_test(test_verification test_wave_probe.cpp)
+foreach(plugin crackle_verification crackle_elastic crackle_loads)
+  add_dependencies(test_verification ${plugin})
+endforeach()
+
+# crackle sweep from the command line: a two-variant sweep runs and writes two rows; bad sweep
+# files exit 2 naming FILE:LINE:COLUMN.
+set(crackle_exe $<TARGET_FILE:crackle>)
+set(sweeps ${CMAKE_CURRENT_SOURCE_DIR}/sweeps)
+add_test(NAME cli_sweep_two_variants COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+  -DSWEEP=${sweeps}/two_sizes.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/sweep_two_sizes -DROWS=2
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_sweep.cmake)
+set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
+function(crackle_sweep_refusal name regex sweep)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCODE=2 "-DREGEX=${regex}"
+    "-DCOMMAND=${crackle_exe};sweep;${sweeps}/${sweep};--quiet;--out;${PROJECT_BINARY_DIR}/tests/${name}" -P ${expect})
+endfunction()
+crackle_sweep_refusal(cli_sweep_misspelt_range
+  "bad_range.yaml:7:[0-9]+: error: unknown key 'cout' in the range of 'time.safety' \\(did you mean 'count'\\?\\)"
+  bad_range.yaml)
+crackle_sweep_refusal(cli_sweep_zip_lengths
+  "bad_zip.yaml:6:[0-9]+: error: mode zip: 'time.safety' has 3 values, 'geometry.mesh.size' has 2" bad_zip.yaml)
+crackle_sweep_refusal(cli_sweep_bad_scene_key
+  "bad_key.yaml:4:[0-9]+: error: variant 0 .*not a valid scene.*p_wave.yaml.*did you mean 'density'"
+  bad_key.yaml)
