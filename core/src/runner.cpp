@@ -93,9 +93,11 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
 
   std::unique_ptr<ResultsWriter> writer;
   if (S.output_every > 0) writer = std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields);
+  double last_output = -1.0;
   auto timed_output = [&] {
     const auto t0 = Clock::now();
     writer->write(m);
+    last_output = m.time;
     sim.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
   };
   double next_output = 0;
@@ -112,7 +114,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     }
     progress.update(m.step, m.time);
   }
-  if (writer && writer->outputs() > 0 && m.time > next_output - S.output_every + 1e-12 * S.output_every) timed_output();
+  if (writer && m.time > last_output) timed_output();  // the final state, unless just written
   progress.update(m.step, m.time, true);
 
   nlohmann::json summary;

@@ -62,6 +62,8 @@ void Simulation::initialise(RunContext& ctx) {
   if (crack_.size() != m.crack_laws.size()) throw std::logic_error("one crack law per crack-law group is needed");
   for (size_t i = 0; i < m.crack_laws.size(); ++i) m.crack_laws[i].law = crack_[i].get();
 
+  std::fill(m.nodes.fx.begin(), m.nodes.fx.end(), 0.0);
+  std::fill(m.nodes.fy.begin(), m.nodes.fy.end(), 0.0);
   // Lumped mass: a third of each triangle's mass to each of its nodes.
   std::fill(m.nodes.mass.begin(), m.nodes.mass.end(), 0.0);
   const auto& T = m.triangles;
@@ -165,11 +167,11 @@ void Simulation::step(RunContext& ctx) {
     t0 = t1;
   };
 
+  // Forces start at zero: the velocity update of the previous step cleared them as it read
+  // them (one pass over the nodes less), and initialise() cleared them before the first step.
   double* fx = N.fx.data();
   double* fy = N.fy.data();
   const bool parallel_nodes = nn > 4 * kChunk;  // below that, threads cost more than they give
-#pragma omp parallel for schedule(static) if (parallel_nodes)
-  for (Index i = 0; i < nn; ++i) fx[i] = fy[i] = 0.0;
 
   // Bulk forces, colour by colour: no two triangles of a colour share a node.
   Index inverted = 0;
@@ -218,6 +220,7 @@ void Simulation::step(RunContext& ctx) {
     const double a = dt / mass[i];
     vx[i] += a * fx[i];
     vy[i] += a * fy[i];
+    fx[i] = fy[i] = 0.0;
   }
   lap(Stage::Other);
   for (const auto& p : processes_) {
