@@ -196,6 +196,10 @@ nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipe
   fs::create_directories(out_dir);
   CatalogReport report;
   st.raw = readEventsCsv(events, report);
+  // The run's results.h5 gets the raw events too, now that its writer has closed it
+  // (only in place: post-processing into another folder leaves the run untouched).
+  const fs::path h5 = fs::path(run_dir) / "results.h5";
+  if (fs::exists(h5) && fs::equivalent(fs::path(run_dir), fs::path(out_dir))) writeEventsH5(h5.string(), st.raw);
   nlohmann::json post = runPipeline(st, pipeline, file);
   if (st.clustered) clustered_count = static_cast<long>(st.clustered->events.size());
   return post;

@@ -1,6 +1,7 @@
 // Clustering: a fracture breaking in three bursts gives three equivalent events (seed 4.1);
 // the pipeline runs it from a run folder through the plugin, with filters and validation.
 #include <doctest/doctest.h>
+#include <H5Cpp.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -166,10 +167,11 @@ TEST_CASE("the pipeline refuses unknown keys and types with did-you-mean, all at
   CHECK(msg.find("did you mean 'interface'") != std::string::npos);
 }
 
-TEST_CASE("the FMD figure is a PNG") {
+TEST_CASE("the FMD figure is a PNG, and results.h5 gets /events") {
   test::loadSeismicityPlugin();
   const std::string run = freshDir("run_fmd");
   writeEventsCsv(run + "/events.csv", threeBursts());
+  { H5::H5File create(run + "/results.h5", H5F_ACC_TRUNC); }
   const YAML::Node pipeline = YAML::Load("- {name: b, type: b_value, min_events: 2}\n- {name: fmd, type: fmd_figure, b_value: b}\n");
   long clustered = 0;
   const nlohmann::json post = postProcessRun(run, pipeline, "fmd.yaml", run, clustered);
@@ -178,4 +180,9 @@ TEST_CASE("the FMD figure is a PNG") {
   png.read(magic, 4);
   CHECK(std::string(magic + 1, 3) == "PNG");
   CHECK(post["fmd"]["file"] == "fmd.png");
+  // In place, the run's results.h5 received the raw events.
+  H5::H5File h5(run + "/results.h5", H5F_ACC_RDONLY);
+  hsize_t n = 0;
+  h5.openDataSet("/events/time_s").getSpace().getSimpleExtentDims(&n);
+  CHECK(n == 34);
 }

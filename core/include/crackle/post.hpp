@@ -22,6 +22,7 @@ namespace crackle {
 // pipeline `pipeline` (a YAML sequence of {name, type, ...}; a null node means the default
 // pipeline), written to `out_dir`. `file` names where the pipeline came from, for messages.
 // Returns the `post` object of summary.json, and fills `clustered_count` when clustering ran.
+// When out_dir is run_dir and the run has a results.h5, its /events group is (re)written.
 nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipeline,
                               const std::string& file, const std::string& out_dir,
                               long& clustered_count);
