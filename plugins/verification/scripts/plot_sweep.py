@@ -1,5 +1,5 @@
-"""Accuracy against cost of a `crackle sweep`: |error| against wall time, log-log, each point
-labelled by its parameter values. Without an error column: wall time of each variant.
+"""Accuracy against cost of a `crackle sweep`: |error| against wall time, log-log, one line per
+combination of the other parameters through the values of the last. Without an error column: wall time of each variant.
 usage: plot_sweep.py SWEEP.csv OUTPUT.png [TITLE]"""
 import csv
 import sys
@@ -18,24 +18,34 @@ except ImportError:
 with open(sys.argv[1], newline="") as f:
     rows = list(csv.DictReader(f))
 header = list(rows[0].keys()) if rows else []
-# Parameter columns lie between 'variant' and 'status'.
+# Parameter columns lie between 'variant' and 'status'; points are labelled by the last one.
 params = header[1:header.index("status")] if "status" in header else []
 ok = [r for r in rows if r["status"] == "ok"]
-label = lambda r: ", ".join(r[p] for p in params)
 
 fig, ax = plt.subplots(figsize=(6, 4.5))
 if "error" in header:
-    points = [(float(r["wall_time_s"]), abs(float(r["error"])), label(r)) for r in ok if r["error"]]
-    ax.loglog([p[0] for p in points], [100 * p[1] for p in points], "o-", color="tab:blue")
-    for x, y, text in points:
-        ax.annotate(text, (x, 100 * y), textcoords="offset points", xytext=(5, 5), fontsize=8)
+    # One line per combination of the other parameters, through the values of the last one.
+    series = {}
+    for r in ok:
+        if r["error"]:
+            series.setdefault(tuple(r[p] for p in params[:-1]), []).append(r)
+    for key, rs in series.items():
+        x = [float(r["wall_time_s"]) for r in rs]
+        y = [100 * abs(float(r["error"])) for r in rs]
+        name = ", ".join("%s = %s" % (p, v) for p, v in zip(params[:-1], key))
+        ax.loglog(x, y, "o-", label=name or None)
+        for r, xi, yi in zip(rs, x, y):
+            ax.annotate(r[params[-1]] if params else "", (xi, yi), textcoords="offset points", xytext=(5, 5),
+                        fontsize=8)
+    if len(series) > 1:
+        ax.legend(fontsize=8)
     quantity = ok[0]["quantity"].replace("_", " ") if ok else "error"
     ax.set_ylabel("|error| of the %s (%%)" % quantity)
     ax.set_xlabel("wall time (s)")
 else:
     ax.semilogy(range(len(ok)), [float(r["wall_time_s"]) for r in ok], "o", color="tab:blue")
     ax.set_xticks(range(len(ok)))
-    ax.set_xticklabels([label(r) for r in ok], rotation=30, fontsize=8)
+    ax.set_xticklabels([", ".join(r[p] for p in params) for r in ok], rotation=30, fontsize=8)
     ax.set_ylabel("wall time (s)")
 ax.grid(True, which="both", alpha=0.3)
 ax.set_title(sys.argv[3] if len(sys.argv) > 3 else "sweep over " + ", ".join(params))

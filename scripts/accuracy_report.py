@@ -1,0 +1,211 @@
+"""Writes docs/accuracy.md from the sweep tables that scripts/accuracy.sh copied into
+docs/figures/ (accuracy_p_wave_h.csv, accuracy_p_wave_safety.csv), with the convergence figure
+accuracy_p_wave_convergence.png.
+usage: accuracy_report.py FIGURES_DIR OUTPUT.md"""
+import csv
+import os
+import platform
+import sys
+
+import numpy as np
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+TARGET = 0.02  # the 2 % the recommendation is for
+
+figures, md_path = sys.argv[1], sys.argv[2]
+
+
+def read(name):
+    with open(os.path.join(figures, name), newline="") as f:
+        return [r for r in csv.DictReader(f) if r["status"] == "ok"]
+
+
+def metres(text):
+    value, unit = text.split()
+    return float(value) * {"mm": 1e-3, "cm": 1e-2, "m": 1.0}[unit]
+
+
+def per_ms(r):
+    return float(r["wall_time_s"]) / (1e3 * float(r["simulated_time_s"]))
+
+
+h_rows = read("accuracy_p_wave_h.csv")
+s_rows = read("accuracy_p_wave_safety.csv")
+seed_rows = read("accuracy_p_wave_seed.csv")
+h = np.array([metres(r["geometry.mesh.size"]) for r in h_rows])
+err = np.array([float(r["error"]) for r in h_rows])
+# Least squares of log|e| = log C + p log h.
+p, log_c = np.polyfit(np.log(h), np.log(np.abs(err)), 1)
+h_fit = float(np.exp((np.log(TARGET) - log_c) / p))
+# Worst |error| at this size or any finer one: the error of an unstructured mesh at one size
+# depends on how its rows of triangles fall, so a recommendation needs the envelope.
+worst = np.array([np.abs(err[h <= hi]).max() for hi in h])
+p_env, log_c_env = np.polyfit(np.log(h), np.log(worst), 1)
+
+
+def largest_within(target):
+    ok = [i for i in range(len(h)) if worst[i] <= target]
+    return max(ok, key=lambda i: h[i]) if ok else None
+
+
+pick = largest_within(TARGET)
+pick_1 = largest_within(0.01)
+
+fig, ax = plt.subplots(figsize=(6, 4.5))
+ax.loglog(h * 1e3, 100 * np.abs(err), "o", color="tab:blue", label="measured |error|")
+hh = np.geomspace(h.min(), h.max(), 50)
+ax.loglog(hh * 1e3, 100 * np.exp(log_c) * hh ** p, "-", color="tab:red",
+          label="fit of all: |error| ~ h^%.2f" % p)
+ax.loglog(h * 1e3, 100 * worst, "s--", mfc="none", color="tab:orange",
+          label="worst at this h or finer (fit h^%.2f)" % p_env)
+ax.axhline(100 * TARGET, color="0.5", ls="--", lw=1, label="2 %")
+ax.set_xlabel("element size h (mm)")
+ax.set_ylabel("|error| of the P-wave speed (%)")
+ax.set_title("P-wave speed: convergence in the element size")
+ax.grid(True, which="both", alpha=0.3)
+ax.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig(os.path.join(figures, "accuracy_p_wave_convergence.png"), dpi=90)
+
+
+def table(rows, keys, extra=None):
+    head = " | ".join(k.split(".")[-1] for k in keys)
+    more = " | %s" % extra[0] if extra else ""
+    lines = ["| %s | triangles | steps | dt (us) | measured (m/s) | error (%%)%s | wall time (s) | s per ms simulated |"
+             % (head, more),
+             "| " + " | ".join("---" for _ in keys) + " | ---: | ---: | ---: | ---: | ---: |" + (" ---: |" if extra else "")
+             + " ---: | ---: |"]
+    for i, r in enumerate(rows):
+        cells = " | ".join(r[k] for k in keys)
+        more = " | %.2f" % extra[1][i] if extra else ""
+        lines.append("| %s | %s | %s | %.3f | %.1f | %+.2f%s | %.3f | %.3f |" % (
+            cells, r["triangles"], r["steps"], 1e6 * float(r["dt_s"]), float(r["measured"]),
+            100 * float(r["error"]), more, float(r["wall_time_s"]), per_ms(r)))
+    return "\n".join(lines)
+
+
+expected = float(h_rows[0]["expected"])
+
+
+def cost_text(i):
+    r = h_rows[i]
+    ns = 1e9 * float(r["wall_time_s"]) / (float(r["triangles"]) * float(r["steps"]))
+    return ("h <= %s (%.0f elements per pulse length of 0.32 m), costing %.3f s per millisecond simulated "
+            "(%s triangles, %.3f s for the 0.5 ms run, %.0f ns per triangle-step)"
+            % (r["geometry.mesh.size"], 0.32 / h[i], per_ms(r), r["triangles"], float(r["wall_time_s"]), ns))
+
+
+if pick is not None:
+    recommendation = "**For 2 %% on the wave speed: %s** on this machine, one thread, safety 0.5." % cost_text(pick)
+    if pick_1 is not None:
+        recommendation += " For 1 %%: %s." % cost_text(pick_1)
+else:
+    recommendation = "No element size of the sweep keeps the error within 2 % at every finer size."
+recommendation += (" These are the largest sizes whose error and that of every finer size of the sweep "
+                   "stay within the bound (the envelope above), not the fit, which is too loose for a mesh "
+                   "that may fall on an unlucky size.")
+
+sizes = sorted({r["geometry.mesh.size"] for r in s_rows}, key=metres)
+safety_lines = []
+for size in sizes:
+    rows = sorted((r for r in s_rows if r["geometry.mesh.size"] == size), key=lambda r: float(r["time.safety"]))
+    below = [r for r in rows if float(r["time.safety"]) < 0.95]
+    spread = max(float(r["error"]) for r in below) - min(float(r["error"]) for r in below)
+    safety_lines.append(
+        "- h = %s: from safety %s to %s the error moves by %.2f percentage points while the wall time "
+        "falls from %.2f s to %.2f s; at safety %s it is %+.2f %%."
+        % (size, below[0]["time.safety"], below[-1]["time.safety"], 100 * spread, float(below[0]["wall_time_s"]),
+           float(below[-1]["wall_time_s"]), rows[-1]["time.safety"], 100 * float(rows[-1]["error"])))
+safety_text = "\n".join(safety_lines)
+
+seed_spread = {}
+for r in seed_rows:
+    seed_spread.setdefault(r["geometry.mesh.size"], []).append(100 * float(r["error"]))
+seed_text = ", ".join("%s: %+.2f to %+.2f %%" % (size, min(e), max(e))
+                      for size, e in sorted(seed_spread.items(), key=lambda kv: metres(kv[0])))
+seed_width = max(max(e) - min(e) for e in seed_spread.values())
+coarse = [i for i in range(len(h)) if h[i] >= 0.01 - 1e-12]
+i_hi = max(coarse, key=lambda i: err[i])
+i_lo = min(coarse, key=lambda i: err[i])
+swing = "%+.1f %% at %s to %+.1f %% at %s" % (100 * err[i_hi], h_rows[i_hi]["geometry.mesh.size"], 100 * err[i_lo],
+                                             h_rows[i_lo]["geometry.mesh.size"])
+
+text = f"""# What accuracy costs in time
+
+The accuracy-against-cost study of issue 5, on the closed-form scenes that report their own
+error through a `monitor` (`summary.json` `verification`). This page is generated by
+`scripts/accuracy.sh` from `crackle sweep` runs; every number is in
+`docs/figures/accuracy_*.csv`.
+
+## The scene: P-wave speed in a strip
+`configs/verification/p_wave.yaml`: a strip of 1.6 m x 0.08 m (E = 30 GPa, nu = 0.25,
+rho = 2700 kg/m^3, no damping), rollers on top and bottom (exact for a plane wave), a half-sine
+velocity pulse of 88 us (0.32 m long) driven into the left end. The `wave_speed_probe` monitor
+(plugins/verification) takes the time of the peak of the mean x velocity on two lines of nodes,
+x = 0.4 m and x = 1.2 m (embedded polylines, so the mesh has nodes on them at every size), with
+a parabola through the three samples around the peak (velocities live at half steps), and
+compares 0.8 m over the time difference with c_p = sqrt((lambda + 2 mu)/rho) = {expected:.2f} m/s
+of the material's bulk law. The mesh is unstructured (Gmsh Frontal-Delaunay, seed 1); the pulse
+length is fixed, so a smaller h means more elements per wavelength. The run stops at 0.5 ms,
+before the reflection from the free end reaches the second probe.
+
+## Error against element size (safety 0.5)
+{table(h_rows, ["geometry.mesh.size"], ("worst at <= h (%)", 100 * worst))}
+
+The error is not a smooth function of h: it changes sign from one size to the next
+({swing}). Other meshes of one size (Gmsh seeds 1 to 4, `configs/sweeps/p_wave_seed.yaml`)
+move it by at most {seed_width:.2f} percentage points ({seed_text}), so the size, not the
+random seed, sets the pattern. Our reading, not separated further: the rows of triangles
+across the 0.08 m strip (2 to 32 of them) fall differently at each size, and a linear
+triangle's stiffness along x depends on its shape and orientation, so each size has its own
+effective wave speed (figure: `figures/accuracy_p_wave_seed.png`). Observed convergence:
+
+- least squares of log|error| against log h over all sizes: **order {p:.2f}**
+  (|error| = {np.exp(log_c):.3g} h^{p:.2f}, h in m; it puts 2 % at h = {1e3 * h_fit:.1f} mm);
+- of the worst error at or below each size (the envelope): **order {p_env:.2f}**.
+
+Both are below the second order of the scheme's dispersion error on a regular mesh; the
+irregularity of the unstructured mesh dominates at these sizes.
+
+![convergence](figures/accuracy_p_wave_convergence.png)
+![error against wall time, element size](figures/accuracy_p_wave_h.png)
+
+## Error against the time-step safety factor
+{table(s_rows, ["geometry.mesh.size", "time.safety"])}
+
+{safety_text}
+
+Below the stable limit the step costs little accuracy (the spatial error dominates), while
+the number of steps falls in inverse proportion to the safety factor. At safety 1, the
+stable limit of the smallest triangle itself, the error jumps; the scheme there carries the
+mesh's highest frequencies undamped, which is our reading of the jump, not a separate
+measurement. A safety of 0.8 needs 0.5/0.8 = 0.63 times the steps of the default 0.5 at about
+the same error here; the default keeps its margin for the nonlinear, damaged and contact
+scenes, whose stiffness changes during the run.
+
+![error against wall time, safety](figures/accuracy_p_wave_safety.png)
+
+## Recommended defaults
+{recommendation}
+Cost grows like h^-3 in 2-D (h^-2 triangles times h^-1 steps): halving h costs about eight
+times the wall time.
+
+## How the numbers were taken
+- `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
+  `p_wave_safety.yaml` and `p_wave_seed.yaml` with `--threads 1` (each variant in
+  `out/accuracy/<sweep>/variant_<k>/`), copies `sweep.csv` and `sweep.png` to
+  `docs/figures/accuracy_<sweep>.*`, and rewrites this page with `scripts/accuracy_report.py`.
+- Wall time is `summary.json`'s `wall_time_s` of each run: the time loop and its stages,
+  meshing excluded. The machine ({platform.machine()}, 2 cores) is **shared with other builds
+  and runs and noisy** (load average about 8 while these were taken): wall times are
+  indicative to a factor of about 2 and grow less smoothly than h^-3; the errors are
+  deterministic (one mesh per size and seed, bit-identical for any thread count).
+- The other closed-form scenes (G_I dissipation, Brazilian strength) do not report a
+  `verification` block yet, so they are not part of this study; a monitor that writes one
+  puts them into `crackle sweep`'s CSV and figure without other changes.
+"""
+with open(md_path, "w") as f:
+    f.write(text)
