@@ -12,10 +12,11 @@ python=/usr/bin/python3
 out="$root/out/accuracy"
 figures="$root/docs/figures"
 mkdir -p "$out" "$figures"
-for sweep in p_wave_h p_wave_safety p_wave_seed; do
+for sweep in p_wave_h p_wave_safety p_wave_seed p_wave_width; do
   "$crackle" sweep "$root/configs/sweeps/$sweep.yaml" --out "$out/$sweep" --threads 1
   cp "$out/$sweep/sweep.csv" "$figures/accuracy_$sweep.csv"
-  cp "$out/$sweep/sweep.png" "$figures/accuracy_$sweep.png"
+  # The width sweep's parameters are geometry lists: its figure says nothing the table does not.
+  [ "$sweep" = p_wave_width ] || cp "$out/$sweep/sweep.png" "$figures/accuracy_$sweep.png"
 done
 "$python" "$root/scripts/accuracy_report.py" "$figures" "$root/docs/accuracy.md"
 echo "wrote $root/docs/accuracy.md and $figures/accuracy_*.png"

@@ -35,6 +35,7 @@ def per_ms(r):
 h_rows = read("accuracy_p_wave_h.csv")
 s_rows = read("accuracy_p_wave_safety.csv")
 seed_rows = read("accuracy_p_wave_seed.csv")
+width_rows = read("accuracy_p_wave_width.csv")
 h = np.array([metres(r["geometry.mesh.size"]) for r in h_rows])
 err = np.array([float(r["error"]) for r in h_rows])
 # Least squares of log|e| = log C + p log h.
@@ -127,11 +128,15 @@ for r in seed_rows:
 seed_text = ", ".join("%s: %+.2f to %+.2f %%" % (size, min(e), max(e))
                       for size, e in sorted(seed_spread.items(), key=lambda kv: metres(kv[0])))
 seed_width = max(max(e) - min(e) for e in seed_spread.values())
+by_size = {}
+for r in width_rows:
+    by_size.setdefault(r["geometry.mesh.size"], []).append(r)
+width_text = "; ".join(
+    "%s: %+.2f %% (0.08 m) and %+.2f %% (0.32 m)" % (size, 100 * float(rs[0]["error"]), 100 * float(rs[1]["error"]))
+    for size, rs in by_size.items())
 coarse = [i for i in range(len(h)) if h[i] >= 0.01 - 1e-12]
-i_hi = max(coarse, key=lambda i: err[i])
-i_lo = min(coarse, key=lambda i: err[i])
-swing = "%+.1f %% at %s to %+.1f %% at %s" % (100 * err[i_hi], h_rows[i_hi]["geometry.mesh.size"], 100 * err[i_lo],
-                                             h_rows[i_lo]["geometry.mesh.size"])
+swing = ", ".join("%+.2f %%" % (100 * err[i]) for i in coarse) + " from %s down to %s" % (
+    h_rows[coarse[0]]["geometry.mesh.size"], h_rows[coarse[-1]]["geometry.mesh.size"])
 
 text = f"""# What accuracy costs in time
 
@@ -158,10 +163,11 @@ before the reflection from the free end reaches the second probe.
 The error is not a smooth function of h: it changes sign from one size to the next
 ({swing}). Other meshes of one size (Gmsh seeds 1 to 4, `configs/sweeps/p_wave_seed.yaml`)
 move it by at most {seed_width:.2f} percentage points ({seed_text}), so the size, not the
-random seed, sets the pattern. Our reading, not separated further: the rows of triangles
-across the 0.08 m strip (2 to 32 of them) fall differently at each size, and a linear
-triangle's stiffness along x depends on its shape and orientation, so each size has its own
-effective wave speed (figure: `figures/accuracy_p_wave_seed.png`). Observed convergence:
+random seed, sets the pattern (figure: `figures/accuracy_p_wave_seed.png`). A strip four times
+as wide (`configs/sweeps/p_wave_width.yaml`, the probe lines lengthened with it) gives
+{width_text}: the error belongs to the particular layout Gmsh makes of one domain at one size
+(how the rows of triangles fall between the probes; a linear triangle's stiffness along x
+depends on its shape and orientation), not to a smooth function of h. Observed convergence:
 
 - least squares of log|error| against log h over all sizes: **order {p:.2f}**
   (|error| = {np.exp(log_c):.3g} h^{p:.2f}, h in m; it puts 2 % at h = {1e3 * h_fit:.1f} mm);
