@@ -15,7 +15,9 @@ function(crackle_add_test name)
     CRACKLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CRACKLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CRACKLE_PLUGIN_PATH=")
+  # One OpenMP thread per test: ctest runs tests side by side, and results do not depend on
+  # the thread count (test_determinism checks that with 2 threads).
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1")
 endfunction()
 
 file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
