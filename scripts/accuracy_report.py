@@ -201,14 +201,15 @@ times the wall time.
 
 ## How the numbers were taken
 - `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
-  `p_wave_safety.yaml` and `p_wave_seed.yaml` with `--threads 1` (each variant in
+  `p_wave_safety.yaml`, `p_wave_seed.yaml` and `p_wave_width.yaml` with `--threads 1` (each variant in
   `out/accuracy/<sweep>/variant_<k>/`), copies `sweep.csv` and `sweep.png` to
   `docs/figures/accuracy_<sweep>.*`, and rewrites this page with `scripts/accuracy_report.py`.
 - Wall time is `summary.json`'s `wall_time_s` of each run: the time loop and its stages,
   meshing excluded. The machine ({platform.machine()}, 2 cores) is **shared with other builds
-  and runs and noisy** (load average about 8 while these were taken): wall times are
+  and runs and noisy** (load average {os.getloadavg()[0]:.1f} when this page was written): wall times are
   indicative to a factor of about 2 and grow less smoothly than h^-3; the errors are
-  deterministic (one mesh per size and seed, bit-identical for any thread count).
+  deterministic (one mesh per size and seed; the measured speed at 5 mm is bit-identical
+  with 1 and 2 threads).
 - The other closed-form scenes (G_I dissipation, Brazilian strength) do not report a
   `verification` block yet, so they are not part of this study; a monitor that writes one
   puts them into `crackle sweep`'s CSV and figure without other changes.
