@@ -41,3 +41,7 @@ add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
   "-DCOMMAND=${crackle_exe};plugins" -DENV=CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/bad_abi_plugins -P ${expect})
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
 crackle_cli_test(cli_check_default 0 "stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/default.yaml)
+
+# Its own executable: it replaces the global operator new to count allocations.
+crackle_add_test(test_no_allocation test_no_allocation.cpp)
+add_dependencies(test_no_allocation crackle_elastic crackle_loads crackle_fracture)
