@@ -9,6 +9,13 @@ set(crackle_exe $<TARGET_FILE:crackle>)
 set(sweeps ${CMAKE_CURRENT_SOURCE_DIR}/sweeps)
 add_test(NAME cli_sweep_two_variants COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
   -DSWEEP=${sweeps}/two_sizes.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/sweep_two_sizes -DROWS=2
+  -DPARAMS=geometry.mesh.size "-DCELLS=\n0,40 mm,ok,.*\n1,20 mm,ok,"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_sweep.cmake)
+# A log range (40 mm x (20/40)^(k/2): 40, 28.2843, 20 mm) zipped with a list of safety factors.
+add_test(NAME cli_sweep_log_range_zip COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+  -DSWEEP=${sweeps}/log_range_zip.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/sweep_log_range_zip -DROWS=3
+  "-DPARAMS=geometry.mesh.size,time.safety"
+  "-DCELLS=\n0,40 mm,0.5,ok,.*\n1,28.2843 mm,0.4,ok,.*\n2,20 mm,0.3,ok,"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_sweep.cmake)
 set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
 function(crackle_sweep_refusal name regex sweep)

@@ -1,5 +1,6 @@
 # Runs `CRACKLE sweep SWEEP --out OUT --quiet`; checks exit 0, ROWS data rows in sweep.csv, each
-# with status ok and a measured speed, and the figure.
+# with status ok and a measured speed, the parameter columns PARAMS (a ,-list), the first cells
+# of each row against CELLS (a regex over the whole file), and the figure.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CRACKLE} sweep ${SWEEP} --out ${OUT} --quiet --threads 1
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -13,7 +14,7 @@ if(NOT rows EQUAL ROWS)
   message(FATAL_ERROR "sweep.csv has ${rows} rows, expected ${ROWS}:\n${lines}")
 endif()
 list(GET lines 0 header)
-if(NOT header MATCHES "^variant,geometry.mesh.size,status,steps,dt_s,triangles,crack_elements,wall_time_s,simulated_time_s,quantity,measured,expected,error$")
+if(NOT header MATCHES "^variant,${PARAMS},status,steps,dt_s,triangles,crack_elements,wall_time_s,simulated_time_s,quantity,measured,expected,error$")
   message(FATAL_ERROR "unexpected header: ${header}")
 endif()
 foreach(k RANGE 1 ${rows})
@@ -26,6 +27,10 @@ foreach(k RANGE 1 ${rows})
     message(FATAL_ERROR "no ${OUT}/variant_${v}/summary.json")
   endif()
 endforeach()
+file(READ ${OUT}/sweep.csv text)
+if(DEFINED CELLS AND NOT text MATCHES "${CELLS}")
+  message(FATAL_ERROR "sweep.csv does not match '${CELLS}':\n${text}")
+endif()
 if(NOT EXISTS ${OUT}/sweep.png)
   message(FATAL_ERROR "no ${OUT}/sweep.png\nstderr:\n${err}")
 endif()
