@@ -32,16 +32,22 @@ struct PointTraction {
   double damage = 0.0;
 };
 
-// Normal traction of a cohesive interface: penalty in compression, Munjiza's curve scaled by
-// z(damage) in tension. o_p is the opening at peak.
-inline double cohesiveNormal(double o, double h, double p_n, double o_p, double f_t, double z) {
-  return o < 0.0 ? p_n * o / h : f_t * z * prePeak(o / o_p);
+// Stiffnesses of one element's interface, set up once: penalty over element size (k = p / h,
+// Pa/m) and its inverse (c = h / p), so that the per-step loop multiplies instead of dividing.
+struct Stiffness {
+  double k_n, k_t, c_n, c_t;
+};
+
+// Normal traction of a cohesive interface: penalty k_n o in compression, Munjiza's curve scaled
+// by z(damage) in tension; `o_rel` is o / o_p.
+inline double cohesiveNormal(double o, double o_rel, double k_n, double f_t, double z) {
+  return o < 0.0 ? k_n * o : f_t * z * prePeak(o_rel);
 }
 
 // Shear traction of a slip-weakening interface: from the peak c + f_r down to the residual
-// friction f_r as z falls; s_p is the slip at peak.
-inline double slipWeakeningShear(double s, double s_p, double cohesion, double f_r, double z) {
-  const double magnitude = (f_r + cohesion * z) * prePeak(std::abs(s) / s_p);
+// friction f_r as z falls; `s_rel` is |s| / s_p.
+inline double slipWeakeningShear(double s, double s_rel, double cohesion, double f_r, double z) {
+  const double magnitude = (f_r + cohesion * z) * prePeak(s_rel);
   return s < 0.0 ? -magnitude : magnitude;
 }
 

@@ -91,9 +91,8 @@ double normalSide(const Model& m, Index e) {
 
 void CohesiveLaw::setup(Model& m, Range r) {
   const auto n = static_cast<std::size_t>(m.cracks.size());
-  if (data_.p_n.size() < n) {
-    data_.p_n.resize(n, 0.0);
-    data_.p_t.resize(n, 0.0);
+  if (data_.stiffness.size() < n) {
+    data_.stiffness.resize(n, Stiffness{});
     data_.side.resize(n, 1.0);
     data_.reached.resize(2 * n, 0.0);
   }
@@ -102,8 +101,10 @@ void CohesiveLaw::setup(Model& m, Range r) {
       throw InputError("crack element " + std::to_string(e) + " of law '" + name() +
                        "' has a non-positive size or length");
     const double E = normal_penalty_ > 0.0 && shear_penalty_ > 0.0 ? 0.0 : adjacentModulus(m, e, name());
-    data_.p_n[e] = normal_penalty_ > 0.0 ? normal_penalty_ : penalty_factor_ * E;
-    data_.p_t[e] = shear_penalty_ > 0.0 ? shear_penalty_ : penalty_factor_ * E;
+    const double p_n = normal_penalty_ > 0.0 ? normal_penalty_ : penalty_factor_ * E;
+    const double p_t = shear_penalty_ > 0.0 ? shear_penalty_ : penalty_factor_ * E;
+    const double h = m.cracks.h[e];
+    data_.stiffness[e] = {p_n / h, p_t / h, h / p_n, h / p_t};
     data_.side[e] = normalSide(m, e);
     // The broken flag survives (a restart); the history of an unbroken element restarts at
     // the damage the model holds.
@@ -117,7 +118,7 @@ double CohesiveLaw::stableTimeStep(const Model& m, Range r, Index& critical) con
   for (Index e = r.begin; e < r.end; ++e) {
     const auto& c = m.cracks.nodes[e];
     const double m_min = std::min(std::min(mass[c[0]], mass[c[1]]), std::min(mass[c[2]], mass[c[3]]));
-    const double k = std::max(data_.p_n[e], data_.p_t[e]) * m.cracks.length0[e] / m.cracks.h[e];
+    const double k = std::max(data_.stiffness[e].k_n, data_.stiffness[e].k_t) * m.cracks.length0[e];
     const double dt = 2.0 * std::sqrt(m_min / k);
     if (dt < best) {
       best = dt;

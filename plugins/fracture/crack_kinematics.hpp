@@ -15,9 +15,9 @@ namespace crackle::fracture {
 
 // Per-element data a law derives once in setup, indexed like Model::cracks.
 struct CrackElementData {
-  std::vector<double> p_n, p_t;     // normal and shear penalty (Pa)
-  std::vector<double> side;         // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
-  std::vector<double> reached;      // damage reached at each end (2 per element), never falls
+  std::vector<Stiffness> stiffness;  // penalties over element size, and their inverses
+  std::vector<double> side;          // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
+  std::vector<double> reached;       // damage reached at each end (2 per element), never falls
 };
 
 // Relative displacement of one end pair, b - a, from reference offsets plus displacement
@@ -30,7 +30,7 @@ inline Separation separation(const Nodes& n, Index a, Index b) {
 }
 
 // Adds the forces of the unbroken elements of `r` for a law whose point response is
-// `law(o, s, h, p_n, p_t, damage_reached) -> PointTraction` and whose failure mode is
+// `law(o, s, stiffness, damage_reached) -> PointTraction` and whose failure mode is
 // `law.mode(d_I, d_II)`; updates the elements' state and appends the ones that break.
 // An element breaks when both ends have reached damage 1, and then carries no force.
 template <class PointLaw>
@@ -48,15 +48,16 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     const Separation ea = separation(nd, a1, a2), eb = separation(nd, b1, b2);
     const double ex = 0.5 * (ea.x + eb.x), ey = 0.5 * (ea.y + eb.y);
     const double length = std::sqrt(ex * ex + ey * ey);
-    const double tx = ex / length, ty = ey / length;
+    const double inv_length = 1.0 / length;
+    const double tx = ex * inv_length, ty = ey * inv_length;
     const double nx = data.side[e] * ty, ny = -data.side[e] * tx;
-    const double h = ce.h[e], p_n = data.p_n[e], p_t = data.p_t[e];
+    const Stiffness& k = data.stiffness[e];
     double* reached = data.reached.data() + 2 * static_cast<std::size_t>(e);
 
     const double o1 = d1.x * nx + d1.y * ny, s1 = d1.x * tx + d1.y * ty;
     const double o2 = d2.x * nx + d2.y * ny, s2 = d2.x * tx + d2.y * ty;
-    const PointTraction q1 = law(o1, s1, h, p_n, p_t, reached[0]);
-    const PointTraction q2 = law(o2, s2, h, p_n, p_t, reached[1]);
+    const PointTraction q1 = law(o1, s1, k, reached[0]);
+    const PointTraction q2 = law(o2, s2, k, reached[1]);
     reached[0] = q1.damage;
     reached[1] = q2.damage;
 

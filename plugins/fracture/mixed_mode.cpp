@@ -28,8 +28,8 @@ MixedMode::MixedMode(const Params& p) : CohesiveLaw(p) {
   point_.f_t = p.real("tensile_strength");
   point_.cohesion = p.real("cohesion");
   point_.tan_phi = std::tan(p.real("friction_angle"));
-  point_.opening_length = p.real("G_I") / (point_.f_t * softeningIntegral());
-  point_.slip_length = p.real("G_II") / (point_.cohesion * softeningIntegral());
+  point_.inv_opening_length = point_.f_t * softeningIntegral() / p.real("G_I");
+  point_.inv_slip_length = point_.cohesion * softeningIntegral() / p.real("G_II");
 }
 
 void MixedMode::addForces(Model& m, Range r, std::vector<Index>& broke) const {

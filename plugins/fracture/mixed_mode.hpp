@@ -15,19 +15,19 @@ class MixedMode final : public CohesiveLaw {
 
   struct Point {
     double f_t, cohesion, tan_phi;
-    double opening_length, slip_length;  // o_r - o_p and s_r - s_p
-    PointTraction operator()(double o, double s, double h, double p_n, double p_t, double reached) const {
+    double inv_opening_length, inv_slip_length;  // 1 / (o_r - o_p), 1 / (s_r - s_p)
+    PointTraction operator()(double o, double s, const Stiffness& k, double reached) const {
       PointTraction q;
-      const double o_p = 2.0 * h * f_t / p_n;
-      const double compression = o < 0.0 ? -p_n * o / h : 0.0;
+      const double o_p = 2.0 * f_t * k.c_n;  // = 2 h f_t / p_n
+      const double compression = o < 0.0 ? -k.k_n * o : 0.0;
       const double f_r = compression * tan_phi;
-      const double s_p = 2.0 * h * (cohesion + f_r) / p_t;
-      q.d_I = std::max(0.0, (o - o_p) / opening_length);
-      q.d_II = std::max(0.0, (std::abs(s) - s_p) / slip_length);
+      const double s_p = 2.0 * (cohesion + f_r) * k.c_t;  // = 2 h f_s / p_t
+      q.d_I = std::max(0.0, (o - o_p) * inv_opening_length);
+      q.d_II = std::max(0.0, (std::abs(s) - s_p) * inv_slip_length);
       q.damage = std::max(reached, std::min(1.0, std::sqrt(q.d_I * q.d_I + q.d_II * q.d_II)));
       const double z = softening(q.damage);
-      q.sigma = cohesiveNormal(o, h, p_n, o_p, f_t, z);
-      q.tau = slipWeakeningShear(s, s_p, cohesion, f_r, z);
+      q.sigma = cohesiveNormal(o, o * k.k_n * (0.5 / f_t), k.k_n, f_t, z);
+      q.tau = slipWeakeningShear(s, std::abs(s) / s_p, cohesion, f_r, z);
       return q;
     }
     // Mode I if no shear damage, Mode II if no tensile damage, mixed otherwise.

@@ -24,7 +24,7 @@ ParamSpec ModeIISlipWeakening::validParams() {
 ModeIISlipWeakening::ModeIISlipWeakening(const Params& p) : CohesiveLaw(p) {
   point_.cohesion = p.real("cohesion");
   point_.tan_phi = std::tan(p.real("friction_angle"));
-  point_.softening_length = p.real("G_II") / (point_.cohesion * softeningIntegral());
+  point_.inv_softening_length = point_.cohesion * softeningIntegral() / p.real("G_II");
 }
 
 void ModeIISlipWeakening::addForces(Model& m, Range r, std::vector<Index>& broke) const {

@@ -14,15 +14,15 @@ class ModeIISlipWeakening final : public CohesiveLaw {
   explicit ModeIISlipWeakening(const Params& p);
 
   struct Point {
-    double cohesion, tan_phi, softening_length;  // s_r - s_p = G_II / (c integral z)
-    PointTraction operator()(double o, double s, double h, double p_n, double p_t, double reached) const {
+    double cohesion, tan_phi, inv_softening_length;  // s_r - s_p = G_II / (c integral z)
+    PointTraction operator()(double o, double s, const Stiffness& k, double reached) const {
       PointTraction q;
-      q.sigma = p_n * o / h;
+      q.sigma = k.k_n * o;
       const double f_r = std::max(0.0, -q.sigma) * tan_phi;  // no friction in tension
-      const double s_p = 2.0 * h * (cohesion + f_r) / p_t;
-      q.d_II = std::max(0.0, (std::abs(s) - s_p) / softening_length);
+      const double s_p = 2.0 * (cohesion + f_r) * k.c_t;     // = 2 h f_s / p_t
+      q.d_II = std::max(0.0, (std::abs(s) - s_p) * inv_softening_length);
       q.damage = std::max(reached, std::min(1.0, q.d_II));
-      q.tau = slipWeakeningShear(s, s_p, cohesion, f_r, softening(q.damage));
+      q.tau = slipWeakeningShear(s, std::abs(s) / s_p, cohesion, f_r, softening(q.damage));
       return q;
     }
     FailureMode mode(double, double) const { return FailureMode::ModeII; }

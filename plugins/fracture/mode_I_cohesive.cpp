@@ -19,7 +19,7 @@ ParamSpec ModeICohesive::validParams() {
 
 ModeICohesive::ModeICohesive(const Params& p) : CohesiveLaw(p) {
   point_.f_t = p.real("tensile_strength");
-  point_.softening_length = p.real("G_I") / (point_.f_t * softeningIntegral());
+  point_.inv_softening_length = point_.f_t * softeningIntegral() / p.real("G_I");
 }
 
 void ModeICohesive::addForces(Model& m, Range r, std::vector<Index>& broke) const {

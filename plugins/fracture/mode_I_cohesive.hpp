@@ -13,14 +13,14 @@ class ModeICohesive final : public CohesiveLaw {
   explicit ModeICohesive(const Params& p);
 
   struct Point {
-    double f_t, softening_length;  // o_r - o_p = G_I / (f_t integral z)
-    PointTraction operator()(double o, double s, double h, double p_n, double p_t, double reached) const {
+    double f_t, inv_softening_length;  // o_r - o_p = G_I / (f_t integral z)
+    PointTraction operator()(double o, double s, const Stiffness& k, double reached) const {
       PointTraction q;
-      const double o_p = 2.0 * h * f_t / p_n;
-      q.d_I = std::max(0.0, (o - o_p) / softening_length);
+      const double o_p = 2.0 * f_t * k.c_n;  // = 2 h f_t / p_n
+      q.d_I = std::max(0.0, (o - o_p) * inv_softening_length);
       q.damage = std::max(reached, std::min(1.0, q.d_I));
-      q.sigma = cohesiveNormal(o, h, p_n, o_p, f_t, softening(q.damage));
-      q.tau = p_t * s / h;
+      q.sigma = cohesiveNormal(o, o * k.k_n * (0.5 / f_t), k.k_n, f_t, softening(q.damage));
+      q.tau = k.k_t * s;
       return q;
     }
     FailureMode mode(double, double) const { return FailureMode::ModeI; }

@@ -1,14 +1,17 @@
 #pragma once
 // Scenes of configs/ loaded through the kernel with the plugins of this build, and the nodes of
-// a boundary group (for reaction forces).
+// a boundary group and the internal force on them (for reaction forces).
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "crackle/bulk_law.hpp"
+#include "crackle/crack_law.hpp"
 #include "crackle/scene.hpp"
 
 namespace scene_fixture {
@@ -37,6 +40,29 @@ inline std::vector<crackle::Index> groupNodes(const crackle::Model& m, const std
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   return nodes;
+}
+
+// Internal force (x, y) on `nodes` in the current state: the scene's own bulk and crack laws
+// evaluated on a copy of the model (the kernel clears its force arrays within the step). The
+// crack laws' damage history only takes the same maximum again when the kernel evaluates this
+// state in the next step, so the run itself is unaffected. `copy` is scratch, kept between calls
+// so that its arrays are reused.
+inline std::array<double, 2> internalForce(const crackle::Model& m, const std::vector<crackle::Index>& nodes,
+                                           crackle::Model& copy) {
+  copy = m;
+  std::fill(copy.nodes.fx.begin(), copy.nodes.fx.end(), 0.0);
+  std::fill(copy.nodes.fy.begin(), copy.nodes.fy.end(), 0.0);
+  for (const auto& material : copy.materials)
+    for (const crackle::Range& r : material.batches) material.law->addForces(copy, r);
+  std::vector<crackle::Index> broke;
+  for (const auto& group : copy.crack_laws)
+    for (const crackle::Range& r : group.batches) group.law->addForces(copy, r, broke);
+  std::array<double, 2> f{0.0, 0.0};
+  for (crackle::Index n : nodes) {
+    f[0] += copy.nodes.fx[n];
+    f[1] += copy.nodes.fy[n];
+  }
+  return f;
 }
 
 }  // namespace scene_fixture

@@ -20,12 +20,13 @@ TEST_CASE("Brazilian disc: peak load gives 2P/(pi D t) = f_t within 15 %, split 
   // Load P per metre: the mean of the two platens' reactions (the internal force on their nodes).
   double peak = 0.0;
   long peak_step = 0;
+  // Sampled every 10 steps (0.27 us, during which the load changes by under 0.1 %).
+  crackle::Model scratch;
   for (long k = 0; k < scene->max_steps; ++k) {
     sim.step(scene->ctx);
-    double on_top = 0.0, on_bottom = 0.0;
-    for (auto n : top) on_top += m.nodes.fy[n];
-    for (auto n : bottom) on_bottom -= m.nodes.fy[n];
-    const double P = 0.5 * (on_top + on_bottom);
+    if (k % 10) continue;
+    const double P = 0.5 * (scene_fixture::internalForce(m, top, scratch)[1] -
+                            scene_fixture::internalForce(m, bottom, scratch)[1]);
     if (P > peak) {
       peak = P;
       peak_step = k;

@@ -66,6 +66,8 @@ TEST_CASE("penalties left out are penalty_factor times the larger adjacent E") {
                                                        "{tensile_strength: 3 MPa, G_I: 15, penalty_factor: 25, "
                                                        "shear_penalty: 123 GPa}"));
   law.setup(pair.m, {0, 1});
-  CHECK(law.elementData().p_n[0] == doctest::Approx(25 * 40e9).epsilon(1e-15));
-  CHECK(law.elementData().p_t[0] == doctest::Approx(123e9).epsilon(1e-15));
+  // Held as stiffness over size, k = p / h, with h = 0.01 m.
+  CHECK(law.elementData().stiffness[0].k_n == doctest::Approx(25 * 40e9 / 0.01).epsilon(1e-15));
+  CHECK(law.elementData().stiffness[0].k_t == doctest::Approx(123e9 / 0.01).epsilon(1e-15));
+  CHECK(law.elementData().stiffness[0].c_n * law.elementData().stiffness[0].k_n == doctest::Approx(1.0).epsilon(1e-15));
 }

@@ -15,10 +15,11 @@ TEST_CASE("bedding tension: the bar breaks on the bedding plane only, in Mode I,
 
   // The bar's pull P per metre: minus the internal force on the driven nodes.
   double peak = 0.0;
+  crackle::Model scratch;
   for (long k = 0; k < scene->max_steps; ++k) {
     sim.step(scene->ctx);
-    double P = 0.0;
-    for (auto n : pulled) P -= m.nodes.fx[n];
+    if (k % 5) continue;
+    const double P = -scene_fixture::internalForce(m, pulled, scratch)[0];
     peak = std::max(peak, P);
     if (P < 0.05 * peak) break;  // separated
   }
