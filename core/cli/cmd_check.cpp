@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
+#include "parse.hpp"
 
 namespace po = boost::program_options;
 
@@ -15,23 +16,8 @@ int cmdCheck(int argc, char** argv) {
     std::vector<std::string> sets;
     po::options_description opts("crackle check SCENE.yaml [--set KEY=VALUE]...");
     opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key");
-    po::options_description hidden;
-    hidden.add_options()("scene", po::value(&scene_file));
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::positional_options_description pos;
-    pos.add("scene", 1);
     po::variables_map vm;
-    try {
-      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw InputError(Place{"crackle check"}, e.what());
-    }
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
+    if (!parseCommandLine(argc, argv, opts, scene_file, "crackle check", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle check"}, "no scene file given");
     PluginLoader loader;
     auto scene = loadScene(scene_file, sets, "", loader);

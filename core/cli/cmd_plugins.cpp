@@ -8,6 +8,7 @@
 #include "crackle/scene.hpp"
 #include <algorithm>
 #include "errors.hpp"
+#include "parse.hpp"
 
 namespace po = boost::program_options;
 
@@ -19,23 +20,8 @@ int cmdPlugins(int argc, char** argv) {
     po::options_description opts("crackle plugins [NAME] [--json]");
     opts.add_options()("help,h", "this help")("json", "machine-readable output")(
         "markdown", "the scene reference (core blocks and every plugin type) as Markdown, for docs/");
-    po::options_description hidden;
-    hidden.add_options()("name", po::value(&name));
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::positional_options_description pos;
-    pos.add("name", 1);
     po::variables_map vm;
-    try {
-      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw InputError(Place{"crackle plugins"}, e.what());
-    }
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
+    if (!parseCommandLine(argc, argv, opts, name, "crackle plugins", vm)) return 0;
     Registry& reg = Registry::instance();
     PluginLoader loader(reg);
     loader.loadDefault();
