@@ -199,6 +199,29 @@ scenes, whose stiffness changes during the run.
 Cost grows like h^-3 in 2-D (h^-2 triangles times h^-1 steps): halving h costs about eight
 times the wall time.
 
+## Running a sweep of your own
+```yaml
+# SWEEP.yaml
+scene: ../verification/p_wave.yaml      # relative to this file
+mode: grid                              # grid: every combination (default); zip: i-th values together
+parameters:                             # dotted keys of the scene, as `crackle run --set` takes them
+  geometry.mesh.size: [20 mm, 10 mm]    # a list of values ...
+  time.safety: {{from: 0.2, to: 1.0, count: 5, scale: linear}}   # ... or a range (scale: linear | log)
+```
+`crackle sweep SWEEP.yaml [--out DIR] [--threads N] [--quiet]` runs each variant in
+`DIR/variant_<k>/` (default `out/<sweep stem>`) and writes `DIR/sweep.csv`, one row per variant:
+`variant`, the parameter values as written, `status` (`ok`, `unstable: ...`, `failed: ...`),
+`steps`, `dt_s`, `triangles`, `crack_elements`, `wall_time_s`, `simulated_time_s` and, when the
+scene has a monitor that reports `verification`, `quantity`, `measured`, `expected`, `error`
+(relative, signed). `DIR/sweep.png` plots |error| against wall time, one line per combination
+of the other parameters through the values of the last (`share/crackle/plot_sweep.py`, with
+`/usr/bin/python3`). A bad sweep file, or a value the scene refuses, exits with status 2 and
+names FILE:LINE:COLUMN; a variant that goes unstable or fails is recorded and the sweep goes
+on, exiting 1 at the end.
+
+The monitor of this study: `{{type: wave_speed_probe, material: rock, wave: p|s, component: x|y,
+probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`).
+
 ## How the numbers were taken
 - `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
   `p_wave_safety.yaml`, `p_wave_seed.yaml` and `p_wave_width.yaml` with `--threads 1` (each variant in

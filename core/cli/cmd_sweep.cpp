@@ -327,7 +327,8 @@ int cmdSweep(int argc, char** argv) {
         label += (label.empty() ? "" : ", ") + S.parameters[i].key + " = " + row.values[i];
       }
       const std::string dir = (fs::path(out) / ("variant_" + std::to_string(k))).string();
-      if (!quiet) std::cout << "variant " << k << "/" << all_values.size() << ": " << label << std::endl;
+      if (!quiet)
+        std::cout << "variant_" << k << " (" << k + 1 << " of " << all_values.size() << "): " << label << std::endl;
       try {
         auto scene = loadScene(S.scene, sets, dir, loader);
         RunOptions ro;

@@ -30,3 +30,7 @@ crackle_sweep_refusal(cli_sweep_zip_lengths
 crackle_sweep_refusal(cli_sweep_bad_scene_key
   "bad_key.yaml:4:[0-9]+: error: variant 0 .*not a valid scene.*p_wave.yaml.*did you mean 'density'"
   bad_key.yaml)
+add_test(NAME cli_sweep_failed_variant COMMAND ${CMAKE_COMMAND} -DCODE=1
+  "-DREGEX=variant_1 .*failed: wave_speed_probe: no velocity peak at x = 1.2 m.*wrote .*sweep.csv \\(2 variants\\)"
+  "-DCOMMAND=${crackle_exe};sweep;${sweeps}/short_run.yaml;--out;${PROJECT_BINARY_DIR}/tests/cli_sweep_failed_variant"
+  -P ${expect})
