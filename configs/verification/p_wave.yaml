@@ -7,6 +7,9 @@
 # The run ends at 0.5 ms, before the reflection from the free right end (at x = 1.2 m
 # after 2.0 m / c_p = 0.55 ms) comes back to the second probe.
 #   crackle run configs/verification/p_wave.yaml --set geometry.mesh.size=5mm
+# The same strip carries a plane S-wave (c_s = 2108 m/s) with --set loads.0.vx=0
+# loads.0.vy=0.01 loads.1.x=true loads.1.y=false monitors.0.wave=s monitors.0.component=y
+# time.end=0.8ms (tests/verification).
 # swept by configs/sweeps/p_wave_h.yaml and p_wave_safety.yaml (docs/accuracy.md).
 description: P-wave speed between two probes in a strip, against c_p
 geometry:

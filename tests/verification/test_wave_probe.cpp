@@ -138,3 +138,24 @@ TEST_CASE("configs/verification/p_wave.yaml at h = 10 mm measures c_p within 2 %
   CHECK(std::abs(v["error"].get<double>()) < 0.02);
   CHECK(std::filesystem::exists(out / "summary.json"));
 }
+
+TEST_CASE("the strip driven in y with x held on top and bottom measures c_s within 2 % at h = 10 mm") {
+  // A plane S-wave: shear tractions on the long sides come from the fixed x, v_y is free.
+  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "verification_s_wave";
+  auto scene = loadPWave({"geometry.mesh.size=10mm", "loads.0.vx=0", "loads.0.vy=0.01", "loads.1.x=true",
+                          "loads.1.y=false", "monitors.0.wave=s", "monitors.0.component=y",
+                          // c_s = 2108 m/s: the reflection from the free end reaches x = 1.2 m at 0.95 ms.
+                          "time.end=0.8ms"},
+                         out.string());
+  RunOptions ro;
+  ro.out_dir = out.string();
+  ro.quiet = true;
+  const auto summary = runScene(*scene, ro);
+  REQUIRE(summary.contains("verification"));
+  const auto& v = summary["verification"];
+  const double c_s = std::sqrt(12e9 / 2700.0);  // mu = 12 GPa
+  MESSAGE("S-wave at h = 10 mm: measured " << v["measured"].get<double>() << " m/s, c_s " << c_s << " m/s");
+  CHECK(v["quantity"] == "s_wave_speed");
+  CHECK(v["expected"].get<double>() == doctest::Approx(c_s).epsilon(1e-12));
+  CHECK(v["measured"].get<double>() == doctest::Approx(c_s).epsilon(0.02));
+}
