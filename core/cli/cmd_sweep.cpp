@@ -18,6 +18,7 @@
 #include "crackle/post_processor.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
+#include "parse.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -286,22 +287,9 @@ int cmdSweep(int argc, char** argv) {
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
         "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
         "quiet,q", "no progress output");
-    po::options_description hidden;
-    hidden.add_options()("sweep", po::value(&sweep_file));
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::positional_options_description pos;
-    pos.add("sweep", 1);
     po::variables_map vm;
-    try {
-      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw InputError(Place{"crackle sweep"}, e.what());
-    }
-    if (vm.count("help")) {
-      std::cout << opts << "\n"
-                << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
+    if (!parseCommandLine(argc, argv, opts, sweep_file, "crackle sweep", vm)) {
+      std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
                 << "  parameters: {dotted.key: [v1, v2, ...] | {from, to, count, scale: linear|log}}}\n"
                 << "Writes OUT/variant_<k>/ (one run each), OUT/sweep.csv and OUT/sweep.png.\n";
       return 0;
