@@ -176,6 +176,12 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
     i = j;
   }
 
+  // Crack elements in the triangles' (space-filling-curve) order, not the vertex numbering's:
+  // within each colour, neighbouring elements then touch neighbouring nodes in memory.
+  std::stable_sort(crack_edges.begin(), crack_edges.end(), [](const CrackEdge& a, const CrackEdge& b) {
+    return std::min(a.ta, a.tb) < std::min(b.ta, b.tb);
+  });
+
   // 4. Nodes: one per union-find class, numbered in triangle order.
   std::vector<Index> node_of_class(3 * nt, kNone);
   Index nn = 0;
