@@ -9,6 +9,9 @@ namespace {
 // Below this many pairs a parallel region costs more than it saves.
 constexpr Index kParallelPairs = 8192;
 
+// Half-width of the ramps at the ends of a face, as a fraction of the mean face length.
+constexpr double kEndRamp = 0.05;
+
 bool inTriangle(const Model& m, Index node, Index tri) {
   const auto& v = m.triangles.nodes[tri];
   return v[0] == node || v[1] == node || v[2] == node;
@@ -32,6 +35,8 @@ void Pairs::clear() {
   fx.clear();
   fy.clear();
   xi.clear();
+  pen.clear();
+  weight.clear();
 }
 
 void Pairs::reserve(std::size_t n) {
@@ -42,6 +47,8 @@ void Pairs::reserve(std::size_t n) {
   fx.reserve(n);
   fy.reserve(n);
   xi.reserve(n);
+  pen.reserve(n);
+  weight.reserve(n);
 }
 
 void Pairs::push(Index s, Index f) {
@@ -52,6 +59,8 @@ void Pairs::push(Index s, Index f) {
   fx.push_back(0.0);
   fy.push_back(0.0);
   xi.push_back(0.0);
+  pen.push_back(0.0);
+  weight.push_back(0.0);
 }
 
 template <class Visit>
@@ -85,7 +94,9 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
     ++potential;
     total_length += std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
   });
-  buffer_dist_ = potential > 0 ? s_.buffer * total_length / potential : 0.0;
+  const double mean_length = potential > 0 ? total_length / potential : 0.0;
+  buffer_dist_ = s_.buffer * mean_length;
+  end_ramp_ = kEndRamp * mean_length;
 
   surface_.reset(m, s_.max_depth, potential, std::min(m.nodes.size(), 2 * potential));
   grid_.reserve(potential);
@@ -100,6 +111,7 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   pairs_.reserve(guess);
   next_.reserve(guess);
   near_.reserve(64);
+  slave_begin_.reserve(static_cast<std::size_t>(std::min(m.nodes.size(), 2 * potential)) + 1);
   dirty_ = true;
   searches_ = 0;
   work_ = 0.0;
@@ -133,15 +145,15 @@ void Engine::search(const Model& m) {
   const auto& nd = m.nodes;
   next_.clear();
   if (f.size() > 0) {
-    // A slave within buffer + depth of a face lies within half its length plus that of its
-    // midpoint, so a cell of max(L)/2 + buffer + max(depth) keeps every candidate in 3 x 3 cells.
+    // A slave within reach = buffer + depth + end ramp of a face lies within L/2 + reach of its
+    // midpoint, so a cell of max(L)/2 + max(reach) keeps every candidate in the 3 x 3 cells.
     double longest = 0.0, deepest = 0.0;
     for (Index e = 0; e < f.size(); ++e) {
       const double tx = nd.x(f.n1[e]) - nd.x(f.n0[e]), ty = nd.y(f.n1[e]) - nd.y(f.n0[e]);
       longest = std::max(longest, tx * tx + ty * ty);
       deepest = std::max(deepest, f.depth[e]);
     }
-    const double cell = 0.5 * std::sqrt(longest) + buffer_dist_ + deepest;
+    const double cell = 0.5 * std::sqrt(longest) + buffer_dist_ + deepest + end_ramp_;
     grid_.build(m, f, cell);
     for (Index k = 0; k < sl.count(); ++k) {
       const Index node = sl.node[k];
@@ -150,7 +162,7 @@ void Engine::search(const Model& m) {
       grid_.forNear(px, py, [&](Index e) {
         if (inTriangle(m, node, f.tri[e])) return;  // no contact with its own triangle
         const Index a = f.n0[e], b = f.n1[e];
-        const double reach = buffer_dist_ + f.depth[e];
+        const double reach = buffer_dist_ + f.depth[e] + end_ramp_;
         if (segmentDistance2(px, py, nd.x(a), nd.y(a), nd.x(b), nd.y(b)) <= reach * reach)
           near_.push_back(e);
       });
@@ -170,6 +182,9 @@ void Engine::search(const Model& m) {
     }
   }
   std::swap(pairs_, next_);
+  slave_begin_.assign(static_cast<std::size_t>(sl.count()) + 1, 0);
+  for (Index k = 0; k < pairs_.size(); ++k) ++slave_begin_[pairs_.slave[k] + 1];
+  for (Index s = 0; s < sl.count(); ++s) slave_begin_[s + 1] += slave_begin_[s];
   for (Index k = 0; k < sl.count(); ++k) {
     sl.ux0[k] = nd.ux[sl.node[k]];
     sl.uy0[k] = nd.uy[sl.node[k]];
@@ -182,45 +197,60 @@ void Engine::computePairForces(const Model& m) {
   const Faces& f = surface_.faces();
   const Slaves& sl = surface_.slaves();
   const auto& nd = m.nodes;
-  const double pn = s_.normal_penalty, pt = s_.tangential_penalty, mu = s_.friction;
+  const double pn = s_.normal_penalty, pt = s_.tangential_penalty, mu = s_.friction, ramp = end_ramp_;
   Pairs& P = pairs_;
-  const Index n = P.size();
-#pragma omp parallel for schedule(static) if (n > kParallelPairs)
-  for (Index k = 0; k < n; ++k) {
-    const Index s = P.slave[k], e = P.face[k];
-    const Index node = sl.node[s], a = f.n0[e], b = f.n1[e];
-    const double ax = nd.x(a), ay = nd.y(a);
-    const double tx = nd.x(b) - ax, ty = nd.y(b) - ay;
-    const double dx = nd.x(node) - ax, dy = nd.y(node) - ay;
-    const double l2 = tx * tx + ty * ty;
-    const double xi = (dx * tx + dy * ty) / l2;
-    const double gl = dx * ty - dy * tx;  // penetration g times length; outward normal (ty, -tx)/L
-    // Half-open [0, 1): a slave exactly on the joint of two faces touches one of them.
-    const bool touching = l2 > 0.0 && xi >= 0.0 && xi < 1.0 && gl < 0.0 &&
-                          gl * gl < f.depth[e] * f.depth[e] * l2;
-    if (!touching) {
-      P.active[k] = 0;
-      P.fx[k] = P.fy[k] = 0.0;
-      continue;
+  const Index n_slaves = sl.count();
+#pragma omp parallel for schedule(static) if (P.size() > kParallelPairs)
+  for (Index s = 0; s < n_slaves; ++s) {
+    const Index node = sl.node[s];
+    // Pass 1: penetration and end weight of each of the slave's pairs.
+    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) {
+      const Index e = P.face[k], a = f.n0[e], b = f.n1[e];
+      const double ax = nd.x(a), ay = nd.y(a);
+      const double tx = nd.x(b) - ax, ty = nd.y(b) - ay;
+      const double dx = nd.x(node) - ax, dy = nd.y(node) - ay;
+      const double len = std::sqrt(tx * tx + ty * ty);
+      const double along = (dx * tx + dy * ty) / len;
+      const double pen = -(dx * ty - dy * tx) / len;  // penetration; outward normal (ty, -tx)/L
+      const double w = contactWeight(along, len, ramp);
+      const bool touching = w > 0.0 && pen > 0.0 && pen < f.depth[e];
+      P.pen[k] = touching ? pen : 0.0;
+      P.weight[k] = touching ? w : 0.0;
+      P.xi[k] = along / len;
     }
-    const double len = std::sqrt(l2);
-    const double ex = tx / len, ey = ty / len;  // unit tangent; normal is (ey, -ex)
-    const double fn = -pn * sl.stiffness[s] * gl / len;  // > 0, pushes the slave out
-    double ft = 0.0;
-    if (pt > 0.0) {
-      const double kt = pt * sl.stiffness[s];
-      if (!P.active[k]) P.anchor[k] = xi;  // first touch: the spring starts unstretched
-      ft = kt * (P.anchor[k] - xi) * len;
-      const double limit = mu * fn;
-      if (std::abs(ft) > limit) {  // Coulomb: slip, and move the anchor along with the slave
-        ft = std::copysign(limit, ft);
-        P.anchor[k] = xi + ft / (kt * len);
+    // Pass 2: forces.
+    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) {
+      if (!(P.weight[k] > 0.0)) {
+        P.active[k] = 0;
+        P.fx[k] = P.fy[k] = 0.0;
+        continue;
       }
+      const Index e = P.face[k];
+      const double tx = nd.x(f.n1[e]) - nd.x(f.n0[e]), ty = nd.y(f.n1[e]) - nd.y(f.n0[e]);
+      const double len = std::sqrt(tx * tx + ty * ty);
+      const double ex = tx / len, ey = ty / len;  // unit tangent; normal is (ey, -ex)
+      const double pen = P.pen[k], depth = f.depth[e], xi = P.xi[k];
+      const double stiffness = sl.stiffness[s] * P.weight[k];
+      // Past half the depth the force fades to zero at the depth, so that no pair ever switches
+      // on (or off) under load: every such switch would add or take k g^2 / 2 of energy.
+      const double fade = pen < 0.5 * depth ? 1.0 : 2.0 * (1.0 - pen / depth);
+      const double fn = pn * stiffness * fade * pen;  // > 0, pushes the slave out
+      double ft = 0.0;
+      if (pt > 0.0) {
+        const double kt = pt * stiffness;
+        if (!P.active[k]) P.anchor[k] = xi;  // first touch: the spring starts unstretched
+        ft = kt * (P.anchor[k] - xi) * len;
+        const double limit = mu * fn;
+        if (std::abs(ft) > limit) {  // Coulomb: slip, and move the anchor along with the slave
+          ft = std::copysign(limit, ft);
+          P.anchor[k] = xi + ft / (kt * len);
+        }
+      }
+      P.active[k] = 1;
+      P.xi[k] = std::clamp(xi, 0.0, 1.0);  // beyond an end, the end node takes the reaction
+      P.fx[k] = fn * ey + ft * ex;
+      P.fy[k] = -fn * ex + ft * ey;
     }
-    P.active[k] = 1;
-    P.xi[k] = xi;
-    P.fx[k] = fn * ey + ft * ex;
-    P.fy[k] = -fn * ex + ft * ey;
   }
 }
 
@@ -275,26 +305,45 @@ void Engine::accumulateWork(const Model& m) {
 }
 
 double Engine::stableTimeStep(const Model& m, Index& node) const {
-  // Two touching nodes of mass m each carry a spring k = p * length / h, and each is a face
-  // node of the other's spring: 2k between them on the reduced mass m/2, so omega^2 = 4k/m and
-  // the step 2/omega = sqrt(m/k).
+  // A node at a mesh vertex where F faces end (all the faces that may exist) can be behind
+  // about half of those of other triangles at once, each at end weight 1/2, and is a face node
+  // of as many springs of others. Gershgorin on the stiffness matrix, with k = p length / h:
+  // omega^2 <= 2 k F / m, so the step 2/omega = sqrt(2 m / (k F)). A node of a single face on
+  // each side (F = 2) gets sqrt(m / k): two touching nodes, 2k on the reduced mass m/2.
+  // (On a fully fragmented, compressed pack the measured limit is 1.2 times this.)
   const std::size_t n = static_cast<std::size_t>(m.nodes.size());
+  const bool by_vertex = m.nodes.vertex.size() == n;
+  auto vertexOf = [&](Index i) { return static_cast<std::size_t>(by_vertex ? m.nodes.vertex[i] : i); };
+  std::size_t n_vertices = 0;
+  for (std::size_t i = 0; i < n; ++i) n_vertices = std::max(n_vertices, vertexOf(static_cast<Index>(i)) + 1);
   std::vector<double> length(n, 0.0), h(n, std::numeric_limits<double>::infinity());
+  std::vector<int> faces_at(n_vertices, 0);
   forEachPotentialFace(m, [&](Index p, Index q, Index t) {
     const double half = 0.5 * std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
     const double ht = referenceAltitude(m, t);
     for (Index i : {p, q}) {
       length[i] += half;
       h[i] = std::min(h[i], ht);
+      ++faces_at[vertexOf(i)];
     }
   });
   const double p = std::max(s_.normal_penalty, s_.tangential_penalty);
   double best = std::numeric_limits<double>::infinity();
   node = kNone;
   if (p <= 0.0) return best;
+  // The nodes at one vertex touch one another: take the stiffest spring and the lightest node
+  // of the vertex for each of them.
+  std::vector<double> k_max(n_vertices, 0.0), m_min(n_vertices, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
     if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
-    const double dt = std::sqrt(m.nodes.mass[i] * h[i] / (p * length[i]));
+    const std::size_t v = vertexOf(static_cast<Index>(i));
+    k_max[v] = std::max(k_max[v], p * length[i] / h[i]);
+    m_min[v] = std::min(m_min[v], m.nodes.mass[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
+    const std::size_t v = vertexOf(static_cast<Index>(i));
+    const double dt = std::sqrt(2.0 * m_min[v] / (k_max[v] * std::max(2, faces_at[v])));
     if (dt < best) {
       best = dt;
       node = static_cast<Index>(i);

@@ -1,6 +1,7 @@
 #pragma once
 // Node-to-face penalty contact with Coulomb friction, and its candidate search. Knows nothing of
 // parameters or plugins, so that tests drive it on hand-built models.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -24,11 +25,20 @@ struct Pairs {
   std::vector<double> anchor;        // face coordinate at which the slave sticks
   std::vector<double> fx, fy;        // force on the slave in the last step
   std::vector<double> xi;            // slave's coordinate on the face in the last step
+  std::vector<double> pen, weight;   // penetration and end weight in the last step
   Index size() const { return static_cast<Index>(slave.size()); }
   void clear();
   void reserve(std::size_t n);
   void push(Index s, Index f);
 };
+
+// Weight of a face's contact at arc length `a` along it (length `len`): 1 inside, ramping to 0
+// over `ramp` on either side of each end. Across the joint of two collinear faces the weights
+// add up to 1, and a slave sliding off a face's end is let go gradually, never at once.
+inline double contactWeight(double a, double len, double ramp) {
+  const double in_start = (a + ramp) / (2.0 * ramp), in_end = (len - a + ramp) / (2.0 * ramp);
+  return std::clamp(in_start, 0.0, 1.0) * std::clamp(in_end, 0.0, 1.0);
+}
 
 class Engine {
  public:
@@ -60,6 +70,7 @@ class Engine {
   const Surface& surface() const { return surface_; }
   const Pairs& pairs() const { return pairs_; }
   double bufferDistance() const { return buffer_dist_; }
+  double endRamp() const { return end_ramp_; }
   long searches() const { return searches_; }
   Index activeCount() const;
 
@@ -75,8 +86,10 @@ class Engine {
   Surface surface_;
   FaceGrid grid_;
   Pairs pairs_, next_;
+  std::vector<Index> slave_begin_;  // pairs of slave s: [slave_begin_[s], slave_begin_[s + 1])
   std::vector<Index> near_;
   double buffer_dist_ = 0.0;
+  double end_ramp_ = 0.0;  // half-width of the weight ramps at face ends (m)
   bool dirty_ = true;
   long searches_ = 0;
   double work_ = 0.0;

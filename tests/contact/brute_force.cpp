@@ -29,7 +29,7 @@ PairList bruteCandidates(const crackle::Model& m, const crackle::contact::Engine
       const double along = ((px - ax) * tx + (py - ay) * ty) / (l * l);
       double d = std::min(std::hypot(px - ax, py - ay), std::hypot(px - bx, py - by));
       if (along >= 0.0 && along <= 1.0) d = std::min(d, std::abs((px - ax) * ty - (py - ay) * tx) / l);
-      if (d <= e.bufferDistance() + f.depth[k]) out.emplace_back(s, k);
+      if (d <= e.bufferDistance() + f.depth[k] + e.endRamp()) out.emplace_back(s, k);
     }
   }
   return out;
@@ -48,8 +48,10 @@ PairList bruteContacts(const crackle::Model& m, const crackle::contact::Engine& 
       const double dx = m.nodes.x(node) - ax, dy = m.nodes.y(node) - ay;
       const double l = std::hypot(tx, ty);
       const double along = (dx * tx + dy * ty) / (l * l);
-      const double g = (dx * ty - dy * tx) / l;  // outward normal (ty, -tx) / l
-      if (along >= 0.0 && along < 1.0 && g < 0.0 && -g < f.depth[k]) out.emplace_back(s, k);
+      const double pen = -(dx * ty - dy * tx) / l;  // outward normal (ty, -tx) / l
+      // Within the face, or within the end ramps beyond its ends.
+      const double a = along * l, r = e.endRamp();
+      if (a > -r && a < l + r && pen > 0.0 && pen < f.depth[k]) out.emplace_back(s, k);
     }
   }
   return out;

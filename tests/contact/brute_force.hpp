@@ -9,9 +9,10 @@ namespace contact_test {
 
 using PairList = std::vector<std::pair<crackle::Index, crackle::Index>>;  // (slave, face), sorted
 
-// Pairs within buffer + depth of each other, the slave not on the face's triangle.
+// Pairs within buffer + depth + end ramp of each other, the slave not on the face's triangle.
 PairList bruteCandidates(const crackle::Model& m, const crackle::contact::Engine& e);
-// Pairs in contact now: the slave behind the face, less deep than its depth, over [0, 1).
+// Pairs in contact now: the slave behind the face, less deep than its depth, along the face
+// or within the end ramps beyond its ends.
 PairList bruteContacts(const crackle::Model& m, const crackle::contact::Engine& e);
 PairList engineCandidates(const crackle::contact::Engine& e);
 PairList engineContacts(const crackle::contact::Engine& e);

@@ -122,12 +122,16 @@ Block addBlock(Model& m, double x0, double y0, double width, double height, int 
 }
 
 void addFdemBlock(Model& m, double x0, double y0, double width, double height, int nx, int ny) {
+  Index vertex0 = 0;
+  for (Index v : m.nodes.vertex) vertex0 = std::max(vertex0, v + 1);
   std::map<std::pair<int, int>, std::pair<Index, std::array<Index, 2>>> open;  // vertex edge -> tri, nodes
   forEachGridTriangle(nx, ny, [&](int a, int b, int c) {
     const int ids[3] = {a, b, c};
     Index nodes[3];
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
       nodes[k] = addNode(m, x0 + width * (ids[k] % (nx + 1)) / nx, y0 + height * (ids[k] / (nx + 1)) / ny);
+      m.nodes.vertex[nodes[k]] = vertex0 + ids[k];  // the grid vertex it copies
+    }
     const Index t = addTriangle(m, nodes[0], nodes[1], nodes[2]);
     for (int k = 0; k < 3; ++k) {
       const int p = ids[k], q = ids[(k + 1) % 3];

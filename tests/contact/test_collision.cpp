@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "contact_engine.hpp"
 #include "mini_fem.hpp"
@@ -143,4 +144,50 @@ TEST_CASE("the buffer changes how often candidates are searched, not the result"
   CHECK(buffered.searches * 10 < buffered.steps);
   CHECK(every_step.ux == buffered.ux);  // bit for bit
   CHECK(every_step.uy == buffered.uy);
+}
+
+TEST_CASE("a fully fragmented pack shaken at random keeps its energy at half the stable step") {
+  // 200 triangles, every crack element broken, each triangle given its own random velocity:
+  // every vertex is the end of up to 14 faces of other triangles, the worst case of the step.
+  Model m;
+  addFdemBlock(m, 0.0, 0.0, 0.05, 0.05, 10, 10);
+  const Elastic rock{30e9, 0.25, 2700.0, 0.0};
+  lumpMass(m, rock);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> v(-1.0, 1.0);
+  for (Index t = 0; t < m.triangles.size(); ++t) {
+    const double vx = v(rng), vy = v(rng);
+    for (Index i : m.triangles.nodes[t]) m.nodes.vx[i] = vx, m.nodes.vy[i] = vy;
+  }
+  Settings s;
+  s.normal_penalty = 10.0 * rock.E;
+  Engine e(s);  // frictionless: nothing dissipates
+  e.setup(m, {});
+  std::vector<Index> all(static_cast<std::size_t>(m.cracks.size()));
+  for (Index c = 0; c < m.cracks.size(); ++c) all[c] = c;
+  e.addBroken(m, all);
+  Index critical = crackle::kNone;
+  m.dt = 0.5 * std::min(elasticTimeStep(m, rock), e.stableTimeStep(m, critical));
+  const double e0 = kineticEnergy(m);
+  double worst = 0.0;
+  Index most_active = 0;
+  for (int step = 0; step < 10000; ++step) {
+    clearForces(m);
+    addElasticForces(m, rock);
+    e.addForces(m);
+    const std::vector<double> vx0 = m.nodes.vx, vy0 = m.nodes.vy;
+    const double u = strainEnergy(m, rock), w = e.work();
+    integrate(m, m.dt, {});
+    double k = 0.0;
+    for (Index i = 0; i < m.nodes.size(); ++i) {
+      const double vx = 0.5 * (vx0[i] + m.nodes.vx[i]), vy = 0.5 * (vy0[i] + m.nodes.vy[i]);
+      k += 0.5 * m.nodes.mass[i] * (vx * vx + vy * vy);
+    }
+    e.accumulateWork(m);
+    worst = std::max(worst, std::abs(k + u - w - e0) / e0);  // -w: the penalty energy stored
+    most_active = std::max(most_active, e.activeCount());
+  }
+  MESSAGE("energy error " << worst << ", most pairs in contact " << most_active);
+  CHECK(most_active > 1000);
+  CHECK(worst < 0.03);  // the half-step kinetic estimate; an unstable step gives 1e6
 }
