@@ -60,6 +60,19 @@ ParamSpec geometrySpec() {
   mesh.integer("seed", 1, "the mesher's random seed: one scene and one seed give one mesh")
       .atLeast(0.0);
 
+  ParamSpec set("A set of straight fractures (a DFN): parallel traces of one orientation, spaced "
+                "evenly across the domain, each broken into segments of one length and gap, with "
+                "random offsets from the seed. The segments are embedded like polylines, clipped to "
+                "the solid, and form one edge group.");
+  set.stringRequired("name", "edge group of all the set's segments");
+  set.realRequired("orientation", "deg", "angle of the traces from the x axis, counter-clockwise");
+  set.realRequired("spacing", "m", "distance between neighbouring traces").above(0.0);
+  set.realRequired("length", "m", "length of each segment").above(0.0);
+  set.realOptional("gap", "m", "rock bridge between segments along a trace; default `length`")
+      .atLeast(0.0);
+  set.integer("seed", 1, "random seed of the traces' and segments' offsets").atLeast(0.0);
+  set.realOptional("size", "m", "element size along the segments; default mesh.size").above(0.0);
+
   ParamSpec geometry(
       "The solid and its mesh: a domain with holes and polylines meshed by Gmsh, or a .msh "
       "file.");
@@ -70,6 +83,7 @@ ParamSpec geometrySpec() {
   geometry.string("region", "rock", "region (material) name of the domain");
   geometry.blockList("holes", hole, "circular holes, e.g. a borehole with casing and cement");
   geometry.blockList("polylines", polyline, "interfaces (bedding planes, faults) to conform to");
+  geometry.blockList("fracture_sets", set, "sets of pre-existing fractures by orientation, spacing and length");
   geometry.block("mesh", mesh, "element sizes and mesher options", true);
   return geometry;
 }

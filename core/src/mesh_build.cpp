@@ -187,7 +187,8 @@ std::vector<std::string> groupNames(const Geometry& geo) {
     names.push_back(h.name);
     for (std::size_t k = 1; k < h.radii.size(); ++k) names.push_back(h.name + "_ring" + std::to_string(k));
   }
-  for (const Polyline& p : geo.polylines) names.push_back(p.name);
+  for (const Polyline& p : geo.polylines)  // a fracture set's segments share one name
+    if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
   return names;
 }
 

@@ -1,6 +1,11 @@
 // The geometry block -> checked shapes: domain, holes with rings, polylines, mesh options.
 #include "mesh_geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
 namespace crackle::mesh_detail {
 
 namespace {
@@ -104,6 +109,39 @@ Geometry readGeometry(const Params& g) {
                                              "' repeats the point (" + std::to_string(pts[i]) + ", " +
                                              std::to_string(pts[i + 1]) + ")");
       geo.polylines.push_back(std::move(line));
+    }
+  }
+  if (g.has("fracture_sets")) {
+    const Domain& d = geo.domain;
+    const double bx0 = d.disc ? d.cx - d.r : d.x0, bx1 = d.disc ? d.cx + d.r : d.x1;
+    const double by0 = d.disc ? d.cy - d.r : d.y0, by1 = d.disc ? d.cy + d.r : d.y1;
+    const double cx = 0.5 * (bx0 + bx1), cy = 0.5 * (by0 + by1);
+    const double half = 0.5 * std::hypot(bx1 - bx0, by1 - by0);  // covers the box at any angle
+    for (const Params& f : g.blocks("fracture_sets")) {
+      const std::string name = f.string("name");
+      claimName(name, f.where());
+      const double theta = f.real("orientation"), spacing = f.real("spacing"), length = f.real("length");
+      const double gap = f.has("gap") ? f.real("gap") : length;
+      const double size = f.has("size") ? f.real("size") : geo.mesh.size;
+      const double dx = std::cos(theta), dy = std::sin(theta), nx = -dy, ny = dx;
+      const double traces = 2 * half / spacing, per_trace = 2 * half / (length + gap) + 1;
+      if (traces * per_trace > 20000) {
+        diags.error(f.where(), "geometry.fracture_sets: set '" + name + "' would make about " +
+                                   std::to_string(static_cast<long>(traces * per_trace)) +
+                                   " segments (at most 20000): increase spacing or length");
+        continue;
+      }
+      std::mt19937_64 rng(static_cast<std::uint64_t>(f.integer("seed")));
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (double s = -half + spacing * unit(rng); s < half; s += spacing)
+        for (double t = -half - (length + gap) * unit(rng); t < half; t += length + gap) {
+          const double ax = cx + s * nx + t * dx, ay = cy + s * ny + t * dy;
+          const double bx = ax + length * dx, by = ay + length * dy;
+          // Segments wholly outside the solid's box are left out; the rest is clipped in meshing.
+          if (std::max(ax, bx) < bx0 || std::min(ax, bx) > bx1 || std::max(ay, by) < by0 || std::min(ay, by) > by1)
+            continue;
+          geo.polylines.push_back(Polyline{name, {ax, ay, bx, by}, size});
+        }
     }
   }
   // Refuse what would exhaust memory rather than let Gmsh try (an equilateral triangle of

@@ -5,6 +5,7 @@
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "crackle/bulk_law.hpp"
@@ -93,7 +94,22 @@ void Registry::beginLibrary(std::string file, std::shared_ptr<void> handle) {
   current_library_ = std::move(file);
   current_handle_ = std::move(handle);
 }
+namespace {
+// Libraries whose types a registry holds: a library registers once per process, whichever
+// loader asks for it.
+std::map<const Registry*, std::vector<std::string>>& registeredLibraries() {
+  static std::map<const Registry*, std::vector<std::string>> libs;
+  return libs;
+}
+bool registered(const Registry& r, const std::string& file) {
+  const auto& v = registeredLibraries()[&r];
+  return std::find(v.begin(), v.end(), file) != v.end();
+}
+}  // namespace
+
 void Registry::endLibrary() {
+  if (current_library_ != "<core>" && !registered(*this, current_library_))
+    registeredLibraries()[this].push_back(current_library_);
   current_library_ = "<core>";
   current_handle_.reset();
 }
@@ -103,6 +119,7 @@ void Registry::noteSearched(const std::string& dir) {
 void Registry::clear() {
   entries_.clear();
   searched_.clear();
+  registeredLibraries()[this].clear();
 }
 
 std::string executableDir() {
@@ -117,7 +134,10 @@ PluginLoader::PluginLoader(Registry& registry) : registry_(registry) {}
 void PluginLoader::loadLibrary(const std::string& file) {
   namespace fs = std::filesystem;
   const std::string canonical = fs::weakly_canonical(file).string();
-  if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end()) return;
+  if (registered(registry_, canonical)) {
+    if (std::find(loaded_.begin(), loaded_.end(), canonical) == loaded_.end()) loaded_.push_back(canonical);
+    return;
+  }
   auto lib = std::make_shared<boost::dll::shared_library>();
   try {
     lib->load(canonical, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
@@ -150,7 +170,7 @@ void PluginLoader::loadLibrary(const std::string& file) {
   try {
     fn(registry_);
   } catch (...) {
-    registry_.endLibrary();
+    registry_.beginLibrary("<core>", nullptr);  // not marked as registered
     throw;
   }
   registry_.endLibrary();
