@@ -19,7 +19,7 @@ ParamSpec PenaltyContact::validParams() {
   ParamSpec s(doc());
   s.realOptional("normal_penalty", "Pa",
                  "contact pressure per unit penetration / element size; "
-                 "default 10 times the largest Young's modulus")
+                 "default the largest Young's modulus")
       .above(0.0);
   s.realOptional("tangential_penalty", "Pa",
                  "same form, for the elastic part of friction before slip; default normal_penalty")
@@ -73,7 +73,8 @@ bool PenaltyContact::setup(Model& m, RunContext&) {
     if (e_max <= 0.0)
       throw InputError(block_place_,
                        "contact: normal_penalty is not given and no material has a Young's modulus");
-    settings_.normal_penalty = 10.0 * e_max;
+    // 1 x E, not the 10 x E of the crack elements: see docs/contact.md ("Choosing the penalty").
+    settings_.normal_penalty = e_max;
   }
   if (!tangential_given_) settings_.tangential_penalty = settings_.normal_penalty;
   engine_ = Engine(settings_);
