@@ -11,6 +11,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A loop runs on several threads only with at least this many chunks of work: below that, a
+// parallel region (and, on a busy machine, waiting for a descheduled thread) costs more than
+// it gives.
+constexpr Index kMinParallelTasks = 4;
+
 // Splits each batch into chunks of at most kChunk elements, grouped by colour.
 template <class Groups>
 std::vector<std::vector<std::pair<Index, Range>>> chunked(const std::vector<Range>& colours, const Groups& groups) {
@@ -171,13 +176,13 @@ void Simulation::step(RunContext& ctx) {
   // them (one pass over the nodes less), and initialise() cleared them before the first step.
   double* fx = N.fx.data();
   double* fy = N.fy.data();
-  const bool parallel_nodes = nn > 4 * kChunk;  // below that, threads cost more than they give
+  const bool parallel_nodes = nn >= kMinParallelTasks * kChunk;
 
   // Bulk forces, colour by colour: no two triangles of a colour share a node.
   Index inverted = 0;
   for (const auto& tasks : bulk_tasks_) {
     const Index nt = static_cast<Index>(tasks.size());
-#pragma omp parallel for schedule(static) if (nt > 1)
+#pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
     for (Index k = 0; k < nt; ++k) inverted_per_task_[k] = bulk_[tasks[k].law]->addForces(m, tasks[k].range);
     for (Index k = 0; k < nt; ++k) inverted += inverted_per_task_[k];
   }
@@ -193,7 +198,7 @@ void Simulation::step(RunContext& ctx) {
   if (!crack_tasks_.empty()) {
     for (const auto& tasks : crack_tasks_) {
       const Index nt = static_cast<Index>(tasks.size());
-#pragma omp parallel for schedule(static) if (nt > 1)
+#pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
       for (Index k = 0; k < nt; ++k) {
         broke_per_task_[k].clear();
         crack_[tasks[k].law]->addForces(m, tasks[k].range, broke_per_task_[k]);
