@@ -37,6 +37,7 @@ void Pairs::clear() {
   xi.clear();
   pen.clear();
   weight.clear();
+  slope.clear();
 }
 
 void Pairs::reserve(std::size_t n) {
@@ -49,6 +50,7 @@ void Pairs::reserve(std::size_t n) {
   xi.reserve(n);
   pen.reserve(n);
   weight.reserve(n);
+  slope.reserve(n);
 }
 
 void Pairs::push(Index s, Index f) {
@@ -61,6 +63,7 @@ void Pairs::push(Index s, Index f) {
   xi.push_back(0.0);
   pen.push_back(0.0);
   weight.push_back(0.0);
+  slope.push_back(0.0);
 }
 
 template <class Visit>
@@ -217,6 +220,7 @@ void Engine::computePairForces(const Model& m) {
       P.pen[k] = touching ? pen : 0.0;
       P.weight[k] = touching ? w : 0.0;
       P.xi[k] = along / len;
+      P.slope[k] = touching ? contactWeightSlope(along, len, ramp) : 0.0;
     }
     // Pass 2: forces.
     for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) {
@@ -230,21 +234,27 @@ void Engine::computePairForces(const Model& m) {
       const double len = std::sqrt(tx * tx + ty * ty);
       const double ex = tx / len, ey = ty / len;  // unit tangent; normal is (ey, -ex)
       const double pen = P.pen[k], depth = f.depth[e], xi = P.xi[k];
-      const double stiffness = sl.stiffness[s] * P.weight[k];
-      // Past half the depth the force fades to zero at the depth, so that no pair ever switches
-      // on (or off) under load: every such switch would add or take k g^2 / 2 of energy.
-      const double fade = pen < 0.5 * depth ? 1.0 : 2.0 * (1.0 - pen / depth);
-      const double fn = pn * stiffness * fade * pen;  // > 0, pushes the slave out
-      double ft = 0.0;
+      // The normal force derives from the potential k w(a) G(pen): past half the depth it fades
+      // to zero at the depth, so that no pair ever switches on (or off) under load, and the
+      // slope of the end weight adds a tangential force -k w'(a) G(pen). Without it a node
+      // pressed at an end and let go further in gains k G dw each time.
+      const double kn = pn * sl.stiffness[s];
+      const bool shallow = pen < 0.5 * depth;
+      const double fade = shallow ? 1.0 : 2.0 * (1.0 - pen / depth);
+      const double potential = shallow ? 0.5 * pen * pen : pen * pen * (1.0 - 2.0 * pen / (3.0 * depth)) - depth * depth / 24.0;
+      const double fn = kn * P.weight[k] * fade * pen;  // > 0, pushes the slave out
+      double ft = -kn * P.slope[k] * potential;
       if (pt > 0.0) {
-        const double kt = pt * stiffness;
+        // Not weighted: near an end the Coulomb limit mu f_n goes to zero by itself.
+        const double kt = pt * sl.stiffness[s];
         if (!P.active[k]) P.anchor[k] = xi;  // first touch: the spring starts unstretched
-        ft = kt * (P.anchor[k] - xi) * len;
+        double stick = kt * (P.anchor[k] - xi) * len;
         const double limit = mu * fn;
-        if (std::abs(ft) > limit) {  // Coulomb: slip, and move the anchor along with the slave
-          ft = std::copysign(limit, ft);
-          P.anchor[k] = xi + ft / (kt * len);
+        if (std::abs(stick) > limit) {  // Coulomb: slip, and move the anchor along with the slave
+          stick = std::copysign(limit, stick);
+          P.anchor[k] = xi + stick / (kt * len);
         }
+        ft += stick;
       }
       P.active[k] = 1;
       P.xi[k] = std::clamp(xi, 0.0, 1.0);  // beyond an end, the end node takes the reaction
