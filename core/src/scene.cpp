@@ -351,6 +351,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
 
   S.ctx.out_dir = out_dir;
   S.ctx.scene_file = file;
+  if (!out_dir.empty()) fs::create_directories(out_dir);  // detectors open their files in setup
   S.sim->initialise(S.ctx);
 
   S.stable_dt = S.sim->stableTimeStep(S.stable_who);
