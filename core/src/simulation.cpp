@@ -114,29 +114,26 @@ void Simulation::initialise(RunContext& ctx) {
 double Simulation::stableTimeStep(std::string& who) const {
   const Model& m = model_;
   double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < m.materials.size(); ++i)
-    for (const Range& r : m.materials[i].batches) {
-      Index crit = kNone;
-      const double dt = bulk_[i]->stableTimeStep(m, r, crit);
-      if (dt < best) {
-        best = dt;
-        std::ostringstream s;
-        s << "triangle " << crit << " of material '" << m.materials[i].name << "' (size h = "
-          << m.triangles.h[crit] << " m)";
-        who = s.str();
+  // The smallest limit over every batch of every law; `describe` names the element.
+  auto scan = [&](const auto& groups, const auto& laws, auto describe) {
+    for (size_t i = 0; i < groups.size(); ++i)
+      for (const Range& r : groups[i].batches) {
+        Index crit = kNone;
+        const double dt = laws[i]->stableTimeStep(m, r, crit);
+        if (dt < best) {
+          best = dt;
+          std::ostringstream s;
+          describe(s, crit, groups[i].name);
+          who = s.str();
+        }
       }
-    }
-  for (size_t i = 0; i < m.crack_laws.size(); ++i)
-    for (const Range& r : m.crack_laws[i].batches) {
-      Index crit = kNone;
-      const double dt = crack_[i]->stableTimeStep(m, r, crit);
-      if (dt < best) {
-        best = dt;
-        std::ostringstream s;
-        s << "crack element " << crit << " (penalty spring of crack law '" << m.crack_laws[i].name << "')";
-        who = s.str();
-      }
-    }
+  };
+  scan(m.materials, bulk_, [&](std::ostream& s, Index t, const std::string& name) {
+    s << "triangle " << t << " of material '" << name << "' (size h = " << m.triangles.h[t] << " m)";
+  });
+  scan(m.crack_laws, crack_, [](std::ostream& s, Index c, const std::string& name) {
+    s << "crack element " << c << " (penalty spring of crack law '" << name << "')";
+  });
   for (const auto& p : processes_) {
     std::string w;
     const double dt = p->stableTimeStep(m, w);

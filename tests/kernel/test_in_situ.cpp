@@ -28,23 +28,17 @@ double peakVelocityAfter(const MeshData& mesh, long steps) {
 }  // namespace
 
 TEST_CASE("an in-situ stressed plate without holes stays at rest: peak velocity below 1e-9 m/s after 10^3 steps") {
-  Diagnostics d;
-  const Params g = validate(geometrySpec(), YAML::Load("{domain: {rectangle: {min: [-1, -1], max: [1, 1]}}, mesh: {size: 0.1}}"),
-                            "<test>", "geometry", d);
-  REQUIRE(d.empty());
-  const double peak = peakVelocityAfter(buildMesh(g, "."), 1000);
+  const double peak =
+      peakVelocityAfter(test::meshOf("{domain: {rectangle: {min: [-1, -1], max: [1, 1]}}, mesh: {size: 0.1}}"), 1000);
   MESSAGE("peak velocity: " << peak << " m/s");
   CHECK(peak < 1e-9);
 }
 
 TEST_CASE("the in-situ state is also at rest with the hole's surface carrying its traction") {
-  Diagnostics d;
-  const Params g = validate(
-      geometrySpec(),
-      YAML::Load("{domain: {rectangle: {min: [-1, -1], max: [1, 1]}}, holes: [{name: borehole, center: [0, 0], radius: 0.1, size: 0.02}], mesh: {size: 0.15}}"),
-      "<test>", "geometry", d);
-  REQUIRE(d.empty());
-  const double peak = peakVelocityAfter(buildMesh(g, "."), 1000);
+  const double peak = peakVelocityAfter(
+      test::meshOf("{domain: {rectangle: {min: [-1, -1], max: [1, 1]}}, holes: [{name: borehole, center: [0, 0], "
+                   "radius: 0.1, size: 0.02}], mesh: {size: 0.15}}"),
+      1000);
   MESSAGE("peak velocity: " << peak << " m/s");
   CHECK(peak < 1e-9);
 }

@@ -23,6 +23,13 @@ std::shared_ptr<Object> makeObject(const std::string& kind, const std::string& t
   return Registry::instance().create(kind, type, p, type);
 }
 
+MeshData meshOf(const std::string& geometry_yaml) {
+  Diagnostics d;
+  const Params g = validate(geometrySpec(), YAML::Load(geometry_yaml), "<test>", "geometry", d);
+  d.throwIfAny();
+  return buildMesh(g, ".");
+}
+
 std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::string& material_yaml,
                                            std::vector<std::shared_ptr<Process>> processes, double safety,
                                            const std::string& crack_type, const std::string& crack_yaml) {

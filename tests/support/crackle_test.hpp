@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "crackle/discretise.hpp"
+#include "crackle/mesh_data.hpp"
 #include "crackle/simulation.hpp"
 
 namespace crackle::test {
@@ -26,6 +27,9 @@ std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::stri
                                            std::vector<std::shared_ptr<Process>> processes = {},
                                            double safety = 0.5, const std::string& crack_type = {},
                                            const std::string& crack_yaml = {});
+
+// A Gmsh mesh of the geometry block written as YAML text (see geometrySpec()).
+MeshData meshOf(const std::string& geometry_yaml);
 
 inline const char* kRock = "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3}";
 
