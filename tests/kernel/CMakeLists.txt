@@ -45,3 +45,8 @@ crackle_cli_test(cli_check_default 0 "stable time step" ${crackle_exe} check ${P
 # Its own executable: it replaces the global operator new to count allocations.
 crackle_add_test(test_no_allocation test_no_allocation.cpp)
 add_dependencies(test_no_allocation crackle_elastic crackle_loads crackle_fracture)
+
+# A run is reproducible on any core count: identical events.csv for 1 and 2 threads.
+add_test(NAME cli_events_same_on_1_and_2_threads COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+  -DSCENE=${PROJECT_SOURCE_DIR}/configs/verification/pull_apart.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/events_threads
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_events.cmake)

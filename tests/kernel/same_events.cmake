@@ -1,0 +1,20 @@
+# Runs SCENE with --threads 1 and --threads 2 and requires identical events.csv files.
+foreach(t 1 2)
+  execute_process(COMMAND ${CRACKLE} run ${SCENE} --out ${OUT}/threads_${t} --threads ${t} --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "crackle run --threads ${t} failed (${rc}): ${err}")
+  endif()
+endforeach()
+file(STRINGS ${OUT}/threads_1/events.csv rows)
+list(LENGTH rows n)
+if(n LESS 11)
+  message(FATAL_ERROR "only ${n} rows in events.csv: the scene must break elements")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/threads_1/events.csv ${OUT}/threads_2/events.csv
+                RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "events.csv differs between 1 and 2 threads")
+endif()
+math(EXPR events "${n} - 1")
+message(STATUS "ok: ${events} events, identical for 1 and 2 threads")
