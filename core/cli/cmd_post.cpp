@@ -11,6 +11,7 @@
 #include "crackle/params.hpp"
 #include "crackle/post_processor.hpp"
 #include "errors.hpp"
+#include "parse.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -136,23 +137,8 @@ int cmdPost(int argc, char** argv) {
     opts.add_options()("help,h", "this help")("catalog", po::value(&catalog), "event catalogue CSV")(
         "pipeline", po::value(&pipeline), "POST.yaml: a list of {name, type, ...}, or {catalog: {...}, post: [...]}")(
         "out", po::value(&out), "output folder (default: RUN_DIR, or out/<catalogue stem>)");
-    po::options_description hidden;
-    hidden.add_options()("run", po::value(&run_dir));
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::positional_options_description pos;
-    pos.add("run", 1);
     po::variables_map vm;
-    try {
-      po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw InputError(Place{"crackle post"}, e.what());
-    }
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
+    if (!parseCommandLine(argc, argv, opts, run_dir, "crackle post", vm)) return 0;
     if (run_dir.empty() == catalog.empty())
       throw InputError(Place{"crackle post"}, "give either RUN_DIR or --catalog FILE.csv (see --help)");
     return catalog.empty() ? postRun(run_dir, pipeline, out) : postCatalog(catalog, pipeline, out);

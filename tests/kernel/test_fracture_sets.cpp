@@ -16,14 +16,10 @@
 using namespace crackle;
 
 TEST_CASE("a fracture set is meshed conforming: every edge of its group runs at the set's angle, on traces one spacing apart") {
-  Diagnostics d;
-  const Params g = validate(geometrySpec(), YAML::Load(R"({
+  const MeshData mesh = test::meshOf(R"({
       domain: {rectangle: {min: [0, 0], max: [1.0, 1.0]}},
       fracture_sets: [{name: joints, orientation: 30 deg, spacing: 0.2, length: 0.3, gap: 0.1, seed: 7}],
-      mesh: {size: 0.05}})"),
-                            "<test>", "geometry", d);
-  REQUIRE(d.empty());
-  const MeshData mesh = buildMesh(g, ".");
+      mesh: {size: 0.05}})");
   Index group = kNone;
   for (size_t k = 0; k < mesh.edge_group_names.size(); ++k)
     if (mesh.edge_group_names[k] == "joints") group = static_cast<Index>(k);

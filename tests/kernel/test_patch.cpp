@@ -11,14 +11,10 @@
 using namespace crackle;
 
 TEST_CASE("patch test: a uniform strain field is reproduced to 1e-12 on an irregular Gmsh mesh") {
-  Diagnostics d;
-  const Params g = validate(geometrySpec(), YAML::Load(R"({
+  const MeshData mesh = test::meshOf(R"({
       domain: {rectangle: {min: [0, 0], max: [1.0, 0.7]}},
       holes: [{name: cavity, center: [0.45, 0.35], radius: 0.12, size: 0.02}],
-      mesh: {size: 0.08, near_distance: 0.3}})"),
-                            "<test>", "geometry", d);
-  REQUIRE(d.empty());
-  const MeshData mesh = buildMesh(g, ".");
+      mesh: {size: 0.08, near_distance: 0.3}})");
   REQUIRE(mesh.triangles.size() > 100);
   auto sim = test::makeSimulation(mesh, test::kRock);
   Model& m = sim->model();
