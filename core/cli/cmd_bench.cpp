@@ -7,9 +7,12 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "bare_elastic_loop.hpp"
 #include "commands.hpp"
 #include "crackle/discretise.hpp"
 #include "crackle/process.hpp"
@@ -66,6 +69,9 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
   Simulation sim;
   Model& m = sim.model();
   discretise(mesh, opt, m);
+  // The elastic case runs beside the same physics as one plain loop, block for block.
+  std::unique_ptr<BareElasticLoop> bare;
+  if (!c.cracks) bare = std::make_unique<BareElasticLoop>(mesh, 30e9, 0.25, 2700.0, 0.1, size);
   mesh = MeshData{};
   sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
   if (c.cracks && !c.fragmenting)
@@ -96,15 +102,33 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
   const Index nt = m.triangles.size();
   // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
   const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k) sim.step(ctx);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Timed in kBlocks equal blocks as well: on a shared machine the fastest block is the
+  // speed the code reaches, the whole run what a user saw.
+  constexpr long kBlocks = 20;
+  double wall = 0.0, best_block = std::numeric_limits<double>::infinity();
+  double bare_wall = 0.0, bare_best = std::numeric_limits<double>::infinity();
+  auto seconds = [](auto t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  for (long b = 0; b < kBlocks; ++b) {
+    const long n_b = steps * (b + 1) / kBlocks - steps * b / kBlocks;
+    auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < n_b; ++k) sim.step(ctx);
+    const double w = seconds(t0);
+    wall += w;
+    best_block = std::min(best_block, w / static_cast<double>(n_b));
+    if (bare) {
+      t0 = std::chrono::steady_clock::now();
+      bare->run(n_b, m.dt);
+      const double wb = seconds(t0);
+      bare_wall += wb;
+      bare_best = std::min(bare_best, wb / static_cast<double>(n_b));
+    }
+  }
   nlohmann::json stages;
   for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
     stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
   long contact_active = 0;
   for (const auto& p : sim.processes()) contact_active += p->stage() == Stage::Contact;
-  return {{"name", c.name},
+  nlohmann::json result = {{"name", c.name},
           {"contact_stage", contact_active > 0},
           {"triangles", nt},
           {"crack_elements", m.cracks.size()},
@@ -114,10 +138,18 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
           {"steps", steps},
           {"wall_s", wall},
           {"element_steps_per_s", static_cast<double>(nt) * static_cast<double>(steps) / wall},
+          {"best_block_element_steps_per_s", static_cast<double>(nt) / best_block},
           {"bytes_per_triangle", static_cast<double>(rss1 - rss0) / nt},
           {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
           {"broken_crack_elements", sim.brokenCount()},
           {"stage_seconds", stages}};
+  if (bare) {
+    // Per triangle-step, fastest blocks against fastest blocks, measured in the same run.
+    result["bare_loop_element_steps_per_s"] = static_cast<double>(nt) / bare_best;
+    result["bare_loop_wall_s"] = bare_wall;
+    result["cost_vs_bare_loop"] = best_block / bare_best;
+  }
+  return result;
 }
 
 }  // namespace

@@ -56,36 +56,53 @@ struct UnionFind {
   }
 };
 
-// Greedy colouring: no two elements of a colour share a node. Returns the colour per element.
+// Tiles of kTileSize consecutive elements (in spatial order: a tile is a compact patch of the
+// mesh), coloured greedily so that no two tiles of a colour share a node. Fills the colour and
+// the tile of each of the first `count` elements.
 template <size_t K>
-std::vector<int> colour(const std::vector<std::array<Index, K>>& elems, Index num_nodes) {
+void colourTiles(const std::vector<std::array<Index, K>>& elems, Index count, Index num_nodes, std::vector<int>& colour,
+                 std::vector<Index>& tile) {
   std::vector<std::uint64_t> used(num_nodes, 0);
-  std::vector<int> c(elems.size());
-  for (size_t e = 0; e < elems.size(); ++e) {
+  colour.assign(elems.size(), 0);
+  tile.assign(elems.size(), 0);
+  for (Index begin = 0, t = 0; begin < count; begin += kTileSize, ++t) {
+    const Index end = std::min(count, begin + kTileSize);
     std::uint64_t mask = 0;
-    for (Index n : elems[e]) mask |= used[n];
-    if (~mask == 0) throw std::runtime_error("element colouring needs more than 64 colours");
+    for (Index e = begin; e < end; ++e)
+      for (Index n : elems[e]) mask |= used[n];
+    if (~mask == 0) throw std::runtime_error("tile colouring needs more than 64 colours");
     int k = 0;
     while (mask & (std::uint64_t{1} << k)) ++k;
-    c[e] = k;
-    for (Index n : elems[e]) used[n] |= std::uint64_t{1} << k;
+    for (Index e = begin; e < end; ++e) {
+      colour[e] = k;
+      tile[e] = t;
+      for (Index n : elems[e]) used[n] |= std::uint64_t{1} << k;
+    }
   }
-  return c;
 }
 
-// Runs of equal (colour, group) in an array sorted by them.
-void runs(const std::vector<int>& col, const std::vector<Index>& group, std::vector<Range>& colours,
-          std::vector<std::vector<Range>>& batches) {
+// Runs of equal colour, tile and group in arrays sorted by them.
+void runs(const std::vector<int>& col, const std::vector<Index>& tile, const std::vector<Index>& group,
+          std::vector<Range>& colours, std::vector<Range>& tiles, std::vector<std::vector<Range>>& batches) {
   const Index n = static_cast<Index>(col.size());
   colours.clear();
-  for (Index i = 0; i < n;) {
+  tiles.clear();
+  auto run = [](Index i, Index end, auto same) {
     Index j = i;
-    while (j < n && col[j] == col[i]) ++j;
+    while (j < end && same(j)) ++j;
+    return j;
+  };
+  for (Index i = 0; i < n;) {
+    const Index j = run(i, n, [&](Index k) { return col[k] == col[i]; });
     colours.push_back({i, j});
     for (Index a = i; a < j;) {
-      Index b = a;
-      while (b < j && group[b] == group[a]) ++b;
-      batches[group[a]].push_back({a, b});
+      const Index b = run(a, j, [&](Index k) { return tile[k] == tile[a]; });
+      tiles.push_back({a, b});
+      for (Index g = a; g < b;) {
+        const Index h = run(g, b, [&](Index k) { return group[k] == group[g]; });
+        batches[group[g]].push_back({g, h});
+        g = h;
+      }
       a = b;
     }
     i = j;
@@ -176,10 +193,11 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
     i = j;
   }
 
-  // Crack elements in the triangles' (space-filling-curve) order, not the vertex numbering's:
-  // within each colour, neighbouring elements then touch neighbouring nodes in memory.
+  // Crack elements in the triangles' (space-filling-curve) order, not the vertex numbering's,
+  // so that a tile of them is a compact patch; pre-existing fractures (no law runs them) last.
   std::stable_sort(crack_edges.begin(), crack_edges.end(), [](const CrackEdge& a, const CrackEdge& b) {
-    return std::min(a.ta, a.tb) < std::min(b.ta, b.tb);
+    const bool pa = a.law == kPreExistingLaw, pb = b.law == kPreExistingLaw;
+    return pa != pb ? pb : std::min(a.ta, a.tb) < std::min(b.ta, b.tb);
   });
 
   // 4. Nodes: one per union-find class, numbered in triangle order.
@@ -201,18 +219,20 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
       nodes.vertex[n] = v;
     }
 
-  // 5. Colour triangles, then order them by (colour, material) keeping the spatial order.
+  // 5. Triangles in tiles, ordered by (tile colour, tile, material), spatial order within.
   std::vector<std::array<Index, 3>> tnodes(nt);
   std::vector<Index> tmat(nt);
   for (Index t = 0; t < nt; ++t) {
     tnodes[t] = {slot_node[3 * t], slot_node[3 * t + 1], slot_node[3 * t + 2]};
     tmat[t] = opt.region_material[mesh.triangle_region[order[t]]];
   }
-  std::vector<int> tcol = colour(tnodes, nn);
+  std::vector<int> tcol;
+  std::vector<Index> ttile;
+  colourTiles(tnodes, nt, nn, tcol, ttile);
   std::vector<Index> perm(nt);  // new position -> old (in `order` numbering)
   std::iota(perm.begin(), perm.end(), 0);
   std::stable_sort(perm.begin(), perm.end(), [&](Index a, Index b) {
-    return tcol[a] != tcol[b] ? tcol[a] < tcol[b] : tmat[a] < tmat[b];
+    return tcol[a] != tcol[b] ? tcol[a] < tcol[b] : ttile[a] != ttile[b] ? ttile[a] < ttile[b] : tmat[a] < tmat[b];
   });
   std::vector<Index> new_of_old(nt);
   for (Index i = 0; i < nt; ++i) new_of_old[perm[i]] = i;
@@ -220,12 +240,14 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   Triangles& T = model.triangles;
   T.resize(nt);
   std::vector<int> sorted_col(nt);
+  std::vector<Index> sorted_tile(nt);
   for (Index i = 0; i < nt; ++i) {
     const Index o = perm[i];
     T.nodes[i] = tnodes[o];
     T.material[i] = tmat[o];
     T.region[i] = mesh.triangle_region[order[o]];
     sorted_col[i] = tcol[o];
+    sorted_tile[i] = ttile[o];
     const auto& n = T.nodes[i];
     const double a = nodes.X[n[1]] - nodes.X[n[0]], b = nodes.X[n[2]] - nodes.X[n[0]];
     const double c = nodes.Y[n[1]] - nodes.Y[n[0]], d = nodes.Y[n[2]] - nodes.Y[n[0]];
@@ -244,10 +266,10 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   model.materials.assign(opt.material_names.size(), {});
   for (size_t m = 0; m < opt.material_names.size(); ++m) model.materials[m].name = opt.material_names[m];
   std::vector<std::vector<Range>> tb(opt.material_names.size());
-  runs(sorted_col, T.material, model.triangle_colours, tb);
+  runs(sorted_col, sorted_tile, T.material, model.triangle_colours, model.triangle_tiles, tb);
   for (size_t m = 0; m < tb.size(); ++m) model.materials[m].batches = tb[m];
 
-  // 6. Crack elements, coloured and ordered by (colour, law).
+  // 6. Crack elements with a law in tiles, ordered by (tile colour, tile, law); then the rest.
   const Index nc = static_cast<Index>(crack_edges.size());
   std::vector<std::array<Index, 4>> cn(nc);
   for (Index c = 0; c < nc; ++c) {
@@ -256,20 +278,22 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
     cn[c] = {slot_node[3 * e.ta + e.ka], slot_node[3 * e.ta + (e.ka + 1) % 3],
              slot_node[3 * e.tb + localOf(e.tb, v1)], slot_node[3 * e.tb + localOf(e.tb, v2)]};
   }
-  std::vector<int> ccol = colour(cn, nn);
+  Index n_with_law = 0;
+  while (n_with_law < nc && crack_edges[n_with_law].law != kPreExistingLaw) ++n_with_law;
+  std::vector<int> ccol;
+  std::vector<Index> ctile;
+  colourTiles(cn, n_with_law, nn, ccol, ctile);
   std::vector<Index> claw(nc);
-  for (Index c = 0; c < nc; ++c) {
-    claw[c] = crack_edges[c].law;
-    if (claw[c] == kPreExistingLaw) ccol[c] = std::numeric_limits<int>::max();  // last, no law runs them
-  }
+  for (Index c = 0; c < nc; ++c) claw[c] = crack_edges[c].law;
   std::vector<Index> cperm(nc);
   std::iota(cperm.begin(), cperm.end(), 0);
-  std::stable_sort(cperm.begin(), cperm.end(), [&](Index a, Index b) {
-    return ccol[a] != ccol[b] ? ccol[a] < ccol[b] : claw[a] < claw[b];
+  std::stable_sort(cperm.begin(), cperm.begin() + n_with_law, [&](Index a, Index b) {
+    return ccol[a] != ccol[b] ? ccol[a] < ccol[b] : ctile[a] != ctile[b] ? ctile[a] < ctile[b] : claw[a] < claw[b];
   });
   CrackElements& C = model.cracks;
   C.resize(nc);
-  std::vector<int> csorted(nc);
+  std::vector<int> csorted(n_with_law);
+  std::vector<Index> ctile_sorted(n_with_law);
   for (Index i = 0; i < nc; ++i) {
     const Index o = cperm[i];
     const CrackEdge& e = crack_edges[o];
@@ -293,13 +317,8 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   model.crack_laws.assign(opt.crack_law_names.size(), {});
   for (size_t l = 0; l < opt.crack_law_names.size(); ++l) model.crack_laws[l].name = opt.crack_law_names[l];
   std::vector<std::vector<Range>> cb(opt.crack_law_names.size());
-  Index n_with_law = 0;
-  while (n_with_law < nc && C.law[n_with_law] != kPreExistingLaw) ++n_with_law;
-  if (n_with_law > 0) {
-    csorted.resize(n_with_law);
-    std::vector<Index> laws(C.law.begin(), C.law.begin() + n_with_law);
-    runs(csorted, laws, model.crack_colours, cb);
-  }
+  const std::vector<Index> laws(C.law.begin(), C.law.begin() + n_with_law);
+  runs(csorted, ctile_sorted, laws, model.crack_colours, model.crack_tiles, cb);
   for (size_t l = 0; l < cb.size(); ++l) model.crack_laws[l].batches = cb[l];
 
   // 7. Boundary edges: edges with one triangle, in every group they belong to, plus "boundary".

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "crackle/crack_geometry.hpp"
 #include "crackle/output.hpp"
 
 namespace crackle {
@@ -88,8 +89,13 @@ void addStandardFields(Model& model) {
   addIfAbsent(model, crackScalar(model, "damage_I", &CrackElements::damage_I));
   addIfAbsent(model, crackScalar(model, "damage_II", &CrackElements::damage_II));
   addIfAbsent(model, crackScalar(model, "broken", &CrackElements::broken));
-  addIfAbsent(model, crackScalar(model, "opening", &CrackElements::opening));
-  addIfAbsent(model, crackScalar(model, "slip", &CrackElements::slip));
+  // Measured now from the node positions (the crack loop does not keep them).
+  addIfAbsent(model, {FieldSource::On::Crack, "opening", 1, [m](std::vector<double>& out) {
+                        for (Index e = 0; e < m->cracks.size(); ++e) out[e] = measureCrack(*m, e).opening;
+                      }});
+  addIfAbsent(model, {FieldSource::On::Crack, "slip", 1, [m](std::vector<double>& out) {
+                        for (Index e = 0; e < m->cracks.size(); ++e) out[e] = measureCrack(*m, e).slip;
+                      }});
   addIfAbsent(model, crackScalar(model, "mode", &CrackElements::mode));
 }
 

@@ -16,17 +16,35 @@ using Clock = std::chrono::steady_clock;
 // it gives.
 constexpr Index kMinParallelTasks = 4;
 
-// Splits each batch into chunks of at most kChunk elements, grouped by colour.
-template <class Groups>
-std::vector<std::vector<std::pair<Index, Range>>> chunked(const std::vector<Range>& colours, const Groups& groups) {
-  std::vector<std::vector<std::pair<Index, Range>>> out(colours.size());
-  for (size_t c = 0; c < colours.size(); ++c)
-    for (size_t g = 0; g < groups.size(); ++g)
-      for (const Range& b : groups[g].batches) {
-        if (b.begin < colours[c].begin || b.end > colours[c].end) continue;
-        for (Index s = b.begin; s < b.end; s += kChunk)
-          out[c].push_back({static_cast<Index>(g), {s, std::min<Index>(s + kChunk, b.end)}});
-      }
+// Work lists, per colour: its tiles, and per tile the batches of each law inside it, in memory
+// order. A model without tiles (built by hand, each element of a colour independent) gets
+// tiles of at most kChunk elements cut from its batches. Linear in the number of batches.
+template <class Groups, class Tile>
+std::vector<std::vector<Tile>> tiled(const std::vector<Range>& colours, std::vector<Range> tiles, const Groups& groups) {
+  std::vector<std::pair<Index, Range>> batches;  // (law, range), by position
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (const Range& b : groups[g].batches) batches.push_back({static_cast<Index>(g), b});
+  std::sort(batches.begin(), batches.end(), [](const auto& x, const auto& y) { return x.second.begin < y.second.begin; });
+  if (tiles.empty())
+    for (const auto& [g, b] : batches)
+      for (Index s = b.begin; s < b.end; s += kChunk) tiles.push_back({s, std::min<Index>(s + kChunk, b.end)});
+  std::sort(tiles.begin(), tiles.end(), [](Range x, Range y) { return x.begin < y.begin; });
+  std::vector<std::vector<Tile>> out(colours.size());
+  size_t next_batch = 0, colour = 0;
+  for (const Range& t : tiles) {
+    while (colour < colours.size() && colours[colour].end <= t.begin) ++colour;
+    if (colour == colours.size() || t.end > colours[colour].end) throw std::logic_error("a tile crosses a colour");
+    Tile work;
+    while (next_batch < batches.size() && batches[next_batch].second.end <= t.end) {
+      const auto& [g, b] = batches[next_batch++];
+      const Range part{std::max(b.begin, t.begin), b.end};
+      if (!part.empty()) work.push_back({g, part});
+    }
+    // A batch longer than the tile (cut into kChunk tiles above) continues in the next tile.
+    if (next_batch < batches.size() && batches[next_batch].second.begin < t.end)
+      work.push_back({batches[next_batch].first, {std::max(batches[next_batch].second.begin, t.begin), t.end}});
+    if (!work.empty()) out[colour].push_back(std::move(work));
+  }
   return out;
 }
 
@@ -71,28 +89,23 @@ void Simulation::initialise(RunContext& ctx) {
   std::fill(m.nodes.fy.begin(), m.nodes.fy.end(), 0.0);
   // Lumped mass: a third of each triangle's mass to each of its nodes.
   std::fill(m.nodes.mass.begin(), m.nodes.mass.end(), 0.0);
-  const auto& T = m.triangles;
+  Triangles& T = m.triangles;
   for (Index t = 0; t < T.size(); ++t) {
     const double share = bulk_[T.material[t]]->density() * T.area0[t] / 3.0;
     for (Index n : T.nodes[t]) m.nodes.mass[n] += share;
   }
 
-  auto bt = chunked(m.triangle_colours, m.materials);
-  bulk_tasks_.assign(bt.size(), {});
-  for (size_t c = 0; c < bt.size(); ++c)
-    for (auto& [g, r] : bt[c]) bulk_tasks_[c].push_back({g, r});
-  auto ct = chunked(m.crack_colours, m.crack_laws);
-  crack_tasks_.assign(ct.size(), {});
-  size_t ncrack_tasks = 0;
-  for (size_t c = 0; c < ct.size(); ++c) {
-    for (auto& [g, r] : ct[c]) crack_tasks_[c].push_back({g, r});
-    ncrack_tasks = std::max(ncrack_tasks, crack_tasks_[c].size());
-  }
-  broke_per_task_.assign(ncrack_tasks, {});
-  for (auto& b : broke_per_task_) b.reserve(kChunk);
-  broke_.reserve(static_cast<size_t>(m.cracks.size()));
-  size_t nbulk_tasks = 0;
+  bulk_tasks_ = tiled<decltype(m.materials), Tile>(m.triangle_colours, m.triangle_tiles, m.materials);
+  crack_tasks_ = tiled<decltype(m.crack_laws), Tile>(m.crack_colours, m.crack_tiles, m.crack_laws);
+  size_t ncrack_tasks = 0, nbulk_tasks = 0;
+  for (auto& c : crack_tasks_) ncrack_tasks = std::max(ncrack_tasks, c.size());
   for (auto& c : bulk_tasks_) nbulk_tasks = std::max(nbulk_tasks, c.size());
+  // A tile's breakages fit in its own list: no allocation in the loop.
+  broke_per_task_.assign(ncrack_tasks, {});
+  Index largest_tile = kChunk;
+  for (const Range& t : m.crack_tiles) largest_tile = std::max(largest_tile, t.size());
+  for (auto& b : broke_per_task_) b.reserve(static_cast<size_t>(largest_tile));
+  broke_.reserve(static_cast<size_t>(m.cracks.size()));
   inverted_per_task_.assign(nbulk_tasks, 0);
 
   for (size_t l = 0; l < m.crack_laws.size(); ++l)
@@ -103,11 +116,16 @@ void Simulation::initialise(RunContext& ctx) {
   for (auto& p : processes_)
     if (p->setup(m, ctx)) kept.push_back(p);
   processes_ = std::move(kept);
+  // After the processes' setup, which fills the initial stress.
+  T.has_initial_stress = false;
+  for (Index t = 0; t < T.size() && !T.has_initial_stress; ++t)
+    T.has_initial_stress = T.s0xx[t] != 0.0 || T.s0yy[t] != 0.0 || T.s0xy[t] != 0.0;
   // Force stages in data-flow order: contact, fluid, then loads and boundaries.
   std::stable_sort(processes_.begin(), processes_.end(), [](const auto& a, const auto& b) {
     return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
   });
   ctx.broke_this_step = &broke_;
+  dt_over_mass_.reserve(static_cast<size_t>(m.nodes.size()));
   initialised_ = true;
 }
 
@@ -180,7 +198,11 @@ void Simulation::step(RunContext& ctx) {
   for (const auto& tasks : bulk_tasks_) {
     const Index nt = static_cast<Index>(tasks.size());
 #pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
-    for (Index k = 0; k < nt; ++k) inverted_per_task_[k] = bulk_[tasks[k].law]->addForces(m, tasks[k].range);
+    for (Index k = 0; k < nt; ++k) {
+      Index n = 0;
+      for (const Task& t : tasks[k]) n += bulk_[t.law]->addForces(m, t.range);
+      inverted_per_task_[k] = n;
+    }
     for (Index k = 0; k < nt; ++k) inverted += inverted_per_task_[k];
   }
   lap(Stage::Bulk);
@@ -198,7 +220,7 @@ void Simulation::step(RunContext& ctx) {
 #pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
       for (Index k = 0; k < nt; ++k) {
         broke_per_task_[k].clear();
-        crack_[tasks[k].law]->addForces(m, tasks[k].range, broke_per_task_[k]);
+        for (const Task& t : tasks[k]) crack_[t.law]->addForces(m, t.range, broke_per_task_[k]);
       }
       for (Index k = 0; k < nt; ++k) broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
     }
@@ -214,12 +236,18 @@ void Simulation::step(RunContext& ctx) {
 
   // Central differences: v(n+1/2) = v(n-1/2) + dt f/m.
   const double dt = m.dt;
+  if (dt != dt_of_rates_ || dt_over_mass_.size() != static_cast<size_t>(nn)) {
+    // dt / m per node, once per time step size: a multiplication in the loop, not a division.
+    dt_over_mass_.resize(static_cast<size_t>(nn));
+    for (Index i = 0; i < nn; ++i) dt_over_mass_[i] = dt / N.mass[i];
+    dt_of_rates_ = dt;
+  }
   double* vx = N.vx.data();
   double* vy = N.vy.data();
-  const double* mass = N.mass.data();
+  const double* dt_over_mass = dt_over_mass_.data();
 #pragma omp parallel for schedule(static) if (parallel_nodes)
   for (Index i = 0; i < nn; ++i) {
-    const double a = dt / mass[i];
+    const double a = dt_over_mass[i];
     vx[i] += a * fx[i];
     vy[i] += a * fy[i];
     fx[i] = fy[i] = 0.0;

@@ -42,7 +42,10 @@ double NeoHookean::stableTimeStep(const Model& m, Range r, Index& critical) cons
   return best;
 }
 
-Index NeoHookean::addForces(Model& m, Range r) const {
+// One loop, compiled for each combination of damping and initial stress, so that a scene without
+// them reads and computes nothing for them.
+template <bool kDamped, bool kPrestressed>
+Index NeoHookean::forces(Model& m, Range r) const {
   Nodes& N = m.nodes;
   Triangles& T = m.triangles;
   const double* __restrict ux = N.ux.data();
@@ -51,12 +54,25 @@ Index NeoHookean::addForces(Model& m, Range r) const {
   const double* __restrict vy = N.vy.data();
   double* __restrict fx = N.fx.data();
   double* __restrict fy = N.fy.data();
+  // Every array through a local restrict pointer: the stores below then do not force the
+  // compiler to reload the vectors' data pointers on each triangle.
+  const std::array<Index, 3>* __restrict nodes = T.nodes.data();
+  const std::array<double, 4>* __restrict inv_ref = T.inv_ref.data();
+  const double* __restrict h = T.h.data();
+  const double* __restrict area0 = T.area0.data();
+  const double* __restrict s0xx = T.s0xx.data();
+  const double* __restrict s0yy = T.s0yy.data();
+  const double* __restrict s0xy = T.s0xy.data();
+  double* __restrict sxx_out = T.sxx.data();
+  double* __restrict syy_out = T.syy.data();
+  double* __restrict sxy_out = T.sxy.data();
+  double* __restrict szz_out = T.szz.data();
   const double damp = xi_ * std::sqrt(E_ * rho_);
   const double lam = lambda_, mu = mu_;
   Index inverted = 0;
   for (Index t = r.begin; t < r.end; ++t) {
-    const auto& n = T.nodes[t];
-    const auto& G = T.inv_ref[t];  // column-major inverse of the reference edge matrix
+    const auto& n = nodes[t];
+    const auto& G = inv_ref[t];  // column-major inverse of the reference edge matrix
     const double g00 = G[0], g10 = G[1], g01 = G[2], g11 = G[3];
     // Displacement gradient H = uh * G: F = I + H, accurate at small strain and exact under
     // translation (no X + u cancellation).
@@ -66,10 +82,8 @@ Index NeoHookean::addForces(Model& m, Range r) const {
     const double H10 = du1y * g00 + du2y * g10, H11 = du1y * g01 + du2y * g11;
     const double Jm1 = H00 + H11 + H00 * H11 - H01 * H10;  // J - 1
     const double J = 1 + Jm1;
-    if (!(J > 0)) {
-      ++inverted;
-      continue;
-    }
+    // Counted without a branch: the step is refused anyway, the NaN forces never move a node.
+    inverted += !(J > 0);
     const double lnJ = std::log1p(Jm1);
     // Kirchhoff stress tau = mu (B - I) + lambda ln J I, with B - I = H + H^T + H H^T.
     const double bm00 = 2 * H00 + H00 * H00 + H01 * H01;
@@ -81,29 +95,30 @@ Index NeoHookean::addForces(Model& m, Range r) const {
     const double iJ = 1 / J;
     // Rate of deformation D = sym(Fdot F^-1); damping Kirchhoff stress J 2 eta D.
     double s00v = 0, s11v = 0, s01v = 0;
-    if (damp > 0) {
+    if constexpr (kDamped) {
       const double dv1x = vx[n[1]] - vx[n[0]], dv2x = vx[n[2]] - vx[n[0]];
       const double dv1y = vy[n[1]] - vy[n[0]], dv2y = vy[n[2]] - vy[n[0]];
       const double Fd00 = dv1x * g00 + dv2x * g10, Fd01 = dv1x * g01 + dv2x * g11;
       const double Fd10 = dv1y * g00 + dv2y * g10, Fd11 = dv1y * g01 + dv2y * g11;
-      // F^-1 = (1/J) [F11 -F01; -F10 F00]
-      const double L00 = (Fd00 * F11 - Fd01 * F10) * iJ, L01 = (-Fd00 * F01 + Fd01 * F00) * iJ;
-      const double L10 = (Fd10 * F11 - Fd11 * F10) * iJ, L11 = (-Fd10 * F01 + Fd11 * F00) * iJ;
-      const double eta = 2 * damp * T.h[t];
-      s00v = eta * L00;
-      s11v = eta * L11;
-      s01v = 0.5 * eta * (L01 + L10);
+      // L = Fdot F^-1 with F^-1 = (1/J) [F11 -F01; -F10 F00]; the 1/J goes into eta.
+      const double eta = 2 * damp * h[t] * iJ;
+      s00v = eta * (Fd00 * F11 - Fd01 * F10);
+      s11v = eta * (-Fd10 * F01 + Fd11 * F00);
+      s01v = 0.5 * eta * ((-Fd00 * F01 + Fd01 * F00) + (Fd10 * F11 - Fd11 * F10));
     }
     // Cauchy stress, including the in-situ stress.
-    const double sxx = t00 * iJ + s00v + T.s0xx[t];
-    const double syy = t11 * iJ + s11v + T.s0yy[t];
-    const double sxy = t01 * iJ + s01v + T.s0xy[t];
-    T.sxx[t] = sxx;
-    T.syy[t] = syy;
-    T.sxy[t] = sxy;
-    T.szz[t] = tzz * iJ;
+    double sxx = t00 * iJ + s00v, syy = t11 * iJ + s11v, sxy = t01 * iJ + s01v;
+    if constexpr (kPrestressed) {
+      sxx += s0xx[t];
+      syy += s0yy[t];
+      sxy += s0xy[t];
+    }
+    sxx_out[t] = sxx;
+    syy_out[t] = syy;
+    sxy_out[t] = sxy;
+    szz_out[t] = tzz * iJ;
     // f_i = -A sigma grad_x N_i with A grad_x N_i = A0 J F^-T grad_X N_i = A0 cof(F) grad_X N_i.
-    const double A0 = T.area0[t];
+    const double A0 = area0[t];
     const double c00 = F11, c01 = -F10, c10 = -F01, c11 = F00;  // cof(F) = J F^-T
     // grad_X N1 = (g00, g01), grad_X N2 = (g10, g11).
     const double a1x = A0 * (c00 * g00 + c01 * g01), a1y = A0 * (c10 * g00 + c11 * g01);
@@ -118,6 +133,12 @@ Index NeoHookean::addForces(Model& m, Range r) const {
     fy[n[0]] -= f1y + f2y;
   }
   return inverted;
+}
+
+Index NeoHookean::addForces(Model& m, Range r) const {
+  const bool damped = xi_ > 0, prestressed = m.triangles.has_initial_stress;
+  if (damped) return prestressed ? forces<true, true>(m, r) : forces<true, false>(m, r);
+  return prestressed ? forces<false, true>(m, r) : forces<false, false>(m, r);
 }
 
 double NeoHookean::strainEnergy(const Model& m, Range r) const {

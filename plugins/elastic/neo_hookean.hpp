@@ -22,6 +22,8 @@ class NeoHookean final : public BulkLaw {
   double strainEnergy(const Model& m, Range r) const override;
 
  private:
+  template <bool kDamped, bool kPrestressed>
+  Index forces(Model& m, Range r) const;
   double E_, nu_, rho_, xi_, lambda_, mu_;
 };
 

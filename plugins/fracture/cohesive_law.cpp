@@ -73,7 +73,7 @@ double adjacentModulus(const Model& m, Index e, const std::string& law_name) {
 }
 
 // Which side of its face a1->a2 triangle A lies on, from A's third node.
-double normalSide(const Model& m, Index e) {
+std::int8_t normalSide(const Model& m, Index e) {
   const auto& c = m.cracks.nodes[e];
   const auto& tri = m.triangles.nodes[m.cracks.tri_a[e]];
   Index third = kNone;
@@ -85,7 +85,7 @@ double normalSide(const Model& m, Index e) {
   const double ex = n.X[c[1]] - n.X[c[0]], ey = n.Y[c[1]] - n.Y[c[0]];
   const double cx = n.X[third] - n.X[c[0]], cy = n.Y[third] - n.Y[c[0]];
   // A to the left of a1->a2: the outward normal is the tangent turned clockwise, (t_y, -t_x).
-  return ex * cy - ey * cx > 0.0 ? 1.0 : -1.0;
+  return ex * cy - ey * cx > 0.0 ? 1 : -1;
 }
 }  // namespace
 
@@ -93,7 +93,7 @@ void CohesiveLaw::setup(Model& m, Range r) {
   const auto n = static_cast<std::size_t>(m.cracks.size());
   if (data_.stiffness.size() < n) {
     data_.stiffness.resize(n, Stiffness{});
-    data_.side.resize(n, 1.0);
+    data_.side.resize(n, 1);
     data_.reached.resize(2 * n, 0.0);
   }
   for (Index e = r.begin; e < r.end; ++e) {

@@ -6,6 +6,7 @@
 // each end. The frame is that of the current midline of the two faces: t along it, n out of A.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "cohesive_curves.hpp"
@@ -16,7 +17,7 @@ namespace crackle::fracture {
 // Per-element data a law derives once in setup, indexed like Model::cracks.
 struct CrackElementData {
   std::vector<Stiffness> stiffness;  // penalties over element size, and their inverses
-  std::vector<double> side;          // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
+  std::vector<std::int8_t> side;     // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
   std::vector<double> reached;       // damage reached at each end (2 per element), never falls
 };
 
@@ -50,7 +51,8 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     const double length = std::sqrt(ex * ex + ey * ey);
     const double inv_length = 1.0 / length;
     const double tx = ex * inv_length, ty = ey * inv_length;
-    const double nx = data.side[e] * ty, ny = -data.side[e] * tx;
+    const double side = data.side[e];
+    const double nx = side * ty, ny = -side * tx;
     const Stiffness& k = data.stiffness[e];
     double* reached = data.reached.data() + 2 * static_cast<std::size_t>(e);
 
@@ -58,14 +60,17 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     const double o2 = d2.x * nx + d2.y * ny, s2 = d2.x * tx + d2.y * ty;
     const PointTraction q1 = law(o1, s1, k, reached[0]);
     const PointTraction q2 = law(o2, s2, k, reached[1]);
-    reached[0] = q1.damage;
-    reached[1] = q2.damage;
-
-    ce.opening[e] = 0.5 * (o1 + o2);
-    ce.slip[e] = 0.5 * (s1 + s2);
-    ce.damage_I[e] = std::max(q1.d_I, q2.d_I);
-    ce.damage_II[e] = std::max(q1.d_II, q2.d_II);
-    ce.damage[e] = std::max(q1.damage, q2.damage);
+    // Damage is written only where there is some: an intact element (most of them, on most
+    // steps) reads its state without writing it back, less memory traffic on large meshes.
+    // Zero damage stays zero in the arrays, and damage never falls back to zero. Opening and
+    // slip are not stored here: measureCracks() measures them, broken elements included.
+    if (q1.damage > 0.0 || q2.damage > 0.0) {
+      reached[0] = q1.damage;
+      reached[1] = q2.damage;
+      ce.damage_I[e] = std::max(q1.d_I, q2.d_I);
+      ce.damage_II[e] = std::max(q1.d_II, q2.d_II);
+      ce.damage[e] = std::max(q1.damage, q2.damage);
+    }
     if (q1.damage >= 1.0 && q2.damage >= 1.0) {
       // Broken from this step on: no cohesion, no penalty; the faces are contact's business.
       ce.broken[e] = 1;

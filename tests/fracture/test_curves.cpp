@@ -2,6 +2,7 @@
 // element, against the formulas of physics.md at 50 points (1e-12 relative).
 #include <doctest/doctest.h>
 
+#include "crackle/crack_geometry.hpp"
 #include "laws.hpp"
 
 using namespace crackle::fracture;
@@ -46,7 +47,7 @@ void normalCurve(double angle, bool reversed) {
     const auto t = fixture::impose(pair, law, o, 0.0, broke);
     checkClose(t.sigma, normalRef(o, h));
     CHECK(std::abs(t.tau) <= 1e-12 * kFt);
-    if (broke.empty()) CHECK(pair.m.cracks.opening[0] == doctest::Approx(o).epsilon(1e-12));
+    CHECK(crackle::measureCrack(pair.m, 0).opening == doctest::Approx(o).epsilon(1e-12));
   }
   REQUIRE(broke.size() == 1);
   CHECK(std::string(crackle::toString(pair.m.cracks.mode[0])) == crackle::toString(crackle::FailureMode::ModeI));

@@ -2,6 +2,7 @@
 // stay bounded just below it and blow up just above it.
 #include <doctest/doctest.h>
 
+#include "crackle/crack_geometry.hpp"
 #include "laws.hpp"
 
 using namespace laws;
@@ -45,7 +46,7 @@ double vibrate(double dt_factor, int steps) {
       n.ux[i] += dt * n.vx[i];
       n.uy[i] += dt * n.vy[i];
     }
-    largest = std::max(largest, std::abs(pair.m.cracks.opening[0]));
+    largest = std::max(largest, std::abs(crackle::measureCrack(pair.m, 0).opening));
   }
   return largest / o0;
 }

@@ -1,6 +1,7 @@
 // FDEM discretisation: node splitting, crack elements, colours that never share a node.
 #include <doctest/doctest.h>
 
+#include <map>
 #include <set>
 
 #include "crackle/discretise.hpp"
@@ -23,13 +24,28 @@ DiscretiseOptions options(const MeshData& mesh, bool cracks) {
   return o;
 }
 
+// Tiles cover each colour exactly, and no two tiles of a colour share a node (within a tile,
+// one thread runs the elements in order, so they may).
 template <size_t K>
-void checkColours(const std::vector<Range>& colours, const std::vector<std::array<Index, K>>& elems) {
+void checkColours(const std::vector<Range>& colours, const std::vector<Range>& tiles,
+                  const std::vector<std::array<Index, K>>& elems) {
+  size_t t = 0;
   for (const Range& c : colours) {
-    std::set<Index> seen;
-    for (Index e = c.begin; e < c.end; ++e)
-      for (Index n : elems[e]) CHECK(seen.insert(n).second);
+    std::map<Index, size_t> tile_of_node;
+    Index covered = c.begin;
+    for (; t < tiles.size() && tiles[t].begin < c.end; ++t) {
+      CHECK(tiles[t].begin == covered);
+      CHECK(tiles[t].size() <= kTileSize);
+      covered = tiles[t].end;
+      for (Index e = tiles[t].begin; e < tiles[t].end; ++e)
+        for (Index n : elems[e]) {
+          auto [it, fresh] = tile_of_node.insert({n, t});
+          CHECK((fresh || it->second == t));
+        }
+    }
+    CHECK(covered == c.end);
   }
+  CHECK(t == tiles.size());
 }
 
 }  // namespace
@@ -42,7 +58,7 @@ TEST_CASE("plain FEM: shared nodes, no crack elements, colours without shared no
   CHECK(m.nodes.size() == (nx + 1) * (ny + 1));
   CHECK(m.triangles.size() == 2 * nx * ny);
   CHECK(m.cracks.size() == 0);
-  checkColours(m.triangle_colours, m.triangles.nodes);
+  checkColours(m.triangle_colours, m.triangle_tiles, m.triangles.nodes);
   double area = 0;
   for (double a : m.triangles.area0) area += a;
   CHECK(area == doctest::Approx(1.0).epsilon(1e-14));
@@ -50,6 +66,27 @@ TEST_CASE("plain FEM: shared nodes, no crack elements, colours without shared no
   Index free = 0;
   for (Index e = 0; e < m.boundary.size(); ++e) free += m.boundary.group[e] == m.boundaryGroup("boundary");
   CHECK(free == 2 * (nx + ny));
+}
+
+TEST_CASE("a mesh of many tiles: tiles of one colour share no node, batches stay inside tiles") {
+  for (bool cracks : {false, true}) {
+    MeshData mesh = structuredRectangle(60, 45, 0, 0, 1.2, 0.9);  // 5400 triangles, 3 tiles or more
+    Model m;
+    discretise(mesh, options(mesh, cracks), m);
+    CHECK(m.triangle_tiles.size() >= 3);
+    checkColours(m.triangle_colours, m.triangle_tiles, m.triangles.nodes);
+    checkColours(m.crack_colours, m.crack_tiles, m.cracks.nodes);
+    if (!cracks) CHECK(m.triangle_colours.size() >= 2);  // neighbouring tiles share nodes
+    if (cracks) {
+      CHECK(m.triangle_colours.size() == 1);  // split nodes: triangles share none
+      CHECK(m.crack_tiles.size() >= 3);
+      for (const Range& b : m.crack_laws[0].batches) {
+        bool inside = false;
+        for (const Range& t : m.crack_tiles) inside |= b.begin >= t.begin && b.end <= t.end;
+        CHECK(inside);
+      }
+    }
+  }
 }
 
 TEST_CASE("FDEM: three nodes per triangle, one crack element per interior edge, b1 on a1") {
@@ -61,8 +98,8 @@ TEST_CASE("FDEM: three nodes per triangle, one crack element per interior edge, 
   CHECK(m.nodes.size() == 3 * nt);
   const Index interior_edges = (3 * nt - 2 * (nx + ny)) / 2;
   CHECK(m.cracks.size() == interior_edges);
-  checkColours(m.crack_colours, m.cracks.nodes);
-  checkColours(m.triangle_colours, m.triangles.nodes);
+  checkColours(m.crack_colours, m.crack_tiles, m.cracks.nodes);
+  checkColours(m.triangle_colours, m.triangle_tiles, m.triangles.nodes);
   for (Index c = 0; c < m.cracks.size(); ++c) {
     const auto& n = m.cracks.nodes[c];
     CHECK(m.nodes.X[n[0]] == m.nodes.X[n[2]]);

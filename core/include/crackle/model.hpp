@@ -41,6 +41,9 @@ struct Triangles {
   std::vector<Index> material;                // index into Model::materials
   std::vector<Index> region;                  // index into Model::region_names
   std::vector<double> s0xx, s0yy, s0xy;       // initial (in-situ) stress, compression negative
+  // Whether any s0 is non-zero: Simulation::initialise() finds out after the processes' setup
+  // (which fills s0), and bulk laws skip the three reads when not.
+  bool has_initial_stress = true;
   std::vector<double> sxx, syy, sxy, szz;     // current Cauchy stress, written by the bulk law
   Index size() const { return static_cast<Index>(nodes.size()); }
   void resize(Index n);
@@ -65,7 +68,7 @@ struct CrackElements {
   std::vector<Interface> interface;
   std::vector<Index> group;                  // interface group (index into Model::interface_names), kNone for rock
   // State, kept by the crack law and read by outputs and event detectors.
-  std::vector<double> opening, slip;  // at the element centre, current
+  std::vector<double> opening, slip;  // at the element centre, filled by measureCracks()
   std::vector<double> damage_I, damage_II, damage;
   std::vector<std::uint8_t> broken;
   std::vector<FailureMode> mode;
@@ -106,9 +109,9 @@ struct FieldSource {
   std::function<void(std::vector<double>& out)> fill;
 };
 
-// Everything the time loop advances. Arrays are ordered so that each colour of triangles and
-// of crack elements is a contiguous range: no two elements of one colour share a node, so
-// forces are added without atomics and the result does not depend on the thread count.
+// Everything the time loop advances. Arrays are ordered so that each colour (and each tile) of
+// triangles and of crack elements is a contiguous range: forces are added without atomics and
+// the result does not depend on the thread count.
 struct Model {
   Nodes nodes;
   Triangles triangles;
@@ -120,7 +123,12 @@ struct Model {
   std::vector<Range> triangle_colours, crack_colours;
   std::vector<FieldSource> fields;
   double thickness = 1.0;  // out-of-plane thickness for energies reported in J
+  // A tile is a contiguous run of elements that one thread runs serially, its nodes staying in
+  // cache; a colour is a contiguous run of tiles of which no two share a node, so the tiles of a
+  // colour run in parallel without atomics. Without tiles, each element of a colour is
+  // independent of the others (a model built by hand).
   double time = 0.0, dt = 0.0;
+  std::vector<Range> triangle_tiles, crack_tiles;
   long step = 0;
 
   Index boundaryGroup(const std::string& name) const;  // kNone if absent

@@ -50,14 +50,17 @@ class Simulation {
 
  private:
   struct Task { Index law; Range range; };
+  using Tile = std::vector<Task>;  // the batches of one tile, run serially by one thread
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
   std::vector<std::shared_ptr<CrackLaw>> crack_;
   std::vector<std::shared_ptr<Process>> processes_;
-  std::vector<std::vector<Task>> bulk_tasks_, crack_tasks_;  // per colour
+  std::vector<std::vector<Tile>> bulk_tasks_, crack_tasks_;  // per colour, its tiles
   std::vector<std::vector<Index>> broke_per_task_;
   std::vector<Index> broke_;
   std::vector<Index> inverted_per_task_;
+  std::vector<double> dt_over_mass_;  // for the velocity update, at step dt_of_rates_
+  double dt_of_rates_ = 0.0;
   StageSeconds stage_seconds_{};
   long broken_count_ = 0;
   bool initialised_ = false;

@@ -1,0 +1,20 @@
+#pragma once
+// Opening and slip of crack elements measured from the current node positions, for outputs,
+// event detectors and fluid drivers. The crack laws' loop does not store them (it would write
+// two arrays on every step for every element); broken elements are measured like the others.
+#include "crackle/model.hpp"
+
+namespace crackle {
+
+struct CrackMeasure {
+  double opening, slip;  // at the element centre: normal (out of A, positive apart) and tangential
+};
+
+// Element e in the frame of its current midline (the mean of its two faces), the normal
+// pointing out of triangle A (physics.md section 3).
+CrackMeasure measureCrack(const Model& m, Index e);
+
+// Fills model.cracks.opening and .slip for every element.
+void measureCracks(Model& m);
+
+}  // namespace crackle
