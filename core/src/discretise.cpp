@@ -311,7 +311,12 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
       C.t_break[i] = 0.0;
     }
     C.group[i] = e.group;
-    csorted[i] = ccol[o];
+    if (e.group != kNone && static_cast<size_t>(e.group) < opt.group_aperture.size())
+      C.aperture0[i] = opt.group_aperture[e.group];
+    if (i < n_with_law) {
+      csorted[i] = ccol[o];
+      ctile_sorted[i] = ctile[o];
+    }
   }
   model.interface_names = mesh.edge_group_names;
   model.crack_laws.assign(opt.crack_law_names.size(), {});

@@ -97,6 +97,7 @@ void addStandardFields(Model& model) {
                         for (Index e = 0; e < m->cracks.size(); ++e) out[e] = measureCrack(*m, e).slip;
                       }});
   addIfAbsent(model, crackScalar(model, "mode", &CrackElements::mode));
+  addIfAbsent(model, crackScalar(model, "initial_aperture", &CrackElements::aperture0));
 }
 
 }  // namespace crackle

@@ -35,6 +35,10 @@ ParamSpec cracksSpec() {
   interface.choice("kind", "bedding", {"bedding", "pre_existing"},
                    "bedding: crack elements with their own law; pre_existing: no cohesion, contact and friction only");
   interface.block("law", ParamSpec("crack law of the interface: {type: ..., parameters}"), "law (bedding only)");
+  interface.real("aperture", 0.0, "m",
+                 "pre_existing only: initial aperture of a partly open fracture; its faces close by this "
+                 "much before contact pushes back")
+      .atLeast(0.0);
   ParamSpec s("4-node cohesive crack elements between triangles (FDEM)");
   s.stringList("region", {}, "regions (materials) with crack elements between all their triangles (default: all)");
   s.block("law", ParamSpec("crack law: {type: ..., parameters}; type defaults to mixed_mode"), "crack law of intact rock");
@@ -324,6 +328,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
         diags.error(cracks.place("region"), "cracks.region: no mesh region '" + name + "'; regions: " + joined(mesh.region_names));
     opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
     opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
+    opt.group_aperture.assign(mesh.edge_group_names.size(), 0.0);
     Index law = 1;
     for (const Params& i : cracks.blocks("interfaces")) {
       const Index g = indexIn(mesh.edge_group_names, i.string("group"));
@@ -334,7 +339,11 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
       } else {
         opt.group_crack_law[g] = bedding ? law : kPreExistingLaw;
         opt.group_interface[g] = bedding ? Interface::Bedding : Interface::PreExisting;
+        if (!bedding) opt.group_aperture[g] = i.real("aperture");
       }
+      if (bedding && i.real("aperture") > 0.0)
+        diags.error(i.place("aperture"), "cracks.interfaces: 'aperture' is for pre_existing fractures; a bedding "
+                                         "interface opens through its law");
       if (bedding) ++law;
     }
   }

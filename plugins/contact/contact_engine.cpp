@@ -154,7 +154,7 @@ void Engine::search(const Model& m) {
     for (Index e = 0; e < f.size(); ++e) {
       const double tx = nd.x(f.n1[e]) - nd.x(f.n0[e]), ty = nd.y(f.n1[e]) - nd.y(f.n0[e]);
       longest = std::max(longest, tx * tx + ty * ty);
-      deepest = std::max(deepest, f.depth[e]);
+      deepest = std::max(deepest, f.depth[e] + f.gap[e]);
     }
     const double cell = 0.5 * std::sqrt(longest) + buffer_dist_ + deepest + end_ramp_;
     grid_.build(m, f, cell);
@@ -165,7 +165,7 @@ void Engine::search(const Model& m) {
       grid_.forNear(px, py, [&](Index e) {
         if (inTriangle(m, node, f.tri[e])) return;  // no contact with its own triangle
         const Index a = f.n0[e], b = f.n1[e];
-        const double reach = buffer_dist_ + f.depth[e] + end_ramp_;
+        const double reach = buffer_dist_ + f.depth[e] + f.gap[e] + end_ramp_;
         if (segmentDistance2(px, py, nd.x(a), nd.y(a), nd.x(b), nd.y(b)) <= reach * reach)
           near_.push_back(e);
       });
@@ -214,7 +214,8 @@ void Engine::computePairForces(const Model& m) {
       const double dx = nd.x(node) - ax, dy = nd.y(node) - ay;
       const double len = std::sqrt(tx * tx + ty * ty);
       const double along = (dx * tx + dy * ty) / len;
-      const double pen = -(dx * ty - dy * tx) / len;  // penetration; outward normal (ty, -tx)/L
+      // Penetration past the face's gap; outward normal (ty, -tx)/L.
+      const double pen = -(dx * ty - dy * tx) / len - f.gap[e];
       const double w = contactWeight(along, len, ramp);
       const bool touching = w > 0.0 && pen > 0.0 && pen < f.depth[e];
       P.pen[k] = touching ? pen : 0.0;

@@ -25,8 +25,10 @@ void Surface::reset(const Model& m, double max_depth, Index face_capacity, Index
     v->clear();
     v->reserve(static_cast<std::size_t>(face_capacity));
   }
-  faces_.depth.clear();
-  faces_.depth.reserve(static_cast<std::size_t>(face_capacity));
+  for (auto* v : {&faces_.depth, &faces_.gap}) {
+    v->clear();
+    v->reserve(static_cast<std::size_t>(face_capacity));
+  }
   slaves_.node.clear();
   slaves_.node.reserve(static_cast<std::size_t>(slave_capacity));
   for (auto* v : {&slaves_.length, &slaves_.elem_size, &slaves_.stiffness, &slaves_.ux0, &slaves_.uy0}) {
@@ -51,7 +53,7 @@ Index Surface::slaveFor(Index node) {
   return s;
 }
 
-void Surface::addFace(const Model& m, Index p, Index q, Index t) {
+void Surface::addFace(const Model& m, Index p, Index q, Index t, double gap) {
   // Orient (p, q) as the triangle's own counter-clockwise order has it.
   const auto& v = m.triangles.nodes[t];
   int ip = -1, iq = -1;
@@ -71,6 +73,7 @@ void Surface::addFace(const Model& m, Index p, Index q, Index t) {
   faces_.n1.push_back(q);
   faces_.tri.push_back(t);
   faces_.depth.push_back(max_depth_ * h);
+  faces_.gap.push_back(gap);
   for (Index node : {p, q}) {
     const Index s = slaveFor(node);
     slaves_.length[s] += half_length;
@@ -83,8 +86,9 @@ bool Surface::addCrackFaces(const Model& m, Index c) {
   if (crack_added_[c]) return false;
   crack_added_[c] = 1;
   const auto& n = m.cracks.nodes[c];
-  addFace(m, n[0], n[1], m.cracks.tri_a[c]);
-  addFace(m, n[2], n[3], m.cracks.tri_b[c]);
+  const double gap = static_cast<size_t>(c) < m.cracks.aperture0.size() ? m.cracks.aperture0[c] : 0.0;
+  addFace(m, n[0], n[1], m.cracks.tri_a[c], gap);
+  addFace(m, n[2], n[3], m.cracks.tri_b[c], gap);
   return true;
 }
 

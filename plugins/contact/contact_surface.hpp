@@ -12,6 +12,7 @@ namespace crackle::contact {
 struct Faces {
   std::vector<Index> n0, n1, tri;
   std::vector<double> depth;  // deepest penetration still treated as contact (m)
+  std::vector<double> gap;    // closure before contact (m): the aperture of a partly open fracture
   Index size() const { return static_cast<Index>(n0.size()); }
 };
 
@@ -34,8 +35,9 @@ class Surface {
   // Forgets every face; `max_depth` is the largest penetration treated as contact, as a fraction
   // of the element size. Capacities are reserved so that adding faces later does not allocate.
   void reset(const Model& m, double max_depth, Index face_capacity, Index slave_capacity);
-  // Adds the edge (p, q) of triangle t (either order) as a face, and its nodes as slaves.
-  void addFace(const Model& m, Index p, Index q, Index t);
+  // Adds the edge (p, q) of triangle t (either order) as a face, and its nodes as slaves;
+  // contact on it starts once a node is `gap` past it.
+  void addFace(const Model& m, Index p, Index q, Index t, double gap = 0.0);
   // Adds both faces of crack element c, once (later calls for c do nothing). Returns whether
   // faces were added.
   bool addCrackFaces(const Model& m, Index c);

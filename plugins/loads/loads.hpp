@@ -26,6 +26,20 @@ class InSituStress final : public Load {
   std::vector<double> fx_, fy_;
 };
 
+// A velocity given to part of the model at the start (a projectile, a block sent into another).
+class InitialVelocity final : public Load {
+ public:
+  static constexpr const char* kType = "initial_velocity";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit InitialVelocity(const Params& p);
+  bool setup(Model& m, RunContext&) override;
+
+ private:
+  Params p_;
+  double vx_, vy_;
+};
+
 // Fixed displacement (zero velocity) in x and/or y on boundary nodes.
 class FixedBoundary final : public Load {
  public:

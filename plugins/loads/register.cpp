@@ -10,4 +10,5 @@ void crackle_register(crackle::Registry& r) {
   r.add<PrescribedVelocity>();
   r.add<BoundaryTraction>();
   r.add<AbsorbingBoundary>();
+  r.add<InitialVelocity>();
 }

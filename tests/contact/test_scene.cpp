@@ -103,3 +103,81 @@ TEST_CASE("scene: a block on a pre-existing fracture sticks, then slides at sigm
   CHECK(slip() > 2.0 * h);
   CHECK(tau_slide == doctest::Approx(mu * sigma_n).epsilon(0.02));
 }
+
+namespace {
+// Momentum of the nodes for which `left` says so (or all), x and y.
+std::array<double, 2> momentum(const crackle::Model& m, const std::vector<char>& left, int side) {
+  std::array<double, 2> p{0.0, 0.0};
+  for (crackle::Index i = 0; i < m.nodes.size(); ++i)
+    if (side < 0 || left[i] == side) {
+      p[0] += m.nodes.mass[i] * m.nodes.vx[i];
+      p[1] += m.nodes.mass[i] * m.nodes.vy[i];
+    }
+  return p;
+}
+
+// Deepest overlap of the joint's faces past its aperture: at each end pair of each joint crack
+// element, -(b - a) . n - aperture, n out of A (which is A's side: the one it came from).
+double overlapPastAperture(const crackle::Model& m) {
+  double worst = -1e300;
+  const auto& nd = m.nodes;
+  for (crackle::Index c = 0; c < m.cracks.size(); ++c) {
+    if (m.cracks.interface[c] != crackle::Interface::PreExisting) continue;
+    const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
+    const double ex = 0.5 * (nd.x(a2) - nd.x(a1) + nd.x(b2) - nd.x(b1));
+    const double ey = 0.5 * (nd.y(a2) - nd.y(a1) + nd.y(b2) - nd.y(b1));
+    const double len = std::hypot(ex, ey);
+    const double nx = ey / len, ny = -ex / len;  // A lies to the left of a1 -> a2
+    for (auto [a, b] : {std::pair{a1, b1}, std::pair{a2, b2}}) {
+      const double opening = (nd.x(b) - nd.x(a)) * nx + (nd.y(b) - nd.y(a)) * ny;
+      worst = std::max(worst, -opening - m.cracks.aperture0[c]);
+    }
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("scene: two blocks collide across an open fracture; momentum kept, no overlap past the aperture") {
+  const std::string scene_file = std::string(CRACKLE_SOURCE_DIR) + "/configs/verification/two_blocks_collision.yaml";
+  static crackle::PluginLoader loader = [] {
+    crackle::PluginLoader l;
+    l.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
+    return l;
+  }();
+  const auto out = std::filesystem::temp_directory_path() / "crackle_test_two_blocks";
+  std::filesystem::create_directories(out);
+  for (double aperture : {0.5e-3, 0.0}) {
+    CAPTURE(aperture);
+    auto scene = crackle::loadScene(scene_file, {"cracks.interfaces.0.aperture=" + std::to_string(aperture)},
+                                    out.string(), loader);
+    crackle::Simulation& sim = *scene->sim;
+    const crackle::Model& m = sim.model();
+    REQUIRE(hasStage(sim, "contact:penalty_contact"));
+    const double v = 2.0, h = *std::min_element(m.triangles.h.begin(), m.triangles.h.end());
+    std::vector<char> left(static_cast<std::size_t>(m.nodes.size()), 0);
+    for (crackle::Index i = 0; i < m.nodes.size(); ++i) left[i] = m.nodes.vx[i] > 0.0;
+    const auto p0 = momentum(m, left, -1);
+    double mass_left = 0.0;
+    for (crackle::Index i = 0; i < m.nodes.size(); ++i) mass_left += left[i] * m.nodes.mass[i];
+    REQUIRE(p0[0] == doctest::Approx(mass_left * v).epsilon(1e-12));
+
+    const double t_close = aperture / v;
+    double drift = 0.0, overlap = -1e300, right_before = 0.0, right_peak = 0.0;
+    for (long k = 0; k < scene->max_steps; ++k) {
+      sim.step(scene->ctx);
+      const auto p = momentum(m, left, -1);
+      drift = std::max({drift, std::abs(p[0] - p0[0]) / p0[0], std::abs(p[1]) / p0[0]});
+      overlap = std::max(overlap, overlapPastAperture(m));
+      const double right = momentum(m, left, 0)[0];
+      if (m.time < 0.95 * t_close) right_before = std::max(right_before, std::abs(right));
+      right_peak = std::max(right_peak, right);
+    }
+    MESSAGE("aperture " << aperture << " m: momentum drift " << drift << ", overlap past the aperture / h "
+                        << overlap / h << ", right block's momentum before closing " << right_before / p0[0]
+                        << ", peak " << right_peak / p0[0]);
+    CHECK(drift < 1e-9);
+    CHECK(overlap < 0.01 * h);
+    if (aperture > 0) CHECK(right_before < 1e-9 * p0[0]);  // nothing pushes before the gap closes
+    CHECK(right_peak > 0.5 * p0[0]);                         // then the collision hands momentum over
+  }
+}

@@ -28,6 +28,7 @@ struct DiscretiseOptions {
   // pre-existing fractures), or kNone; and the kind of interface it is.
   std::vector<Index> group_crack_law;
   std::vector<Interface> group_interface;
+  std::vector<double> group_aperture;  // per mesh edge group: initial aperture (m); empty: none
   std::vector<std::string> crack_law_names;
 };
 

@@ -67,6 +67,9 @@ struct CrackElements {
   std::vector<Index> law;                    // index into Model::crack_laws
   std::vector<Interface> interface;
   std::vector<Index> group;                  // interface group (index into Model::interface_names), kNone for rock
+  // Initial aperture (m) of a partly open pre-existing fracture: its faces, coincident in the
+  // mesh, count as that far apart, so contact engages once they have closed by it. 0 elsewhere.
+  std::vector<double> aperture0;
   // State, kept by the crack law and read by outputs and event detectors.
   std::vector<double> opening, slip;  // at the element centre, filled by measureCracks()
   std::vector<double> damage_I, damage_II, damage;
@@ -120,15 +123,15 @@ struct Model {
   std::vector<std::string> region_names, boundary_names, interface_names;
   std::vector<MaterialGroup> materials;
   std::vector<CrackLawGroup> crack_laws;
-  std::vector<Range> triangle_colours, crack_colours;
-  std::vector<FieldSource> fields;
-  double thickness = 1.0;  // out-of-plane thickness for energies reported in J
   // A tile is a contiguous run of elements that one thread runs serially, its nodes staying in
   // cache; a colour is a contiguous run of tiles of which no two share a node, so the tiles of a
   // colour run in parallel without atomics. Without tiles, each element of a colour is
   // independent of the others (a model built by hand).
-  double time = 0.0, dt = 0.0;
+  std::vector<Range> triangle_colours, crack_colours;
   std::vector<Range> triangle_tiles, crack_tiles;
+  std::vector<FieldSource> fields;
+  double thickness = 1.0;  // out-of-plane thickness for energies reported in J
+  double time = 0.0, dt = 0.0;
   long step = 0;
 
   Index boundaryGroup(const std::string& name) const;  // kNone if absent
