@@ -131,20 +131,26 @@ void Simulation::initialise(RunContext& ctx) {
 
 double Simulation::stableTimeStep(std::string& who) const {
   const Model& m = model_;
-  double best = std::numeric_limits<double>::infinity();
-  // The smallest limit over every batch of every law; `describe` names the element.
+  // The smallest limit of each part (bulk, crack springs, each process), and what sets it.
+  struct Limit {
+    double dt = std::numeric_limits<double>::infinity();
+    std::string who;
+  };
+  std::vector<Limit> parts;
   auto scan = [&](const auto& groups, const auto& laws, auto describe) {
+    Limit part;
     for (size_t i = 0; i < groups.size(); ++i)
       for (const Range& r : groups[i].batches) {
         Index crit = kNone;
         const double dt = laws[i]->stableTimeStep(m, r, crit);
-        if (dt < best) {
-          best = dt;
+        if (dt < part.dt) {
+          part.dt = dt;
           std::ostringstream s;
           describe(s, crit, groups[i].name);
-          who = s.str();
+          part.who = s.str();
         }
       }
+    parts.push_back(part);
   };
   scan(m.materials, bulk_, [&](std::ostream& s, Index t, const std::string& name) {
     s << "triangle " << t << " of material '" << name << "' (size h = " << m.triangles.h[t] << " m)";
@@ -153,14 +159,30 @@ double Simulation::stableTimeStep(std::string& who) const {
     s << "crack element " << c << " (penalty spring of crack law '" << name << "')";
   });
   for (const auto& p : processes_) {
-    std::string w;
-    const double dt = p->stableTimeStep(m, w);
-    if (dt < best) {
-      best = dt;
-      who = p->typeName() + ": " + w;
-    }
+    Limit part;
+    part.dt = p->stableTimeStep(m, part.who);
+    part.who = p->typeName() + ": " + part.who;
+    parts.push_back(part);
   }
-  return best;
+  // The parts add their stiffness on the same masses: by Weyl's inequality the largest
+  // frequency of the sum is at most the sum of the parts' largest frequencies squared, so
+  // 1/dt^2 = sum of 1/dt_i^2 is safe even where the parts' critical elements share nodes.
+  double inverse_square = 0.0;
+  const Limit* dominant = nullptr;
+  int finite = 0;
+  for (const Limit& part : parts) {
+    if (!std::isfinite(part.dt)) continue;
+    inverse_square += 1.0 / (part.dt * part.dt);
+    ++finite;
+    if (!dominant || part.dt < dominant->dt) dominant = &part;
+  }
+  if (!dominant) {
+    who = "nothing";
+    return std::numeric_limits<double>::infinity();
+  }
+  who = dominant->who;
+  if (finite > 1) who += ", combined with the other stages' limits (1/dt^2 = sum of 1/dt_i^2)";
+  return 1.0 / std::sqrt(inverse_square);
 }
 
 void Simulation::setTimeStep(double dt, const Place& where) {

@@ -119,7 +119,7 @@ double CohesiveLaw::stableTimeStep(const Model& m, Range r, Index& critical) con
     const auto& c = m.cracks.nodes[e];
     const double m_min = std::min(std::min(mass[c[0]], mass[c[1]]), std::min(mass[c[2]], mass[c[3]]));
     const double k = std::max(data_.stiffness[e].k_n, data_.stiffness[e].k_t) * m.cracks.length0[e];
-    const double dt = 2.0 * std::sqrt(m_min / k);
+    const double dt = std::sqrt(2.0 * m_min / k);
     if (dt < best) {
       best = dt;
       critical = e;

@@ -9,8 +9,11 @@ namespace crackle::fracture {
 class CohesiveLaw : public CrackLaw {
  public:
   void setup(Model& m, Range r) override;
-  // dt_k = 2 sqrt(m/k), k = max(p_n, p_t) L / h, m the smallest mass of the element's nodes:
-  // each end spring has stiffness p L / (2h) between two masses, omega^2 <= 2k_end/m_min.
+  // dt_k = sqrt(2 m / k), k = max(p_n, p_t) L / h, m the smallest mass of the element's nodes.
+  // Each end spring has stiffness k_end = p L / (2h), and a node is on at most two of them (the
+  // two edges of its triangle at that vertex): Gershgorin's row bound omega^2 <= 4 k_end / m_min.
+  // (A lone spring between two nodes would allow sqrt(2) times this step; a ring of them around
+  // a mesh vertex does not, as a whole mesh run at 0.8 of the lone-spring step showed.)
   double stableTimeStep(const Model& m, Range r, Index& critical) const override;
 
   // Per-element data after setup (read by tests and diagnostics).

@@ -2,12 +2,14 @@
 // stay bounded just below it and blow up just above it.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "crackle/crack_geometry.hpp"
 #include "laws.hpp"
 
 using namespace laws;
 
-TEST_CASE("stable step is 2 sqrt(m/k), k = max(p_n, p_t) L / h, on the smallest mass") {
+TEST_CASE("stable step is sqrt(2 m/k), k = max(p_n, p_t) L / h, on the smallest mass") {
   auto law = makeLaw<MixedMode>("normal_penalty: 100 GPa, shear_penalty: 400 GPa");
   auto pair = fixture::makePair(0.03, 0.01);
   const double masses[6] = {5.0, 4.0, 0.1, 3.0, 2.5, 0.05};  // apexes are not on the element
@@ -16,7 +18,7 @@ TEST_CASE("stable step is 2 sqrt(m/k), k = max(p_n, p_t) L / h, on the smallest 
   crackle::Index critical = crackle::kNone;
   const double dt = law.stableTimeStep(pair.m, {0, 1}, critical);
   CHECK(critical == 0);
-  CHECK(dt == doctest::Approx(2.0 * std::sqrt(2.5 / (4e11 * 0.03 / 0.01))).epsilon(1e-14));
+  CHECK(dt == doctest::Approx(std::sqrt(2.0 * 2.5 / (4e11 * 0.03 / 0.01))).epsilon(1e-14));
 }
 
 namespace {
@@ -52,7 +54,8 @@ double vibrate(double dt_factor, int steps) {
 }
 }  // namespace
 
-TEST_CASE("central differences on the crack spring: stable below the limit, not above") {
-  CHECK(vibrate(0.98, 5000) < 10.0);
-  CHECK(vibrate(1.02, 400) > 1e6);
+TEST_CASE("central differences on a lone crack spring: stable below sqrt(2) times the limit, not above") {
+  // Each node of a lone element is on one spring; the limit allows for two (a mesh vertex).
+  CHECK(vibrate(0.98 * std::sqrt(2.0), 5000) < 10.0);
+  CHECK(vibrate(1.02 * std::sqrt(2.0), 400) > 1e6);
 }

@@ -48,3 +48,46 @@ TEST_CASE("an inverted element stops the run as unstable") {
   RunContext ctx;
   CHECK_THROWS_AS(sim->step(ctx), InstabilityError);
 }
+
+namespace {
+// Largest |velocity| after `steps` steps of an undamped FDEM mesh (crack elements everywhere,
+// stiff penalty, nothing breaks) started from a rough velocity field, at `factor` times the
+// kernel's stable step; relative to the initial largest |velocity|.
+double fdemGrowth(const MeshData& mesh, double factor, long steps) {
+  auto sim = test::makeSimulation(mesh, test::kRock, {}, 1.0, "mixed_mode",
+                                  "{tensile_strength: 1 GPa, cohesion: 2 GPa, G_I: 1e5 J/m^2, G_II: 1e5 J/m^2, "
+                                  "penalty_factor: 10}");
+  std::string who;
+  sim->setTimeStep(sim->stableTimeStep(who));
+  sim->model().dt *= factor;  // past the refusal in setTimeStep, on purpose
+  Nodes& n = sim->model().nodes;
+  for (Index i = 0; i < n.size(); ++i) {  // every mode excited, the highest included
+    n.vx[i] = 1e-3 * ((i * 7919) % 13 - 6.0);
+    n.vy[i] = 1e-3 * ((i * 104729) % 11 - 5.0);
+  }
+  RunContext ctx;
+  double largest = 0.0;
+  try {
+    for (long k = 0; k < steps; ++k) sim->step(ctx);
+    for (Index i = 0; i < n.size(); ++i) largest = std::max(largest, std::hypot(n.vx[i], n.vy[i]));
+  } catch (const InstabilityError&) {
+    return 1e300;
+  }
+  return largest / 8.5e-3;
+}
+}  // namespace
+
+TEST_CASE("FDEM mesh: bulk and penalty springs combined, stable at the limit, unstable at 1.5 times it") {
+  // Structured (vertices of 6 triangles: rings of springs) and unstructured, graded meshes.
+  const MeshData structured = structuredRectangle(12, 12, 0, 0, 0.12, 0.12);
+  const MeshData graded = test::meshOf(
+      "{domain: {rectangle: {min: [0, 0], max: [0.12, 0.12]}}, holes: [{center: [0.06, 0.06], radius: 0.01, "
+      "size: 0.002}], mesh: {size: 0.012}}");
+  for (const MeshData* mesh : {&structured, &graded}) {
+    const double at_limit = fdemGrowth(*mesh, 1.0, 3000), above = fdemGrowth(*mesh, 1.5, 3000);
+    MESSAGE("growth of the largest velocity over 3000 steps: " << at_limit << " at the limit, " << above
+                                                               << " at 1.5 times it");
+    CHECK(at_limit < 10.0);
+    CHECK(above > 1e3);
+  }
+}
