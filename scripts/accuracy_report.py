@@ -1,6 +1,6 @@
 """Writes docs/accuracy.md from the sweep tables that scripts/accuracy.sh copied into
-docs/figures/ (accuracy_p_wave_h.csv, accuracy_p_wave_safety.csv), with the convergence figure
-accuracy_p_wave_convergence.png.
+docs/figures/ (accuracy_p_wave_*.csv, accuracy_brazilian_*.csv), with the convergence figures
+accuracy_p_wave_convergence.png and accuracy_brazilian_convergence.png.
 usage: accuracy_report.py FIGURES_DIR OUTPUT.md"""
 import csv
 import os
@@ -138,6 +138,61 @@ coarse = [i for i in range(len(h)) if h[i] >= 0.01 - 1e-12]
 swing = ", ".join("%+.2f %%" % (100 * err[i]) for i in coarse) + " from %s down to %s" % (
     h_rows[coarse[0]]["geometry.mesh.size"], h_rows[coarse[-1]]["geometry.mesh.size"])
 
+# The Brazilian disc: indirect tensile strength against f_t.
+b_rows = read("accuracy_brazilian_h.csv")
+bs_rows = read("accuracy_brazilian_safety.csv")
+bh = np.array([metres(r["geometry.mesh.size"]) for r in b_rows])
+berr = np.array([float(r["error"]) for r in b_rows])
+finest = int(np.argmin(bh))
+# Against the finest mesh: what refining further would still change (the discretisation part).
+bdiff = np.abs(berr - berr[finest])
+coarser = [i for i in range(len(bh)) if i != finest]
+bp, blog_c = np.polyfit(np.log(bh[coarser]), np.log(np.maximum(bdiff[coarser], 1e-6)), 1)
+# The scene's material: E = 30 GPa, G_I = 10 J/m^2, f_t = 5 MPa; D = 50 mm.
+l_ch = 30e9 * 10.0 / 5e6 ** 2
+
+fig, ax = plt.subplots(figsize=(6, 4.5))
+ax.semilogx(bh * 1e3, 100 * berr, "o-", color="tab:blue", label="2P/(pi D t) / f_t - 1")
+ax.semilogx(bh[coarser] * 1e3, 100 * bdiff[coarser], "s--", mfc="none", color="tab:orange",
+            label="|difference from the finest mesh|")
+ax.axhline(15, color="0.5", ls="--", lw=1, label="15 % (issue 3's bound)")
+ax.set_xlabel("element size h (mm)")
+ax.set_ylabel("%")
+ax.set_title("Brazilian strength against the element size")
+ax.grid(True, which="both", alpha=0.3)
+ax.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig(os.path.join(figures, "accuracy_brazilian_convergence.png"), dpi=90)
+
+
+def brazilian_table(rows, keys):
+    head = " | ".join(k.split(".")[-1] for k in keys)
+    lines = ["| %s | triangles | crack elements | steps | dt (ns) | 2P/(pi D t) (MPa) | error (%%) | wall time (s) | s per ms simulated |" % head,
+             "| " + " | ".join("---" for _ in keys) + " | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for r in rows:
+        lines.append("| %s | %s | %s | %s | %.2f | %.3f | %+.2f | %.2f | %.2f |" % (
+            " | ".join(r[k] for k in keys), r["triangles"], r["crack_elements"], r["steps"], 1e9 * float(r["dt_s"]),
+            float(r["measured"]) / 1e6, 100 * float(r["error"]), float(r["wall_time_s"]), per_ms(r)))
+    return "\n".join(lines)
+
+
+b_lines = []
+for target in (0.02, 0.01):
+    ok = [i for i in coarser if all(bdiff[j] <= target for j in coarser if bh[j] <= bh[i])]
+    if not ok:
+        b_lines.append("no coarser size of the sweep stays within %.0f percentage points of the finest" % (100 * target))
+        continue
+    r = b_rows[max(ok, key=lambda i: bh[i])]
+    i = max(ok, key=lambda i: bh[i])
+    b_lines.append("within %.0f percentage points of the finest mesh, h <= %s (D/h = %.0f; %s triangles, %.2f s for "
+                   "the %.1f ms run, %.2f s per millisecond simulated)" % (
+                       100 * target, r["geometry.mesh.size"], 0.05 / bh[i], r["triangles"], float(r["wall_time_s"]),
+                       1e3 * float(r["simulated_time_s"]), per_ms(r)))
+b_recommendation = "; ".join(b_lines)
+b_trend = "grows" if berr[finest] > berr[int(np.argmax(bh))] else "falls"
+bs_sorted = sorted(bs_rows, key=lambda r: float(r["time.safety"]))
+bs_spread = max(float(r["error"]) for r in bs_sorted) - min(float(r["error"]) for r in bs_sorted)
+
 text = f"""# What accuracy costs in time
 
 The accuracy-against-cost study of issue 5, on the closed-form scenes that report their own
@@ -194,6 +249,45 @@ scenes, whose stiffness changes during the run.
 
 ![error against wall time, safety](figures/accuracy_p_wave_safety.png)
 
+## The Brazilian disc: tensile strength against element size (safety 0.5)
+`configs/verification/brazilian_disc.yaml`: the disc of `configs/brazilian_disc.yaml`
+(D = 50 mm, loading arcs of 12 degrees closing at 0.1 m/s, crack elements everywhere, mixed-mode
+law with f_t = 5 MPa, G_I = 10 J/m^2, penalty 10 E), built from the native geometry (a disc with
+two named arcs and the loaded diameter embedded as a polyline) so that h can vary. The
+`brazilian_strength_probe` monitor reads the internal force on the arcs' nodes in every step
+(in the events stage, before any load adds to the force arrays), keeps the peak load P, and
+compares 2P/(pi D t) with f_t.
+
+{brazilian_table(b_rows, ["geometry.mesh.size"])}
+
+Every size is within the 15 % of issue 3, but the error does not vanish as h falls: it lies
+between {100 * berr.min():+.2f} % and {100 * berr.max():+.2f} % and {b_trend} from the coarsest to the finest mesh
+({100 * berr[int(np.argmax(bh))]:+.2f} % at {b_rows[int(np.argmax(bh))]["geometry.mesh.size"]}, {100 * berr[finest]:+.2f} % at {b_rows[finest]["geometry.mesh.size"]}). The closed form
+2P/(pi D t) = f_t is that of a brittle elastic disc; this rock's cohesive zone has the
+characteristic length l_ch = E G_I / f_t^2 = {1e3 * l_ch:.0f} mm against D = 50 mm, so the
+cohesive model carries a peak load above the brittle one (a size effect, not a discretisation
+error), and the mesh converges to the model's value, not to f_t. The discretisation part is the
+difference from the finest mesh (orange in the figure): least squares of its log against log h
+over the coarser sizes gives **order {bp:.2f}**, on few points and not monotone, so read it as
+a trend. Recommended: {b_recommendation}.
+
+![Brazilian convergence](figures/accuracy_brazilian_convergence.png)
+![Brazilian error against wall time](figures/accuracy_brazilian_h.png)
+
+## The Brazilian disc against the time-step safety factor (h = 1.4 mm)
+{brazilian_table(bs_sorted, ["time.safety"])}
+
+Over safety {bs_sorted[0]["time.safety"]} to {bs_sorted[-1]["time.safety"]} the strength moves by {100 * bs_spread:.2f}
+percentage points while the wall time falls from {float(bs_sorted[0]["wall_time_s"]):.2f} s to
+{float(bs_sorted[-1]["wall_time_s"]):.2f} s: the loading is slow against the disc's transit time, so the
+step size barely matters below the stable limit, up to the limit itself. (Before the kernel
+combined the bulk and spring limits and counted two springs per node, its limit was 1.48 times
+this one, and the same disc at safety 0.8 and 1 of it read +13.5 % and -17.9 % without any
+instability error: `tests/kernel/test_time_step.cpp` now runs FDEM meshes at the limit and at 1.5
+times it.)
+
+![Brazilian error against wall time, safety](figures/accuracy_brazilian_safety.png)
+
 ## Recommended defaults
 {recommendation}
 Cost grows like h^-3 in 2-D (h^-2 triangles times h^-1 steps): halving h costs about eight
@@ -224,7 +318,8 @@ probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`
 
 ## How the numbers were taken
 - `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
-  `p_wave_safety.yaml`, `p_wave_seed.yaml` and `p_wave_width.yaml` with `--threads 1` (each variant in
+  `p_wave_safety.yaml`, `p_wave_seed.yaml`, `p_wave_width.yaml`, `brazilian_h.yaml` and
+  `brazilian_safety.yaml` with `--threads 1` (each variant in
   `out/accuracy/<sweep>/variant_<k>/`), copies `sweep.csv` and `sweep.png` to
   `docs/figures/accuracy_<sweep>.*`, and rewrites this page with `scripts/accuracy_report.py`.
 - Wall time is `summary.json`'s `wall_time_s` of each run: the time loop and its stages,
@@ -233,9 +328,12 @@ probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`
   indicative to a factor of about 2 and grow less smoothly than h^-3; the errors are
   deterministic (one mesh per size and seed; the measured speed at 5 mm is bit-identical
   with 1 and 2 threads).
-- The other closed-form scenes (G_I dissipation, Brazilian strength) do not report a
-  `verification` block yet, so they are not part of this study; a monitor that writes one
-  puts them into `crackle sweep`'s CSV and figure without other changes.
+- The G_I dissipation is not part of this study: the crack laws derive their softening
+  lengths from G_I, so one element dissipates G_I by construction (tested within 2 % for three
+  sizes and two penalties, `tests/fracture`); the energy a whole mesh dissipates per unit area
+  of new crack (the process zone's spread) needs a dissipation report from the crack laws,
+  which they do not give yet. A monitor that writes a `verification` block puts any scene into
+  `crackle sweep`'s CSV and figure without other changes.
 """
 with open(md_path, "w") as f:
     f.write(text)

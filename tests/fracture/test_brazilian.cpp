@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <nlohmann/json.hpp>
+
 #include "scene_fixture.hpp"
 
 TEST_CASE("Brazilian disc: peak load gives 2P/(pi D t) = f_t within 15 %, split along the loaded diameter") {
@@ -65,4 +67,39 @@ TEST_CASE("Brazilian disc: peak load gives 2P/(pi D t) = f_t within 15 %, split 
   CHECK(std::string(crackle::toString(ce.mode[first])) == crackle::toString(crackle::FailureMode::ModeI));
   CHECK(std::count(band_hit.begin(), band_hit.end(), 1) == 16);
   CHECK(off_axis_in_middle == 0);
+}
+
+TEST_CASE("brazilian_strength_probe: the peak load the kernel's forces give, as 2P/(pi D t)") {
+  // The native-geometry scene of the accuracy study, coarse; the probe against this test's
+  // own reading of the arcs' internal force (on a copy of the model, after every step).
+  static crackle::PluginLoader loader = [] {
+    crackle::PluginLoader l;
+    l.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
+    return l;
+  }();
+  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "out_brazilian_probe";
+  std::filesystem::create_directories(out);
+  auto scene = crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/configs/verification/brazilian_disc.yaml",
+                                  {"geometry.mesh.size=2.8 mm"}, out.string(), loader);
+  crackle::Simulation& sim = *scene->sim;
+  const crackle::Model& m = sim.model();
+  const auto top = scene_fixture::groupNodes(m, "top"), bottom = scene_fixture::groupNodes(m, "bottom");
+  crackle::Model scratch;
+  double peak = 0.0;
+  for (long k = 0; k < scene->max_steps; ++k) {
+    sim.step(scene->ctx);
+    const double P = 0.5 * (scene_fixture::internalForce(m, top, scratch)[1] -
+                            scene_fixture::internalForce(m, bottom, scratch)[1]);
+    peak = std::max(peak, P);
+  }
+  nlohmann::json summary;
+  for (const auto& p : sim.processes()) p->finish(sim.model(), scene->ctx, summary);
+  REQUIRE(summary.contains("verification"));
+  const auto& v = summary["verification"];
+  MESSAGE("probe " << v["measured"].get<double>() / 1e6 << " MPa, error " << v["error"].get<double>());
+  CHECK(v["quantity"] == "brazilian_tensile_strength");
+  CHECK(v["peak_load_N"].get<double>() == doctest::Approx(peak).epsilon(1e-9));
+  CHECK(v["measured"].get<double>() ==
+        doctest::Approx(2.0 * peak / (std::numbers::pi * 0.05 * m.thickness)).epsilon(1e-9));
+  CHECK(std::abs(v["error"].get<double>()) < 0.15);
 }

@@ -1,0 +1,79 @@
+#include "brazilian_strength_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <stdexcept>
+
+namespace crackle::verification {
+
+std::string BrazilianStrengthProbe::doc() {
+  return "Measures the Brazilian (indirect) tensile strength: the peak of the load P = (F_top - F_bottom) / 2 "
+         "that the disc's internal forces put on the nodes of the two loaded arcs (y components), as "
+         "2P/(pi D t), against the given tensile strength. Writes summary.json's 'verification'.";
+}
+
+ParamSpec BrazilianStrengthProbe::validParams() {
+  ParamSpec s(doc());
+  s.stringList("arcs", {"top", "bottom"}, "boundary groups of the upper and the lower loading arc");
+  s.realRequired("diameter", "m", "D, the disc's diameter").above(0);
+  s.realRequired("tensile_strength", "Pa", "the rock's tensile strength f_t: the closed form's value").above(0);
+  return s;
+}
+
+BrazilianStrengthProbe::BrazilianStrengthProbe(const Params& p)
+    : p_(p), diameter_(p.real("diameter")), tensile_strength_(p.real("tensile_strength")) {
+  if (p.stringList("arcs").size() != 2)
+    throw InputError(p.place("arcs"), "'arcs' names two boundary groups: the upper and the lower loading arc");
+}
+
+bool BrazilianStrengthProbe::setup(Model& m, RunContext&) {
+  for (int k = 0; k < 2; ++k) {
+    const std::string& name = p_.stringList("arcs")[static_cast<size_t>(k)];
+    const Index g = m.boundaryGroup(name);
+    if (g == kNone) {
+      const std::string near = didYouMean(name, m.boundary_names);
+      throw InputError(p_.place("arcs"), "no boundary group '" + name + "'" +
+                                             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    auto& nodes = nodes_[static_cast<size_t>(k)];
+    for (Index e = 0; e < m.boundary.size(); ++e)
+      if (m.boundary.group[e] == g) nodes.insert(nodes.end(), m.boundary.nodes[e].begin(), m.boundary.nodes[e].end());
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  }
+  peak_ = t_peak_ = last_ = 0.0;
+  return true;
+}
+
+void BrazilianStrengthProbe::addForces(Model& m) {
+  double top = 0.0, bottom = 0.0;
+  for (Index n : nodes_[0]) top += m.nodes.fy[n];
+  for (Index n : nodes_[1]) bottom += m.nodes.fy[n];
+  last_ = 0.5 * (top - bottom);  // the disc pushes the upper arc up and the lower one down
+  if (last_ > peak_) {
+    peak_ = last_;
+    t_peak_ = m.time;
+  }
+}
+
+void BrazilianStrengthProbe::finish(Model& m, RunContext&, nlohmann::json& summary) {
+  if (!(peak_ > 0.0))
+    throw std::runtime_error("brazilian_strength_probe: the arcs carried no compressive load (are they loaded?)");
+  if (last_ > 0.5 * peak_)
+    throw std::runtime_error("brazilian_strength_probe: the load is still above half its peak at the end: the disc "
+                             "has not split yet (lengthen time.end)");
+  const double measured = 2.0 * peak_ / (std::numbers::pi * diameter_ * m.thickness);
+  const double error = measured / tensile_strength_ - 1.0;
+  summary["verification"] = {{"quantity", "brazilian_tensile_strength"},
+                             {"measured", measured},
+                             {"expected", tensile_strength_},
+                             {"error", error},
+                             {"abs_error", std::abs(error)},
+                             {"unit", "Pa"},
+                             {"peak_load_N", peak_},
+                             {"peak_time_s", t_peak_}};
+}
+
+}  // namespace crackle::verification
