@@ -156,12 +156,14 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
 
 int cmdBench(int argc, char** argv) {
   return guarded([&] {
-    int threads = 1;
+    std::vector<int> thread_counts;
     std::string size = "default";
     std::vector<std::string> only;
-    po::options_description opts("crackle bench [--json] [--threads N] [--size default|large|small] [--case NAME]...");
+    po::options_description opts("crackle bench [--json] [--threads N]... [--size default|large|small] [--case NAME]...");
     opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
-        "threads,t", po::value(&threads), "OpenMP threads (default 1)")(
+        "threads,t", po::value(&thread_counts)->composing(),
+        "OpenMP threads (default 1); given several times, each case runs with each count in turn, so that "
+        "speed-ups come from one run")(
         "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem, fragmenting_contact)");
     po::variables_map vm;
@@ -181,21 +183,24 @@ int cmdBench(int argc, char** argv) {
     else if (size != "default") throw InputError(Place{"crackle bench"}, "--size is small, default or large");
     PluginLoader loader;
     loader.loadDefault();
-    threads = setThreads(threads);
+    if (thread_counts.empty()) thread_counts = {1};
     const std::vector<Case> cases = {{"elastic", false, false}, {"intact_fdem", true, false},
                                      {"fragmenting_contact", true, true}};
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {
       if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
       for (Index n : sizes) {
-        auto r = runCase(c, n, threads);
-        if (!vm.count("json"))
-          std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
-                    << r["crack_elements"] << "  threads " << threads << "  steps " << r["steps"] << "  wall "
-                    << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
-                    << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
-                    << std::flush;
-        out.push_back(r);
+        for (int requested : thread_counts) {
+          const int threads = setThreads(requested);
+          auto r = runCase(c, n, threads);
+          if (!vm.count("json"))
+            std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
+                      << r["crack_elements"] << "  threads " << threads << "  steps " << r["steps"] << "  wall "
+                      << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
+                      << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
+                      << std::flush;
+          out.push_back(r);
+        }
       }
     }
     if (vm.count("json")) std::cout << nlohmann::json{{"cases", out}}.dump(2) << "\n";
