@@ -33,4 +33,20 @@ BoundarySet boundarySet(const Model& m, const Params& p, const std::string& key)
   return out;
 }
 
+std::vector<char> materialSet(const Model& m, const Params& p, const std::string& key) {
+  const auto& names = p.stringList(key);
+  std::vector<char> use(m.materials.size(), names.empty());
+  std::vector<std::string> known;
+  for (const auto& g : m.materials) known.push_back(g.name);
+  for (const auto& name : names) {
+    const auto it = std::find(known.begin(), known.end(), name);
+    if (it == known.end()) {
+      const std::string near = didYouMean(name, known);
+      throw InputError(p.place(key), "no material '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    use[static_cast<size_t>(it - known.begin())] = 1;
+  }
+  return use;
+}
+
 }  // namespace crackle::loads

@@ -17,4 +17,8 @@ struct BoundarySet {
 // the key, listing the groups the mesh has.
 BoundarySet boundarySet(const Model& m, const Params& p, const std::string& key = "boundary");
 
+// Per material of the model, whether the `materials` string list of `p` names it (all when
+// the list is empty); an unknown name is an InputError at the key, with a did-you-mean.
+std::vector<char> materialSet(const Model& m, const Params& p, const std::string& key = "materials");
+
 }  // namespace crackle::loads

@@ -23,12 +23,7 @@ ParamSpec InSituStress::validParams() {
 InSituStress::InSituStress(const Params& p) : p_(p), sxx_(p.real("xx")), syy_(p.real("yy")), sxy_(p.real("xy")) {}
 
 bool InSituStress::setup(Model& m, RunContext&) {
-  std::vector<char> use(m.materials.size(), p_.stringList("materials").empty());
-  for (const auto& name : p_.stringList("materials")) {
-    auto it = std::find_if(m.materials.begin(), m.materials.end(), [&](const auto& g) { return g.name == name; });
-    if (it == m.materials.end()) throw InputError(p_.place("materials"), "no material '" + name + "'");
-    use[static_cast<size_t>(it - m.materials.begin())] = 1;
-  }
+  const std::vector<char> use = materialSet(m, p_);
   Triangles& T = m.triangles;
   for (Index t = 0; t < T.size(); ++t)
     if (use[T.material[t]]) {

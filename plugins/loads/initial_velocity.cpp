@@ -28,12 +28,7 @@ InitialVelocity::InitialVelocity(const Params& p) : p_(p), vx_(p.real("vx")), vy
 }
 
 bool InitialVelocity::setup(Model& m, RunContext&) {
-  std::vector<char> use(m.materials.size(), p_.stringList("materials").empty());
-  for (const auto& name : p_.stringList("materials")) {
-    auto it = std::find_if(m.materials.begin(), m.materials.end(), [&](const auto& g) { return g.name == name; });
-    if (it == m.materials.end()) throw InputError(p_.place("materials"), "no material '" + name + "'");
-    use[static_cast<size_t>(it - m.materials.begin())] = 1;
-  }
+  const std::vector<char> use = materialSet(m, p_);
   constexpr double kFar = std::numeric_limits<double>::max();
   const auto bound = [&](const char* key, int k, double none) {
     return p_.realList(key).empty() ? none : p_.realList(key)[static_cast<size_t>(k)];
