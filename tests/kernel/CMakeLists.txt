@@ -50,3 +50,7 @@ add_dependencies(test_no_allocation crackle_elastic crackle_loads crackle_fractu
 add_test(NAME cli_events_same_on_1_and_2_threads COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
   -DSCENE=${PROJECT_SOURCE_DIR}/configs/verification/pull_apart.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/events_threads
   -P ${CMAKE_CURRENT_SOURCE_DIR}/same_events.cmake)
+
+# The bench's JSON carries the fields of issue 5, and absent stages cost zero.
+add_test(NAME cli_bench_fields COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_fields.cmake)
