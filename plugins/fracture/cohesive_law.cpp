@@ -52,7 +52,15 @@ void CohesiveLaw::declarePenalties(ParamSpec& spec) {
       .above(0);
 }
 
-CohesiveLaw::CohesiveLaw(const Params& p) : penalty_factor_(p.real("penalty_factor")) {
+void CohesiveLaw::declareWorkTracking(ParamSpec& spec) {
+  spec.boolean("track_work", false,
+               "keep the work the tractions do on each element (trapezoid rule on traction against "
+               "separation), so that the energy dissipated by broken elements can be reported; costs "
+               "memory traffic every step");
+}
+
+CohesiveLaw::CohesiveLaw(const Params& p)
+    : penalty_factor_(p.real("penalty_factor")), track_work_(p.boolean("track_work")) {
   if (p.has("normal_penalty")) normal_penalty_ = p.real("normal_penalty");
   if (p.has("shear_penalty")) shear_penalty_ = p.real("shear_penalty");
 }
@@ -96,6 +104,11 @@ void CohesiveLaw::setup(Model& m, Range r) {
     data_.side.resize(n, 1);
     data_.reached.resize(2 * n, 0.0);
   }
+  data_.track_work = track_work_;
+  if (track_work_ && data_.work.size() < n) {
+    data_.work.resize(n, 0.0);
+    data_.last.resize(8 * n, 0.0);
+  }
   for (Index e = r.begin; e < r.end; ++e) {
     if (!(m.cracks.h[e] > 0.0) || !(m.cracks.length0[e] > 0.0))
       throw InputError("crack element " + std::to_string(e) + " of law '" + name() +
@@ -126,6 +139,14 @@ double CohesiveLaw::stableTimeStep(const Model& m, Range r, Index& critical) con
     }
   }
   return best;
+}
+
+bool CohesiveLaw::fractureWork(const Model& m, Range r, double& joules) const {
+  if (!track_work_) return false;
+  joules = 0.0;
+  for (Index e = r.begin; e < r.end; ++e)
+    if (m.cracks.broken[e]) joules += data_.work[e];
+  return true;
 }
 
 }  // namespace crackle::fracture

@@ -15,6 +15,7 @@ class CohesiveLaw : public CrackLaw {
   // (A lone spring between two nodes would allow sqrt(2) times this step; a ring of them around
   // a mesh vertex does not, as a whole mesh run at 0.8 of the lone-spring step showed.)
   double stableTimeStep(const Model& m, Range r, Index& critical) const override;
+  bool fractureWork(const Model& m, Range r, double& joules) const override;
 
   // Per-element data after setup (read by tests and diagnostics).
   const CrackElementData& elementData() const { return data_; }
@@ -23,6 +24,8 @@ class CohesiveLaw : public CrackLaw {
   explicit CohesiveLaw(const Params& p);
   // Declares normal_penalty, shear_penalty and penalty_factor.
   static void declarePenalties(ParamSpec& spec);
+  // Declares track_work.
+  static void declareWorkTracking(ParamSpec& spec);
 
   // Written by addForces, which is const in the interface: the damage reached is the law's own
   // state, one slot per element end, and each batch touches only its own elements.
@@ -31,6 +34,7 @@ class CohesiveLaw : public CrackLaw {
  private:
   double normal_penalty_ = 0.0, shear_penalty_ = 0.0;  // 0: from penalty_factor
   double penalty_factor_ = 10.0;
+  bool track_work_ = false;
 };
 
 }  // namespace crackle::fracture

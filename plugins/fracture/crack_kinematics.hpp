@@ -19,6 +19,10 @@ struct CrackElementData {
   std::vector<Stiffness> stiffness;  // penalties over element size, and their inverses
   std::vector<std::int8_t> side;     // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
   std::vector<double> reached;       // damage reached at each end (2 per element), never falls
+  // With track_work: the work done on each element so far (J per metre of thickness), and each
+  // end's opening, slip and tractions of the last step (8 per element), for the trapezoid rule.
+  bool track_work = false;
+  std::vector<double> work, last;
 };
 
 // Relative displacement of one end pair, b - a, from reference offsets plus displacement
@@ -34,9 +38,8 @@ inline Separation separation(const Nodes& n, Index a, Index b) {
 // `law(o, s, stiffness, damage_reached) -> PointTraction` and whose failure mode is
 // `law.mode(d_I, d_II)`; updates the elements' state and appends the ones that break.
 // An element breaks when both ends have reached damage 1, and then carries no force.
-template <class PointLaw>
-void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law,
-                    std::vector<Index>& broke) {
+template <bool kTrackWork, class PointLaw>
+void crackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law, std::vector<Index>& broke) {
   Nodes& nd = m.nodes;
   CrackElements& ce = m.cracks;
   double* fx = nd.fx.data();
@@ -60,6 +63,19 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     const double o2 = d2.x * nx + d2.y * ny, s2 = d2.x * tx + d2.y * ty;
     const PointTraction q1 = law(o1, s1, k, reached[0]);
     const PointTraction q2 = law(o2, s2, k, reached[1]);
+    if constexpr (kTrackWork) {
+      // Trapezoid rule on traction against separation at each end, over half the edge each.
+      double* last = data.last.data() + 8 * static_cast<std::size_t>(e);
+      const double now[8] = {o1, s1, q1.sigma, q1.tau, o2, s2, q2.sigma, q2.tau};
+      double dw = 0.0;
+      for (int end = 0; end < 2; ++end) {
+        const double* p = last + 4 * end;
+        const double* q = now + 4 * end;
+        dw += 0.5 * (p[2] + q[2]) * (q[0] - p[0]) + 0.5 * (p[3] + q[3]) * (q[1] - p[1]);
+      }
+      data.work[e] += 0.5 * length * dw;
+      for (int i = 0; i < 8; ++i) last[i] = now[i];
+    }
     // Damage is written only where there is some: an intact element (most of them, on most
     // steps) reads its state without writing it back, less memory traffic on large meshes.
     // Zero damage stays zero in the arrays, and damage never falls back to zero. Opening and
@@ -93,6 +109,12 @@ void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& l
     fx[b2] -= f2x;
     fy[b2] -= f2y;
   }
+}
+
+template <class PointLaw>
+void addCrackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law, std::vector<Index>& broke) {
+  if (data.track_work) crackForces<true>(m, r, data, law, broke);
+  else crackForces<false>(m, r, data, law, broke);
 }
 
 }  // namespace crackle::fracture

@@ -21,6 +21,7 @@ ParamSpec MixedMode::validParams() {
   s.realRequired("G_I", "J/m^2", "Mode I fracture energy").above(0);
   s.realRequired("G_II", "J/m^2", "Mode II fracture energy, above friction").above(0);
   declarePenalties(s);
+  declareWorkTracking(s);
   return s;
 }
 

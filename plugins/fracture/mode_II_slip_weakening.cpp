@@ -18,6 +18,7 @@ ParamSpec ModeIISlipWeakening::validParams() {
   s.real("friction_angle", 30.0, "deg", "phi, of the peak and of the residual friction").atLeast(0).below(90);
   s.realRequired("G_II", "J/m^2", "Mode II fracture energy, dissipated above friction by the weakening").above(0);
   declarePenalties(s);
+  declareWorkTracking(s);
   return s;
 }
 

@@ -14,6 +14,7 @@ ParamSpec ModeICohesive::validParams() {
   s.realRequired("tensile_strength", "Pa", "f_t, peak normal traction").above(0);
   s.realRequired("G_I", "J/m^2", "Mode I fracture energy, dissipated by the softening branch").above(0);
   declarePenalties(s);
+  declareWorkTracking(s);
   return s;
 }
 

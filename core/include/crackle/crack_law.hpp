@@ -19,6 +19,10 @@ class CrackLaw : public Object {
   // Adds the forces of the unbroken elements in `r`, updates their state, and appends the
   // index of each element that breaks in this step to `broke` (in index order).
   virtual void addForces(Model& m, Range r, std::vector<Index>& broke) const = 0;
+  // The work its tractions did on the broken elements of `r` over their history (J per metre
+  // of thickness): what breaking them dissipated, as a broken element holds no elastic energy.
+  // False when the law does not keep it (the default: it costs memory traffic every step).
+  virtual bool fractureWork(const Model&, Range, double& /*joules*/) const { return false; }
 };
 
 }  // namespace crackle
