@@ -165,15 +165,22 @@ fig.tight_layout()
 fig.savefig(os.path.join(figures, "accuracy_brazilian_convergence.png"), dpi=90)
 
 
-def brazilian_table(rows, keys):
+def closed_form_table(rows, keys, measured_head, measured_text, error_digits=2):
+    """Rows of a sweep on a closed-form scene: sizes, cost, the measured value and its error."""
     head = " | ".join(k.split(".")[-1] for k in keys)
-    lines = ["| %s | triangles | crack elements | steps | dt (ns) | 2P/(pi D t) (MPa) | error (%%) | wall time (s) | s per ms simulated |" % head,
+    lines = ["| %s | triangles | crack elements | steps | dt (ns) | %s | error (%%) | wall time (s) | s per ms simulated |"
+             % (head, measured_head),
              "| " + " | ".join("---" for _ in keys) + " | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for r in rows:
-        lines.append("| %s | %s | %s | %s | %.2f | %.3f | %+.2f | %.2f | %.2f |" % (
+        lines.append("| %s | %s | %s | %s | %.2f | %s | %+.*f | %.2f | %.2f |" % (
             " | ".join(r[k] for k in keys), r["triangles"], r["crack_elements"], r["steps"], 1e9 * float(r["dt_s"]),
-            float(r["measured"]) / 1e6, 100 * float(r["error"]), float(r["wall_time_s"]), per_ms(r)))
+            measured_text(float(r["measured"])), error_digits, 100 * float(r["error"]), float(r["wall_time_s"]),
+            per_ms(r)))
     return "\n".join(lines)
+
+
+def brazilian_table(rows, keys):
+    return closed_form_table(rows, keys, "2P/(pi D t) (MPa)", lambda v: "%.3f" % (v / 1e6))
 
 
 b_lines = []
@@ -192,6 +199,36 @@ b_recommendation = "; ".join(b_lines)
 b_trend = "grows" if berr[finest] > berr[int(np.argmax(bh))] else "falls"
 bs_sorted = sorted(bs_rows, key=lambda r: float(r["time.safety"]))
 bs_spread = max(float(r["error"]) for r in bs_sorted) - min(float(r["error"]) for r in bs_sorted)
+
+# The fracture energy of a bedding plane against G_I.
+f_rows = read("accuracy_fracture_energy_h.csv")
+fs_rows = sorted(read("accuracy_fracture_energy_safety.csv"), key=lambda r: float(r["time.safety"]))
+fh = np.array([metres(r["geometry.mesh.size"]) for r in f_rows])
+ferr = np.array([float(r["error"]) for r in f_rows])
+fp, flog_c = np.polyfit(np.log(fh), np.log(np.abs(ferr)), 1)
+fig, ax = plt.subplots(figsize=(6, 4.5))
+ax.loglog(fh * 1e3, 100 * np.abs(ferr), "o", color="tab:blue", label="measured |error|")
+fhh = np.geomspace(fh.min(), fh.max(), 50)
+ax.loglog(fhh * 1e3, 100 * np.exp(flog_c) * fhh ** fp, "-", color="tab:red", label="fit: |error| ~ h^%.2f" % fp)
+ax.set_xlabel("element size h (mm)")
+ax.set_ylabel("|dissipated energy / G_I - 1| (%)")
+ax.set_title("Fracture energy of a bedding plane: convergence in h")
+ax.grid(True, which="both", alpha=0.3)
+ax.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig(os.path.join(figures, "accuracy_fracture_energy_convergence.png"), dpi=90)
+
+
+def energy_table(rows, keys):
+    return closed_form_table(rows, keys, "energy (J/m^2)", lambda v: "%.4f" % v, 3)
+
+
+f_ok = [i for i in range(len(fh)) if abs(ferr[i]) <= 0.01]
+f_pick = f_rows[max(f_ok, key=lambda i: fh[i])] if f_ok else None
+f_recommendation = ("for 1 %% on the fracture energy, h <= %s (%s triangles, %.2f s per millisecond simulated)"
+                    % (f_pick["geometry.mesh.size"], f_pick["triangles"], per_ms(f_pick)) if f_pick else
+                    "no size of the sweep reaches 1 %")
+fs_spread = max(float(r["error"]) for r in fs_rows) - min(float(r["error"]) for r in fs_rows)
 
 text = f"""# What accuracy costs in time
 
@@ -288,6 +325,35 @@ times it.)
 
 ![Brazilian error against wall time, safety](figures/accuracy_brazilian_safety.png)
 
+## Fracture energy of a bedding plane against G_I
+`configs/verification/fracture_bedding_tension.yaml`: a bar of 40 mm x 10 mm pulled apart
+across a Mode I bedding plane (f_t = 3 MPa, G_I = 5 J/m^2, penalty 10 E = 300 GPa) in rock that
+does not break. The bedding's law keeps the work its tractions do on each element
+(`track_work: true`: the trapezoid rule on traction against separation at both ends, every
+step), and the `fracture_energy_probe` monitor divides the work on the broken elements by their
+length. The closed form is G_I; the law adds the pre-peak energy (2/3) f_t o_p with
+o_p = 2 h f_t / p_n, which is lost too when an element breaks, so the error is
+(4/3) h f_t^2 / (p_n G_I), first order in h (the test `tests/fracture/test_scenes.cpp` finds the
+measured energy equal to G_I plus that term within 2e-5).
+
+{energy_table(f_rows, ["geometry.mesh.size"])}
+
+Least squares of log|error| against log h: **order {fp:.2f}** (|error| = {np.exp(flog_c):.3g} h^{fp:.2f}).
+Recommended: {f_recommendation}. By the formula, a stiffer penalty lowers the error in
+proportion, and the stable step with its square root (not swept here).
+
+![fracture energy convergence](figures/accuracy_fracture_energy_convergence.png)
+![fracture energy error against wall time](figures/accuracy_fracture_energy_h.png)
+
+Against the safety factor (h = 1.25 mm):
+
+{energy_table(fs_rows, ["time.safety"])}
+
+From safety {fs_rows[0]["time.safety"]} to {fs_rows[-1]["time.safety"]} the energy moves by {100 * fs_spread:.4f} percentage points while
+the wall time falls from {float(fs_rows[0]["wall_time_s"]):.2f} s to {float(fs_rows[-1]["wall_time_s"]):.2f} s.
+
+![fracture energy error against wall time, safety](figures/accuracy_fracture_energy_safety.png)
+
 ## Recommended defaults
 {recommendation}
 Cost grows like h^-3 in 2-D (h^-2 triangles times h^-1 steps): halving h costs about eight
@@ -318,8 +384,9 @@ probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`
 
 ## How the numbers were taken
 - `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
-  `p_wave_safety.yaml`, `p_wave_seed.yaml`, `p_wave_width.yaml`, `brazilian_h.yaml` and
-  `brazilian_safety.yaml` with `--threads 1` (each variant in
+  `p_wave_safety.yaml`, `p_wave_seed.yaml`, `p_wave_width.yaml`, `brazilian_h.yaml`,
+  `brazilian_safety.yaml`, `fracture_energy_h.yaml` and `fracture_energy_safety.yaml` with
+  `--threads 1` (each variant in
   `out/accuracy/<sweep>/variant_<k>/`), copies `sweep.csv` and `sweep.png` to
   `docs/figures/accuracy_<sweep>.*`, and rewrites this page with `scripts/accuracy_report.py`.
 - Wall time is `summary.json`'s `wall_time_s` of each run: the time loop and its stages,
@@ -328,12 +395,8 @@ probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`
   indicative to a factor of about 2 and grow less smoothly than h^-3; the errors are
   deterministic (one mesh per size and seed; the measured speed at 5 mm is bit-identical
   with 1 and 2 threads).
-- The G_I dissipation is not part of this study: the crack laws derive their softening
-  lengths from G_I, so one element dissipates G_I by construction (tested within 2 % for three
-  sizes and two penalties, `tests/fracture`); the energy a whole mesh dissipates per unit area
-  of new crack (the process zone's spread) needs a dissipation report from the crack laws,
-  which they do not give yet. A monitor that writes a `verification` block puts any scene into
-  `crackle sweep`'s CSV and figure without other changes.
+- A monitor that writes a `verification` block puts any scene into `crackle sweep`'s CSV and
+  figure without other changes.
 """
 with open(md_path, "w") as f:
     f.write(text)

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "verification_block.hpp"
+
 namespace crackle::verification {
 
 std::string BrazilianStrengthProbe::doc() {
@@ -65,15 +67,8 @@ void BrazilianStrengthProbe::finish(Model& m, RunContext&, nlohmann::json& summa
     throw std::runtime_error("brazilian_strength_probe: the load is still above half its peak at the end: the disc "
                              "has not split yet (lengthen time.end)");
   const double measured = 2.0 * peak_ / (std::numbers::pi * diameter_ * m.thickness);
-  const double error = measured / tensile_strength_ - 1.0;
-  summary["verification"] = {{"quantity", "brazilian_tensile_strength"},
-                             {"measured", measured},
-                             {"expected", tensile_strength_},
-                             {"error", error},
-                             {"abs_error", std::abs(error)},
-                             {"unit", "Pa"},
-                             {"peak_load_N", peak_},
-                             {"peak_time_s", t_peak_}};
+  summary["verification"] = verificationBlock("brazilian_tensile_strength", measured, tensile_strength_, "Pa",
+                                              {{"peak_load_N", peak_}, {"peak_time_s", t_peak_}});
 }
 
 }  // namespace crackle::verification

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "crackle/bulk_law.hpp"
+#include "verification_block.hpp"
 
 namespace crackle::verification {
 
@@ -98,15 +99,10 @@ void WaveSpeedProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
       throw std::runtime_error(s.str());
     }
   const double measured = (probes_[1].x - probes_[0].x) / (probes_[1].t_peak - probes_[0].t_peak);
-  const double error = measured / expected_ - 1.0;
-  summary["verification"] = {{"quantity", p_wave_ ? "p_wave_speed" : "s_wave_speed"},
-                             {"measured", measured},
-                             {"expected", expected_},
-                             {"error", error},
-                             {"abs_error", std::abs(error)},
-                             {"unit", "m/s"},
-                             {"probe_nodes", {probes_[0].nodes.size(), probes_[1].nodes.size()}},
-                             {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}};
+  summary["verification"] =
+      verificationBlock(p_wave_ ? "p_wave_speed" : "s_wave_speed", measured, expected_, "m/s",
+                        {{"probe_nodes", {probes_[0].nodes.size(), probes_[1].nodes.size()}},
+                         {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}});
 }
 
 }  // namespace crackle::verification

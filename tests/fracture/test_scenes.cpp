@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "scene_fixture.hpp"
 
 TEST_CASE("bedding tension: the bar breaks on the bedding plane only, in Mode I, at P/H = f_t") {
@@ -43,4 +45,20 @@ TEST_CASE("bedding tension: the bar breaks on the bedding plane only, in Mode I,
   CHECK(broken > 0);
   CHECK(on_bedding == broken);
   CHECK(broken_length == doctest::Approx(height).epsilon(1e-9));
+
+  // The fracture_energy_probe: the work the bedding's tractions did on its broken elements per
+  // unit length is G_I plus the pre-peak energy (2/3) f_t o_p of each, o_p = 2 h f_t / p_n
+  // (p_n = 10 E), both lost when the element breaks.
+  const double G_I = 5.0, p_n = 10.0 * 30e9;
+  double pre_peak = 0.0;
+  for (crackle::Index e = 0; e < ce.size(); ++e)
+    if (ce.broken[e]) pre_peak += ce.length0[e] * (2.0 / 3.0) * f_t * (2.0 * ce.h[e] * f_t / p_n);
+  pre_peak /= broken_length;
+  nlohmann::json summary;
+  for (const auto& p : sim.processes()) p->finish(sim.model(), scene->ctx, summary);
+  REQUIRE(summary.contains("verification"));
+  const double measured = summary["verification"]["measured"].get<double>();
+  MESSAGE("fracture energy " << measured << " J/m^2 against G_I + pre-peak = " << G_I + pre_peak);
+  CHECK(summary["verification"]["quantity"] == "fracture_energy");
+  CHECK(measured == doctest::Approx(G_I + pre_peak).epsilon(1e-3));
 }
