@@ -24,16 +24,4 @@ CrackMeasure measureCrack(const Model& m, Index e) {
   return {sx * nx + sy * ny, sx * tx + sy * ty};
 }
 
-void measureCracks(Model& m) {
-  CrackElements& c = m.cracks;
-  c.opening.resize(static_cast<size_t>(c.size()));
-  c.slip.resize(static_cast<size_t>(c.size()));
-#pragma omp parallel for schedule(static) if (c.size() > 65536)
-  for (Index e = 0; e < c.size(); ++e) {
-    const CrackMeasure q = measureCrack(m, e);
-    c.opening[e] = q.opening;
-    c.slip[e] = q.slip;
-  }
-}
-
 }  // namespace crackle

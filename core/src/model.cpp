@@ -20,7 +20,7 @@ void CrackElements::resize(Index n) {
   tri_a.assign(n, kNone);
   tri_b.assign(n, kNone);
   vertex.resize(n);
-  for (auto* v : {&length0, &h, &aperture0, &opening, &slip, &damage_I, &damage_II, &damage}) v->assign(n, 0.0);
+  for (auto* v : {&length0, &h, &aperture0, &damage_I, &damage_II, &damage}) v->assign(n, 0.0);
   law.assign(n, 0);
   interface.assign(n, Interface::IntactRock);
   group.assign(n, kNone);

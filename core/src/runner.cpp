@@ -41,7 +41,7 @@ std::size_t modelBytes(const Model& m) {
   b += cap(T.nodes) + cap(T.inv_ref) + cap(T.area0) + cap(T.h) + cap(T.material) + cap(T.region) + cap(T.s0xx) +
        cap(T.s0yy) + cap(T.s0xy) + cap(T.sxx) + cap(T.syy) + cap(T.sxy) + cap(T.szz);
   b += cap(C.nodes) + cap(C.tri_a) + cap(C.tri_b) + cap(C.vertex) + cap(C.length0) + cap(C.h) + cap(C.law) +
-       cap(C.interface) + cap(C.group) + cap(C.aperture0) + cap(C.opening) + cap(C.slip) + cap(C.damage_I) + cap(C.damage_II) +
+       cap(C.interface) + cap(C.group) + cap(C.aperture0) + cap(C.damage_I) + cap(C.damage_II) +
        cap(C.damage) + cap(C.broken) + cap(C.mode) + cap(C.t_break);
   b += cap(m.boundary.nodes) + cap(m.boundary.tri) + cap(m.boundary.group);
   return b;

@@ -79,7 +79,7 @@ void crackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law,
     // Damage is written only where there is some: an intact element (most of them, on most
     // steps) reads its state without writing it back, less memory traffic on large meshes.
     // Zero damage stays zero in the arrays, and damage never falls back to zero. Opening and
-    // slip are not stored here: measureCracks() measures them, broken elements included.
+    // slip are not stored at all: measureCrack() measures them, broken elements included.
     if (q1.damage > 0.0 || q2.damage > 0.0) {
       reached[0] = q1.damage;
       reached[1] = q2.damage;

@@ -66,7 +66,7 @@ Index addCrack(Model& m, std::array<Index, 4> nodes, Index ta, Index tb, Interfa
   c.law.push_back(0);
   c.interface.push_back(kind);
   c.group.push_back(crackle::kNone);
-  for (auto* s : {&c.opening, &c.slip, &c.damage_I, &c.damage_II, &c.damage, &c.t_break}) s->push_back(0.0);
+  for (auto* s : {&c.damage_I, &c.damage_II, &c.damage, &c.t_break}) s->push_back(0.0);
   c.broken.push_back(0);
   c.mode.push_back(crackle::FailureMode::None);
   return c.size() - 1;

@@ -46,8 +46,6 @@ Model twoTriangles() {
   m.cracks.damage_I = {0.2};
   m.cracks.damage_II = {0.05};
   m.cracks.broken = {1};
-  m.cracks.opening = {1e-5};
-  m.cracks.slip = {-2e-6};
   m.cracks.mode = {FailureMode::Mixed};
   return m;
 }

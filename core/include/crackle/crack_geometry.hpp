@@ -1,7 +1,8 @@
 #pragma once
 // Opening and slip of crack elements measured from the current node positions, for outputs,
-// event detectors and fluid drivers. The crack laws' loop does not store them (it would write
-// two arrays on every step for every element); broken elements are measured like the others.
+// event detectors and fluid drivers. They are not kept in the registry (the crack laws' loop
+// would write two arrays on every step, and a stored copy goes stale); broken elements are
+// measured like the others.
 #include "crackle/model.hpp"
 
 namespace crackle {
@@ -13,8 +14,5 @@ struct CrackMeasure {
 // Element e in the frame of its current midline (the mean of its two faces), the normal
 // pointing out of triangle A (physics.md section 3).
 CrackMeasure measureCrack(const Model& m, Index e);
-
-// Fills model.cracks.opening and .slip for every element.
-void measureCracks(Model& m);
 
 }  // namespace crackle

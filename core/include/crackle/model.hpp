@@ -71,7 +71,6 @@ struct CrackElements {
   // mesh, count as that far apart, so contact engages once they have closed by it. 0 elsewhere.
   std::vector<double> aperture0;
   // State, kept by the crack law and read by outputs and event detectors.
-  std::vector<double> opening, slip;  // at the element centre, filled by measureCracks()
   std::vector<double> damage_I, damage_II, damage;
   std::vector<std::uint8_t> broken;
   std::vector<FailureMode> mode;
