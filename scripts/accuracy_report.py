@@ -32,6 +32,17 @@ def per_ms(r):
     return float(r["wall_time_s"]) / (1e3 * float(r["simulated_time_s"]))
 
 
+def save_figure(fig, ax, ylabel, title, name):
+    """The common ending of every convergence figure: labels, grid, legend, file."""
+    ax.set_xlabel("element size h (mm)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, name), dpi=90)
+
+
 h_rows = read("accuracy_p_wave_h.csv")
 s_rows = read("accuracy_p_wave_safety.csv")
 seed_rows = read("accuracy_p_wave_seed.csv")
@@ -63,13 +74,7 @@ ax.loglog(hh * 1e3, 100 * np.exp(log_c) * hh ** p, "-", color="tab:red",
 ax.loglog(h * 1e3, 100 * worst, "s--", mfc="none", color="tab:orange",
           label="worst at this h or finer (fit h^%.2f)" % p_env)
 ax.axhline(100 * TARGET, color="0.5", ls="--", lw=1, label="2 %")
-ax.set_xlabel("element size h (mm)")
-ax.set_ylabel("|error| of the P-wave speed (%)")
-ax.set_title("P-wave speed: convergence in the element size")
-ax.grid(True, which="both", alpha=0.3)
-ax.legend(fontsize=8)
-fig.tight_layout()
-fig.savefig(os.path.join(figures, "accuracy_p_wave_convergence.png"), dpi=90)
+save_figure(fig, ax, "|error| of the P-wave speed (%)", "P-wave speed: convergence in the element size", "accuracy_p_wave_convergence.png")
 
 
 def table(rows, keys, extra=None):
@@ -156,13 +161,7 @@ ax.semilogx(bh * 1e3, 100 * berr, "o-", color="tab:blue", label="2P/(pi D t) / f
 ax.semilogx(bh[coarser] * 1e3, 100 * bdiff[coarser], "s--", mfc="none", color="tab:orange",
             label="|difference from the finest mesh|")
 ax.axhline(15, color="0.5", ls="--", lw=1, label="15 % (issue 3's bound)")
-ax.set_xlabel("element size h (mm)")
-ax.set_ylabel("%")
-ax.set_title("Brazilian strength against the element size")
-ax.grid(True, which="both", alpha=0.3)
-ax.legend(fontsize=8)
-fig.tight_layout()
-fig.savefig(os.path.join(figures, "accuracy_brazilian_convergence.png"), dpi=90)
+save_figure(fig, ax, "%", "Brazilian strength against the element size", "accuracy_brazilian_convergence.png")
 
 
 def closed_form_table(rows, keys, measured_head, measured_text, error_digits=2):
@@ -210,13 +209,7 @@ fig, ax = plt.subplots(figsize=(6, 4.5))
 ax.loglog(fh * 1e3, 100 * np.abs(ferr), "o", color="tab:blue", label="measured |error|")
 fhh = np.geomspace(fh.min(), fh.max(), 50)
 ax.loglog(fhh * 1e3, 100 * np.exp(flog_c) * fhh ** fp, "-", color="tab:red", label="fit: |error| ~ h^%.2f" % fp)
-ax.set_xlabel("element size h (mm)")
-ax.set_ylabel("|dissipated energy / G_I - 1| (%)")
-ax.set_title("Fracture energy of a bedding plane: convergence in h")
-ax.grid(True, which="both", alpha=0.3)
-ax.legend(fontsize=8)
-fig.tight_layout()
-fig.savefig(os.path.join(figures, "accuracy_fracture_energy_convergence.png"), dpi=90)
+save_figure(fig, ax, "|dissipated energy / G_I - 1| (%)", "Fracture energy of a bedding plane: convergence in h", "accuracy_fracture_energy_convergence.png")
 
 
 def energy_table(rows, keys):

@@ -60,6 +60,14 @@ std::unique_ptr<Scene> loadPWave(const std::vector<std::string>& sets, const std
   return loadScene(std::string(CRACKLE_SOURCE_DIR) + "/configs/verification/p_wave.yaml", sets, out, plugins());
 }
 
+// The whole run as `crackle run --quiet` does it, into `out`; returns summary.json's content.
+nlohmann::json runQuietly(Scene& scene, const std::filesystem::path& out) {
+  RunOptions ro;
+  ro.out_dir = out.string();
+  ro.quiet = true;
+  return runScene(scene, ro);
+}
+
 }  // namespace
 
 TEST_CASE("wave_speed_probe: parabolic pulses 1 ms apart give 1000 m/s to round-off") {
@@ -124,10 +132,7 @@ TEST_CASE("wave_speed_probe: a probe line without nodes and an unknown material 
 TEST_CASE("configs/verification/p_wave.yaml at h = 10 mm measures c_p within 2 %") {
   const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / "verification_p_wave";
   auto scene = loadPWave({"geometry.mesh.size=10mm"}, out.string());
-  RunOptions ro;
-  ro.out_dir = out.string();
-  ro.quiet = true;
-  const auto summary = runScene(*scene, ro);
+  const auto summary = runQuietly(*scene, out);
   REQUIRE(summary.contains("verification"));
   const auto& v = summary["verification"];
   MESSAGE("P-wave at h = 10 mm: measured " << v["measured"].get<double>() << " m/s, c_p " << kRockCp << " m/s, "
@@ -147,10 +152,7 @@ TEST_CASE("the strip driven in y with x held on top and bottom measures c_s with
                           // c_s = 2108 m/s: the reflection from the free end reaches x = 1.2 m at 0.95 ms.
                           "time.end=0.8ms"},
                          out.string());
-  RunOptions ro;
-  ro.out_dir = out.string();
-  ro.quiet = true;
-  const auto summary = runScene(*scene, ro);
+  const auto summary = runQuietly(*scene, out);
   REQUIRE(summary.contains("verification"));
   const auto& v = summary["verification"];
   const double c_s = std::sqrt(12e9 / 2700.0);  // mu = 12 GPa
