@@ -102,6 +102,7 @@ void CohesiveLaw::setup(Model& m, Range r) {
   if (data_.stiffness.size() < n) {
     data_.stiffness.resize(n, Stiffness{});
     data_.side.resize(n, 1);
+    data_.edge0.resize(n, {0.0, 0.0});
     data_.reached.resize(2 * n, 0.0);
   }
   data_.track_work = track_work_;
@@ -119,6 +120,12 @@ void CohesiveLaw::setup(Model& m, Range r) {
     const double h = m.cracks.h[e];
     data_.stiffness[e] = {p_n / h, p_t / h, h / p_n, h / p_t};
     data_.side[e] = normalSide(m, e);
+    const auto& c = m.cracks.nodes[e];
+    const Nodes& nd = m.nodes;
+    if (nd.X[c[2]] != nd.X[c[0]] || nd.Y[c[2]] != nd.Y[c[0]] || nd.X[c[3]] != nd.X[c[1]] || nd.Y[c[3]] != nd.Y[c[1]])
+      throw InputError("crack element " + std::to_string(e) + " of law '" + name() +
+                       "': b1 must start on a1 and b2 on a2 (coincident reference positions)");
+    data_.edge0[e] = {nd.X[c[1]] - nd.X[c[0]], nd.Y[c[1]] - nd.Y[c[0]]};
     // The broken flag survives (a restart); the history of an unbroken element restarts at
     // the damage the model holds.
     data_.reached[2 * e] = data_.reached[2 * e + 1] = m.cracks.damage[e];

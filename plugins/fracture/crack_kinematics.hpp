@@ -5,6 +5,7 @@
 // Gauss integration in stiff interfaces) and integrated over the current edge length, half to
 // each end. The frame is that of the current midline of the two faces: t along it, n out of A.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -18,6 +19,9 @@ namespace crackle::fracture {
 struct CrackElementData {
   std::vector<Stiffness> stiffness;  // penalties over element size, and their inverses
   std::vector<std::int8_t> side;     // +1 when n = (t_y, -t_x) points out of A, -1 otherwise
+  // Reference edge a1 -> a2 (= b1 -> b2: b1 starts on a1, b2 on a2). With it the loop reads
+  // only displacements of the nodes, not their reference positions: two arrays fewer to gather.
+  std::vector<std::array<double, 2>> edge0;
   std::vector<double> reached;       // damage reached at each end (2 per element), never falls
   // With track_work: the work done on each element so far (J per metre of thickness), and each
   // end's opening, slip and tractions of the last step (8 per element), for the trapezoid rule.
@@ -25,13 +29,14 @@ struct CrackElementData {
   std::vector<double> work, last;
 };
 
-// Relative displacement of one end pair, b - a, from reference offsets plus displacement
-// differences (no cancellation of large coordinates).
+// Displacement of node b relative to node a. Since b1 starts on a1 and b2 on a2, this is the
+// separation of an end pair, and the current edges are the reference edge plus it: no
+// reference coordinates enter, so large coordinates cancel nothing.
 struct Separation {
   double x, y;
 };
-inline Separation separation(const Nodes& n, Index a, Index b) {
-  return {(n.X[b] - n.X[a]) + (n.ux[b] - n.ux[a]), (n.Y[b] - n.Y[a]) + (n.uy[b] - n.uy[a])};
+inline Separation relative(const double* __restrict ux, const double* __restrict uy, Index a, Index b) {
+  return {ux[b] - ux[a], uy[b] - uy[a]};
 }
 
 // Adds the forces of the unbroken elements of `r` for a law whose point response is
@@ -44,13 +49,16 @@ void crackForces(Model& m, Range r, CrackElementData& data, const PointLaw& law,
   CrackElements& ce = m.cracks;
   double* fx = nd.fx.data();
   double* fy = nd.fy.data();
+  const double* ux = nd.ux.data();
+  const double* uy = nd.uy.data();
   for (Index e = r.begin; e < r.end; ++e) {
     if (ce.broken[e]) continue;
     const auto [a1, a2, b1, b2] = ce.nodes[e];
-    const Separation d1 = separation(nd, a1, b1), d2 = separation(nd, a2, b2);
+    const Separation d1 = relative(ux, uy, a1, b1), d2 = relative(ux, uy, a2, b2);
     // Midline edge vector: the mean of the two faces' current edges.
-    const Separation ea = separation(nd, a1, a2), eb = separation(nd, b1, b2);
-    const double ex = 0.5 * (ea.x + eb.x), ey = 0.5 * (ea.y + eb.y);
+    const Separation ea = relative(ux, uy, a1, a2), eb = relative(ux, uy, b1, b2);
+    const auto& e0 = data.edge0[e];
+    const double ex = e0[0] + 0.5 * (ea.x + eb.x), ey = e0[1] + 0.5 * (ea.y + eb.y);
     const double length = std::sqrt(ex * ex + ey * ey);
     const double inv_length = 1.0 / length;
     const double tx = ex * inv_length, ty = ey * inv_length;
