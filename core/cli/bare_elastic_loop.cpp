@@ -34,9 +34,6 @@ BareElasticLoop::BareElasticLoop(const MeshData& mesh, double E, double nu, doub
     vx_[i] = 0.01 * std::sin(3.1 * X_[i] / size) * std::cos(2.3 * Y_[i] / size);
     vy_[i] = 0.01 * std::cos(1.7 * X_[i] / size) * std::sin(2.9 * Y_[i] / size);
   }
-  sxx_.assign(nt, 0.0);
-  syy_.assign(nt, 0.0);
-  sxy_.assign(nt, 0.0);
 }
 
 double BareElasticLoop::stableTimeStep() const {
@@ -67,9 +64,6 @@ void BareElasticLoop::run(long steps, double dt) {
       const double sxx = t00 * iJ + eta * (Fd00 * F11 - Fd01 * F10);
       const double syy = t11 * iJ + eta * (-Fd10 * F01 + Fd11 * F00);
       const double sxy = t01 * iJ + 0.5 * eta * ((-Fd00 * F01 + Fd01 * F00) + (Fd10 * F11 - Fd11 * F10));
-      sxx_[t] = sxx;
-      syy_[t] = syy;
-      sxy_[t] = sxy;
       const double A0 = area_[t];
       const double a1x = A0 * (F11 * G[0] - F10 * G[2]), a1y = A0 * (-F01 * G[0] + F00 * G[2]);
       const double a2x = A0 * (F11 * G[1] - F10 * G[3]), a2y = A0 * (-F01 * G[1] + F00 * G[3]);

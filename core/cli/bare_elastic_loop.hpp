@@ -2,7 +2,8 @@
 // The yardstick of `crackle bench`'s elastic case: the same physics (neo-Hookean
 // constant-strain triangles with viscous damping, lumped mass, central differences) written as
 // one plain loop over plain arrays, the way a researcher's own script would: no registries,
-// plugins, tiles, stage clocks or stability checks. The framework's elastic case is compared
+// plugins, tiles, stage clocks or stability checks, and, like the framework, no stress kept
+// (only the forces). The framework's elastic case is compared
 // with it per triangle-step.
 #include <array>
 #include <vector>
@@ -23,7 +24,7 @@ class BareElasticLoop {
   std::vector<double> X_, Y_, ux_, uy_, vx_, vy_, fx_, fy_, inv_mass_;
   std::vector<std::array<int, 3>> tri_;
   std::vector<std::array<double, 4>> grad_;  // inverse reference edge matrix
-  std::vector<double> area_, h_, sxx_, syy_, sxy_;
+  std::vector<double> area_, h_;
   double lambda_, mu_, damp_, c_p_, xi_;
 };
 

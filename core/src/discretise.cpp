@@ -56,57 +56,49 @@ struct UnionFind {
   }
 };
 
-// Tiles of kTileSize consecutive elements (in spatial order: a tile is a compact patch of the
-// mesh), coloured greedily so that no two tiles of a colour share a node. Fills the colour and
-// the tile of each of the first `count` elements.
-template <size_t K>
-void colourTiles(const std::vector<std::array<Index, K>>& elems, Index count, Index num_nodes, std::vector<int>& colour,
-                 std::vector<Index>& tile) {
+// Greedy colouring of tiles: no two tiles of a colour share a node. `nodesOf(k, visit)` calls
+// visit(n) for each node of tile k.
+template <class NodesOf>
+std::vector<int> colourTiles(Index ntiles, Index num_nodes, NodesOf nodesOf) {
   std::vector<std::uint64_t> used(num_nodes, 0);
-  colour.assign(elems.size(), 0);
-  tile.assign(elems.size(), 0);
-  for (Index begin = 0, t = 0; begin < count; begin += kTileSize, ++t) {
-    const Index end = std::min(count, begin + kTileSize);
+  std::vector<int> colour(ntiles, 0);
+  for (Index k = 0; k < ntiles; ++k) {
     std::uint64_t mask = 0;
-    for (Index e = begin; e < end; ++e)
-      for (Index n : elems[e]) mask |= used[n];
+    nodesOf(k, [&](Index n) { mask |= used[n]; });
     if (~mask == 0) throw std::runtime_error("tile colouring needs more than 64 colours");
-    int k = 0;
-    while (mask & (std::uint64_t{1} << k)) ++k;
-    for (Index e = begin; e < end; ++e) {
-      colour[e] = k;
-      tile[e] = t;
-      for (Index n : elems[e]) used[n] |= std::uint64_t{1} << k;
-    }
+    int c = 0;
+    while (mask & (std::uint64_t{1} << c)) ++c;
+    colour[k] = c;
+    nodesOf(k, [&](Index n) { used[n] |= std::uint64_t{1} << c; });
+  }
+  return colour;
+}
+
+// Batches: runs of equal (tile, group) in arrays sorted by tile then group.
+void batches(const std::vector<Index>& tile, const std::vector<Index>& group, std::vector<std::vector<Range>>& out) {
+  const Index n = static_cast<Index>(tile.size());
+  for (Index i = 0; i < n;) {
+    Index j = i;
+    while (j < n && tile[j] == tile[i] && group[j] == group[i]) ++j;
+    out[group[i]].push_back({i, j});
+    i = j;
   }
 }
 
-// Runs of equal colour, tile and group in arrays sorted by them.
-void runs(const std::vector<int>& col, const std::vector<Index>& tile, const std::vector<Index>& group,
-          std::vector<Range>& colours, std::vector<Range>& tiles, std::vector<std::vector<Range>>& batches) {
-  const Index n = static_cast<Index>(col.size());
-  colours.clear();
-  tiles.clear();
-  auto run = [](Index i, Index end, auto same) {
-    Index j = i;
-    while (j < end && same(j)) ++j;
-    return j;
-  };
+// Ranges of equal value in a sorted array of `count` values, one per value 0..count-1.
+std::vector<Range> rangesOf(const std::vector<Index>& sorted, Index count) {
+  std::vector<Range> r(count, Range{});
+  const Index n = static_cast<Index>(sorted.size());
   for (Index i = 0; i < n;) {
-    const Index j = run(i, n, [&](Index k) { return col[k] == col[i]; });
-    colours.push_back({i, j});
-    for (Index a = i; a < j;) {
-      const Index b = run(a, j, [&](Index k) { return tile[k] == tile[a]; });
-      tiles.push_back({a, b});
-      for (Index g = a; g < b;) {
-        const Index h = run(g, b, [&](Index k) { return group[k] == group[g]; });
-        batches[group[g]].push_back({g, h});
-        g = h;
-      }
-      a = b;
-    }
+    Index j = i;
+    while (j < n && sorted[j] == sorted[i]) ++j;
+    r[sorted[i]] = {i, j};
     i = j;
   }
+  // Empty ranges sit where their neighbours end, so that ranges stay ordered.
+  for (Index k = 0; k < count; ++k)
+    if (r[k].empty()) r[k].begin = r[k].end = k > 0 ? r[k - 1].end : 0;
+  return r;
 }
 
 }  // namespace
@@ -219,35 +211,64 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
       nodes.vertex[n] = v;
     }
 
-  // 5. Triangles in tiles, ordered by (tile colour, tile, material), spatial order within.
+  // 5. Tiles: `tile` consecutive triangles along the curve, with the crack elements (those
+  // with a law) that start on them. Crack edges are sorted by their first triangle (above), so
+  // each tile's crack elements are a contiguous run of them.
   std::vector<std::array<Index, 3>> tnodes(nt);
   std::vector<Index> tmat(nt);
   for (Index t = 0; t < nt; ++t) {
     tnodes[t] = {slot_node[3 * t], slot_node[3 * t + 1], slot_node[3 * t + 2]};
     tmat[t] = opt.region_material[mesh.triangle_region[order[t]]];
   }
-  std::vector<int> tcol;
-  std::vector<Index> ttile;
-  colourTiles(tnodes, nt, nn, tcol, ttile);
+  const Index nc = static_cast<Index>(crack_edges.size());
+  std::vector<std::array<Index, 4>> cn(nc);
+  for (Index c = 0; c < nc; ++c) {
+    const CrackEdge& e = crack_edges[c];
+    const Index v1 = tri[order[e.ta]][e.ka], v2 = tri[order[e.ta]][(e.ka + 1) % 3];
+    cn[c] = {slot_node[3 * e.ta + e.ka], slot_node[3 * e.ta + (e.ka + 1) % 3],
+             slot_node[3 * e.tb + localOf(e.tb, v1)], slot_node[3 * e.tb + localOf(e.tb, v2)]};
+  }
+  Index n_with_law = 0;
+  while (n_with_law < nc && crack_edges[n_with_law].law != kPreExistingLaw) ++n_with_law;
+  const Index tile = tileSize(nt);
+  const Index ntiles = (nt + tile - 1) / tile;
+  std::vector<Index> crack_start(ntiles + 1, n_with_law);  // first crack edge of each tile
+  for (Index c = n_with_law - 1; c >= 0; --c)
+    crack_start[std::min(crack_edges[c].ta, crack_edges[c].tb) / tile] = c;
+  for (Index k = ntiles - 1; k >= 0; --k) crack_start[k] = std::min(crack_start[k], crack_start[k + 1]);
+  const std::vector<int> tile_colour = colourTiles(ntiles, nn, [&](Index k, auto visit) {
+    for (Index t = k * tile; t < std::min(nt, (k + 1) * tile); ++t)
+      for (Index n : tnodes[t]) visit(n);
+    for (Index c = crack_start[k]; c < crack_start[k + 1]; ++c)
+      for (Index n : cn[c]) visit(n);
+  });
+  // Tiles by (colour, position along the curve): their new numbering.
+  std::vector<Index> tile_order(ntiles);
+  std::iota(tile_order.begin(), tile_order.end(), 0);
+  std::stable_sort(tile_order.begin(), tile_order.end(),
+                   [&](Index a, Index b) { return tile_colour[a] < tile_colour[b]; });
+  std::vector<Index> new_tile(ntiles);
+  for (Index k = 0; k < ntiles; ++k) new_tile[tile_order[k]] = k;
+
+  // 6. Triangles ordered by (tile, material), the curve's order within.
   std::vector<Index> perm(nt);  // new position -> old (in `order` numbering)
   std::iota(perm.begin(), perm.end(), 0);
+  auto tileOf = [&](Index t) { return new_tile[t / tile]; };
   std::stable_sort(perm.begin(), perm.end(), [&](Index a, Index b) {
-    return tcol[a] != tcol[b] ? tcol[a] < tcol[b] : ttile[a] != ttile[b] ? ttile[a] < ttile[b] : tmat[a] < tmat[b];
+    return tileOf(a) != tileOf(b) ? tileOf(a) < tileOf(b) : tmat[a] < tmat[b];
   });
   std::vector<Index> new_of_old(nt);
   for (Index i = 0; i < nt; ++i) new_of_old[perm[i]] = i;
 
   Triangles& T = model.triangles;
   T.resize(nt);
-  std::vector<int> sorted_col(nt);
   std::vector<Index> sorted_tile(nt);
   for (Index i = 0; i < nt; ++i) {
     const Index o = perm[i];
     T.nodes[i] = tnodes[o];
     T.material[i] = tmat[o];
     T.region[i] = mesh.triangle_region[order[o]];
-    sorted_col[i] = tcol[o];
-    sorted_tile[i] = ttile[o];
+    sorted_tile[i] = tileOf(o);
     const auto& n = T.nodes[i];
     const double a = nodes.X[n[1]] - nodes.X[n[0]], b = nodes.X[n[2]] - nodes.X[n[0]];
     const double c = nodes.Y[n[1]] - nodes.Y[n[0]], d = nodes.Y[n[2]] - nodes.Y[n[0]];
@@ -266,33 +287,21 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   model.materials.assign(opt.material_names.size(), {});
   for (size_t m = 0; m < opt.material_names.size(); ++m) model.materials[m].name = opt.material_names[m];
   std::vector<std::vector<Range>> tb(opt.material_names.size());
-  runs(sorted_col, sorted_tile, T.material, model.triangle_colours, model.triangle_tiles, tb);
+  batches(sorted_tile, T.material, tb);
   for (size_t m = 0; m < tb.size(); ++m) model.materials[m].batches = tb[m];
 
-  // 6. Crack elements with a law in tiles, ordered by (tile colour, tile, law); then the rest.
-  const Index nc = static_cast<Index>(crack_edges.size());
-  std::vector<std::array<Index, 4>> cn(nc);
-  for (Index c = 0; c < nc; ++c) {
-    const CrackEdge& e = crack_edges[c];
-    const Index v1 = tri[order[e.ta]][e.ka], v2 = tri[order[e.ta]][(e.ka + 1) % 3];
-    cn[c] = {slot_node[3 * e.ta + e.ka], slot_node[3 * e.ta + (e.ka + 1) % 3],
-             slot_node[3 * e.tb + localOf(e.tb, v1)], slot_node[3 * e.tb + localOf(e.tb, v2)]};
-  }
-  Index n_with_law = 0;
-  while (n_with_law < nc && crack_edges[n_with_law].law != kPreExistingLaw) ++n_with_law;
-  std::vector<int> ccol;
-  std::vector<Index> ctile;
-  colourTiles(cn, n_with_law, nn, ccol, ctile);
-  std::vector<Index> claw(nc);
-  for (Index c = 0; c < nc; ++c) claw[c] = crack_edges[c].law;
+  // 7. Crack elements with a law ordered by (tile, law), the curve's order within; then the
+  // pre-existing fractures, which no law runs.
+  std::vector<Index> ctile(n_with_law);
+  for (Index k = 0; k < ntiles; ++k)
+    for (Index c = crack_start[k]; c < crack_start[k + 1]; ++c) ctile[c] = new_tile[k];
   std::vector<Index> cperm(nc);
   std::iota(cperm.begin(), cperm.end(), 0);
   std::stable_sort(cperm.begin(), cperm.begin() + n_with_law, [&](Index a, Index b) {
-    return ccol[a] != ccol[b] ? ccol[a] < ccol[b] : ctile[a] != ctile[b] ? ctile[a] < ctile[b] : claw[a] < claw[b];
+    return ctile[a] != ctile[b] ? ctile[a] < ctile[b] : crack_edges[a].law < crack_edges[b].law;
   });
   CrackElements& C = model.cracks;
   C.resize(nc);
-  std::vector<int> csorted(n_with_law);
   std::vector<Index> ctile_sorted(n_with_law);
   for (Index i = 0; i < nc; ++i) {
     const Index o = cperm[i];
@@ -313,20 +322,29 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
     C.group[i] = e.group;
     if (e.group != kNone && static_cast<size_t>(e.group) < opt.group_aperture.size())
       C.aperture0[i] = opt.group_aperture[e.group];
-    if (i < n_with_law) {
-      csorted[i] = ccol[o];
-      ctile_sorted[i] = ctile[o];
-    }
+    if (i < n_with_law) ctile_sorted[i] = ctile[o];
   }
   model.interface_names = mesh.edge_group_names;
   model.crack_laws.assign(opt.crack_law_names.size(), {});
   for (size_t l = 0; l < opt.crack_law_names.size(); ++l) model.crack_laws[l].name = opt.crack_law_names[l];
   std::vector<std::vector<Range>> cb(opt.crack_law_names.size());
   const std::vector<Index> laws(C.law.begin(), C.law.begin() + n_with_law);
-  runs(csorted, ctile_sorted, laws, model.crack_colours, model.crack_tiles, cb);
+  batches(ctile_sorted, laws, cb);
   for (size_t l = 0; l < cb.size(); ++l) model.crack_laws[l].batches = cb[l];
 
-  // 7. Boundary edges: edges with one triangle, in every group they belong to, plus "boundary".
+  // The tiles in their new order, and the colours as runs of them.
+  const std::vector<Range> tri_ranges = rangesOf(sorted_tile, ntiles), crack_ranges = rangesOf(ctile_sorted, ntiles);
+  model.tiles.resize(ntiles);
+  for (Index k = 0; k < ntiles; ++k) model.tiles[k] = {tri_ranges[k], crack_ranges[k]};
+  model.tile_colours.clear();
+  for (Index k = 0; k < ntiles;) {
+    Index j = k;
+    while (j < ntiles && tile_colour[tile_order[j]] == tile_colour[tile_order[k]]) ++j;
+    model.tile_colours.push_back({k, j});
+    k = j;
+  }
+
+  // 8. Boundary edges: edges with one triangle, in every group they belong to, plus "boundary".
   model.boundary_names = mesh.edge_group_names;
   Index all_group = static_cast<Index>(model.boundary_names.size());
   model.boundary_names.push_back("boundary");

@@ -10,7 +10,7 @@ void Nodes::resize(Index n) {
 void Triangles::resize(Index n) {
   nodes.resize(n);
   inv_ref.resize(n);
-  for (auto* v : {&area0, &h, &s0xx, &s0yy, &s0xy, &sxx, &syy, &sxy, &szz}) v->assign(n, 0.0);
+  for (auto* v : {&area0, &h, &s0xx, &s0yy, &s0xy}) v->assign(n, 0.0);
   material.assign(n, 0);
   region.assign(n, 0);
 }

@@ -1,7 +1,9 @@
 // The kernel's standard output fields, computed from the Model's arrays at output time.
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
+#include "crackle/bulk_law.hpp"
 #include "crackle/crack_geometry.hpp"
 #include "crackle/output.hpp"
 
@@ -31,10 +33,12 @@ FieldSource nodeVector(const Model& model, const char* name, const std::vector<d
 FieldSource principal(const Model& model, const char* name, double sign) {
   const Model* m = &model;
   return {FieldSource::On::Triangle, name, 1, [m, sign](std::vector<double>& out) {
-            const Triangles& t = m->triangles;
-            for (std::size_t i = 0; i < t.sxx.size(); ++i) {
-              const double centre = 0.5 * (t.sxx[i] + t.syy[i]);
-              const double radius = std::hypot(0.5 * (t.sxx[i] - t.syy[i]), t.sxy[i]);
+            std::vector<double> s;
+            triangleStress(*m, s);
+            for (std::size_t i = 0; i < out.size(); ++i) {
+              const double* v = s.data() + 4 * i;
+              const double centre = 0.5 * (v[0] + v[1]);
+              const double radius = std::hypot(0.5 * (v[0] - v[1]), v[2]);
               out[i] = centre + sign * radius;
             }
           }};
@@ -71,14 +75,11 @@ void addStandardFields(Model& model) {
   addIfAbsent(model, nodeVector(model, "displacement", &Nodes::ux, &Nodes::uy));
   addIfAbsent(model, nodeVector(model, "velocity", &Nodes::vx, &Nodes::vy));
   const Model* m = &model;
+  // Measured now from the node state (the force loop keeps no stress).
   addIfAbsent(model, {FieldSource::On::Triangle, "stress", 4, [m](std::vector<double>& out) {
-                        const Triangles& t = m->triangles;
-                        for (std::size_t i = 0; i < t.sxx.size(); ++i) {
-                          out[4 * i] = t.sxx[i];
-                          out[4 * i + 1] = t.syy[i];
-                          out[4 * i + 2] = t.sxy[i];
-                          out[4 * i + 3] = t.szz[i];
-                        }
+                        std::vector<double> s;
+                        triangleStress(*m, s);
+                        std::copy(s.begin(), s.end(), out.begin());
                       }});
   addIfAbsent(model, principal(model, "sigma_1", +1.0));
   addIfAbsent(model, principal(model, "sigma_3", -1.0));

@@ -39,7 +39,7 @@ std::size_t modelBytes(const Model& m) {
   std::size_t b = cap(N.X) + cap(N.Y) + cap(N.ux) + cap(N.uy) + cap(N.vx) + cap(N.vy) + cap(N.fx) + cap(N.fy) +
                   cap(N.mass) + cap(N.vertex);
   b += cap(T.nodes) + cap(T.inv_ref) + cap(T.area0) + cap(T.h) + cap(T.material) + cap(T.region) + cap(T.s0xx) +
-       cap(T.s0yy) + cap(T.s0xy) + cap(T.sxx) + cap(T.syy) + cap(T.sxy) + cap(T.szz);
+       cap(T.s0yy) + cap(T.s0xy);
   b += cap(C.nodes) + cap(C.tri_a) + cap(C.tri_b) + cap(C.vertex) + cap(C.length0) + cap(C.h) + cap(C.law) +
        cap(C.interface) + cap(C.group) + cap(C.aperture0) + cap(C.damage_I) + cap(C.damage_II) +
        cap(C.damage) + cap(C.broken) + cap(C.mode) + cap(C.t_break);

@@ -16,35 +16,16 @@ using Clock = std::chrono::steady_clock;
 // it gives.
 constexpr Index kMinParallelTasks = 4;
 
-// Work lists, per colour: its tiles, and per tile the batches of each law inside it, in memory
-// order. A model without tiles (built by hand, each element of a colour independent) gets
-// tiles of at most kChunk elements cut from its batches. Linear in the number of batches.
-template <class Groups, class Tile>
-std::vector<std::vector<Tile>> tiled(const std::vector<Range>& colours, std::vector<Range> tiles, const Groups& groups) {
-  std::vector<std::pair<Index, Range>> batches;  // (law, range), by position
+// The batches of `groups` (laws) inside `within`, in memory order.
+template <class Groups, class Task>
+std::vector<Task> tasksWithin(const Groups& groups, Range within) {
+  std::vector<Task> out;
   for (size_t g = 0; g < groups.size(); ++g)
-    for (const Range& b : groups[g].batches) batches.push_back({static_cast<Index>(g), b});
-  std::sort(batches.begin(), batches.end(), [](const auto& x, const auto& y) { return x.second.begin < y.second.begin; });
-  if (tiles.empty())
-    for (const auto& [g, b] : batches)
-      for (Index s = b.begin; s < b.end; s += kChunk) tiles.push_back({s, std::min<Index>(s + kChunk, b.end)});
-  std::sort(tiles.begin(), tiles.end(), [](Range x, Range y) { return x.begin < y.begin; });
-  std::vector<std::vector<Tile>> out(colours.size());
-  size_t next_batch = 0, colour = 0;
-  for (const Range& t : tiles) {
-    while (colour < colours.size() && colours[colour].end <= t.begin) ++colour;
-    if (colour == colours.size() || t.end > colours[colour].end) throw std::logic_error("a tile crosses a colour");
-    Tile work;
-    while (next_batch < batches.size() && batches[next_batch].second.end <= t.end) {
-      const auto& [g, b] = batches[next_batch++];
-      const Range part{std::max(b.begin, t.begin), b.end};
-      if (!part.empty()) work.push_back({g, part});
+    for (const Range& b : groups[g].batches) {
+      const Range part{std::max(b.begin, within.begin), std::min(b.end, within.end)};
+      if (!part.empty()) out.push_back({static_cast<Index>(g), part});
     }
-    // A batch longer than the tile (cut into kChunk tiles above) continues in the next tile.
-    if (next_batch < batches.size() && batches[next_batch].second.begin < t.end)
-      work.push_back({batches[next_batch].first, {std::max(batches[next_batch].second.begin, t.begin), t.end}});
-    if (!work.empty()) out[colour].push_back(std::move(work));
-  }
+  std::sort(out.begin(), out.end(), [](const Task& x, const Task& y) { return x.range.begin < y.range.begin; });
   return out;
 }
 
@@ -95,18 +76,35 @@ void Simulation::initialise(RunContext& ctx) {
     for (Index n : T.nodes[t]) m.nodes.mass[n] += share;
   }
 
-  bulk_tasks_ = tiled<decltype(m.materials), Tile>(m.triangle_colours, m.triangle_tiles, m.materials);
-  crack_tasks_ = tiled<decltype(m.crack_laws), Tile>(m.crack_colours, m.crack_tiles, m.crack_laws);
-  size_t ncrack_tasks = 0, nbulk_tasks = 0;
-  for (auto& c : crack_tasks_) ncrack_tasks = std::max(ncrack_tasks, c.size());
-  for (auto& c : bulk_tasks_) nbulk_tasks = std::max(nbulk_tasks, c.size());
+  // Work lists: per colour, per tile, the batches of each law inside the tile's ranges.
+  std::vector<Model::Tile> tiles = m.tiles;
+  std::vector<Range> colours = m.tile_colours;
+  if (tiles.empty()) {
+    // A model built by hand: everything in one tile, run serially.
+    tiles = {{{0, T.size()}, {0, m.cracks.size()}}};
+    colours = {{0, 1}};
+  }
+  tasks_.assign(colours.size(), {});
+  size_t most_tiles = 0;
+  Index largest_crack_run = kChunk;
+  has_crack_tasks_ = false;
+  for (size_t c = 0; c < colours.size(); ++c) {
+    for (Index k = colours[c].begin; k < colours[c].end; ++k) {
+      TileWork w{tasksWithin<decltype(m.materials), Task>(m.materials, tiles[k].triangles),
+                 tasksWithin<decltype(m.crack_laws), Task>(m.crack_laws, tiles[k].cracks)};
+      if (w.bulk.empty() && w.cracks.empty()) continue;
+      has_crack_tasks_ |= !w.cracks.empty();
+      largest_crack_run = std::max(largest_crack_run, tiles[k].cracks.size());
+      tasks_[c].push_back(std::move(w));
+    }
+    most_tiles = std::max(most_tiles, tasks_[c].size());
+  }
   // A tile's breakages fit in its own list: no allocation in the loop.
-  broke_per_task_.assign(ncrack_tasks, {});
-  Index largest_tile = kChunk;
-  for (const Range& t : m.crack_tiles) largest_tile = std::max(largest_tile, t.size());
-  for (auto& b : broke_per_task_) b.reserve(static_cast<size_t>(largest_tile));
+  broke_per_task_.assign(most_tiles, {});
+  for (auto& b : broke_per_task_) b.reserve(static_cast<size_t>(largest_crack_run));
   broke_.reserve(static_cast<size_t>(m.cracks.size()));
-  inverted_per_task_.assign(nbulk_tasks, 0);
+  inverted_per_task_.assign(most_tiles, 0);
+  seconds_per_task_.assign(most_tiles, {0.0, 0.0});
 
   for (size_t l = 0; l < m.crack_laws.size(); ++l)
     for (const Range& r : m.crack_laws[l].batches) crack_[l]->setup(m, r);
@@ -215,40 +213,57 @@ void Simulation::step(RunContext& ctx) {
   double* fy = N.fy.data();
   const bool parallel_nodes = nn >= kMinParallelTasks * kChunk;
 
-  // Bulk forces, colour by colour: no two triangles of a colour share a node.
+  // Bulk and crack forces, tile by tile (a tile's triangles, then its crack elements, whose
+  // nodes are then in cache), colour by colour: no two tiles of a colour share a node. With
+  // crack elements, each tile clocks its two parts, and the pass's wall time is shared between
+  // the bulk and crack stages in proportion.
   Index inverted = 0;
-  for (const auto& tasks : bulk_tasks_) {
+  broke_.clear();
+  double bulk_seconds = 0.0, crack_seconds = 0.0;
+  const bool clock_tiles = has_crack_tasks_;
+  for (const auto& tasks : tasks_) {
     const Index nt = static_cast<Index>(tasks.size());
 #pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
     for (Index k = 0; k < nt; ++k) {
+      const TileWork& w = tasks[k];
+      const auto c0 = clock_tiles ? Clock::now() : Clock::time_point{};
       Index n = 0;
-      for (const Task& t : tasks[k]) n += bulk_[t.law]->addForces(m, t.range);
+      for (const Task& t : w.bulk) n += bulk_[t.law]->addForces(m, t.range);
       inverted_per_task_[k] = n;
+      broke_per_task_[k].clear();
+      if (clock_tiles) {
+        const auto c1 = Clock::now();
+        for (const Task& t : w.cracks) crack_[t.law]->addForces(m, t.range, broke_per_task_[k]);
+        seconds_per_task_[k] = {std::chrono::duration<double>(c1 - c0).count(),
+                                std::chrono::duration<double>(Clock::now() - c1).count()};
+      }
     }
-    for (Index k = 0; k < nt; ++k) inverted += inverted_per_task_[k];
+    for (Index k = 0; k < nt; ++k) {
+      inverted += inverted_per_task_[k];
+      broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
+      bulk_seconds += seconds_per_task_[k][0];
+      crack_seconds += seconds_per_task_[k][1];
+    }
   }
-  lap(Stage::Bulk);
+  if (clock_tiles) {
+    const auto t1 = Clock::now();
+    const double wall = std::chrono::duration<double>(t1 - t0).count();
+    const double share = bulk_seconds + crack_seconds > 0 ? bulk_seconds / (bulk_seconds + crack_seconds) : 1.0;
+    stage_seconds_[static_cast<size_t>(Stage::Bulk)] += wall * share;
+    stage_seconds_[static_cast<size_t>(Stage::Cracks)] += wall * (1.0 - share);
+    t0 = t1;
+  } else {
+    lap(Stage::Bulk);
+  }
   if (inverted > 0) {
     std::ostringstream s;
     s << inverted << " triangle(s) inverted (J <= 0) at step " << m.step << ", t = " << m.time
       << " s: the step is too large for the motion, or the loading is beyond what the mesh can take";
     throw InstabilityError(s.str());
   }
-
-  broke_.clear();
-  if (!crack_tasks_.empty()) {
-    for (const auto& tasks : crack_tasks_) {
-      const Index nt = static_cast<Index>(tasks.size());
-#pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
-      for (Index k = 0; k < nt; ++k) {
-        broke_per_task_[k].clear();
-        for (const Task& t : tasks[k]) crack_[t.law]->addForces(m, t.range, broke_per_task_[k]);
-      }
-      for (Index k = 0; k < nt; ++k) broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
-    }
+  if (!broke_.empty()) {
     std::sort(broke_.begin(), broke_.end());
     broken_count_ += static_cast<long>(broke_.size());
-    lap(Stage::Cracks);
   }
 
   for (const auto& p : processes_) {
@@ -319,7 +334,7 @@ double Simulation::strainEnergy() const {
 
 std::vector<std::string> Simulation::activeStages() const {
   std::vector<std::string> out{"bulk"};
-  if (!crack_tasks_.empty()) out.push_back("cracks");
+  if (has_crack_tasks_) out.push_back("cracks");
   for (const auto& p : processes_) out.push_back(std::string(toString(p->stage())) + ":" + p->typeName());
   return out;
 }

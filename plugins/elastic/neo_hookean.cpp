@@ -42,31 +42,26 @@ double NeoHookean::stableTimeStep(const Model& m, Range r, Index& critical) cons
   return best;
 }
 
-// One loop, compiled for each combination of damping and initial stress, so that a scene without
-// them reads and computes nothing for them.
-template <bool kDamped, bool kPrestressed>
-Index NeoHookean::forces(Model& m, Range r) const {
-  Nodes& N = m.nodes;
-  Triangles& T = m.triangles;
+// One pass over the triangles of `r`, compiled for each combination of damping and initial
+// stress, so that a scene without them reads and computes nothing for them. For each triangle
+// it hands the Cauchy stress and F to `use(t, nodes, sxx, syy, sxy, szz, F00, F01, F10, F11)`:
+// the force loop turns them into nodal forces, the stress query stores them.
+template <bool kDamped, bool kPrestressed, class Use>
+Index NeoHookean::eachStress(const Model& m, Range r, Use&& use) const {
+  const Nodes& N = m.nodes;
+  const Triangles& T = m.triangles;
+  // Every array through a local restrict pointer: the force stores then do not force the
+  // compiler to reload the vectors' data pointers on each triangle.
   const double* __restrict ux = N.ux.data();
   const double* __restrict uy = N.uy.data();
   const double* __restrict vx = N.vx.data();
   const double* __restrict vy = N.vy.data();
-  double* __restrict fx = N.fx.data();
-  double* __restrict fy = N.fy.data();
-  // Every array through a local restrict pointer: the stores below then do not force the
-  // compiler to reload the vectors' data pointers on each triangle.
   const std::array<Index, 3>* __restrict nodes = T.nodes.data();
   const std::array<double, 4>* __restrict inv_ref = T.inv_ref.data();
   const double* __restrict h = T.h.data();
-  const double* __restrict area0 = T.area0.data();
   const double* __restrict s0xx = T.s0xx.data();
   const double* __restrict s0yy = T.s0yy.data();
   const double* __restrict s0xy = T.s0xy.data();
-  double* __restrict sxx_out = T.sxx.data();
-  double* __restrict syy_out = T.syy.data();
-  double* __restrict sxy_out = T.sxy.data();
-  double* __restrict szz_out = T.szz.data();
   const double damp = xi_ * std::sqrt(E_ * rho_);
   const double lam = lambda_, mu = mu_;
   Index inverted = 0;
@@ -113,32 +108,58 @@ Index NeoHookean::forces(Model& m, Range r) const {
       syy += s0yy[t];
       sxy += s0xy[t];
     }
-    sxx_out[t] = sxx;
-    syy_out[t] = syy;
-    sxy_out[t] = sxy;
-    szz_out[t] = tzz * iJ;
-    // f_i = -A sigma grad_x N_i with A grad_x N_i = A0 J F^-T grad_X N_i = A0 cof(F) grad_X N_i.
-    const double A0 = area0[t];
-    const double c00 = F11, c01 = -F10, c10 = -F01, c11 = F00;  // cof(F) = J F^-T
-    // grad_X N1 = (g00, g01), grad_X N2 = (g10, g11).
-    const double a1x = A0 * (c00 * g00 + c01 * g01), a1y = A0 * (c10 * g00 + c11 * g01);
-    const double a2x = A0 * (c00 * g10 + c01 * g11), a2y = A0 * (c10 * g10 + c11 * g11);
-    const double f1x = -(sxx * a1x + sxy * a1y), f1y = -(sxy * a1x + syy * a1y);
-    const double f2x = -(sxx * a2x + sxy * a2y), f2y = -(sxy * a2x + syy * a2y);
-    fx[n[1]] += f1x;
-    fy[n[1]] += f1y;
-    fx[n[2]] += f2x;
-    fy[n[2]] += f2y;
-    fx[n[0]] -= f1x + f2x;
-    fy[n[0]] -= f1y + f2y;
+    use(t, n, sxx, syy, sxy, tzz * iJ, F00, F01, F10, F11);
   }
   return inverted;
+}
+
+template <bool kDamped, bool kPrestressed>
+Index NeoHookean::forces(Model& m, Range r) const {
+  double* __restrict fx = m.nodes.fx.data();
+  double* __restrict fy = m.nodes.fy.data();
+  const std::array<double, 4>* __restrict inv_ref = m.triangles.inv_ref.data();
+  const double* __restrict area0 = m.triangles.area0.data();
+  return eachStress<kDamped, kPrestressed>(
+      m, r,
+      [&](Index t, const std::array<Index, 3>& n, double sxx, double syy, double sxy, double, double F00, double F01,
+          double F10, double F11) {
+        // f_i = -A sigma grad_x N_i with A grad_x N_i = A0 J F^-T grad_X N_i = A0 cof(F) grad_X N_i.
+        const auto& G = inv_ref[t];
+        const double g00 = G[0], g10 = G[1], g01 = G[2], g11 = G[3];
+        const double A0 = area0[t];
+        const double c00 = F11, c01 = -F10, c10 = -F01, c11 = F00;  // cof(F) = J F^-T
+        // grad_X N1 = (g00, g01), grad_X N2 = (g10, g11).
+        const double a1x = A0 * (c00 * g00 + c01 * g01), a1y = A0 * (c10 * g00 + c11 * g01);
+        const double a2x = A0 * (c00 * g10 + c01 * g11), a2y = A0 * (c10 * g10 + c11 * g11);
+        const double f1x = -(sxx * a1x + sxy * a1y), f1y = -(sxy * a1x + syy * a1y);
+        const double f2x = -(sxx * a2x + sxy * a2y), f2y = -(sxy * a2x + syy * a2y);
+        fx[n[1]] += f1x;
+        fy[n[1]] += f1y;
+        fx[n[2]] += f2x;
+        fy[n[2]] += f2y;
+        fx[n[0]] -= f1x + f2x;
+        fy[n[0]] -= f1y + f2y;
+      });
 }
 
 Index NeoHookean::addForces(Model& m, Range r) const {
   const bool damped = xi_ > 0, prestressed = m.triangles.has_initial_stress;
   if (damped) return prestressed ? forces<true, true>(m, r) : forces<true, false>(m, r);
   return prestressed ? forces<false, true>(m, r) : forces<false, false>(m, r);
+}
+
+void NeoHookean::stress(const Model& m, Range r, double* out) const {
+  auto store = [out](Index t, const std::array<Index, 3>&, double sxx, double syy, double sxy, double szz, double,
+                     double, double, double) {
+    double* s = out + 4 * static_cast<std::size_t>(t);
+    s[0] = sxx;
+    s[1] = syy;
+    s[2] = sxy;
+    s[3] = szz;
+  };
+  const bool damped = xi_ > 0, prestressed = m.triangles.has_initial_stress;
+  if (damped) prestressed ? eachStress<true, true>(m, r, store) : eachStress<true, false>(m, r, store);
+  else prestressed ? eachStress<false, true>(m, r, store) : eachStress<false, false>(m, r, store);
 }
 
 double NeoHookean::strainEnergy(const Model& m, Range r) const {

@@ -20,8 +20,11 @@ class NeoHookean final : public BulkLaw {
   double stableTimeStep(const Model& m, Range r, Index& critical) const override;
   Index addForces(Model& m, Range r) const override;
   double strainEnergy(const Model& m, Range r) const override;
+  void stress(const Model& m, Range r, double* out) const override;
 
  private:
+  template <bool kDamped, bool kPrestressed, class Use>
+  Index eachStress(const Model& m, Range r, Use&& use) const;
   template <bool kDamped, bool kPrestressed>
   Index forces(Model& m, Range r) const;
   double E_, nu_, rho_, xi_, lambda_, mu_;

@@ -36,7 +36,7 @@ Index addTriangle(Model& m, Index a, Index b, Index c) {
   t.h.push_back(det / longest);
   t.material.push_back(0);
   t.region.push_back(0);
-  for (auto* s : {&t.s0xx, &t.s0yy, &t.s0xy, &t.sxx, &t.syy, &t.sxy, &t.szz}) s->push_back(0.0);
+  for (auto* s : {&t.s0xx, &t.s0yy, &t.s0xy}) s->push_back(0.0);
   return t.size() - 1;
 }
 

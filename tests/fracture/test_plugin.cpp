@@ -49,6 +49,7 @@ class ModulusOnly final : public crackle::BulkLaw {
   double stableTimeStep(const crackle::Model&, crackle::Range, crackle::Index&) const override { return 1.0; }
   crackle::Index addForces(crackle::Model&, crackle::Range) const override { return 0; }
   double strainEnergy(const crackle::Model&, crackle::Range) const override { return 0.0; }
+  void stress(const crackle::Model&, crackle::Range, double*) const override {}
 
  private:
   double E_;

@@ -24,28 +24,49 @@ DiscretiseOptions options(const MeshData& mesh, bool cracks) {
   return o;
 }
 
-// Tiles cover each colour exactly, and no two tiles of a colour share a node (within a tile,
-// one thread runs the elements in order, so they may).
-template <size_t K>
-void checkColours(const std::vector<Range>& colours, const std::vector<Range>& tiles,
-                  const std::vector<std::array<Index, K>>& elems) {
-  size_t t = 0;
-  for (const Range& c : colours) {
-    std::map<Index, size_t> tile_of_node;
-    Index covered = c.begin;
-    for (; t < tiles.size() && tiles[t].begin < c.end; ++t) {
-      CHECK(tiles[t].begin == covered);
-      CHECK(tiles[t].size() <= kTileSize);
-      covered = tiles[t].end;
-      for (Index e = tiles[t].begin; e < tiles[t].end; ++e)
-        for (Index n : elems[e]) {
-          auto [it, fresh] = tile_of_node.insert({n, t});
-          CHECK((fresh || it->second == t));
-        }
-    }
-    CHECK(covered == c.end);
+// Tiles cover the triangles and the crack elements that have a law in order, the colours cover
+// the tiles in order, no two tiles of a colour share a node (within a tile, one thread runs the
+// elements in order, so they may), and every law's batch lies inside one tile.
+void checkTiles(const Model& m) {
+  Index next_triangle = 0, next_crack = 0;
+  for (const Model::Tile& t : m.tiles) {
+    CHECK(t.triangles.begin == next_triangle);
+    CHECK(t.cracks.begin == next_crack);
+    CHECK(t.triangles.size() <= tileSize(m.triangles.size()));
+    CHECK(!t.triangles.empty());
+    next_triangle = t.triangles.end;
+    next_crack = t.cracks.end;
   }
-  CHECK(t == tiles.size());
+  CHECK(next_triangle == m.triangles.size());
+  Index with_law = 0;
+  while (with_law < m.cracks.size() && m.cracks.law[with_law] != kPreExistingLaw) ++with_law;
+  CHECK(next_crack == with_law);
+  Index covered = 0;
+  for (const Range& c : m.tile_colours) {
+    CHECK(c.begin == covered);
+    covered = c.end;
+    std::map<Index, Index> tile_of_node;
+    for (Index k = c.begin; k < c.end; ++k) {
+      auto claim = [&](Index n) {
+        auto [it, fresh] = tile_of_node.insert({n, k});
+        CHECK((fresh || it->second == k));
+      };
+      for (Index e = m.tiles[k].triangles.begin; e < m.tiles[k].triangles.end; ++e)
+        for (Index n : m.triangles.nodes[e]) claim(n);
+      for (Index e = m.tiles[k].cracks.begin; e < m.tiles[k].cracks.end; ++e)
+        for (Index n : m.cracks.nodes[e]) claim(n);
+    }
+  }
+  CHECK(covered == static_cast<Index>(m.tiles.size()));
+  auto inside = [&](const Range& b, Range Model::Tile::*part) {
+    for (const Model::Tile& t : m.tiles)
+      if (b.begin >= (t.*part).begin && b.end <= (t.*part).end) return true;
+    return false;
+  };
+  for (const auto& g : m.materials)
+    for (const Range& b : g.batches) CHECK(inside(b, &Model::Tile::triangles));
+  for (const auto& g : m.crack_laws)
+    for (const Range& b : g.batches) CHECK(inside(b, &Model::Tile::cracks));
 }
 
 }  // namespace
@@ -58,7 +79,7 @@ TEST_CASE("plain FEM: shared nodes, no crack elements, colours without shared no
   CHECK(m.nodes.size() == (nx + 1) * (ny + 1));
   CHECK(m.triangles.size() == 2 * nx * ny);
   CHECK(m.cracks.size() == 0);
-  checkColours(m.triangle_colours, m.triangle_tiles, m.triangles.nodes);
+  checkTiles(m);
   double area = 0;
   for (double a : m.triangles.area0) area += a;
   CHECK(area == doctest::Approx(1.0).epsilon(1e-14));
@@ -73,18 +94,12 @@ TEST_CASE("a mesh of many tiles: tiles of one colour share no node, batches stay
     MeshData mesh = structuredRectangle(60, 45, 0, 0, 1.2, 0.9);  // 5400 triangles, 3 tiles or more
     Model m;
     discretise(mesh, options(mesh, cracks), m);
-    CHECK(m.triangle_tiles.size() >= 3);
-    checkColours(m.triangle_colours, m.triangle_tiles, m.triangles.nodes);
-    checkColours(m.crack_colours, m.crack_tiles, m.cracks.nodes);
-    if (!cracks) CHECK(m.triangle_colours.size() >= 2);  // neighbouring tiles share nodes
+    CHECK(m.tiles.size() >= 3);
+    checkTiles(m);
+    CHECK(m.tile_colours.size() >= 2);  // neighbouring tiles share nodes (FEM) or crack elements' nodes
     if (cracks) {
-      CHECK(m.triangle_colours.size() == 1);  // split nodes: triangles share none
-      CHECK(m.crack_tiles.size() >= 3);
-      for (const Range& b : m.crack_laws[0].batches) {
-        bool inside = false;
-        for (const Range& t : m.crack_tiles) inside |= b.begin >= t.begin && b.end <= t.end;
-        CHECK(inside);
-      }
+      // Each tile holds the crack elements that start on its triangles: about 1.5 per triangle.
+      for (const Model::Tile& t : m.tiles) CHECK(t.cracks.size() > t.triangles.size());
     }
   }
 }
@@ -98,8 +113,7 @@ TEST_CASE("FDEM: three nodes per triangle, one crack element per interior edge, 
   CHECK(m.nodes.size() == 3 * nt);
   const Index interior_edges = (3 * nt - 2 * (nx + ny)) / 2;
   CHECK(m.cracks.size() == interior_edges);
-  checkColours(m.crack_colours, m.crack_tiles, m.cracks.nodes);
-  checkColours(m.triangle_colours, m.triangle_tiles, m.triangles.nodes);
+  checkTiles(m);
   for (Index c = 0; c < m.cracks.size(); ++c) {
     const auto& n = m.cracks.nodes[c];
     CHECK(m.nodes.X[n[0]] == m.nodes.X[n[2]]);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crackle/bulk_law.hpp"
 #include "crackle/structured_mesh.hpp"
 #include "crackle_test.hpp"
 
@@ -21,10 +22,10 @@ double maxStressAfter(double angle, double tx, double ty) {
   }
   for (const auto& g : m.materials)
     for (const Range& r : g.batches) CHECK(g.law->addForces(m, r) == 0);
+  std::vector<double> stress;
+  triangleStress(m, stress);
   double worst = 0;
-  for (Index t = 0; t < m.triangles.size(); ++t)
-    for (double v : {m.triangles.sxx[t], m.triangles.syy[t], m.triangles.sxy[t], m.triangles.szz[t]})
-      worst = std::max(worst, std::abs(v));
+  for (double v : stress) worst = std::max(worst, std::abs(v));
   return worst;
 }
 

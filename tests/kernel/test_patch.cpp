@@ -5,6 +5,7 @@
 #include <cmath>
 #include <yaml-cpp/yaml.h>
 
+#include "crackle/bulk_law.hpp"
 #include "crackle/mesh_data.hpp"
 #include "crackle_test.hpp"
 
@@ -34,10 +35,12 @@ TEST_CASE("patch test: a uniform strain field is reproduced to 1e-12 on an irreg
   const double syy = (mu * (F10 * F10 + F11 * F11 - 1) + lambda * std::log(J)) / J;
   const double sxy = mu * (F00 * F10 + F01 * F11) / J;
   const double scale = std::max({std::abs(sxx), std::abs(syy), std::abs(sxy)});
+  std::vector<double> stress;
+  triangleStress(m, stress);
   double worst = 0;
   for (Index t = 0; t < m.triangles.size(); ++t)
-    worst = std::max({worst, std::abs(m.triangles.sxx[t] - sxx), std::abs(m.triangles.syy[t] - syy),
-                      std::abs(m.triangles.sxy[t] - sxy)});
+    worst = std::max({worst, std::abs(stress[4 * t] - sxx), std::abs(stress[4 * t + 1] - syy),
+                      std::abs(stress[4 * t + 2] - sxy)});
   MESSAGE("largest stress error / stress: " << worst / scale);
   CHECK(worst / scale < 1e-12);
   // Interior nodes: the forces of the surrounding triangles cancel.

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 
+#include "crackle/bulk_law.hpp"
 #include "crackle/error.hpp"
 #include "crackle/output.hpp"
 
@@ -16,6 +17,27 @@ using namespace crackle;
 namespace fs = std::filesystem;
 
 namespace {
+// A bulk law of uniform, given stress: what the output fields read is then known exactly.
+class GivenStress final : public BulkLaw {
+ public:
+  explicit GivenStress(std::array<double, 4> s) : s_(s) {}
+  double density() const override { return 1.0; }
+  double youngsModulus() const override { return 1.0; }
+  double pWaveSpeed() const override { return 1.0; }
+  double sWaveSpeed() const override { return 1.0; }
+  double stableTimeStep(const Model&, Range, Index&) const override { return 1.0; }
+  Index addForces(Model&, Range) const override { return 0; }
+  double strainEnergy(const Model&, Range) const override { return 0.0; }
+  void stress(const Model&, Range r, double* out) const override {
+    for (Index t = r.begin; t < r.end; ++t)
+      for (int k = 0; k < 4; ++k) out[4 * t + k] = s_[k];
+  }
+
+ private:
+  std::array<double, 4> s_;
+};
+GivenStress granite({-10e6, -20e6, 5e6, -7e6}), steel({2e6, 2e6, 0, 1e6});
+
 // Two triangles of a unit square, with the node split of one crack element on the diagonal.
 Model twoTriangles() {
   Model m;
@@ -35,11 +57,11 @@ Model twoTriangles() {
   m.materials.resize(2);
   m.materials[0].name = "granite";
   m.materials[1].name = "steel";
+  m.materials[0].law = &granite;
+  m.materials[1].law = &steel;
+  m.materials[0].batches = {{0, 1}};
+  m.materials[1].batches = {{1, 2}};
   m.triangles.region = {0, 1};
-  m.triangles.sxx = {-10e6, 2e6};
-  m.triangles.syy = {-20e6, 2e6};
-  m.triangles.sxy = {5e6, 0};
-  m.triangles.szz = {-7e6, 1e6};
   m.cracks.resize(1);
   m.cracks.nodes = {{0, 2, 4, 5}};
   m.cracks.damage = {0.25};

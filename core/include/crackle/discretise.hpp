@@ -3,6 +3,7 @@
 // elements are wanted (FDEM), shared elsewhere (plain FEM); 4-node crack elements on the edges
 // between split triangles; boundary edges by group; arrays ordered along a space-filling
 // curve, cut into tiles, and the tiles coloured so that no two tiles of a colour share a node.
+#include <algorithm>
 #include <vector>
 
 #include "crackle/mesh_data.hpp"
@@ -14,10 +15,14 @@ namespace crackle {
 // the start (contact and friction only).
 inline constexpr Index kPreExistingLaw = -2;
 
-// Elements per tile: a tile's elements and nodes (about 200 kB) stay in the core's cache while
-// one thread runs it. Measured on a 1e6-triangle FDEM plate, one thread, in one process:
-// tiles of 2048 run the crack stage 10-20 % faster than colouring single elements.
-inline constexpr Index kTileSize = 2048;
+// Triangles per tile: a 64th of the mesh, within [512, 8192]. A tile's nodes and elements
+// (up to a few hundred kB) stay in the core's cache while one thread runs it, its triangles then
+// its crack elements. Small meshes get small tiles, so that each colour has tiles enough to
+// share between threads; large ones large tiles, since each tile border costs shared nodes
+// loaded once per colour pass. Measured on 1e6-triangle plates, one thread: 2048-triangle tiles
+// run plain FEM 1.15 times slower than the bare loop, 8192-triangle tiles 1.09 times.
+inline constexpr Index kMinTileSize = 512, kMaxTileSize = 8192;
+inline Index tileSize(Index triangles) { return std::clamp<Index>(triangles / 64, kMinTileSize, kMaxTileSize); }
 
 struct DiscretiseOptions {
   std::vector<Index> region_material;  // per mesh region: material index (kNone: no triangles)

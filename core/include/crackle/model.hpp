@@ -44,7 +44,7 @@ struct Triangles {
   // Whether any s0 is non-zero: Simulation::initialise() finds out after the processes' setup
   // (which fills s0), and bulk laws skip the three reads when not.
   bool has_initial_stress = true;
-  std::vector<double> sxx, syy, sxy, szz;     // current Cauchy stress, written by the bulk law
+  // No current stress is kept: triangleStress() (bulk_law.hpp) measures it when asked.
   Index size() const { return static_cast<Index>(nodes.size()); }
   void resize(Index n);
 };
@@ -93,13 +93,13 @@ class CrackLaw;
 struct MaterialGroup {
   std::string name;
   BulkLaw* law = nullptr;  // owned by the simulation
-  std::vector<Range> batches;  // triangle ranges of this material, by colour (see colours)
+  std::vector<Range> batches;  // triangle ranges of this material, each inside one tile
 };
 
 struct CrackLawGroup {
   std::string name;
   CrackLaw* law = nullptr;
-  std::vector<Range> batches;
+  std::vector<Range> batches;  // crack-element ranges of this law, each inside one tile
 };
 
 // An output field a plugin offers: filled on demand at output time.
@@ -111,9 +111,9 @@ struct FieldSource {
   std::function<void(std::vector<double>& out)> fill;
 };
 
-// Everything the time loop advances. Arrays are ordered so that each colour (and each tile) of
-// triangles and of crack elements is a contiguous range: forces are added without atomics and
-// the result does not depend on the thread count.
+// Everything the time loop advances. Arrays are ordered so that each tile's triangles and
+// crack elements are contiguous ranges, and each colour a contiguous run of tiles: forces are
+// added without atomics and the result does not depend on the thread count.
 struct Model {
   Nodes nodes;
   Triangles triangles;
@@ -122,12 +122,18 @@ struct Model {
   std::vector<std::string> region_names, boundary_names, interface_names;
   std::vector<MaterialGroup> materials;
   std::vector<CrackLawGroup> crack_laws;
-  // A tile is a contiguous run of elements that one thread runs serially, its nodes staying in
-  // cache; a colour is a contiguous run of tiles of which no two share a node, so the tiles of a
-  // colour run in parallel without atomics. Without tiles, each element of a colour is
-  // independent of the others (a model built by hand).
-  std::vector<Range> triangle_colours, crack_colours;
-  std::vector<Range> triangle_tiles, crack_tiles;
+  // A tile is a compact patch of the mesh: a contiguous run of triangles and the contiguous run
+  // of crack elements that start on them (their first triangle along the curve). One thread
+  // runs a tile serially, its triangles then its crack elements, which then find most of their
+  // nodes in cache. A colour is a contiguous run of tiles of which no two share a node, so the
+  // tiles of a colour run in parallel without atomics and the order in which forces add up at a
+  // node depends on the tiles only, never on the thread count. A model built by hand may leave
+  // both empty: it then runs as one tile.
+  struct Tile {
+    Range triangles, cracks;
+  };
+  std::vector<Tile> tiles;
+  std::vector<Range> tile_colours;  // ranges of indices into `tiles`
   std::vector<FieldSource> fields;
   double thickness = 1.0;  // out-of-plane thickness for energies reported in J
   double time = 0.0, dt = 0.0;

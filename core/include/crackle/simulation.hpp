@@ -50,12 +50,17 @@ class Simulation {
 
  private:
   struct Task { Index law; Range range; };
-  using Tile = std::vector<Task>;  // the batches of one tile, run serially by one thread
+  // The batches of one tile, run serially by one thread: its triangles, then its cracks.
+  struct TileWork {
+    std::vector<Task> bulk, cracks;
+  };
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
   std::vector<std::shared_ptr<CrackLaw>> crack_;
   std::vector<std::shared_ptr<Process>> processes_;
-  std::vector<std::vector<Tile>> bulk_tasks_, crack_tasks_;  // per colour, its tiles
+  std::vector<std::vector<TileWork>> tasks_;  // per colour, its tiles
+  bool has_crack_tasks_ = false;
+  std::vector<std::array<double, 2>> seconds_per_task_;  // bulk, cracks: thread-seconds of the last colour
   std::vector<std::vector<Index>> broke_per_task_;
   std::vector<Index> broke_;
   std::vector<Index> inverted_per_task_;
