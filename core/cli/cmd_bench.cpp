@@ -1,5 +1,8 @@
 // crackle bench: deterministic performance cases on structured plates (issue 5).
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <boost/program_options.hpp>
@@ -55,6 +58,11 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
   // Square plate of about target_triangles triangles (two per cell).
   const Index n = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
   const double size = 1.0, h = size / n;
+#ifdef __GLIBC__
+  // Freed pages of the previous case back to the system: otherwise this case reuses them and
+  // its growth of resident memory reads low.
+  malloc_trim(0);
+#endif
   const std::size_t rss0 = residentBytes();
   MeshData mesh = structuredRectangle(n, n, 0, 0, size, size);
   DiscretiseOptions opt;
@@ -71,7 +79,9 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
   discretise(mesh, opt, m);
   // The elastic case runs beside the same physics as one plain loop, block for block.
   std::unique_ptr<BareElasticLoop> bare;
+  const std::size_t rss_before_bare = residentBytes();
   if (!c.cracks) bare = std::make_unique<BareElasticLoop>(mesh, 30e9, 0.25, 2700.0, 0.1, size);
+  const std::size_t bare_bytes = residentBytes() - rss_before_bare;  // not the framework's
   mesh = MeshData{};
   sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
   if (c.cracks && !c.fragmenting)
@@ -139,7 +149,7 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
           {"wall_s", wall},
           {"element_steps_per_s", static_cast<double>(nt) * static_cast<double>(steps) / wall},
           {"best_block_element_steps_per_s", static_cast<double>(nt) / best_block},
-          {"bytes_per_triangle", static_cast<double>(rss1 - rss0) / nt},
+          {"bytes_per_triangle", static_cast<double>(rss1 - rss0 - bare_bytes) / nt},
           {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
           {"broken_crack_elements", sim.brokenCount()},
           {"stage_seconds", stages}};
