@@ -40,7 +40,7 @@ std::size_t residentBytes() {
 struct Case {
   std::string name;
   bool cracks;
-  bool fragmenting;  // weak rock pulled apart: breakage and contact active
+  bool fragmenting;  // weak rock stretched and squeezed: breakage and contact active
 };
 
 template <class Base>
@@ -90,28 +90,42 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
                                      "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
                                      "G_II: 1e5 J/m^2, penalty_factor: 10}")});
   if (c.fragmenting) {
-    // Weak rock, its left and right edges pulled apart fast: it breaks up, and the broken faces
-    // touch and slide through the contact stage.
-    sim.setCrackLaws({make<CrackLaw>("mixed_mode",
-                                     "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: 2 J/m^2, "
-                                     "G_II: 10 J/m^2, penalty_factor: 10}")});
-    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [left], vx: -0.5 m/s}"));
-    sim.addProcess(make<Load>("prescribed_velocity", "{boundary: [right], vx: 0.5 m/s}"));
+    // Weak rock that its initial velocity (below) breaks up, in tension and in shear; the
+    // fragments collide and slide on each other through the contact stage. The fracture energies
+    // scale with the element size (0.5 and 2.5 J/m^2 at h = 1/71 m), so that the softening
+    // opening spans the same share of an element at every size: the same problem in element
+    // units, which breaks as far in as many steps.
+    const double scale = h * 71.0;
+    sim.setCrackLaws({make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
+                                                       std::to_string(0.5 * scale) + " J/m^2, G_II: " +
+                                                       std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}")});
     sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
   }
   RunContext ctx;
   sim.initialise(ctx);
   std::string who;
   sim.setTimeStep(0.5 * sim.stableTimeStep(who));
-  // A smooth initial velocity field, so that every element deforms.
-  for (Index i = 0; i < m.nodes.size() && !c.fragmenting; ++i) {
-    m.nodes.vx[i] = 0.01 * std::sin(3.1 * m.nodes.X[i] / size) * std::cos(2.3 * m.nodes.Y[i] / size);
-    m.nodes.vy[i] = 0.01 * std::cos(1.7 * m.nodes.X[i] / size) * std::sin(2.9 * m.nodes.Y[i] / size);
-  }
-  const std::size_t rss1 = residentBytes();
   const Index nt = m.triangles.size();
   // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
   const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));
+  // A smooth initial velocity field, so that every element deforms. The fragmenting case's field
+  // has cells of 16 elements that alternately expand and contract, at 0.5 m/s (a stress of about
+  // rho c_p v = 5 MPa, 2.5 times the tensile strength): with the fracture energies scaled to h,
+  // the same problem in element units at every mesh size, in which about 5 % of the crack
+  // elements break within the first hundred steps and the fragments press and slide on each
+  // other, whatever the case's number of steps.
+  const double wavenumber = 2.0 * M_PI / (16.0 * h), amplitude = 0.5;
+  for (Index i = 0; i < m.nodes.size(); ++i) {
+    const double X = m.nodes.X[i], Y = m.nodes.Y[i];
+    if (c.fragmenting) {
+      m.nodes.vx[i] = amplitude * std::sin(wavenumber * X) * std::cos(wavenumber * Y);
+      m.nodes.vy[i] = amplitude * std::cos(wavenumber * X) * std::sin(wavenumber * Y);
+    } else {
+      m.nodes.vx[i] = 0.01 * std::sin(3.1 * X / size) * std::cos(2.3 * Y / size);
+      m.nodes.vy[i] = 0.01 * std::cos(1.7 * X / size) * std::sin(2.9 * Y / size);
+    }
+  }
+  const std::size_t rss1 = residentBytes();
   // Timed in kBlocks equal blocks as well: on a shared machine the fastest block is the
   // speed the code reaches, the whole run what a user saw.
   constexpr long kBlocks = 20;

@@ -212,7 +212,18 @@ void Engine::computePairForces(const Model& m) {
       const double ax = nd.x(a), ay = nd.y(a);
       const double tx = nd.x(b) - ax, ty = nd.y(b) - ay;
       const double dx = nd.x(node) - ax, dy = nd.y(node) - ay;
-      const double len = std::sqrt(tx * tx + ty * ty);
+      // Most candidates are out of reach: on the outer side of the face's line, deeper than
+      // the depth (with the gap), or beyond an end's ramp. Tested without a root or a division
+      // on c = pen_0 L (pen_0: penetration without the gap) and d = along L.
+      const double len2 = tx * tx + ty * ty;
+      const double c = dy * tx - dx * ty, d = dx * tx + dy * ty, reach = f.depth[e] + f.gap[e];
+      const bool beyond_start = d < 0.0 && d * d >= ramp * ramp * len2;
+      const bool beyond_end = d > len2 && (d - len2) * (d - len2) >= ramp * ramp * len2;
+      if ((c <= 0.0 && f.gap[e] >= 0.0) || (c > 0.0 && c * c >= reach * reach * len2) || beyond_start || beyond_end) {
+        P.weight[k] = 0.0;
+        continue;
+      }
+      const double len = std::sqrt(len2);
       const double along = (dx * tx + dy * ty) / len;
       // Penetration past the face's gap; outward normal (ty, -tx)/L.
       const double pen = -(dx * ty - dy * tx) / len - f.gap[e];
