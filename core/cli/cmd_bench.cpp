@@ -54,7 +54,28 @@ std::shared_ptr<Base> make(const std::string& type, const std::string& yaml) {
   return Registry::instance().create<Base>(type, p, "rock");
 }
 
-nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
+// One case at one size, set up and ready to step, with its timings so far.
+struct Run {
+  Simulation sim;
+  RunContext ctx;
+  std::unique_ptr<BareElasticLoop> bare;
+  int threads = 1;
+  Index triangles = 0;
+  double h = 0.0;
+  long steps = 0;
+  double bytes_per_triangle = 0.0;
+  double wall = 0.0, best_block = std::numeric_limits<double>::infinity();
+  double bare_wall = 0.0, bare_best = std::numeric_limits<double>::infinity();
+};
+
+// Timed in kBlocks equal blocks as well: on a shared machine the fastest block is the speed the
+// code reaches, the whole run what a user saw.
+constexpr long kBlocks = 20;
+
+std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
+  auto run = std::make_unique<Run>();
+  Simulation& sim = run->sim;
+  RunContext& ctx = run->ctx;
   // Square plate of about target_triangles triangles (two per cell).
   const Index n = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
   const double size = 1.0, h = size / n;
@@ -74,11 +95,10 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
     opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
     opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
   }
-  Simulation sim;
   Model& m = sim.model();
   discretise(mesh, opt, m);
   // The elastic case runs beside the same physics as one plain loop, block for block.
-  std::unique_ptr<BareElasticLoop> bare;
+  std::unique_ptr<BareElasticLoop>& bare = run->bare;
   const std::size_t rss_before_bare = residentBytes();
   if (!c.cracks) bare = std::make_unique<BareElasticLoop>(mesh, 30e9, 0.25, 2700.0, 0.1, size);
   const std::size_t bare_bytes = residentBytes() - rss_before_bare;  // not the framework's
@@ -101,7 +121,6 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
                                                        std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}")});
     sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
   }
-  RunContext ctx;
   sim.initialise(ctx);
   std::string who;
   sim.setTimeStep(0.5 * sim.stableTimeStep(who));
@@ -126,27 +145,40 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
     }
   }
   const std::size_t rss1 = residentBytes();
-  // Timed in kBlocks equal blocks as well: on a shared machine the fastest block is the
-  // speed the code reaches, the whole run what a user saw.
-  constexpr long kBlocks = 20;
-  double wall = 0.0, best_block = std::numeric_limits<double>::infinity();
-  double bare_wall = 0.0, bare_best = std::numeric_limits<double>::infinity();
+  run->triangles = nt;
+  run->h = h;
+  run->steps = steps;
+  run->bytes_per_triangle = static_cast<double>(rss1 - rss0 - bare_bytes) / nt;
+  return run;
+}
+
+// Block b of kBlocks: its share of the steps, then as many of the bare loop.
+void runBlock(Run& r, long b) {
+  setThreads(r.threads);
   auto seconds = [](auto t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  for (long b = 0; b < kBlocks; ++b) {
-    const long n_b = steps * (b + 1) / kBlocks - steps * b / kBlocks;
-    auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < n_b; ++k) sim.step(ctx);
-    const double w = seconds(t0);
-    wall += w;
-    best_block = std::min(best_block, w / static_cast<double>(n_b));
-    if (bare) {
-      t0 = std::chrono::steady_clock::now();
-      bare->run(n_b, m.dt);
-      const double wb = seconds(t0);
-      bare_wall += wb;
-      bare_best = std::min(bare_best, wb / static_cast<double>(n_b));
-    }
+  const long n_b = r.steps * (b + 1) / kBlocks - r.steps * b / kBlocks;
+  auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < n_b; ++k) r.sim.step(r.ctx);
+  const double w = seconds(t0);
+  r.wall += w;
+  r.best_block = std::min(r.best_block, w / static_cast<double>(n_b));
+  if (r.bare) {
+    t0 = std::chrono::steady_clock::now();
+    r.bare->run(n_b, r.sim.model().dt);
+    const double wb = seconds(t0);
+    r.bare_wall += wb;
+    r.bare_best = std::min(r.bare_best, wb / static_cast<double>(n_b));
   }
+}
+
+// Per triangle-step.
+double bestCost(const Run& r) { return r.best_block / static_cast<double>(r.triangles); }
+double wholeCost(const Run& r) { return r.wall / (static_cast<double>(r.triangles) * static_cast<double>(r.steps)); }
+
+nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Run& first_threads, int threads) {
+  const Simulation& sim = r.sim;
+  const Model& m = sim.model();
+  const Index nt = r.triangles;
   nlohmann::json stages;
   for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
     stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
@@ -157,21 +189,27 @@ nlohmann::json runCase(const Case& c, Index target_triangles, int threads) {
           {"triangles", nt},
           {"crack_elements", m.cracks.size()},
           {"nodes", m.nodes.size()},
-          {"element_size_m", h},
+          {"element_size_m", r.h},
           {"threads", threads},
-          {"steps", steps},
-          {"wall_s", wall},
-          {"element_steps_per_s", static_cast<double>(nt) * static_cast<double>(steps) / wall},
-          {"best_block_element_steps_per_s", static_cast<double>(nt) / best_block},
-          {"bytes_per_triangle", static_cast<double>(rss1 - rss0 - bare_bytes) / nt},
+          {"steps", r.steps},
+          {"wall_s", r.wall},
+          {"element_steps_per_s", 1.0 / wholeCost(r)},
+          {"best_block_element_steps_per_s", 1.0 / bestCost(r)},
+          {"bytes_per_triangle", r.bytes_per_triangle},
           {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
           {"broken_crack_elements", sim.brokenCount()},
-          {"stage_seconds", stages}};
-  if (bare) {
+          {"stage_seconds", stages},
+          // The sizes of a case run their blocks in turn, in one process: these ratios do not
+          // mix phases of a noisy machine.
+          {"cost_vs_smallest_size", bestCost(r) / bestCost(smallest)},
+          {"whole_loop_cost_vs_smallest_size", wholeCost(r) / wholeCost(smallest)},
+          // Against the same size on the first --threads count, likewise.
+          {"speed_up", bestCost(first_threads) / bestCost(r)}};
+  if (r.bare) {
     // Per triangle-step, fastest blocks against fastest blocks, measured in the same run.
-    result["bare_loop_element_steps_per_s"] = static_cast<double>(nt) / bare_best;
-    result["bare_loop_wall_s"] = bare_wall;
-    result["cost_vs_bare_loop"] = best_block / bare_best;
+    result["bare_loop_element_steps_per_s"] = static_cast<double>(nt) / r.bare_best;
+    result["bare_loop_wall_s"] = r.bare_wall;
+    result["cost_vs_bare_loop"] = r.best_block / r.bare_best;
   }
   return result;
 }
@@ -186,8 +224,8 @@ int cmdBench(int argc, char** argv) {
     po::options_description opts("crackle bench [--json] [--threads N]... [--size default|large|small] [--case NAME]...");
     opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
         "threads,t", po::value(&thread_counts)->composing(),
-        "OpenMP threads (default 1); given several times, each case runs with each count in turn, so that "
-        "speed-ups come from one run")(
+        "OpenMP threads (default 1); given several times, each case runs with each count, their blocks "
+        "in turn, so that speed-ups come from one run")(
         "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem, fragmenting_contact)");
     po::variables_map vm;
@@ -213,18 +251,27 @@ int cmdBench(int argc, char** argv) {
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {
       if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-      for (Index n : sizes) {
-        for (int requested : thread_counts) {
+      // Every size and thread count of the case is set up first, then they run their blocks in
+      // turn: ratios between them (size scaling, speed-up) come from the same phases of the machine.
+      std::vector<std::unique_ptr<Run>> runs;
+      for (int requested : thread_counts)
+        for (Index n : sizes) {
           const int threads = setThreads(requested);
-          auto r = runCase(c, n, threads);
-          if (!vm.count("json"))
-            std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
-                      << r["crack_elements"] << "  threads " << threads << "  steps " << r["steps"] << "  wall "
-                      << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
-                      << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
-                      << std::flush;
-          out.push_back(r);
+          runs.push_back(setUp(c, n));
+          runs.back()->threads = threads;
         }
+      for (long b = 0; b < kBlocks; ++b)
+        for (auto& r : runs) runBlock(*r, b);
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        const Run& smallest = *runs[i - i % sizes.size()];
+        auto r = report(c, *runs[i], smallest, *runs[i % sizes.size()], runs[i]->threads);
+        if (!vm.count("json"))
+          std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
+                    << r["crack_elements"] << "  threads " << r["threads"] << "  steps " << r["steps"] << "  wall "
+                    << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
+                    << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
+                    << std::flush;
+        out.push_back(r);
       }
     }
     if (vm.count("json")) std::cout << nlohmann::json{{"cases", out}}.dump(2) << "\n";
