@@ -13,7 +13,7 @@ math(EXPR last "${n} - 1")
 foreach(i RANGE ${last})
   string(JSON name GET "${out}" cases ${i} name)
   foreach(field triangles crack_elements threads steps wall_s element_steps_per_s best_block_element_steps_per_s
-                bytes_per_triangle registry_bytes_per_triangle stage_seconds)
+                bytes_per_triangle registry_bytes_per_triangle stage_seconds cost_vs_smallest_size speed_up)
     string(JSON value ERROR_VARIABLE missing GET "${out}" cases ${i} ${field})
     if(missing)
       message(FATAL_ERROR "case ${name}: no '${field}'")
