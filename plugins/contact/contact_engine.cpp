@@ -34,10 +34,13 @@ void Pairs::clear() {
   anchor.clear();
   fx.clear();
   fy.clear();
+  f0x.clear();
+  f0y.clear();
+  f1x.clear();
+  f1y.clear();
   xi.clear();
   pen.clear();
   weight.clear();
-  slope.clear();
 }
 
 void Pairs::reserve(std::size_t n) {
@@ -47,10 +50,13 @@ void Pairs::reserve(std::size_t n) {
   anchor.reserve(n);
   fx.reserve(n);
   fy.reserve(n);
+  f0x.reserve(n);
+  f0y.reserve(n);
+  f1x.reserve(n);
+  f1y.reserve(n);
   xi.reserve(n);
   pen.reserve(n);
   weight.reserve(n);
-  slope.reserve(n);
 }
 
 void Pairs::push(Index s, Index f) {
@@ -60,10 +66,13 @@ void Pairs::push(Index s, Index f) {
   anchor.push_back(0.0);
   fx.push_back(0.0);
   fy.push_back(0.0);
+  f0x.push_back(0.0);
+  f0y.push_back(0.0);
+  f1x.push_back(0.0);
+  f1y.push_back(0.0);
   xi.push_back(0.0);
   pen.push_back(0.0);
   weight.push_back(0.0);
-  slope.push_back(0.0);
 }
 
 template <class Visit>
@@ -232,7 +241,6 @@ void Engine::computePairForces(const Model& m) {
       P.pen[k] = touching ? pen : 0.0;
       P.weight[k] = touching ? w : 0.0;
       P.xi[k] = along / len;
-      P.slope[k] = touching ? contactWeightSlope(along, len, ramp) : 0.0;
     }
     // Pass 2: forces.
     for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) {
@@ -255,12 +263,31 @@ void Engine::computePairForces(const Model& m) {
       const double fade = shallow ? 1.0 : 2.0 * (1.0 - pen / depth);
       const double potential = shallow ? 0.5 * pen * pen : pen * pen * (1.0 - 2.0 * pen / (3.0 * depth)) - depth * depth / 24.0;
       const double fn = kn * P.weight[k] * fade * pen;  // > 0, pushes the slave out
-      double ft = -kn * P.slope[k] * potential;
+      // The conservative part is the gradient of k w(a, L) G(pen) with respect to all three
+      // nodes. Normal: the face's nodes share -f_n by the (unclamped) coordinate xi, exactly.
+      // End weights w = c1(a) c2(L - a): dw/da on the slave and, with the turn of the face
+      // (da/dx_1 = -t - d_perp / L, da/dx_2 = d_perp / L, d_perp = -pen_0 n) and its length
+      // (dL/dx_1 = -t, dL/dx_2 = t), on the face's nodes.
+      const double along = xi * len, in_start = (along + ramp) / (2.0 * ramp), in_end = (len - along + ramp) / (2.0 * ramp);
+      const double c1 = std::clamp(in_start, 0.0, 1.0), c2 = std::clamp(in_end, 0.0, 1.0);
+      const double dc1 = in_start > 0.0 && in_start < 1.0 ? 0.5 / ramp : 0.0;
+      const double dc2 = in_end > 0.0 && in_end < 1.0 ? 0.5 / ramp : 0.0;
+      const double dw_da = dc1 * c2 - c1 * dc2, dw_dl = c1 * dc2;
+      const double kg = kn * potential;
+      const double pen0 = pen + f.gap[e];
+      const double nx = ey, ny = -ex;  // outward normal
+      // Forces from the weight's gradient: -kG dw/dx on each node.
+      const double ws = -kg * dw_da;  // on the slave, along t
+      const double turn = -kg * dw_da * pen0 / len;  // the d_perp / L terms, along n: n0 +, n1 -
+      const double f0wx = kg * (dw_da + dw_dl) * ex + turn * nx, f0wy = kg * (dw_da + dw_dl) * ey + turn * ny;
+      const double f1wx = -kg * dw_dl * ex - turn * nx, f1wy = -kg * dw_dl * ey - turn * ny;
+      double ft = ws;
+      double stick = 0.0;
       if (pt > 0.0) {
         // Not weighted: near an end the Coulomb limit mu f_n goes to zero by itself.
         const double kt = pt * sl.stiffness[s];
         if (!P.active[k]) P.anchor[k] = xi;  // first touch: the spring starts unstretched
-        double stick = kt * (P.anchor[k] - xi) * len;
+        stick = kt * (P.anchor[k] - xi) * len;
         const double limit = mu * fn;
         if (std::abs(stick) > limit) {  // Coulomb: slip, and move the anchor along with the slave
           stick = std::copysign(limit, stick);
@@ -269,9 +296,16 @@ void Engine::computePairForces(const Model& m) {
         ft += stick;
       }
       P.active[k] = 1;
-      P.xi[k] = std::clamp(xi, 0.0, 1.0);  // beyond an end, the end node takes the reaction
-      P.fx[k] = fn * ey + ft * ex;
-      P.fy[k] = -fn * ex + ft * ey;
+      // Friction is not a potential: its reaction goes to the face's nodes by the coordinate,
+      // clamped to the face (beyond an end, the end node takes it).
+      const double xc = std::clamp(xi, 0.0, 1.0);
+      P.xi[k] = xc;
+      P.fx[k] = fn * nx + ft * ex;
+      P.fy[k] = fn * ny + ft * ey;
+      P.f0x[k] = -(1.0 - xi) * fn * nx + f0wx - (1.0 - xc) * stick * ex;
+      P.f0y[k] = -(1.0 - xi) * fn * ny + f0wy - (1.0 - xc) * stick * ey;
+      P.f1x[k] = -xi * fn * nx + f1wx - xc * stick * ex;
+      P.f1y[k] = -xi * fn * ny + f1wy - xc * stick * ey;
     }
   }
 }
@@ -284,14 +318,12 @@ void Engine::assemble(Model& m) const {
   for (Index k = 0; k < pairs_.size(); ++k) {
     if (!pairs_.active[k]) continue;
     const Index node = sl.node[pairs_.slave[k]], e = pairs_.face[k];
-    const double fx = pairs_.fx[k], fy = pairs_.fy[k], xi = pairs_.xi[k];
-    const double fx1 = xi * fx, fy1 = xi * fy;  // face nodes get -F by linear shape functions
-    nd.fx[node] += fx;
-    nd.fy[node] += fy;
-    nd.fx[f.n0[e]] -= fx - fx1;
-    nd.fy[f.n0[e]] -= fy - fy1;
-    nd.fx[f.n1[e]] -= fx1;
-    nd.fy[f.n1[e]] -= fy1;
+    nd.fx[node] += pairs_.fx[k];
+    nd.fy[node] += pairs_.fy[k];
+    nd.fx[f.n0[e]] += pairs_.f0x[k];
+    nd.fy[f.n0[e]] += pairs_.f0y[k];
+    nd.fx[f.n1[e]] += pairs_.f1x[k];
+    nd.fy[f.n1[e]] += pairs_.f1y[k];
   }
 }
 
@@ -313,10 +345,8 @@ double Engine::power(const Model& m) const {
   for (Index k = 0; k < pairs_.size(); ++k) {
     if (!pairs_.active[k]) continue;
     const Index node = sl.node[pairs_.slave[k]], a = f.n0[pairs_.face[k]], b = f.n1[pairs_.face[k]];
-    const double xi = pairs_.xi[k];
-    const double rvx = nd.vx[node] - (1.0 - xi) * nd.vx[a] - xi * nd.vx[b];
-    const double rvy = nd.vy[node] - (1.0 - xi) * nd.vy[a] - xi * nd.vy[b];
-    w += pairs_.fx[k] * rvx + pairs_.fy[k] * rvy;
+    w += pairs_.fx[k] * nd.vx[node] + pairs_.fy[k] * nd.vy[node] + pairs_.f0x[k] * nd.vx[a] + pairs_.f0y[k] * nd.vy[a] +
+         pairs_.f1x[k] * nd.vx[b] + pairs_.f1y[k] * nd.vy[b];
   }
   return w;
 }

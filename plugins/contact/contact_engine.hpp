@@ -24,8 +24,9 @@ struct Pairs {
   std::vector<std::uint8_t> active;  // in contact in the last step
   std::vector<double> anchor;        // face coordinate at which the slave sticks
   std::vector<double> fx, fy;        // force on the slave in the last step
+  std::vector<double> f0x, f0y, f1x, f1y;  // and on the face's nodes n0, n1 (the three sum to 0)
   std::vector<double> xi;            // slave's coordinate on the face in the last step
-  std::vector<double> pen, weight, slope;  // penetration, end weight and its slope, last step
+  std::vector<double> pen, weight;  // penetration and end weight, last step
   Index size() const { return static_cast<Index>(slave.size()); }
   void clear();
   void reserve(std::size_t n);
@@ -38,15 +39,6 @@ struct Pairs {
 inline double contactWeight(double a, double len, double ramp) {
   const double in_start = (a + ramp) / (2.0 * ramp), in_end = (len - a + ramp) / (2.0 * ramp);
   return std::clamp(in_start, 0.0, 1.0) * std::clamp(in_end, 0.0, 1.0);
-}
-
-// Its slope d w / d a.
-inline double contactWeightSlope(double a, double len, double ramp) {
-  const double in_start = (a + ramp) / (2.0 * ramp), in_end = (len - a + ramp) / (2.0 * ramp);
-  const double c1 = std::clamp(in_start, 0.0, 1.0), c2 = std::clamp(in_end, 0.0, 1.0);
-  const double d1 = in_start > 0.0 && in_start < 1.0 ? 0.5 / ramp : 0.0;
-  const double d2 = in_end > 0.0 && in_end < 1.0 ? -0.5 / ramp : 0.0;
-  return d1 * c2 + c1 * d2;
 }
 
 class Engine {

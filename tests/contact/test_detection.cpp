@@ -1,6 +1,7 @@
 // The cell-grid search against an all-pairs search: same candidates, same contacts.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -131,6 +132,69 @@ TEST_CASE("contact forces are equal and opposite: they add up to zero") {
   REQUIRE(scale > 0.0);
   CHECK(std::abs(sx) < 1e-13 * scale);
   CHECK(std::abs(sy) < 1e-13 * scale);
+}
+
+// The frictionless contact potential, written out again from its definition (docs/contact.md):
+// sum over the candidate pairs of k w(a, L) G(pen), at the model's current positions.
+double contactPotential(const Model& m, const Engine& e) {
+  const auto& f = e.surface().faces();
+  const auto& sl = e.surface().slaves();
+  const auto& P = e.pairs();
+  const double ramp = e.endRamp();
+  double total = 0.0;
+  for (Index k = 0; k < P.size(); ++k) {
+    const Index s = sl.node[P.slave[k]], a = f.n0[P.face[k]], b = f.n1[P.face[k]];
+    const double tx = m.nodes.x(b) - m.nodes.x(a), ty = m.nodes.y(b) - m.nodes.y(a), len = std::hypot(tx, ty);
+    const double dx = m.nodes.x(s) - m.nodes.x(a), dy = m.nodes.y(s) - m.nodes.y(a);
+    const double along = (dx * tx + dy * ty) / len, pen = -(dx * ty - dy * tx) / len - f.gap[P.face[k]];
+    const double depth = f.depth[P.face[k]];
+    const double w = std::clamp((along + ramp) / (2 * ramp), 0.0, 1.0) * std::clamp((len - along + ramp) / (2 * ramp), 0.0, 1.0);
+    if (!(w > 0.0 && pen > 0.0 && pen < depth)) continue;
+    const double G = pen < 0.5 * depth ? 0.5 * pen * pen : pen * pen * (1 - 2 * pen / (3 * depth)) - depth * depth / 24;
+    total += e.settings().normal_penalty * sl.stiffness[P.slave[k]] * w * G;
+  }
+  return total;
+}
+
+TEST_CASE("frictionless contact forces are the gradient of the contact potential, end ramps included") {
+  // Without this the end weights' slope and the face nodes' share of it pump energy into a
+  // fragmenting disc (docs/contact.md, "Choosing the penalty").
+  std::mt19937 rng(7);
+  Model m = fragments(300, rng);
+  Settings s;
+  s.normal_penalty = 1e11;
+  Engine e(s);
+  e.setup(m, {0});
+  clearForces(m);
+  e.addForces(m);
+  REQUIRE(e.activeCount() > 100);
+  double scale = 0.0;
+  for (Index i = 0; i < m.nodes.size(); ++i) scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
+  // Central differences of the potential, node by node (pairs as found): -dPhi/du.
+  const double eps = 1e-8;
+  double worst = 0.0;
+  Index ramp_pairs = 0;
+  for (Index i = 0; i < m.nodes.size(); ++i) {
+    for (int c = 0; c < 2; ++c) {
+      double& u = c == 0 ? m.nodes.ux[i] : m.nodes.uy[i];
+      const double u0 = u;
+      u = u0 + eps;
+      const double up = contactPotential(m, e);
+      u = u0 - eps;
+      const double down = contactPotential(m, e);
+      u = u0;
+      const double fd = -(up - down) / (2 * eps);
+      worst = std::max(worst, std::abs(fd - (c == 0 ? m.nodes.fx[i] : m.nodes.fy[i])));
+    }
+  }
+  for (Index k = 0; k < e.pairs().size(); ++k) {
+    const auto& P = e.pairs();
+    ramp_pairs += P.active[k] && P.weight[k] < 1.0;
+  }
+  MESSAGE("largest force error " << worst / scale << " of the largest force; " << ramp_pairs << " of "
+                                 << e.activeCount() << " touching pairs on an end ramp");
+  CHECK(ramp_pairs > 5);
+  CHECK(worst < 1e-5 * scale);
 }
 
 TEST_CASE("broken crack elements bring their two faces; nothing else takes part") {
