@@ -15,13 +15,13 @@ namespace crackle {
 // the start (contact and friction only).
 inline constexpr Index kPreExistingLaw = -2;
 
-// Triangles per tile: a 64th of the mesh, within [512, 8192]. A tile's nodes and elements
-// (up to a few hundred kB) stay in the core's cache while one thread runs it, its triangles then
-// its crack elements. Small meshes get small tiles, so that each colour has tiles enough to
-// share between threads; large ones large tiles, since each tile border costs shared nodes
-// loaded once per colour pass. Measured on 1e6-triangle plates, one thread: 2048-triangle tiles
-// run plain FEM 1.15 times slower than the bare loop, 8192-triangle tiles 1.09 times.
-inline constexpr Index kMinTileSize = 512, kMaxTileSize = 8192;
+// Triangles per tile: a 64th of the mesh, within [512, 16384]. A tile's nodes and elements
+// stay in the core's caches while one thread runs it, its triangles then its crack elements.
+// Small meshes get small tiles, so that each colour has tiles enough to share between threads;
+// large ones large tiles, since each tile border costs shared nodes loaded once per colour
+// pass. Measured on 1e6-triangle plates, one thread, against the bare loop: plain FEM 1.15
+// times slower with 2048-triangle tiles, 1.08-1.12 with 8192, 1.05-1.07 with 16384.
+inline constexpr Index kMinTileSize = 512, kMaxTileSize = 16384;
 inline Index tileSize(Index triangles) { return std::clamp<Index>(triangles / 64, kMinTileSize, kMaxTileSize); }
 
 struct DiscretiseOptions {
