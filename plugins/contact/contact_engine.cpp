@@ -41,6 +41,7 @@ void Pairs::clear() {
   xi.clear();
   pen.clear();
   weight.clear();
+  offset.clear();
 }
 
 void Pairs::reserve(std::size_t n) {
@@ -57,6 +58,7 @@ void Pairs::reserve(std::size_t n) {
   xi.reserve(n);
   pen.reserve(n);
   weight.reserve(n);
+  offset.reserve(n);
 }
 
 void Pairs::push(Index s, Index f) {
@@ -73,6 +75,7 @@ void Pairs::push(Index s, Index f) {
   xi.push_back(0.0);
   pen.push_back(0.0);
   weight.push_back(0.0);
+  offset.push_back(0.0);
 }
 
 template <class Visit>
@@ -125,6 +128,8 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   near_.reserve(64);
   slave_begin_.reserve(static_cast<std::size_t>(std::min(m.nodes.size(), 2 * potential)) + 1);
   dirty_ = true;
+  faces_seen_ = surface_.faces().size();
+  slaves_seen_ = surface_.slaves().count();
   searches_ = 0;
   work_ = 0.0;
   forces_done_ = false;
@@ -191,8 +196,23 @@ void Engine::search(const Model& m) {
     if (j < pairs_.size() && pairs_.slave[j] == next_.slave[i] && pairs_.face[j] == next_.face[i]) {
       next_.active[i] = pairs_.active[j];
       next_.anchor[i] = pairs_.anchor[j];
+      next_.offset[i] = pairs_.offset[j];
+    } else if (next_.face[i] >= faces_seen_ || next_.slave[i] >= slaves_seen_) {
+      // Created by a breakage (a new face or a new slave): the overlap it finds is what the
+      // crack element's penalty allowed, and its energy went with the crack element. Counted
+      // as contact it would appear from nothing, k w G(overlap) per pair: with a contact
+      // penalty stiffer than the crack elements' that pumped energy into fragmenting scenes.
+      // Only pairs in the contact band get one: a slave deeper than the depth is not touching.
+      const Index e = next_.face[i], node = sl.node[next_.slave[i]], a = f.n0[e], b = f.n1[e];
+      const double tx = nd.x(b) - nd.x(a), ty = nd.y(b) - nd.y(a), len = std::sqrt(tx * tx + ty * ty);
+      const double dx = nd.x(node) - nd.x(a), dy = nd.y(node) - nd.y(a);
+      const double pen = (dy * tx - dx * ty) / len - f.gap[e], along = (dx * tx + dy * ty) / len;
+      const bool in_band = pen > 0.0 && pen < f.depth[e] && contactWeight(along, len, end_ramp_) > 0.0;
+      next_.offset[i] = in_band ? pen : 0.0;
     }
   }
+  faces_seen_ = f.size();
+  slaves_seen_ = sl.count();
   std::swap(pairs_, next_);
   slave_begin_.assign(static_cast<std::size_t>(sl.count()) + 1, 0);
   for (Index k = 0; k < pairs_.size(); ++k) ++slave_begin_[pairs_.slave[k] + 1];
@@ -225,17 +245,21 @@ void Engine::computePairForces(const Model& m) {
       // the depth (with the gap), or beyond an end's ramp. Tested without a root or a division
       // on c = pen_0 L (pen_0: penetration without the gap) and d = along L.
       const double len2 = tx * tx + ty * ty;
-      const double c = dy * tx - dx * ty, d = dx * tx + dy * ty, reach = f.depth[e] + f.gap[e];
+      const double c = dy * tx - dx * ty, d = dx * tx + dy * ty, reach = f.depth[e] + f.gap[e] + P.offset[k];
       const bool beyond_start = d < 0.0 && d * d >= ramp * ramp * len2;
       const bool beyond_end = d > len2 && (d - len2) * (d - len2) >= ramp * ramp * len2;
       if ((c <= 0.0 && f.gap[e] >= 0.0) || (c > 0.0 && c * c >= reach * reach * len2) || beyond_start || beyond_end) {
+        if (c <= 0.0 && f.gap[e] >= 0.0) P.offset[k] = 0.0;  // open: the start overlap is gone
         P.weight[k] = 0.0;
         continue;
       }
       const double len = std::sqrt(len2);
       const double along = (dx * tx + dy * ty) / len;
       // Penetration past the face's gap; outward normal (ty, -tx)/L.
-      const double pen = -(dx * ty - dy * tx) / len - f.gap[e];
+      const double pen_start = -(dx * ty - dy * tx) / len - f.gap[e];
+      // The start overlap only shrinks, and only while the pair is open past it (no force then).
+      if (pen_start < P.offset[k]) P.offset[k] = std::max(pen_start, 0.0);
+      const double pen = pen_start - P.offset[k];
       const double w = contactWeight(along, len, ramp);
       const bool touching = w > 0.0 && pen > 0.0 && pen < f.depth[e];
       P.pen[k] = touching ? pen : 0.0;

@@ -27,6 +27,10 @@ struct Pairs {
   std::vector<double> f0x, f0y, f1x, f1y;  // and on the face's nodes n0, n1 (the three sum to 0)
   std::vector<double> xi;            // slave's coordinate on the face in the last step
   std::vector<double> pen, weight;  // penetration and end weight, last step
+  // Overlap a pair started with when a crack element's breakage created it (its faces, or the
+  // slave, new): contact counts from there, so that the overlap the crack element's penalty
+  // allowed does not appear as stored contact energy. It only shrinks, as the pair opens.
+  std::vector<double> offset;
   Index size() const { return static_cast<Index>(slave.size()); }
   void clear();
   void reserve(std::size_t n);
@@ -92,6 +96,7 @@ class Engine {
   double buffer_dist_ = 0.0;
   double end_ramp_ = 0.0;  // half-width of the weight ramps at face ends (m)
   bool dirty_ = true;
+  Index faces_seen_ = 0, slaves_seen_ = 0;  // faces and slaves at the last search (or setup)
   long searches_ = 0;
   double work_ = 0.0;
   bool forces_done_ = false;  // a step has been integrated since setup

@@ -239,6 +239,63 @@ TEST_CASE("broken crack elements bring their two faces; nothing else takes part"
   CHECK(e.activeCount() >= 2 * static_cast<Index>(broke.size()));
 }
 
+TEST_CASE("a crack element that breaks pressed hands contact its overlap, not the overlap's energy") {
+  // Two triangles and the crack element between them, pressed together by delta (as far as
+  // the crack element's penalty lets them) when it breaks. Contact starts from that overlap:
+  // counted as penetration its energy would appear from nothing, and with a contact penalty
+  // stiffer than the crack elements' a fragmenting disc gained energy without bound.
+  Model m;
+  addFdemBlock(m, 0.0, 0.0, 1.0, 1.0, 1, 1);
+  lumpMass(m, Elastic{});
+  REQUIRE(m.cracks.size() == 1);
+  const auto& c = m.cracks.nodes[0];
+  const Index tri_b = m.cracks.tri_b[0];
+  double nx = m.nodes.Y[c[1]] - m.nodes.Y[c[0]], ny = -(m.nodes.X[c[1]] - m.nodes.X[c[0]]);
+  const double len = std::hypot(nx, ny);
+  nx /= len;
+  ny /= len;
+  double cx = 0, cy = 0;  // make n point out of A, towards B
+  for (Index i : m.triangles.nodes[m.cracks.tri_a[0]]) cx += m.nodes.X[i] / 3, cy += m.nodes.Y[i] / 3;
+  if ((m.nodes.X[c[0]] - cx) * nx + (m.nodes.Y[c[0]] - cy) * ny < 0) nx = -nx, ny = -ny;
+  const double delta = 1e-4;
+  auto pressB = [&](double by) {
+    for (Index i : m.triangles.nodes[tri_b]) {
+      m.nodes.ux[i] -= by * nx;
+      m.nodes.uy[i] -= by * ny;
+    }
+  };
+  pressB(delta);
+  Engine e(penalties());
+  e.setup(m, {});
+  e.addBroken(m, {0});
+  clearForces(m);
+  e.addForces(m);
+  for (Index i = 0; i < m.nodes.size(); ++i) {
+    CHECK(m.nodes.fx[i] == 0.0);
+    CHECK(m.nodes.fy[i] == 0.0);
+  }
+  Index started = 0;
+  for (Index k = 0; k < e.pairs().size(); ++k)
+    if (e.pairs().offset[k] > 0) {
+      ++started;
+      CHECK(e.pairs().offset[k] == doctest::Approx(delta).epsilon(1e-9));
+    }
+  CHECK(started >= 4);  // a1, a2 on B's face, b1, b2 on A's
+  // Pressed by another delta: contact sees delta, not 2 delta.
+  pressB(delta);
+  clearForces(m);
+  e.addForces(m);
+  CHECK(e.activeCount() >= 4);
+  for (Index k = 0; k < e.pairs().size(); ++k)
+    if (e.pairs().active[k]) CHECK(e.pairs().pen[k] == doctest::Approx(delta).epsilon(1e-9));
+  // Let go past the start: the overlap is forgotten, and a new press counts from contact.
+  pressB(-3 * delta);
+  clearForces(m);
+  e.addForces(m);
+  CHECK(e.activeCount() == 0);
+  for (Index k = 0; k < e.pairs().size(); ++k) CHECK(e.pairs().offset[k] == 0.0);
+}
+
 TEST_CASE("a scene with no crack elements and no contact surfaces cannot touch") {
   Model m;
   addBlock(m, 0.0, 0.0, 1.0, 1.0, 2, 2, "outer");
