@@ -298,7 +298,7 @@ void Engine::computePairForces(const Model& m) {
       const double dc2 = in_end > 0.0 && in_end < 1.0 ? 0.5 / ramp : 0.0;
       const double dw_da = dc1 * c2 - c1 * dc2, dw_dl = c1 * dc2;
       const double kg = kn * potential;
-      const double pen0 = pen + f.gap[e];
+      const double pen0 = pen + f.gap[e] + P.offset[k];  // the geometric depth behind the line
       const double nx = ey, ny = -ex;  // outward normal
       // Forces from the weight's gradient: -kG dw/dx on each node.
       const double ws = -kg * dw_da;  // on the slave, along t

@@ -135,7 +135,8 @@ TEST_CASE("contact forces are equal and opposite: they add up to zero") {
 }
 
 // The frictionless contact potential, written out again from its definition (docs/contact.md):
-// sum over the candidate pairs of k w(a, L) G(pen), at the model's current positions.
+// sum over the candidate pairs of k w(a, L) G(pen), at the model's current positions, with pen
+// counted past each pair's gap and start overlap.
 double contactPotential(const Model& m, const Engine& e) {
   const auto& f = e.surface().faces();
   const auto& sl = e.surface().slaves();
@@ -146,7 +147,8 @@ double contactPotential(const Model& m, const Engine& e) {
     const Index s = sl.node[P.slave[k]], a = f.n0[P.face[k]], b = f.n1[P.face[k]];
     const double tx = m.nodes.x(b) - m.nodes.x(a), ty = m.nodes.y(b) - m.nodes.y(a), len = std::hypot(tx, ty);
     const double dx = m.nodes.x(s) - m.nodes.x(a), dy = m.nodes.y(s) - m.nodes.y(a);
-    const double along = (dx * tx + dy * ty) / len, pen = -(dx * ty - dy * tx) / len - f.gap[P.face[k]];
+    const double along = (dx * tx + dy * ty) / len;
+    const double pen = -(dx * ty - dy * tx) / len - f.gap[P.face[k]] - P.offset[k];
     const double depth = f.depth[P.face[k]];
     const double w = std::clamp((along + ramp) / (2 * ramp), 0.0, 1.0) * std::clamp((len - along + ramp) / (2 * ramp), 0.0, 1.0);
     if (!(w > 0.0 && pen > 0.0 && pen < depth)) continue;
@@ -154,6 +156,26 @@ double contactPotential(const Model& m, const Engine& e) {
     total += e.settings().normal_penalty * sl.stiffness[P.slave[k]] * w * G;
   }
   return total;
+}
+
+// Largest difference between the forces on the nodes and -dPhi/du by central differences of
+// contactPotential (pairs as found, step eps).
+double gradientError(Model& m, const Engine& e, double eps) {
+  double worst = 0.0;
+  for (Index i = 0; i < m.nodes.size(); ++i) {
+    for (int c = 0; c < 2; ++c) {
+      double& u = c == 0 ? m.nodes.ux[i] : m.nodes.uy[i];
+      const double u0 = u;
+      u = u0 + eps;
+      const double up = contactPotential(m, e);
+      u = u0 - eps;
+      const double down = contactPotential(m, e);
+      u = u0;
+      const double fd = -(up - down) / (2 * eps);
+      worst = std::max(worst, std::abs(fd - (c == 0 ? m.nodes.fx[i] : m.nodes.fy[i])));
+    }
+  }
+  return worst;
 }
 
 TEST_CASE("frictionless contact forces are the gradient of the contact potential, end ramps included") {
@@ -170,23 +192,8 @@ TEST_CASE("frictionless contact forces are the gradient of the contact potential
   REQUIRE(e.activeCount() > 100);
   double scale = 0.0;
   for (Index i = 0; i < m.nodes.size(); ++i) scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
-  // Central differences of the potential, node by node (pairs as found): -dPhi/du.
-  const double eps = 1e-8;
-  double worst = 0.0;
+  const double worst = gradientError(m, e, 1e-8);
   Index ramp_pairs = 0;
-  for (Index i = 0; i < m.nodes.size(); ++i) {
-    for (int c = 0; c < 2; ++c) {
-      double& u = c == 0 ? m.nodes.ux[i] : m.nodes.uy[i];
-      const double u0 = u;
-      u = u0 + eps;
-      const double up = contactPotential(m, e);
-      u = u0 - eps;
-      const double down = contactPotential(m, e);
-      u = u0;
-      const double fd = -(up - down) / (2 * eps);
-      worst = std::max(worst, std::abs(fd - (c == 0 ? m.nodes.fx[i] : m.nodes.fy[i])));
-    }
-  }
   for (Index k = 0; k < e.pairs().size(); ++k) {
     const auto& P = e.pairs();
     ramp_pairs += P.active[k] && P.weight[k] < 1.0;
@@ -288,6 +295,12 @@ TEST_CASE("a crack element that breaks pressed hands contact its overlap, not th
   CHECK(e.activeCount() >= 4);
   for (Index k = 0; k < e.pairs().size(); ++k)
     if (e.pairs().active[k]) CHECK(e.pairs().pen[k] == doctest::Approx(delta).epsilon(1e-9));
+  // And the forces are still the gradient of the potential counted from the start overlap
+  // (friction is not stretched: the press is normal to the face).
+  double scale = 0.0;
+  for (Index i = 0; i < m.nodes.size(); ++i) scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
+  REQUIRE(scale > 0.0);
+  CHECK(gradientError(m, e, 1e-10) < 1e-5 * scale);
   // Let go past the start: the overlap is forgotten, and a new press counts from contact.
   pressB(-3 * delta);
   clearForces(m);
