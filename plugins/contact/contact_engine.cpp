@@ -248,15 +248,16 @@ void Engine::computePairForces(const Model& m) {
       const double c = dy * tx - dx * ty, d = dx * tx + dy * ty, reach = f.depth[e] + f.gap[e] + P.offset[k];
       const bool beyond_start = d < 0.0 && d * d >= ramp * ramp * len2;
       const bool beyond_end = d > len2 && (d - len2) * (d - len2) >= ramp * ramp * len2;
-      if ((c <= 0.0 && f.gap[e] >= 0.0) || (c > 0.0 && c * c >= reach * reach * len2) || beyond_start || beyond_end) {
-        if (c <= 0.0 && f.gap[e] >= 0.0) P.offset[k] = 0.0;  // open: the start overlap is gone
+      const bool open = c <= 0.0 && f.gap[e] >= 0.0;
+      if (open) P.offset[k] = 0.0;  // the start overlap is gone
+      if (open || (c > 0.0 && c * c >= reach * reach * len2) || beyond_start || beyond_end) {
         P.weight[k] = 0.0;
         continue;
       }
       const double len = std::sqrt(len2);
-      const double along = (dx * tx + dy * ty) / len;
+      const double along = d / len;
       // Penetration past the face's gap; outward normal (ty, -tx)/L.
-      const double pen_start = -(dx * ty - dy * tx) / len - f.gap[e];
+      const double pen_start = c / len - f.gap[e];
       // The start overlap only shrinks, and only while the pair is open past it (no force then).
       if (pen_start < P.offset[k]) P.offset[k] = std::max(pen_start, 0.0);
       const double pen = pen_start - P.offset[k];
@@ -323,7 +324,6 @@ void Engine::computePairForces(const Model& m) {
       // Friction is not a potential: its reaction goes to the face's nodes by the coordinate,
       // clamped to the face (beyond an end, the end node takes it).
       const double xc = std::clamp(xi, 0.0, 1.0);
-      P.xi[k] = xc;
       P.fx[k] = fn * nx + ft * ex;
       P.fy[k] = fn * ny + ft * ey;
       P.f0x[k] = -(1.0 - xi) * fn * nx + f0wx - (1.0 - xc) * stick * ex;

@@ -25,7 +25,7 @@ struct Pairs {
   std::vector<double> anchor;        // face coordinate at which the slave sticks
   std::vector<double> fx, fy;        // force on the slave in the last step
   std::vector<double> f0x, f0y, f1x, f1y;  // and on the face's nodes n0, n1 (the three sum to 0)
-  std::vector<double> xi;            // slave's coordinate on the face in the last step
+  std::vector<double> xi;            // slave's coordinate on the face, this step (unclamped)
   std::vector<double> pen, weight;  // penetration and end weight, last step
   // Overlap a pair started with when a crack element's breakage created it (its faces, or the
   // slave, new): contact counts from there, so that the overlap the crack element's penalty
