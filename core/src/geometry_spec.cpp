@@ -28,6 +28,14 @@ ParamSpec geometrySpec() {
   ring.stringRequired("material", "region (material) name of the annulus");
   ring.realRequired("thickness", "m", "radial thickness").above(0.0);
 
+  ParamSpec perforation("A slot from the hole wall through the rings into the rock, empty like "
+                         "the hole; its faces join the hole's edge groups.");
+  perforation.real("direction", 0.0, "deg", "direction of the slot, counter-clockwise from +x");
+  perforation.realRequired("length", "m", "radial length from the hole wall; longer than the rings")
+      .above(0.0);
+  perforation.realRequired("width", "m", "width of the slot; less than the hole's diameter")
+      .above(0.0);
+
   ParamSpec hole("A circular hole; the rings around it are solid, the inside is empty.");
   hole.string("name", "",
               "edge group of the hole's surface (besides `hole`); empty: hole1, hole2, ... "
@@ -39,6 +47,9 @@ ParamSpec geometrySpec() {
   hole.blockList("rings", ring,
                  "annular regions from the hole outwards; the outer circle of ring k is the "
                  "edge group <name>_ring<k>");
+  hole.blockList("perforations", perforation,
+                 "slots cut from the hole into the rock (perforation tunnels); they must not "
+                 "overlap outside the hole");
 
   ParamSpec polyline("A polyline embedded in the mesh: element edges follow it.");
   polyline.stringRequired("name", "edge group of the polyline's edges");

@@ -99,9 +99,10 @@ int discWithArcs(const Domain& d) {
 }
 
 // The Gmsh shapes after fragmenting: `pieces[0]` are the pieces of the domain, `pieces[1 + t]`
-// those of tool t (hole disks, then polyline segments).
+// those of tool t (hole disks and slots, then polyline segments).
 struct Shapes {
   std::vector<std::vector<std::size_t>> hole_disks;  // per hole and radius: tool index
+  std::vector<std::size_t> slots;                    // every hole's perforations: tool index
   std::vector<std::vector<std::size_t>> line_tools;  // per polyline and segment: tool index
   std::vector<gmsh::vectorpair> pieces;
 };
@@ -119,6 +120,15 @@ Shapes addShapes(const Geometry& geo) {
     for (double radius : geo.holes[h].radii) {
       shapes.hole_disks[h].push_back(tools.size());
       tools.emplace_back(2, occ::addDisk(geo.holes[h].cx, geo.holes[h].cy, 0, radius, radius));
+    }
+    const Hole& hole = geo.holes[h];
+    for (const Perforation& p : hole.perforations) {
+      const double start = hole.slotStart(p);
+      const int slot = occ::addRectangle(hole.cx + start, hole.cy - 0.5 * p.width, 0,
+                                         hole.slotEnd(p) - start, p.width);
+      occ::rotate({{2, slot}}, hole.cx, hole.cy, 0, 0, 0, 1, p.direction);
+      shapes.slots.push_back(tools.size());
+      tools.emplace_back(2, slot);
     }
   }
   shapes.line_tools.resize(geo.polylines.size());
@@ -145,17 +155,18 @@ struct Classified {
   std::map<std::string, std::vector<int>> region_surfaces;
   CurveGroups groups;
   std::vector<std::vector<int>> hole_curves, polyline_curves;
-  gmsh::vectorpair discard;  // hole interiors, polyline parts outside the solid
+  gmsh::vectorpair discard;  // hole and slot interiors, polyline parts outside the solid
 };
 
 // A piece of the domain belongs to the innermost disk of a hole that holds it: the region
-// around the holes, a ring, or the empty hole.
+// around the holes, a ring, or the empty hole. A piece of a slot is empty.
 void classifySurfaces(const Geometry& geo, const Shapes& shapes, Classified& c) {
   c.region_order = {geo.region};
   gmsh::vectorpair surfaces;
   gmsh::model::getEntities(surfaces, 2);
   for (const auto& [dim, tag] : surfaces) {
     bool empty = !contains(shapes.pieces[0], dim, tag);
+    for (std::size_t t : shapes.slots) empty = empty || contains(shapes.pieces[1 + t], dim, tag);
     std::string region = geo.region;
     for (std::size_t h = 0; h < geo.holes.size() && !empty; ++h) {
       for (std::size_t k = 0; k < shapes.hole_disks[h].size(); ++k) {
@@ -193,15 +204,24 @@ std::vector<std::string> groupNames(const Geometry& geo) {
 }
 
 // Polyline pieces by origin (kept where they lie in the solid), every other curve by where
-// its midpoint lies: on the outline, on a hole or on a ring's outer circle.
+// its midpoint lies: on the outline, on a hole or a slot, or on a ring's outer circle. A
+// curve that bounds no kept surface lies inside a hole or slot (the hole's wall across a slot,
+// a slot's side within the hole) and is removed.
 void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
   const Domain& d = geo.domain;
   const double tol = 1e-9 * std::max(d.scale(), 1e-3);
   auto inHole = [&](const std::array<double, 3>& m) {
-    for (const Hole& h : geo.holes)
+    for (const Hole& h : geo.holes) {
       if (std::hypot(m[0] - h.cx, m[1] - h.cy) < h.radii[0] - tol) return true;
+      for (const Perforation& p : h.perforations)
+        if (h.inSlot(p, m[0], m[1], tol)) return true;
+    }
     return false;
   };
+  gmsh::vectorpair kept, bounding;
+  for (const auto& [region, surfaces] : c.region_surfaces)
+    for (int s : surfaces) kept.emplace_back(2, s);
+  gmsh::model::getBoundary(kept, bounding, false, false, false);
   c.groups.names = groupNames(geo);
   c.polyline_curves.resize(geo.polylines.size());
   std::vector<int> line_pieces;
@@ -226,6 +246,10 @@ void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
   gmsh::model::getEntities(curves, 1);
   for (const auto& [dim, tag] : curves) {
     if (std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end()) continue;
+    if (!contains(bounding, 1, tag)) {
+      c.discard.emplace_back(1, tag);
+      continue;
+    }
     const auto m = midpoint(tag);
     if (d.disc) {
       if (std::abs(std::hypot(m[0] - d.cx, m[1] - d.cy) - d.r) < tol) {
@@ -246,6 +270,12 @@ void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
     for (std::size_t h = 0; h < geo.holes.size(); ++h) {
       const Hole& hole = geo.holes[h];
       const double rho = std::hypot(m[0] - hole.cx, m[1] - hole.cy);
+      for (const Perforation& p : hole.perforations)
+        if (hole.onSlot(p, m[0], m[1], tol)) {
+          c.groups.add("hole", tag);
+          c.groups.add(hole.name, tag);
+          c.hole_curves[h].push_back(tag);
+        }
       for (std::size_t k = 0; k < hole.radii.size(); ++k) {
         if (std::abs(rho - hole.radii[k]) >= tol) continue;
         if (k == 0) {

@@ -4,12 +4,44 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 
 namespace crackle::mesh_detail {
 
 namespace {
 constexpr double kMaxTriangles = 5e7;
+
+using Point = std::array<double, 2>;
+
+// The part of convex polygon `a` inside the convex quadrilateral `b` (both counter-clockwise;
+// Sutherland-Hodgman).
+std::vector<Point> clip(std::vector<Point> a, const std::array<Point, 4>& b) {
+  for (int k = 0; k < 4 && !a.empty(); ++k) {
+    const Point &p = b[k], &q = b[(k + 1) % 4];
+    const auto left = [&](const Point& v) {
+      return (q[0] - p[0]) * (v[1] - p[1]) - (q[1] - p[1]) * (v[0] - p[0]);
+    };
+    std::vector<Point> out;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Point &u = a[i], &v = a[(i + 1) % a.size()];
+      const double lu = left(u), lv = left(v);
+      if (lu >= 0) out.push_back(u);
+      if ((lu >= 0) != (lv >= 0)) {
+        const double f = lu / (lu - lv);
+        out.push_back({u[0] + f * (v[0] - u[0]), u[1] + f * (v[1] - u[1])});
+      }
+    }
+    a = std::move(out);
+  }
+  return a;
+}
+
+std::string degrees(double radians) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g deg", radians * 360 / kTwoPi);
+  return text;
+}
 }  // namespace
 
 Geometry readGeometry(const Params& g) {
@@ -73,6 +105,37 @@ Geometry readGeometry(const Params& g) {
         for (const Params& ring : h.blocks("rings")) {
           hole.radii.push_back(hole.radii.back() + ring.real("thickness"));
           hole.materials.push_back(ring.string("material"));
+        }
+      }
+      const double tol = 1e-9 * std::max(geo.domain.scale(), 1e-3);
+      if (h.has("perforations")) {
+        for (const Params& pf : h.blocks("perforations")) {
+          const Perforation p{pf.real("direction"), pf.real("length"), pf.real("width")};
+          const std::string what = "geometry.holes: the perforation of hole '" + hole.name +
+                                   "' at " + degrees(p.direction);
+          if (p.width >= 2 * hole.radii[0]) {
+            diags.error(pf.place("width"), what + " is wider than the hole's diameter");
+            continue;
+          }
+          if (p.length <= hole.radii.back() - hole.radii[0])
+            diags.error(pf.place("length"), what + " ends inside the rings: it must be longer "
+                                                  "than their thickness to reach the rock");
+          const auto corners = hole.slotCorners(p);
+          for (int k : {1, 2})
+            if (!geo.domain.contains(corners[k][0], corners[k][1], -tol)) {
+              diags.error(pf.place("length"), what + " is longer than the domain: its end must "
+                                                     "lie strictly inside the domain");
+              break;
+            }
+          // Slots may meet inside the hole, which is empty anyway, but not in the solid.
+          for (const Perforation& other : hole.perforations) {
+            const auto both = clip({corners.begin(), corners.end()}, hole.slotCorners(other));
+            if (std::any_of(both.begin(), both.end(), [&](const Point& v) {
+                  return std::hypot(v[0] - hole.cx, v[1] - hole.cy) > hole.radii[0] - tol;
+                }))
+              diags.error(pf.where(), what + " overlaps the one at " + degrees(other.direction));
+          }
+          hole.perforations.push_back(p);
         }
       }
       claimName(hole.name, h.where());

@@ -2,6 +2,7 @@
 // Internal to the core: the geometry block read into plain shapes (SI units, radians),
 // checked before anything is handed to Gmsh.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -37,12 +38,49 @@ struct Domain {
   }
 };
 
+// A slot cut from the hole wall through the rings into the rock: empty, like the hole.
+struct Perforation {
+  double direction = 0, length = 0, width = 0;  // radians from +x; radial from the wall
+};
+
 struct Hole {
   std::string name;
   double cx = 0, cy = 0;
   std::vector<double> radii;            // hole, then the outer radius of each ring
   std::vector<std::string> materials;   // one per ring
   double size = 0;
+  std::vector<Perforation> perforations;
+
+  // A slot's rectangle, in coordinates along it (s, from the centre) and across it (t). It
+  // starts inside the hole, clear of the wall, so that its inner end cuts nothing kept.
+  double slotStart(const Perforation& p) const {
+    return 0.5 * std::sqrt(radii[0] * radii[0] - 0.25 * p.width * p.width);
+  }
+  double slotEnd(const Perforation& p) const { return radii[0] + p.length; }
+  std::array<double, 2> alongAcross(const Perforation& p, double x, double y) const {
+    const double c = std::cos(p.direction), s = std::sin(p.direction);
+    return {(x - cx) * c + (y - cy) * s, -(x - cx) * s + (y - cy) * c};
+  }
+  // Corners counter-clockwise: start right, end right, end left, start left.
+  std::array<std::array<double, 2>, 4> slotCorners(const Perforation& p) const {
+    const double c = std::cos(p.direction), s = std::sin(p.direction), h = 0.5 * p.width;
+    std::array<std::array<double, 2>, 4> out;
+    const double st[4][2] = {{slotStart(p), -h}, {slotEnd(p), -h}, {slotEnd(p), h}, {slotStart(p), h}};
+    for (int k = 0; k < 4; ++k)
+      out[k] = {cx + st[k][0] * c - st[k][1] * s, cy + st[k][0] * s + st[k][1] * c};
+    return out;
+  }
+  bool inSlot(const Perforation& p, double x, double y, double tol) const {
+    const auto [a, t] = alongAcross(p, x, y);
+    return a > slotStart(p) + tol && a < slotEnd(p) - tol && std::abs(t) < 0.5 * p.width - tol;
+  }
+  bool onSlot(const Perforation& p, double x, double y, double tol) const {
+    const auto [a, t] = alongAcross(p, x, y);
+    const bool side = std::abs(std::abs(t) - 0.5 * p.width) < tol && a > slotStart(p) - tol &&
+                      a < slotEnd(p) + tol;
+    const bool end = std::abs(a - slotEnd(p)) < tol && std::abs(t) < 0.5 * p.width + tol;
+    return side || end;
+  }
 };
 
 struct Polyline {

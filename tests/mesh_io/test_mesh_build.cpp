@@ -55,6 +55,33 @@ double distanceToSegment(double px, double py, double ax, double ay, double bx, 
   return std::hypot(px - ax - s * dx, py - ay - s * dy);
 }
 
+void fails(const std::string& yaml, const std::string& words) {
+  try {
+    buildMesh(geometryParams(yaml), "");
+    FAIL("no error for " << yaml);
+  } catch (const InputError& e) {
+    CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, std::string(e.what()));
+  }
+}
+
+// Area enclosed by a group of boundary edges, each taken in the direction of its triangle
+// (counter-clockwise around the solid), so the result does not depend on how Gmsh oriented
+// the curves: positive around the solid, negative around a hole.
+double signedAreaAround(const MeshData& m, const std::string& group) {
+  const auto shared = edgeTriangles(m);
+  double twice = 0;
+  for (const auto& e : groupEdges(m, group)) {
+    const auto& tris = shared.at({std::min(e[0], e[1]), std::max(e[0], e[1])});
+    REQUIRE(tris.size() == 1);
+    const auto& t = m.triangles[tris[0]];
+    const int k = static_cast<int>(std::find(t.begin(), t.end(), e[0]) - t.begin());
+    const bool along = t[(k + 1) % 3] == e[1];
+    const Index a = along ? e[0] : e[1], b = along ? e[1] : e[0];
+    twice += m.x[a] * m.y[b] - m.x[b] * m.y[a];
+  }
+  return 0.5 * twice;
+}
+
 const char* kPlateWithHole = R"({
   domain: {rectangle: {min: [-0.5, -0.5], max: [0.5 m, 500 mm]}},
   holes: [{name: borehole, center: [0.1, 0], radius: 0.1, size: 10 mm}],
@@ -271,14 +298,6 @@ TEST_CASE("polylines from a hole's wall and across a hole with a ring") {
 }
 
 TEST_CASE("geometry errors are InputErrors at the block's place") {
-  const auto fails = [](const std::string& yaml, const std::string& words) {
-    try {
-      buildMesh(geometryParams(yaml), "");
-      FAIL("no error for " << yaml);
-    } catch (const InputError& e) {
-      CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, e.what());
-    }
-  };
   fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, holes: [{center: [0.95, 0.5], radius: 0.1}]}",
         "strictly inside");
   fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}, disc: {radius: 1}}}", "exactly one");
@@ -292,4 +311,141 @@ TEST_CASE("geometry errors are InputErrors at the block's place") {
   fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, polylines: [{name: a, points: [0, 0, 0, 0, 1, 1]}]}",
         "repeats the point");
   fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, mesh: {size: 10 um}}", "would make about");
+}
+
+namespace {
+// A borehole of radius 0.1 with steel and cement (to 0.13) in a 0.8 m square; perforations of
+// length 0.15 and width 8 mm at the given directions (degrees).
+std::string perforatedScene(const std::vector<int>& directions) {
+  std::string list;
+  for (int a : directions)
+    list += (list.empty() ? "" : ", ") + std::string("{direction: ") + std::to_string(a) +
+            " deg, length: 0.15 m, width: 8 mm}";
+  return R"({
+    domain: {rectangle: {min: [-0.4, -0.4], max: [0.4, 0.4]}},
+    holes: [{name: borehole, center: [0, 0], radius: 0.1 m, size: 5 mm,
+             rings: [{material: steel, thickness: 10 mm}, {material: cement, thickness: 20 mm}],
+             perforations: [)" + list + R"(]}],
+    mesh: {size: 0.04}})";
+}
+
+// The slots' faces: the hole wall is cut where |across| = w/2, at `along` = sqrt(r^2 - w^2/4).
+struct Slots {
+  double r = 0.1, length = 0.15, width = 0.008;
+  std::vector<double> directions;  // radians
+  double wallCut() const { return std::sqrt(r * r - 0.25 * width * width); }
+  double end() const { return r + length; }
+  // Along and across slot k.
+  std::array<double, 2> local(std::size_t k, double x, double y) const {
+    const double c = std::cos(directions[k]), s = std::sin(directions[k]);
+    return {x * c + y * s, -x * s + y * c};
+  }
+  bool inside(double x, double y) const {
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+      const auto [a, t] = local(k, x, y);
+      if (a > 0 && a < end() && std::abs(t) < 0.5 * width) return true;
+    }
+    return false;
+  }
+  bool onFace(double x, double y) const {
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+      const auto [a, t] = local(k, x, y);
+      if (std::abs(std::abs(t) - 0.5 * width) < 1e-9 && a > wallCut() - 1e-9 && a < end() + 1e-9) return true;
+      if (std::abs(a - end()) < 1e-9 && std::abs(t) < 0.5 * width + 1e-9) return true;
+    }
+    return false;
+  }
+  // The empty area: the disc less each slot's circular segment, plus each slot beyond its chord.
+  double emptyArea() const {
+    const double half = std::asin(0.5 * width / r);
+    const double segment = r * r * half - 0.5 * width * wallCut();
+    return kPi * r * r + static_cast<double>(directions.size()) * (width * (end() - wallCut()) - segment);
+  }
+  double faceLength() const { return static_cast<double>(directions.size()) * (2 * (end() - wallCut()) + width); }
+};
+
+// The perforated borehole's checks, shared by one slot and six.
+void checkPerforated(const MeshData& m, const Slots& slots) {
+  checkWellFormed(m);
+  CHECK(m.region_names == std::vector<std::string>{"rock", "steel", "cement"});
+  for (const char* g : {"outer", "hole", "borehole", "borehole_ring1", "borehole_ring2"})
+    CHECK_MESSAGE(hasGroup(m, g), g);
+  // Nothing is meshed in a slot; the hole wall and the slot faces are the whole inner boundary
+  // (so the wall across a slot is no boundary) and every group edge lies on the solid.
+  long in_slot = 0;
+  for (const auto& t : m.triangles)
+    in_slot += slots.inside((m.x[t[0]] + m.x[t[1]] + m.x[t[2]]) / 3, (m.y[t[0]] + m.y[t[1]] + m.y[t[2]]) / 3);
+  CHECK(in_slot == 0);
+  CHECK(boundaryEdges(m) == edgeSet(m, {"outer", "hole"}));
+  CHECK(edgeSet(m, {"hole"}) == edgeSet(m, {"borehole"}));
+  const auto all = edgeTriangles(m);
+  for (const auto& e : m.edges) CHECK(all.count({std::min(e[0], e[1]), std::max(e[0], e[1])}) == 1);
+
+  // Each borehole edge lies on the hole's circle (off the slots) or on a slot's face; the
+  // straight faces are exact.
+  double on_faces = 0;
+  for (const auto& e : groupEdges(m, "borehole")) {
+    const bool face = slots.onFace(m.x[e[0]], m.y[e[0]]) && slots.onFace(m.x[e[1]], m.y[e[1]]);
+    if (face) on_faces += edgeLength(m, e);
+    for (Index v : e) {
+      const bool on_wall = std::abs(std::hypot(m.x[v], m.y[v]) - slots.r) < 1e-9 && !slots.inside(m.x[v], m.y[v]);
+      CHECK((on_wall || slots.onFace(m.x[v], m.y[v])));
+    }
+  }
+  MESSAGE("slot faces: ", on_faces, " m of ", slots.faceLength(), " m");
+  CHECK(on_faces == doctest::Approx(slots.faceLength()).epsilon(1e-9));
+  // The interfaces of the rings stop at the slots.
+  for (const char* ring : {"borehole_ring1", "borehole_ring2"})
+    for (const auto& e : groupEdges(m, ring))
+      CHECK(!slots.inside(0.5 * (m.x[e[0]] + m.x[e[1]]), 0.5 * (m.y[e[0]] + m.y[e[1]])));
+
+  // The empty area: the polygon inscribed in the circle falls short of the disc by well under
+  // 0.1 %; the mesh fills the rest of the square exactly.
+  const double empty = -signedAreaAround(m, "borehole");
+  MESSAGE("empty area ", empty, " m^2, exact ", slots.emptyArea(), " m^2, ratio ", empty / slots.emptyArea());
+  CHECK(empty < slots.emptyArea());
+  CHECK(empty == doctest::Approx(slots.emptyArea()).epsilon(1e-3));
+  CHECK(totalArea(m) == doctest::Approx(0.64 - empty).epsilon(1e-12));
+  // The hole's size holds on the slot faces too.
+  const double on_hole = groupLength(m, "borehole") / static_cast<double>(groupEdges(m, "borehole").size());
+  MESSAGE("mean edge on borehole ", on_hole, " m");
+  CHECK(on_hole == doctest::Approx(0.005).epsilon(0.5));
+}
+}  // namespace
+
+TEST_CASE("a perforation is an empty slot through the rings whose faces join the hole's groups") {
+  const MeshData m = buildMesh(geometryParams(perforatedScene({0})), "");
+  Slots slots;
+  slots.directions = {0.0};
+  checkPerforated(m, slots);
+  // The slot's end is at r + length, its sides at y = +-w/2.
+  bool end = false, side = false;
+  for (const auto& e : groupEdges(m, "borehole")) {
+    end = end || (std::abs(m.x[e[0]] - 0.25) < 1e-9 && std::abs(m.x[e[1]] - 0.25) < 1e-9);
+    side = side || (std::abs(m.y[e[0]] - 0.004) < 1e-9 && std::abs(m.y[e[1]] - 0.004) < 1e-9 &&
+                    m.x[e[0]] > 0.1 && m.x[e[1]] > 0.1);
+  }
+  CHECK(end);
+  CHECK(side);
+}
+
+TEST_CASE("six perforations around a borehole are six slots in one hole boundary") {
+  const MeshData m = buildMesh(geometryParams(perforatedScene({0, 60, 120, 180, 240, 300})), "");
+  Slots slots;
+  for (int k = 0; k < 6; ++k) slots.directions.push_back(k * kPi / 3);
+  checkPerforated(m, slots);
+}
+
+TEST_CASE("perforations that leave the domain, stop in the rings, are too wide or overlap are InputErrors") {
+  const std::string domain = "{domain: {rectangle: {min: [-0.4, -0.4], max: [0.4, 0.4]}}, holes: [{center: [0, 0], "
+                             "radius: 0.1, rings: [{material: steel, thickness: 0.03}], perforations: ";
+  fails(domain + "[{direction: 180 deg, length: 0.35, width: 8 mm}]}]}",
+        "perforation of hole 'hole1' at 180 deg is longer than the domain");
+  // Ending on the domain's edge is not strictly inside; the place is that of `length`.
+  fails(domain + "[{length: 0.3, width: 8 mm}]}]}",
+        "test.yaml:1:168: error: geometry.holes: the perforation of hole 'hole1' at 0 deg is longer");
+  fails(domain + "[{length: 0.02, width: 8 mm}]}]}", "ends inside the rings");
+  fails(domain + "[{length: 0.1, width: 0.2}]}]}", "wider than the hole");
+  fails(domain + "[{length: 0.1, width: 8 mm}, {direction: 2 deg, length: 0.1, width: 8 mm}]}]}",
+        "at 2 deg overlaps the one at 0 deg");
 }
