@@ -248,6 +248,30 @@ void ResultsWriter::write(const Model& model) {
   }
   if (!replace) w.times.push_back(model.time);
   w.writeXdmf();
+  writeSeries(model);
+}
+
+void ResultsWriter::writeSeries(const Model& model) {
+  if (model.series.empty()) return;
+  Impl& w = *impl_;
+  try {
+    if (!w.file.nameExists("/series")) w.file.createGroup("/series");
+    H5::Group group = w.file.openGroup("/series");
+    for (const TimeSeries& s : model.series) {
+      // Rewritten whole: a series is small beside the fields, and its length changes.
+      if (group.nameExists(s.name)) group.unlink(s.name);
+      const hsize_t cols = std::max<std::size_t>(s.columns.size(), 1);
+      const hsize_t rows = s.rows.size() / cols;
+      const hsize_t dims[2] = {rows, cols};
+      H5::DataSet set = group.createDataSet(s.name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims));
+      if (rows > 0) set.write(s.rows.data(), H5::PredType::NATIVE_DOUBLE);
+      H5::StrType type(H5::PredType::C_S1, std::max<std::size_t>(joined(s.columns).size(), 1));
+      set.createAttribute("columns", type, H5::DataSpace(H5S_SCALAR)).write(type, joined(s.columns));
+    }
+    w.file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error((w.dir / kH5Name).string() + ": /series: " + e.getDetailMsg());
+  }
 }
 
 }  // namespace crackle

@@ -139,6 +139,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     p->finish(m, S.ctx, summary);
     has_detector |= p->stage() == Stage::Events;
   }
+  if (writer) writer->writeSeries(m);  // rows the processes added in finish()
   writer.reset();  // closes results.h5
 
   long clustered = 0;

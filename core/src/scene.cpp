@@ -41,6 +41,9 @@ ParamSpec cracksSpec() {
       .atLeast(0.0);
   ParamSpec s("4-node cohesive crack elements between triangles (FDEM)");
   s.stringList("region", {}, "regions (materials) with crack elements between all their triangles (default: all)");
+  s.boolean("bulk", true,
+            "false: crack elements only along `interfaces` (a Sneddon crack, a KGD path), plain FEM "
+            "triangles elsewhere, whose penalty compliance would otherwise soften the whole solid");
   s.block("law", ParamSpec("crack law: {type: ..., parameters}; type defaults to mixed_mode"), "crack law of intact rock");
   s.blockList("interfaces", interface, "bedding planes and pre-existing fractures");
   return s;
@@ -232,6 +235,8 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   std::vector<std::shared_ptr<CrackLaw>> crack_laws;
   Params cracks;
   const bool has_cracks = static_cast<bool>(R["cracks"]);
+  bool bulk_cracks = true;
+  Index bedding_laws = 0;
   if (has_cracks) {
     YAML::Node c = YAML::Clone(R["cracks"]);
     if (c.IsMap()) {
@@ -241,8 +246,12 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
     }
     cracks = validate(cracksSpec(), c, file, "cracks", diags);
     const YAML::Node law = R["cracks"]["law"] ? R["cracks"]["law"] : YAML::Node(YAML::NodeType::Map);
-    crack_law_names.push_back("rock");
-    crack_laws.push_back(makePlugin<CrackLaw>(law, file, "cracks.law", "rock", diags, "mixed_mode"));
+    // With bulk: false and no law given, no crack element is of intact rock: no law to make.
+    bulk_cracks = !cracks.has("bulk") || cracks.boolean("bulk");
+    if (bulk_cracks || R["cracks"]["law"]) {
+      crack_law_names.push_back("rock");
+      crack_laws.push_back(makePlugin<CrackLaw>(law, file, "cracks.law", "rock", diags, "mixed_mode"));
+    }
     if (R["cracks"]["interfaces"]) {
       size_t k = 0;
       for (const auto& i : R["cracks"]["interfaces"]) {
@@ -253,6 +262,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
             continue;
           }
           const std::string name = i["group"] ? i["group"].as<std::string>() : path;
+          ++bedding_laws;
           crack_law_names.push_back(name);
           crack_laws.push_back(makePlugin<CrackLaw>(i["law"], file, path + ".law", name, diags, "mixed_mode"));
         } else if (i["law"]) {
@@ -321,15 +331,17 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
     opt.crack_law_names = crack_law_names;
     opt.region_crack_law.assign(mesh.region_names.size(), kNone);
     const auto& regions = cracks.stringList("region");
-    for (size_t r = 0; r < mesh.region_names.size(); ++r)
+    for (size_t r = 0; r < mesh.region_names.size() && bulk_cracks; ++r)
       if (regions.empty() || indexIn(regions, mesh.region_names[r]) != kNone) opt.region_crack_law[r] = 0;
+    if (!bulk_cracks && !regions.empty())
+      diags.error(cracks.place("region"), "cracks.region names regions for bulk crack elements, but 'bulk' is false");
     for (const auto& name : regions)
       if (indexIn(mesh.region_names, name) == kNone)
         diags.error(cracks.place("region"), "cracks.region: no mesh region '" + name + "'; regions: " + joined(mesh.region_names));
     opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
     opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
     opt.group_aperture.assign(mesh.edge_group_names.size(), 0.0);
-    Index law = 1;
+    Index law = static_cast<Index>(crack_law_names.size()) - bedding_laws;  // the first bedding law
     for (const Params& i : cracks.blocks("interfaces")) {
       const Index g = indexIn(mesh.edge_group_names, i.string("group"));
       const bool bedding = i.string("kind") == "bedding";
@@ -378,6 +390,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   S.output_every = 0;
   if (S.output.boolean("enabled")) S.output_every = S.output.has("every") ? S.output.real("every") : S.end_time / 20;
   S.output_fields = S.output.stringList("fields");
+  S.ctx.output_every = S.output_every;
   return scene;
 }
 

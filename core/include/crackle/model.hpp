@@ -111,6 +111,14 @@ struct FieldSource {
   std::function<void(std::vector<double>& out)> fill;
 };
 
+// A time series a plugin records as the run goes (one row of `columns.size()` values per
+// record), written to results.h5 as /series/<name> with the column names as an attribute.
+struct TimeSeries {
+  std::string name;
+  std::vector<std::string> columns;
+  std::vector<double> rows;  // row-major
+};
+
 // Everything the time loop advances. Arrays are ordered so that each tile's triangles and
 // crack elements are contiguous ranges, and each colour a contiguous run of tiles: forces are
 // added without atomics and the result does not depend on the thread count.
@@ -135,6 +143,7 @@ struct Model {
   std::vector<Tile> tiles;
   std::vector<Range> tile_colours;  // ranges of indices into `tiles`
   std::vector<FieldSource> fields;
+  std::vector<TimeSeries> series;
   double thickness = 1.0;  // out-of-plane thickness for energies reported in J
   double time = 0.0, dt = 0.0;
   long step = 0;

@@ -18,6 +18,9 @@ class ResultsWriter {
   // One output at model.time; one at the time of the previous output replaces that one.
   void write(const Model& model);
   int outputs() const;
+  // Brings /series/<name> up to date with model.series (write() does it too): for series that
+  // grow after the last field output, e.g. in the processes' finish().
+  void writeSeries(const Model& model);
 
  private:
   struct Impl;

@@ -10,7 +10,7 @@
 namespace crackle {
 
 // Bumped whenever an interface in core/include/crackle changes layout or virtual order.
-inline constexpr int kAbiVersion = 2;
+inline constexpr int kAbiVersion = 3;
 const char* version();     // crackle's version, "0.1.0"
 const char* compilerId();  // compiler and standard library the core was built with
 

@@ -20,6 +20,7 @@ struct RunContext {
   std::string out_dir;     // the run's output folder ("" when not writing, e.g. check)
   std::string scene_file;  // for messages
   double end_time = 0.0;
+  double output_every = 0.0;  // simulated time between field outputs (0: none); set before the first step
   // Crack elements that broke in the current step, in index order (filled by the kernel).
   const std::vector<Index>* broke_this_step = nullptr;
 };
