@@ -1,0 +1,211 @@
+#include "lumped_injection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace crackle::fluid {
+
+std::string LumpedInjection::doc() {
+  return "Lumped fluid injection (the seed's driver): one pressure in the wet cavity, the source group "
+         "plus every open crack element connected to it; rate control p = K_f (stored / V - 1) with the "
+         "stored fluid growing by Q dt, or pressure control p = p(t); the pressure pushes every wet face. "
+         "Writes fluid_pressure.csv and /series/fluid in results.h5.";
+}
+
+ParamSpec LumpedInjection::validParams() {
+  ParamSpec s(doc());
+  s.stringRequired("source", "edge group wetted from the start: a hole (with its perforations), or an interface group");
+  s.realOptional("rate", "m^2/s", "injected volume per metre of thickness per second (rate control); times `history`");
+  s.realOptional("pressure", "Pa", "cavity pressure (pressure control); times `history`").atLeast(0.0);
+  s.block("history", loads::TimeHistory::spec(), "factor on `rate` or `pressure` against time (stages, shut-in)", true);
+  s.real("fluid_bulk_modulus", 2.2e9, "Pa", "bulk modulus K_f of the fluid (water: 2.2 GPa)").above(0.0);
+  s.choice("wet", "broken", {"broken", "opened"},
+           "which crack elements the fluid enters: broken ones, or also those opened past their peak (damaged in Mode I)");
+  s.real("system_volume", 0.0, "m^2",
+         "fluid volume outside the mesh per metre of thickness (wellbore, pipes and pump): adds storage to the cavity")
+      .atLeast(0.0);
+  s.realOptional("every", "s", "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200); "
+                               "a row is also written at every change of the wet set")
+      .above(0.0);
+  return s;
+}
+
+LumpedInjection::LumpedInjection(const Params& p)
+    : params_(p), rate_control_(p.has("rate")), value_(0.0), bulk_modulus_(p.real("fluid_bulk_modulus")),
+      system_volume_(p.real("system_volume")), every_(p.has("every") ? p.real("every") : 0.0),
+      history_(p.block("history")) {
+  if (p.has("rate") == p.has("pressure"))
+    throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
+                     "fluid: give exactly one of 'rate' (rate control) or 'pressure' (pressure control)");
+  value_ = rate_control_ ? p.real("rate") : p.real("pressure");
+}
+
+LumpedInjection::~LumpedInjection() {
+  if (file_) std::fclose(file_);
+}
+
+double LumpedInjection::pressureFor(double volume) const {
+  return std::max(0.0, bulk_modulus_ * (stored_ / volume - 1.0));
+}
+
+bool LumpedInjection::setup(Model& m, RunContext& ctx) {
+  const WetWhen when = params_.string("wet") == "opened" ? WetWhen::Opened : WetWhen::Broken;
+  cavity_.setup(m, params_.string("source"), when, params_.place("source"));
+  volume0_ = cavity_.volume(m, true) + system_volume_;
+  if (rate_control_ && !(volume0_ > 0.0))
+    throw InputError(params_.place("source"),
+                     "fluid: the cavity of '" + params_.string("source") +
+                         "' starts with no volume, so rate control has nothing to fill; give the interface an "
+                         "'aperture', or the driver a 'system_volume'");
+  p_ = rate_control_ ? 0.0 : value_ * history_(m.time);
+  stored_ = stored0_ = volume0_ * (1.0 + p_ / bulk_modulus_);
+  volume_ = last_volume_ = volume0_;
+  last_p_ = p_;
+
+  m.fields.push_back({FieldSource::On::Crack, "wet", 1, [this, &m](std::vector<double>& out) {
+                        for (Index c = 0; c < m.cracks.size(); ++c) out[static_cast<std::size_t>(c)] = cavity_.isWet(c);
+                      }});
+  m.fields.push_back({FieldSource::On::Crack, "fluid_pressure", 1, [this, &m](std::vector<double>& out) {
+                        for (Index c = 0; c < m.cracks.size(); ++c)
+                          out[static_cast<std::size_t>(c)] = cavity_.isWet(c) ? p_ : 0.0;
+                      }});
+  series_ = m.series.size();
+  m.series.push_back({"fluid", {"time_s", "pressure_Pa", "rate_m2_s", "injected_m2", "cavity_m2", "wet_elements"}, {}});
+  if (!ctx.out_dir.empty()) {
+    std::filesystem::create_directories(ctx.out_dir);
+    path_ = (std::filesystem::path(ctx.out_dir) / "fluid_pressure.csv").string();
+    file_ = std::fopen(path_.c_str(), "w");
+    if (!file_) throw std::runtime_error(path_ + ": cannot write");
+    std::fputs("time_s,pressure_Pa,rate_m2_s,injected_m2,cavity_m2,wet_elements\n", file_);
+  }
+  record(m, true);
+  return true;
+}
+
+// The fluid is a spring on the cavity's nodes: dp = -(K + p) dV / V, force p dV/dx, so its
+// stiffness is rank one and its frequency is omega^2 = (K + p) / V * sum |dV/dx_i|^2 / m_i.
+// Pressure control prescribes p: no stiffness.
+double LumpedInjection::stableTimeStep(const Model& m, std::string& who) const {
+  if (!rate_control_) return std::numeric_limits<double>::infinity();
+  WetCavity probe = cavity_;
+  const double v = probe.volume(m, true) + system_volume_;
+  const double omega2 = (bulk_modulus_ + p_) / v * probe.stiffnessSum(m);
+  if (!(omega2 > 0.0)) return std::numeric_limits<double>::infinity();
+  char text[160];
+  std::snprintf(text, sizeof text, "fluid in the cavity of '%s' (K_f %.3g Pa, volume %.3g m^2)",
+                params_.string("source").c_str(), bulk_modulus_, v);
+  who = text;
+  return 2.0 / std::sqrt(omega2);
+}
+
+void LumpedInjection::addForces(Model& m) {
+  const double v = cavity_.volume(m, true) + system_volume_;
+  const double factor = history_(m.time);
+  if (rate_control_) {
+    rate_ = value_ * factor;
+    stored_ += rate_ * m.dt;
+    injected_ += rate_ * m.dt;
+    p_ = pressureFor(v);
+    // A guard for what the step's estimate at the start could not foresee (a cavity that
+    // closes under shut-in, say): stop with the cause rather than run on with garbage.
+    const double omega2 = (bulk_modulus_ + p_) / v * cavity_.stiffnessSum(m);
+    if (omega2 * m.dt * m.dt > 4.0) {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "fluid: at t = %.6g s the fluid in a cavity of %.3g m^2 needs a step below %.3g s (the step is "
+                    "%.3g s); lower time.safety or fluid_bulk_modulus, or give a system_volume",
+                    m.time, v, 2.0 / std::sqrt(omega2), m.dt);
+      throw InstabilityError(text);
+    }
+  } else {
+    p_ = value_ * factor;
+    const double stored = v * (1.0 + p_ / bulk_modulus_);
+    rate_ = m.dt > 0 ? (stored - stored_) / m.dt : 0.0;
+    injected_ += stored - stored_;
+    stored_ = stored;
+  }
+  if (have_last_) work_ += 0.5 * (p_ + last_p_) * (v - last_volume_ - joined_volume_);
+  have_last_ = true;
+  last_volume_ = v;
+  last_p_ = p_;
+  joined_volume_ = 0.0;
+  volume_ = v;
+  if (p_ > max_p_) {
+    max_p_ = p_;
+    if (!grown_) {
+      breakdown_p_ = p_;
+      breakdown_t_ = m.time;
+    }
+  }
+  cavity_.addForces(m, p_);
+}
+
+void LumpedInjection::afterStep(Model& m, RunContext& ctx) {
+  if (every_ <= 0.0) {
+    every_ = ctx.end_time / 200.0;
+    if (ctx.output_every > 0.0) every_ = std::min(every_, ctx.output_every);
+    if (!(every_ > 0.0)) every_ = std::numeric_limits<double>::infinity();
+    next_record_ = every_;
+  }
+  double joined_volume = 0.0;
+  const Index joined = cavity_.grow(m, joined_volume);
+  joined_volume_ += joined_volume;
+  if (joined > 0) grown_ = true;
+  record(m, joined > 0);
+}
+
+void LumpedInjection::record(Model& m, bool force) {
+  if (!force && m.time < next_record_ - 1e-9 * every_) return;
+  if (every_ > 0.0) next_record_ = every_ * (std::floor(m.time / every_ + 1e-9) + 1.0);
+  // The row's state is the geometry after the step: the volume measured now, and under rate
+  // control the pressure the stored fluid has in it.
+  const double v = cavity_.volume(m, false) + system_volume_;
+  const double p = rate_control_ ? pressureFor(v) : p_;
+  if (rate_control_ && injected_ > 0.0) {
+    // Mass balance against the geometry: injected = cavity change + compression. Cavitation
+    // (stored fluid below the cavity's volume, p clamped at 0) shows here as a defect.
+    const double change = v * (1.0 + p / bulk_modulus_) - stored0_;
+    balance_error_ = std::max(balance_error_, std::abs(injected_ - change) / injected_);
+  }
+  const double row[6] = {m.time, p, rate_, injected_, v, static_cast<double>(cavity_.wetElements())};
+  std::vector<double>& rows = m.series[series_].rows;
+  rows.insert(rows.end(), row, row + 6);
+  ++records_;
+  if (file_) {
+    std::fprintf(file_, "%.10g,%.10g,%.10g,%.10g,%.10g,%ld\n", row[0], row[1], row[2], row[3], row[4],
+                 static_cast<long>(row[5]));
+    std::fflush(file_);  // a stopped run keeps its history
+  }
+}
+
+void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
+  const std::vector<double>& rows = m.series[series_].rows;
+  if (rows.empty() || rows[rows.size() - 6] < m.time) record(m, true);  // the final state
+  if (file_) {
+    std::fclose(file_);
+    file_ = nullptr;
+  }
+  const double v = cavity_.volume(m, false) + system_volume_;
+  nlohmann::json f = {{"type", kType},
+                      {"control", rate_control_ ? "rate" : "pressure"},
+                      {"source", params_.string("source")},
+                      {"breakdown_pressure_Pa", grown_ ? nlohmann::json(breakdown_p_) : nlohmann::json()},
+                      {"breakdown_time_s", grown_ ? nlohmann::json(breakdown_t_) : nlohmann::json()},
+                      {"max_pressure_Pa", max_p_},
+                      {"final_pressure_Pa", rate_control_ ? pressureFor(v) : p_},
+                      {"injected_m2", injected_},
+                      {"cavity_m2", v},
+                      {"initial_cavity_m2", volume0_},
+                      {"wet_elements", cavity_.wetElements()},
+                      // Under pressure control the injected volume is what the balance makes it.
+                      {"volume_balance_error", rate_control_ ? nlohmann::json(balance_error_) : nlohmann::json()},
+                      {"work_J_per_m", work_},
+                      {"records", records_}};
+  if (!path_.empty()) f["file"] = "fluid_pressure.csv";
+  summary["fluid"] = f;
+}
+
+}  // namespace crackle::fluid

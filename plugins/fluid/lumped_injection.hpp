@@ -1,0 +1,59 @@
+#pragma once
+// `injection`: the seed's lumped hydraulic-fracturing driver (physics.md section 10). One
+// pressure in the whole wet cavity; rate control (the stored fluid grows by Q dt, the pressure
+// follows from it and the cavity's volume through the fluid's bulk modulus) or pressure control
+// (p = p(t)); the pressure pushes every wet face. Fluid viscosity is not modelled: a scene
+// whose regime is viscosity dominated needs a fracture-flow driver instead.
+#include <cstdio>
+#include <string>
+
+#include "crackle/process.hpp"
+#include "time_history.hpp"
+#include "wet_cavity.hpp"
+
+namespace crackle::fluid {
+
+class LumpedInjection final : public FluidDriver {
+ public:
+  static constexpr const char* kType = "injection";
+  static std::string doc();
+  static ParamSpec validParams();
+  explicit LumpedInjection(const Params& p);
+  ~LumpedInjection() override;
+
+  bool setup(Model& m, RunContext& ctx) override;
+  double stableTimeStep(const Model& m, std::string& who) const override;
+  void addForces(Model& m) override;
+  void afterStep(Model& m, RunContext& ctx) override;
+  void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
+  double externalWork() const override { return work_; }
+
+  double pressure() const { return p_; }
+  double injected() const { return injected_; }
+  const WetCavity& cavity() const { return cavity_; }
+
+ private:
+  void record(Model& m, bool force);
+  double pressureFor(double volume) const;
+
+  Params params_;
+  bool rate_control_;
+  double value_;  // rate (m^2/s) or pressure (Pa), times history_
+  double bulk_modulus_, system_volume_, every_;
+  loads::TimeHistory history_;
+  WetCavity cavity_;
+
+  // Fluid state: stored = fluid volume at zero pressure (mass over the reference density),
+  // so that p = K (stored / V - 1) conserves mass exactly whatever the cavity does.
+  double p_ = 0.0, stored_ = 0.0, stored0_ = 0.0, volume_ = 0.0, volume0_ = 0.0;
+  double injected_ = 0.0, rate_ = 0.0, work_ = 0.0, last_volume_ = 0.0, last_p_ = 0.0, joined_volume_ = 0.0;
+  double breakdown_p_ = 0.0, breakdown_t_ = 0.0, max_p_ = 0.0, balance_error_ = 0.0;
+  bool grown_ = false, have_last_ = false;
+  double next_record_ = 0.0;
+  long records_ = 0;
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::size_t series_ = 0;
+};
+
+}  // namespace crackle::fluid

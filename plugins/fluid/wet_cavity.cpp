@@ -1,0 +1,198 @@
+#include "wet_cavity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "crackle/params.hpp"
+
+namespace crackle::fluid {
+
+void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, const Place& where) {
+  when_ = when;
+  const CrackElements& C = m.cracks;
+  const Index nc = C.size();
+  Index n_vertices = 0;
+  for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
+  wet_.assign(static_cast<std::size_t>(nc), 0);
+  wet_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
+  slot_.assign(static_cast<std::size_t>(m.nodes.size()), kNone);
+
+  // Mesh vertex -> the crack elements on it, for the connectivity of the network.
+  vertex_start_.assign(static_cast<std::size_t>(n_vertices) + 1, 0);
+  for (Index c = 0; c < nc; ++c)
+    for (Index v : C.vertex[c]) ++vertex_start_[static_cast<std::size_t>(v) + 1];
+  for (std::size_t v = 0; v < static_cast<std::size_t>(n_vertices); ++v) vertex_start_[v + 1] += vertex_start_[v];
+  vertex_cracks_.assign(static_cast<std::size_t>(vertex_start_.back()), kNone);
+  std::vector<Index> fill(vertex_start_.begin(), vertex_start_.end() - 1);
+  for (Index c = 0; c < nc; ++c)
+    for (Index v : C.vertex[c]) vertex_cracks_[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = c;
+
+  // The source: boundary edges of that group (a hole, its perforations) and/or crack
+  // elements of an interface of that name (a pre-existing crack to pressurise).
+  const Index bgroup = m.boundaryGroup(source);
+  Index igroup = kNone;
+  for (std::size_t g = 0; g < m.interface_names.size(); ++g)
+    if (m.interface_names[g] == source) igroup = static_cast<Index>(g);
+  std::vector<Index> vertices;
+  if (bgroup != kNone)
+    for (Index e = 0; e < m.boundary.size(); ++e)
+      if (m.boundary.group[e] == bgroup) {
+        source_edges_.push_back(m.boundary.nodes[e]);
+        for (Index n : m.boundary.nodes[e]) {
+          addNode(n);
+          vertices.push_back(m.nodes.vertex[n]);
+        }
+      }
+  Index source_cracks = 0;
+  if (igroup != kNone)
+    for (Index c = 0; c < nc; ++c)
+      if (C.group[c] == igroup) {
+        wet(m, c, vertices);
+        ++source_cracks;
+      }
+  if (source_edges_.empty() && source_cracks == 0) {
+    std::vector<std::string> known;
+    for (const auto& b : m.boundary_names)
+      if (b != "boundary") known.push_back(b);
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    const std::string near = didYouMean(source, known);
+    throw InputError(where, "no edge group '" + source + "' with free edges or crack elements" +
+                                (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; the mesh has: " + list);
+  }
+  if (!source_edges_.empty()) {
+    double area = 0.0;  // the solid is on the left of each edge: a cavity's area comes out negative
+    for (const auto& [a, b] : source_edges_) area += m.nodes.x(a) * m.nodes.y(b) - m.nodes.x(b) * m.nodes.y(a);
+    if (!(-0.5 * area > 0.0))
+      throw InputError(where, "the free edges of '" + source +
+                                  "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
+  }
+  for (Index n : vertices) wet_vertex_[static_cast<std::size_t>(n)] = 1;
+  double unused = 0.0;
+  Index joined = 0;
+  visit(m, vertices, joined, unused);
+}
+
+bool WetCavity::open(const Model& m, Index c) const {
+  return m.cracks.broken[c] != 0 || (when_ == WetWhen::Opened && m.cracks.damage_I[c] > 0.0);
+}
+
+void WetCavity::addNode(Index n) {
+  if (slot_[static_cast<std::size_t>(n)] != kNone) return;
+  slot_[static_cast<std::size_t>(n)] = static_cast<Index>(cavity_nodes_.size());
+  cavity_nodes_.push_back(n);
+  gx_.push_back(0.0);
+  gy_.push_back(0.0);
+}
+
+void WetCavity::wet(const Model& m, Index c, std::vector<Index>& vertices) {
+  wet_[static_cast<std::size_t>(c)] = 1;
+  wet_list_.push_back(c);
+  for (Index n : m.cracks.nodes[c]) addNode(n);
+  for (Index v : m.cracks.vertex[c]) vertices.push_back(v);
+}
+
+// Marks `vertices` wet and wets every open element reachable from them; the dry ones seen
+// stay on the frontier, to be checked again each step.
+void WetCavity::visit(const Model& m, std::vector<Index>& vertices, Index& joined, double& joined_volume) {
+  while (!vertices.empty()) {
+    const Index v = vertices.back();
+    vertices.pop_back();
+    wet_vertex_[static_cast<std::size_t>(v)] = 1;
+    for (Index k = vertex_start_[static_cast<std::size_t>(v)]; k < vertex_start_[static_cast<std::size_t>(v) + 1]; ++k) {
+      const Index c = vertex_cracks_[static_cast<std::size_t>(k)];
+      if (wet_[static_cast<std::size_t>(c)]) continue;
+      if (open(m, c)) {
+        wet(m, c, vertices);
+        ++joined;
+        joined_volume += elementVolume(m, c);
+      } else if (wet_[static_cast<std::size_t>(c)] == 0) {
+        wet_[static_cast<std::size_t>(c)] = 2;  // on the frontier
+        frontier_.push_back(c);
+      }
+    }
+  }
+}
+
+Index WetCavity::grow(const Model& m, double& joined_volume) {
+  joined_volume = 0.0;
+  Index joined = 0;
+  std::vector<Index> vertices;
+  for (std::size_t k = 0; k < frontier_.size();) {
+    const Index c = frontier_[k];
+    if (wet_[static_cast<std::size_t>(c)] == 2 && open(m, c)) {
+      frontier_[k] = frontier_.back();
+      frontier_.pop_back();
+      wet(m, c, vertices);
+      ++joined;
+      joined_volume += elementVolume(m, c);
+      visit(m, vertices, joined, joined_volume);
+    } else {
+      ++k;
+    }
+  }
+  return joined;
+}
+
+// Area of the quadrilateral a1 a2 b2 b1 between the faces: A lies left of a1 -> a2, so an
+// opening runs clockwise and the shoelace sum comes out negative.
+double WetCavity::elementVolume(const Model& m, Index c) const {
+  const Nodes& N = m.nodes;
+  const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
+  const double d1x = N.x(b2) - N.x(a1), d1y = N.y(b2) - N.y(a1);
+  const double d2x = N.x(b1) - N.x(a2), d2y = N.y(b1) - N.y(a2);
+  const double area = -0.5 * (d1x * d2y - d1y * d2x);
+  return std::max(area, 0.0) + m.cracks.aperture0[c] * m.cracks.length0[c];
+}
+
+double WetCavity::volume(const Model& m, bool gradient) {
+  const Nodes& N = m.nodes;
+  if (gradient) {
+    std::fill(gx_.begin(), gx_.end(), 0.0);
+    std::fill(gy_.begin(), gy_.end(), 0.0);
+  }
+  // A face i -> j with the solid on its left: pressure pushes it by p (L/2) (-dy, dx) at each
+  // end, which is p dV/dx of the enclosed area.
+  auto face = [&](Index i, Index j) {
+    const double dx = N.x(j) - N.x(i), dy = N.y(j) - N.y(i);
+    const std::size_t si = static_cast<std::size_t>(slot_[static_cast<std::size_t>(i)]);
+    const std::size_t sj = static_cast<std::size_t>(slot_[static_cast<std::size_t>(j)]);
+    gx_[si] -= 0.5 * dy;
+    gy_[si] += 0.5 * dx;
+    gx_[sj] -= 0.5 * dy;
+    gy_[sj] += 0.5 * dx;
+  };
+  double twice = 0.0;
+  for (const auto& [a, b] : source_edges_) {
+    twice += N.x(a) * N.y(b) - N.x(b) * N.y(a);
+    if (gradient) face(a, b);
+  }
+  double v = -0.5 * twice;
+  for (Index c : wet_list_) {
+    v += elementVolume(m, c);
+    if (gradient) {
+      const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
+      face(a1, a2);  // A's face, A on the left
+      face(b2, b1);  // B's face, B on the left going back
+    }
+  }
+  return v;
+}
+
+void WetCavity::addForces(Model& m, double p) const {
+  double* fx = m.nodes.fx.data();
+  double* fy = m.nodes.fy.data();
+  for (std::size_t s = 0; s < cavity_nodes_.size(); ++s) {
+    fx[cavity_nodes_[s]] += p * gx_[s];
+    fy[cavity_nodes_[s]] += p * gy_[s];
+  }
+}
+
+double WetCavity::stiffnessSum(const Model& m) const {
+  double sum = 0.0;
+  for (std::size_t s = 0; s < cavity_nodes_.size(); ++s)
+    sum += (gx_[s] * gx_[s] + gy_[s] * gy_[s]) / m.nodes.mass[static_cast<std::size_t>(cavity_nodes_[s])];
+  return sum;
+}
+
+}  // namespace crackle::fluid

@@ -1,0 +1,60 @@
+#pragma once
+// The wet cavity of a lumped fluid driver (physics.md section 10): the source (a hole's edges,
+// or the crack elements of an interface group) and every crack element that is open to flow
+// (broken, or with `opened` damaged past its peak) and connected to a wet one through a shared
+// mesh vertex. It measures its volume from the current geometry and presses its faces.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "crackle/error.hpp"
+#include "crackle/model.hpp"
+
+namespace crackle::fluid {
+
+enum class WetWhen : std::uint8_t { Broken, Opened };
+
+class WetCavity {
+ public:
+  // Finds the source group (boundary edges and/or crack elements of that name) and wets it,
+  // then every open crack element connected to it. Throws InputError at `where` for an unknown
+  // group (with did-you-mean) or a source that encloses nothing.
+  void setup(const Model& m, const std::string& source, WetWhen when, const Place& where);
+
+  // Wets the open crack elements connected to the cavity (a chain of them in one call).
+  // Returns how many joined; `joined_volume` gets their volume at joining.
+  Index grow(const Model& m, double& joined_volume);
+
+  // Current volume (m^2 per metre): the source's enclosed area, each wet element's area between
+  // its faces (at least zero) plus its initial aperture times its length. With `gradient`, also
+  // dV/dx per cavity node into gx(), gy() (the force per unit pressure on each node).
+  double volume(const Model& m, bool gradient);
+  // Adds p dV/dx to the nodes' forces (call volume(m, true) first in the same step).
+  void addForces(Model& m, double p) const;
+  // sum_i |dV/dx_i|^2 / m_i over the cavity's nodes (after volume(m, true)): the fluid's
+  // stiffness K/V times this is the square of its highest frequency.
+  double stiffnessSum(const Model& m) const;
+
+  Index wetElements() const { return static_cast<Index>(wet_list_.size()); }
+  bool isWet(Index crack) const { return wet_[static_cast<std::size_t>(crack)] != 0; }
+  const std::vector<Index>& wetList() const { return wet_list_; }
+
+ private:
+  bool open(const Model& m, Index c) const;
+  void wet(const Model& m, Index c, std::vector<Index>& frontier_vertices);
+  void addNode(Index n);
+  void visit(const Model& m, std::vector<Index>& vertices, Index& joined, double& joined_volume);
+  double elementVolume(const Model& m, Index c) const;
+
+  WetWhen when_ = WetWhen::Broken;
+  std::vector<std::array<Index, 2>> source_edges_;  // boundary node pairs, solid on the left
+  std::vector<Index> wet_list_;                     // wet crack elements, in joining order
+  std::vector<std::uint8_t> wet_, wet_vertex_;      // per crack element, per mesh vertex
+  std::vector<Index> vertex_start_, vertex_cracks_; // mesh vertex -> crack elements (CSR)
+  std::vector<Index> frontier_;                     // dry crack elements on a wet vertex
+  std::vector<Index> cavity_nodes_, slot_;          // nodes the fluid presses; node -> slot or kNone
+  std::vector<double> gx_, gy_;                     // dV/dx per slot
+};
+
+}  // namespace crackle::fluid
