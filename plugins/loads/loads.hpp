@@ -9,7 +9,8 @@
 namespace crackle::loads {
 
 // Initial stress in every triangle (of the listed materials) with the matching tractions
-// sigma_0 n on the listed boundaries, so that the initial state is in equilibrium.
+// sigma_0 n on the listed boundaries, so that the initial state is in equilibrium; excavated
+// groups (a borehole) lose theirs smoothly over the excavation time.
 class InSituStress final : public Load {
  public:
   static constexpr const char* kType = "in_situ_stress";
@@ -21,9 +22,9 @@ class InSituStress final : public Load {
 
  private:
   Params p_;
-  double sxx_, syy_, sxy_;
-  std::vector<Index> nodes_;
-  std::vector<double> fx_, fy_;
+  double sxx_, syy_, sxy_, excavation_time_;
+  std::vector<Index> nodes_, dug_nodes_;
+  std::vector<double> fx_, fy_, dug_fx_, dug_fy_;  // per node: sigma_0 n of its edges
 };
 
 // A velocity given to part of the model at the start (a projectile, a block sent into another).
