@@ -343,6 +343,14 @@ std::string didYouMean(const std::string& word, const std::vector<std::string>& 
     const std::size_t dist = editDistance(word, c);
     if (dist < best_distance) best = c, best_distance = dist;
   }
+  if (!best.empty() || word.size() < 4) return best;
+  // A key written without its qualifier ('bulk_modulus' for 'fluid_bulk_modulus'), or with a
+  // word too many: one candidate that holds the word, or is held by it.
+  for (const std::string& c : candidates)
+    if (c.size() >= 4 && (c.find(word) != std::string::npos || word.find(c) != std::string::npos)) {
+      if (!best.empty()) return {};  // ambiguous
+      best = c;
+    }
   return best;
 }
 

@@ -37,7 +37,7 @@ class WetCavity {
   double stiffnessSum(const Model& m) const;
 
   Index wetElements() const { return static_cast<Index>(wet_list_.size()); }
-  bool isWet(Index crack) const { return wet_[static_cast<std::size_t>(crack)] != 0; }
+  bool isWet(Index crack) const { return wet_[static_cast<std::size_t>(crack)] == 1; }  // 2: on the frontier
   const std::vector<Index>& wetList() const { return wet_list_; }
 
  private:
