@@ -105,10 +105,12 @@ void LumpedInjection::addForces(Model& m) {
   const double v = cavity_.volume(m, true) + system_volume_;
   const double factor = history_(m.time);
   if (rate_control_) {
+    // The pressure at t_n is that of the fluid stored by t_n; what flows in over the step
+    // enters the state of t_n+1.
+    p_ = pressureFor(v);
     rate_ = value_ * factor;
     stored_ += rate_ * m.dt;
     injected_ += rate_ * m.dt;
-    p_ = pressureFor(v);
     // A guard for what the step's estimate at the start could not foresee (a cavity that
     // closes under shut-in, say): stop with the cause rather than run on with garbage.
     const double omega2 = (bulk_modulus_ + p_) / v * cavity_.stiffnessSum(m);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "fluid_fixture.hpp"
 
@@ -73,9 +74,26 @@ TEST_CASE("Sneddon: a pressurised crack's centre opening and volume are within 3
   CHECK(last_v < 0.03);
 }
 
+// Largest relative error of the pumped hole's pressure against its quasi-static value
+// p = Q t / (pi R^2 (2 (1 + nu) / E + 1 / K_f)) after 0.1 ms (the hole's wall moves out by
+// p R (1 + nu) / E), and the largest kinetic energy over the work 1/2 p dV at the end.
+std::pair<double, double> pumpedHoleErrors(Scene& s, double K) {
+  const Model& m = s.sim->model();
+  const double R = 5e-3, Q = 2e-5;
+  double worst = 0.0, kinetic_max = 0.0;
+  run(s, [&](long) {
+    kinetic_max = std::max(kinetic_max, s.sim->kineticEnergy());
+    if (m.time < 0.1e-3) return;
+    const double closed = Q * m.time / (std::numbers::pi * R * R * (2 * (1 + kNu) / kE + 1 / K));
+    worst = std::max(worst, std::abs(fluid_fixture::lastFluidRow(m)[1] / closed - 1));
+  });
+  const double p_end = fluid_fixture::lastFluidRow(m)[1];
+  const double work = 0.5 * p_end * 2 * std::numbers::pi * R * R * p_end * (1 + kNu) / kE;
+  return {worst, kinetic_max / work};
+}
+
 TEST_CASE("a stiff fluid (50 GPa) pumped into a small hole runs at the automatic step and its pressure follows the "
           "quasi-static compliance of hole and fluid") {
-  // p = Q t / (pi R^2 (2 (1 + nu) / E + 1 / K_f)): the hole's wall moves out by p R (1 + nu) / E.
   auto s = load("tests/fluid/scenes/stiff_fluid.yaml");
   const Model& m = s->sim->model();
   // The fluid's limit is part of the step: without it the step would be longer.
@@ -85,38 +103,50 @@ TEST_CASE("a stiff fluid (50 GPa) pumped into a small hole runs at the automatic
     if (p->stage() == Stage::Fluid) fluid_dt = p->stableTimeStep(m, who);
   REQUIRE(std::isfinite(fluid_dt));
   CHECK(s->stable_dt < fluid_dt);
-  CHECK(s->stable_dt > 0.0);
-  const double R = 5e-3, Q = 2e-5, K = 50e9;
-  double worst = 0.0, kinetic_max = 0.0;
-  run(*s, [&](long) {
-    kinetic_max = std::max(kinetic_max, s->sim->kineticEnergy());
-    if (m.time < 0.1e-3) return;
-    const double closed = Q * m.time / (std::numbers::pi * R * R * (2 * (1 + kNu) / kE + 1 / K));
-    worst = std::max(worst, std::abs(fluid_fixture::lastFluidRow(m)[1] / closed - 1));
-  });
-  MESSAGE("largest pressure error after 0.1 ms: " << 100 * worst << " %, step " << m.dt << " s (fluid alone "
-                                                   << fluid_dt << " s), largest kinetic energy " << kinetic_max);
-  CHECK(worst < 0.02);
-  // Quasi-static: kinetic energy stays far below the work done, 1/2 p dV.
-  const double p_end = fluid_fixture::lastFluidRow(m)[1];
-  const double work = 0.5 * p_end * 2 * std::numbers::pi * R * R * p_end * (1 + kNu) / kE;
-  CHECK(kinetic_max < 0.05 * work);
+  const auto [pressure_error, kinetic_share] = pumpedHoleErrors(*s, 50e9);
+  MESSAGE("largest pressure error after 0.1 ms: " << 100 * pressure_error << " %, step " << m.dt << " s (fluid alone "
+                                                   << fluid_dt << " s), largest kinetic energy / work " << kinetic_share);
+  CHECK(pressure_error < 0.02);
+  CHECK(kinetic_share < 0.05);  // quasi-static
 }
 
-TEST_CASE("a step above the fluid's stable limit is refused, naming the fluid") {
+TEST_CASE("a step above the fluid's stable limit is refused, naming the fluid; at 0.98 of it the run is stable and "
+          "agrees with a step half as long") {
   // K_f = 5e4 GPa in the small hole: the fluid sets the step.
-  auto probe = load("tests/fluid/scenes/stiff_fluid.yaml", {"fluid.fluid_bulk_modulus=5e13 Pa"});
+  const std::string stiff = "fluid.fluid_bulk_modulus=5e13 Pa";
+  auto probe = load("tests/fluid/scenes/stiff_fluid.yaml", {stiff});
   CHECK(probe->stable_who.find("fluid") != std::string::npos);
-  const std::string dt = std::to_string(1.2 * probe->stable_dt);
   try {
-    load("tests/fluid/scenes/stiff_fluid.yaml", {"fluid.fluid_bulk_modulus=5e13 Pa", "time.dt=" + dt});
+    load("tests/fluid/scenes/stiff_fluid.yaml", {stiff, "time.dt=" + std::to_string(1.2 * probe->stable_dt)});
     FAIL("a step above the limit was accepted");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("fluid") != std::string::npos);
   }
-  // At the limit itself the rank-one estimate holds: 20 000 steps at 0.98 of it stay bounded.
-  auto s = load("tests/fluid/scenes/stiff_fluid.yaml", {"fluid.fluid_bulk_modulus=5e13 Pa", "time.safety=0.98"});
-  CHECK_NOTHROW(run(*s, [](long) {}));
+  // The rank-one estimate of the fluid's frequency holds: at 0.98 of the limit no energy builds
+  // up, and the pressure (which rings about its mean: a nanometre of the wall is 1e5 Pa here)
+  // has the mean over the last quarter that a step half as long gives. (It was 15 % low when
+  // the step's inflow entered the pressure of its start: a lag of K_f Q dt / V.)
+  double mean[2] = {0.0, 0.0};
+  int k = 0;
+  for (const char* safety : {"0.98", "0.49"}) {
+    auto s = load("tests/fluid/scenes/stiff_fluid.yaml", {stiff, "time.end=0.2 ms", std::string("time.safety=") + safety});
+    const Model& m = s->sim->model();
+    double sum = 0.0, kinetic_max = 0.0;
+    long n = 0;
+    run(*s, [&](long) {
+      kinetic_max = std::max(kinetic_max, s->sim->kineticEnergy());
+      if (m.time < 0.15e-3) return;
+      sum += fluid_fixture::lastFluidRow(m)[1];
+      ++n;
+    });
+    mean[k++] = sum / static_cast<double>(n);
+    const double p_end = fluid_fixture::lastFluidRow(m)[1];
+    const double work = 0.5 * p_end * 2 * std::numbers::pi * 25e-6 * p_end * (1 + kNu) / kE;
+    MESSAGE("safety " << std::string(safety) << ", " << s->max_steps << " steps of " << m.dt << " s: mean pressure "
+                      << mean[k - 1] << " Pa, kinetic energy / work " << kinetic_max / work);
+    CHECK(kinetic_max < 0.05 * work);
+  }
+  CHECK(mean[0] == doctest::Approx(mean[1]).epsilon(1e-3));
 }
 
 TEST_CASE("volume balance: injected volume = cavity change + fluid compression within 0.1 % at every check, while "
