@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -197,10 +198,34 @@ MeshData extractMesh(const std::string& source) {
 
 }  // namespace gmsh_detail
 
+namespace {
+// Gmsh reads a file by its content as well as its name, and a .geo script it finds runs
+// (`SystemCall` included). A scene's mesh must be a mesh: its first line is $MeshFormat and the
+// version 4.1 (ASCII or binary), checked here before Gmsh sees the file.
+void requireMsh41(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string first, version;
+  std::getline(in, first);
+  std::getline(in, version);
+  auto trim = [](std::string& s) {
+    while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.pop_back();
+  };
+  trim(first);
+  trim(version);
+  if (!in || first != "$MeshFormat")
+    throw InputError(file + ":1: not a Gmsh .msh file (its first line must be $MeshFormat; scripts such as .geo "
+                            "files are refused: a mesh file must not run anything)");
+  if (version.rfind("4.1 ", 0) != 0)
+    throw InputError(file + ":2: .msh version '" + version.substr(0, 12) +
+                     "' is not supported; crackle reads version 4.1 (save with Mesh.MshFileVersion = 4.1)");
+}
+}  // namespace
+
 MeshData readMsh(const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(file + ": no such mesh file");
+  requireMsh41(file);
   gmsh_detail::Session session;
   gmsh::open(file);
   if (std::string errors = session.errors(); !errors.empty())

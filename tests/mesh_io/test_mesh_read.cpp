@@ -72,6 +72,19 @@ void expectInputError(const std::string& file, const std::string& words) {
 }
 }  // namespace
 
+TEST_CASE("a .msh file holding a Gmsh script is refused before Gmsh reads it, and its command never runs") {
+  const fs::path marker = scratch("script_ran");
+  fs::remove(marker);
+  const fs::path file = scratch("evil.msh");
+  writeText(file, "SystemCall \"touch " + marker.string() + "\";\nPoint(1) = {0, 0, 0};\n");
+  expectInputError(file.string(), "not a Gmsh .msh file");
+  CHECK_FALSE(fs::exists(marker));
+  // A script after a valid-looking header is not a 4.1 mesh either.
+  writeText(file, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\nSystemCall \"touch " + marker.string() + "\";\n");
+  expectInputError(file.string(), "version");
+  CHECK_FALSE(fs::exists(marker));
+}
+
 TEST_CASE("a hand-written .msh: regions, groups, compact numbering, counter-clockwise") {
   const fs::path file = scratch("square.msh");
   writeText(file, kSquareMsh);
