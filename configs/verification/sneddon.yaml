@@ -21,5 +21,7 @@ fluid:
   source: crack
   pressure: 10 MPa
   history: {shape: ramp, rise: 1 ms}
+monitors:
+  - {type: sneddon_probe, group: crack, pressure: 10 MPa, from: 2 ms}
 time: {end: 2.5 ms, safety: 0.5}
 output: {every: 0.25 ms}

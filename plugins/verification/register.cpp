@@ -1,6 +1,7 @@
 #include "crackle/plugin_export.hpp"
 #include "brazilian_strength_probe.hpp"
 #include "fracture_energy_probe.hpp"
+#include "sneddon_probe.hpp"
 #include "wave_speed_probe.hpp"
 
 CRACKLE_PLUGIN("crackle_verification", "0.1.0")
@@ -9,4 +10,5 @@ void crackle_register(crackle::Registry& r) {
   r.add<crackle::verification::WaveSpeedProbe>();
   r.add<crackle::verification::BrazilianStrengthProbe>();
   r.add<crackle::verification::FractureEnergyProbe>();
+  r.add<crackle::verification::SneddonProbe>();
 }

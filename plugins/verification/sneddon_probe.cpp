@@ -1,0 +1,108 @@
+#include "sneddon_probe.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <stdexcept>
+
+#include "crackle/bulk_law.hpp"
+#include "verification_block.hpp"
+
+namespace crackle::verification {
+
+std::string SneddonProbe::doc() {
+  return "Measures a pressurised straight crack (an interface group): the area between its faces and the "
+         "opening at its centre vertex, averaged over the steps from `from` on, against Sneddon's "
+         "2 pi p a^2 / E' and 4 p a / E' (E' = E / (1 - nu^2) of the material, a half the group's length). "
+         "Writes summary.json's 'verification' (quantity: volume).";
+}
+
+ParamSpec SneddonProbe::validParams() {
+  ParamSpec s(doc());
+  s.stringRequired("group", "edge group of the crack (an interface of the mesh)");
+  s.realRequired("pressure", "Pa", "the pressure on the faces").above(0);
+  s.string("material", "rock", "material around the crack (its elastic constants enter the closed form)");
+  s.real("from", 0.0, "s", "time from which the measure is averaged (after the load has settled)").atLeast(0);
+  return s;
+}
+
+SneddonProbe::SneddonProbe(const Params& p) : p_(p) {}
+
+bool SneddonProbe::setup(Model& m, RunContext&) {
+  const BulkLaw* law = nullptr;
+  std::vector<std::string> materials;
+  for (const auto& g : m.materials) {
+    materials.push_back(g.name);
+    if (g.name == p_.string("material")) law = g.law;
+  }
+  if (!law) {
+    const std::string near = didYouMean(p_.string("material"), materials);
+    throw InputError(p_.place("material"), "no material '" + p_.string("material") + "'" +
+                                               (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  // Plane-strain E' = 4 mu (lambda + mu) / (lambda + 2 mu) from the law's wave speeds.
+  const double rho = law->density(), mu = rho * law->sWaveSpeed() * law->sWaveSpeed();
+  const double lambda = rho * law->pWaveSpeed() * law->pWaveSpeed() - 2 * mu;
+  plane_modulus_ = 4 * mu * (lambda + mu) / (lambda + 2 * mu);
+
+  Index group = kNone;
+  for (std::size_t g = 0; g < m.interface_names.size(); ++g)
+    if (m.interface_names[g] == p_.string("group")) group = static_cast<Index>(g);
+  for (Index c = 0; c < m.cracks.size(); ++c)
+    if (group != kNone && m.cracks.group[c] == group) elements_.push_back(c);
+  if (elements_.empty())
+    throw InputError(p_.place("group"), "sneddon_probe: no crack elements on group '" + p_.string("group") + "'");
+  // The crack's ends are its two vertices farthest apart; its centre the vertex nearest their midpoint.
+  const Nodes& N = m.nodes;
+  double best = -1, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  for (Index c : elements_)
+    for (Index d : elements_)
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          const Index a = m.cracks.nodes[c][i], b = m.cracks.nodes[d][j];
+          const double l = std::hypot(N.X[b] - N.X[a], N.Y[b] - N.Y[a]);
+          if (l > best) best = l, x0 = N.X[a], y0 = N.Y[a], x1 = N.X[b], y1 = N.Y[b];
+        }
+  half_length_ = 0.5 * best;
+  nx_ = -(y1 - y0) / best;
+  ny_ = (x1 - x0) / best;
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  double nearest = 1e300;
+  for (Index c : elements_)
+    for (int i = 0; i < 2; ++i) {
+      const Index a = m.cracks.nodes[c][i];
+      const double d = std::hypot(N.X[a] - cx, N.Y[a] - cy);
+      if (d < nearest) nearest = d, centre_a_ = a, centre_b_ = m.cracks.nodes[c][2 + i];
+    }
+  return true;
+}
+
+void SneddonProbe::afterStep(Model& m, RunContext&) {
+  if (m.time < p_.real("from")) return;
+  const Nodes& N = m.nodes;
+  double volume = 0.0;
+  for (Index c : elements_) {
+    const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
+    // Area between the faces: the polygon a1 a2 b2 b1 (clockwise when open), at least zero.
+    const double d1x = N.x(b2) - N.x(a1), d1y = N.y(b2) - N.y(a1), d2x = N.x(b1) - N.x(a2), d2y = N.y(b1) - N.y(a2);
+    volume += std::max(-0.5 * (d1x * d2y - d1y * d2x), 0.0);
+  }
+  volume_sum_ += volume;
+  opening_sum_ += std::abs((N.ux[centre_b_] - N.ux[centre_a_]) * nx_ + (N.uy[centre_b_] - N.uy[centre_a_]) * ny_);
+  ++samples_;
+}
+
+void SneddonProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
+  if (samples_ == 0) throw std::runtime_error("sneddon_probe: the run ended before 'from'");
+  const double p = p_.real("pressure"), a = half_length_, n = static_cast<double>(samples_);
+  const double w_expected = 4 * p * a / plane_modulus_, w = opening_sum_ / n;
+  summary["verification"] = verificationBlock(
+      "volume", volume_sum_ / n, 2 * std::numbers::pi * p * a * a / plane_modulus_, "m^2",
+      {{"half_length_m", a},
+       {"samples", samples_},
+       {"centre_opening_m", w},
+       {"centre_opening_expected_m", w_expected},
+       {"centre_opening_error", w / w_expected - 1}});
+}
+
+}  // namespace crackle::verification
