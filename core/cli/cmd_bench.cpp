@@ -41,7 +41,24 @@ struct Case {
   std::string name;
   bool cracks;
   bool fragmenting;  // weak rock stretched and squeezed: breakage and contact active
+  bool fluid = false;  // fluid injected into a central notch grows a hydraulic fracture
 };
+
+// A notch of four cells along the plate's middle line y = size / 2 (a grid line for even n):
+// the fluid's source, a pre-existing fracture open by a tenth of a millimetre.
+void addNotch(MeshData& mesh, double size, double h) {
+  std::vector<Index> on;
+  for (Index v = 0; v < static_cast<Index>(mesh.x.size()); ++v)
+    if (std::abs(mesh.y[v] - 0.5 * size) < 1e-9 * h && std::abs(mesh.x[v] - 0.5 * size) <= 2.0 * h + 1e-9 * h)
+      on.push_back(v);
+  std::sort(on.begin(), on.end(), [&](Index a, Index b) { return mesh.x[a] < mesh.x[b]; });
+  const Index group = static_cast<Index>(mesh.edge_group_names.size());
+  mesh.edge_group_names.push_back("notch");
+  for (std::size_t k = 0; k + 1 < on.size(); ++k) {
+    mesh.edges.push_back({on[k], on[k + 1]});
+    mesh.edge_group.push_back(group);
+  }
+}
 
 template <class Base>
 std::shared_ptr<Base> make(const std::string& type, const std::string& yaml) {
@@ -77,7 +94,9 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
   Simulation& sim = run->sim;
   RunContext& ctx = run->ctx;
   // Square plate of about target_triangles triangles (two per cell).
-  const Index n = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
+  // (an even number of cells for the fluid case, whose notch lies on the middle grid line).
+  const Index n0 = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
+  const Index n = c.fluid ? 2 * (n0 / 2) : n0;
   const double size = 1.0, h = size / n;
 #ifdef __GLIBC__
   // Freed pages of the previous case back to the system: otherwise this case reuses them and
@@ -86,6 +105,7 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
 #endif
   const std::size_t rss0 = residentBytes();
   MeshData mesh = structuredRectangle(n, n, 0, 0, size, size);
+  if (c.fluid) addNotch(mesh, size, h);
   DiscretiseOptions opt;
   opt.material_names = {"rock"};
   opt.region_material = {0};
@@ -94,6 +114,12 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
     opt.region_crack_law = {0};
     opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
     opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
+    if (c.fluid) {
+      opt.group_crack_law.back() = kPreExistingLaw;
+      opt.group_interface.back() = Interface::PreExisting;
+      opt.group_aperture.assign(mesh.edge_group_names.size(), 0.0);
+      opt.group_aperture.back() = 1e-4;
+    }
   }
   Model& m = sim.model();
   discretise(mesh, opt, m);
@@ -104,7 +130,16 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
   const std::size_t bare_bytes = residentBytes() - rss_before_bare;  // not the framework's
   mesh = MeshData{};
   sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
-  if (c.cracks && !c.fragmenting)
+  if (c.fluid) {
+    // The intact case's plate with a weak rock and a notch that water at 8 MPa (four times the
+    // tensile strength) drives a fracture from, from the first step: the fluid stage's cost with
+    // its cavity growing, on top of intact FDEM. Fracture energies scaled to h as below.
+    const double scale = h * 71.0;
+    sim.setCrackLaws({make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
+                                                       std::to_string(0.5 * scale) + " J/m^2, G_II: " +
+                                                       std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}")});
+    sim.addProcess(make<FluidDriver>("injection", "{source: notch, pressure: 8 MPa}"));
+  } else if (c.cracks && !c.fragmenting)
     // Strong enough that nothing breaks: the intact FDEM cost.
     sim.setCrackLaws({make<CrackLaw>("mixed_mode",
                                      "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
@@ -134,7 +169,7 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
   // elements break within the first hundred steps and the fragments press and slide on each
   // other, whatever the case's number of steps.
   const double wavenumber = 2.0 * M_PI / (16.0 * h), amplitude = 0.5;
-  for (Index i = 0; i < m.nodes.size(); ++i) {
+  for (Index i = 0; i < m.nodes.size() && !c.fluid; ++i) {  // the fluid case starts at rest
     const double X = m.nodes.X[i], Y = m.nodes.Y[i];
     if (c.fragmenting) {
       m.nodes.vx[i] = amplitude * std::sin(wavenumber * X) * std::cos(wavenumber * Y);
@@ -198,6 +233,7 @@ nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Ru
           {"bytes_per_triangle", r.bytes_per_triangle},
           {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
           {"broken_crack_elements", sim.brokenCount()},
+          {"wet_crack_elements", m.series.empty() ? 0.0 : m.series.front().rows.back()},
           {"stage_seconds", stages},
           // The sizes of a case run their blocks in turn, in one process: these ratios do not
           // mix phases of a noisy machine.
@@ -227,7 +263,7 @@ int cmdBench(int argc, char** argv) {
         "OpenMP threads (default 1); given several times, each case runs with each count, their blocks "
         "in turn, so that speed-ups come from one run")(
         "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
-        "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem, fragmenting_contact)");
+        "case", po::value(&only)->composing(), "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac)");
     po::variables_map vm;
     try {
       po::store(po::parse_command_line(argc, argv, opts), vm);
@@ -247,7 +283,7 @@ int cmdBench(int argc, char** argv) {
     loader.loadDefault();
     if (thread_counts.empty()) thread_counts = {1};
     const std::vector<Case> cases = {{"elastic", false, false}, {"intact_fdem", true, false},
-                                     {"fragmenting_contact", true, true}};
+                                     {"fragmenting_contact", true, true}, {"hydrofrac", true, false, true}};
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {
       if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
