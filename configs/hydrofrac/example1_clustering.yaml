@@ -1,0 +1,86 @@
+# The seed's example 1 (Zhao et al. 2014, section 5.1): hydraulic fracturing from a cased,
+# cemented borehole perforated towards east, under equal in-situ stresses
+# sigma_v = sigma_h = 25 MPa. Fluid is pumped at a constant rate into the lumped cavity (the
+# borehole and its perforation slot); the fracture grows east from the perforation tip in bursts
+# (the pressure builds up, a segment breaks, the new volume drops the pressure, the front stops)
+# and the post pipeline splits the continuous fracture into equivalent events (spatial
+# clustering, then the diffusion KDE of the failure times), with their propagation speeds.
+#   crackle check configs/hydrofrac/example1_clustering.yaml
+#   crackle run configs/hydrofrac/example1_clustering.yaml --out out/example1
+# See docs/hydrofrac.md ("The seed's three scenes") for the run time, the results and how they
+# compare with the seed's (speeds 870 and 630 m/s).
+#
+# The seed's Table 1 (rock, crack and penalty properties) did not survive text extraction; the
+# values below are typical of the FDEM hydraulic-fracturing and AE literature of the same group
+# (orders of magnitude as in Mahabadi et al. 2010, 2012 (Y-Geo), Lisjak et al. 2013, 2014,
+# Zhao et al. 2014), chosen for a hard sedimentary / crystalline reservoir rock; the same rock
+# and crack values are used in all three scenes (example2_bedding.yaml, example3_dfn.yaml).
+description: "Seed example 1: HF from a cased borehole perforated east, sigma_v = sigma_h = 25 MPa"
+geometry:
+  domain: {rectangle: {min: [-1.2 m, -1.2 m], max: [1.8 m, 1.2 m]}}
+  region: rock
+  holes:
+    # A 100 mm borehole with a steel casing and a cement sheath, as the seed's Fig. 4b; one
+    # perforation tunnel east, 8 mm wide, 0.15 m from the casing's inner wall (through the
+    # rings into the rock).
+    - name: borehole
+      center: [0, 0]
+      radius: 50 mm
+      size: 4 mm
+      rings: [{material: steel, thickness: 8 mm}, {material: cement, thickness: 17 mm}]
+      perforations: [{direction: 0 deg, length: 0.15 m, width: 8 mm}]
+  mesh: {size: 50 mm, near_distance: 1.2 m}
+materials:
+  # Rock: E, nu, rho of a strong reservoir rock (granite/limestone class), the range used by
+  # Mahabadi et al. 2010 (Barre granite, Rock Mech Rock Eng 43) and Lisjak et al. 2014 (GJI 195,
+  # AE in brittle rock): E 30 GPa, nu 0.25, 2700 kg/m^3. Damping xi 0.1: light viscous damping
+  # of the element modes (Y-Geo's eta = h xi sqrt(E rho)), enough to keep the quasi-static
+  # pressurisation free of ringing while the fracture's waves still radiate.
+  rock: {type: neo_hookean, E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}
+  # Casing: steel, E 200 GPa, nu 0.3, 7850 kg/m^3 (handbook values; physics.md section 10).
+  steel: {type: neo_hookean, E: 200 GPa, nu: 0.3, density: 7850 kg/m^3, damping: 0.1}
+  # Cement sheath: class G oil-well cement, E about 10-15 GPa, nu 0.2, 1900 kg/m^3 (typical
+  # values of well-cement studies); unbreakable here, as the seed's casing.
+  cement: {type: neo_hookean, E: 12 GPa, nu: 0.2, density: 1900 kg/m^3, damping: 0.1}
+cracks:
+  region: [rock]            # crack elements between every pair of rock triangles; casing and cement unbreakable
+  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza): f_t 6 MPa and c 20 MPa, phi 30 deg are
+  # in the range of the FDEM calibrations of the Grasselli group (Mahabadi et al. 2010: f_t of
+  # granite about 10 MPa, c about 3 f_t; Lisjak et al. 2014: phi 30 deg); G_I 30 J/m^2 and
+  # G_II 150 J/m^2 (G_II about 5 G_I as in those calibrations); the crack penalties 10 E
+  # (penalty_factor 10: Munjiza 2004 and Y-Geo recommend 10 to 100 times E; the low end keeps
+  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, above the 4 to
+  # 15 mm elements along the fracture path.
+  law: {type: mixed_mode, tensile_strength: 6 MPa, cohesion: 20 MPa, friction_angle: 30 deg,
+        G_I: 30 J/m^2, G_II: 150 J/m^2, penalty_factor: 10}
+# Broken faces press and slide on each other: penalty contact with the rock's E as its penalty
+# (Munjiza 2004: a contact penalty of the order of E; the plugin's default would be the largest
+# E, the steel's, and a 2.6 times shorter step), Coulomb friction 0.6 (phi 31 deg, as the
+# crack law's residual friction).
+contact: {type: penalty_contact, normal_penalty: 30 GPa, friction: 0.6}
+loads:
+  # sigma_0 in every triangle (rock, cement and steel alike) with sigma_0 n on every free edge;
+  # the borehole (casing wall and perforation) is excavated over the first 0.3 ms so that the
+  # rock and the liner reach the equilibrium of a drilled, cased hole without a shock.
+  - {type: in_situ_stress, xx: -25 MPa, yy: -25 MPa, excavated: [borehole], excavation_time: 0.3 ms}
+  - {type: absorbing_boundary, boundary: [outer]}
+# The seed's lumped fluid (physics.md section 10): water (K_f 2.2 GPa) pumped at a constant
+# rate into the borehole and the perforation from 0.4 ms on; the wet cavity grows through every
+# broken crack element connected to it.
+fluid:
+  type: injection
+  source: borehole
+  rate: 0.1 m^2/s
+  history: {shape: table, times: [0, 0.4 ms, 0.5 ms], values: [0, 0, 1]}
+events: {type: crack_break}
+time: {end: 5.5 ms, safety: 0.5}
+output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, wet, fluid_pressure]}
+post:
+  - {name: fractures, type: spatial_clustering}
+  - {name: segments, type: kde_temporal_clustering}
+  - {name: clusters, type: equivalent_events}          # clustered_events.csv, with speed_m_s
+  - {name: b_raw, type: b_value, events: raw}
+  - {name: D_raw, type: d_value, events: raw, min_pairs: 10}
+  - {name: fmd, type: fmd_figure, b_value: b_raw, title: "Example 1: FMD of the raw events"}
+  - {name: density, type: density_figure, title: "Example 1: failure density of the main fracture and the fluid pressure"}
+  - {name: map, type: fracture_map_figure, events: raw, title: "Example 1: raw events over sigma_1 (size ~ log energy)"}
