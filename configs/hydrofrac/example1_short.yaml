@@ -67,7 +67,7 @@ post:
   - {name: segments, type: kde_temporal_clustering}
   - {name: clusters, type: equivalent_events}          # clustered_events.csv, with speed_m_s
   - {name: b_raw, type: b_value, events: raw}
-  - {name: D_raw, type: d_value, events: raw}
+  - {name: D_raw, type: d_value, events: raw, min_pairs: 10}
   - {name: fmd, type: fmd_figure, b_value: b_raw, title: "Example 1 (short): FMD of the raw events"}
   - {name: density, type: density_figure, title: "Example 1 (short): failure density of the main fracture and the fluid pressure"}
   - {name: map, type: fracture_map_figure, events: raw, title: "Example 1 (short): raw events over sigma_1 (size ~ log energy)"}
