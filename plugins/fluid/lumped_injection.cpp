@@ -153,9 +153,14 @@ void LumpedInjection::afterStep(Model& m, RunContext& ctx) {
     next_record_ = every_;
   }
   double joined_volume = 0.0;
-  const Index joined = cavity_.grow(m, joined_volume);
+  Index joined_broken = 0;
+  const Index joined = cavity_.grow(m, joined_volume, joined_broken);
   joined_volume_ += joined_volume;
-  if (joined > 0) grown_ = true;
+  // Breakdown: the peak before the first wet element breaks, or a broken one joins (with wet:
+  // opened, damaged elements join earlier, while the pressure still rises).
+  if (joined_broken > 0) grown_ = true;
+  if (!grown_ && ctx.broke_this_step)
+    for (Index e : *ctx.broke_this_step) grown_ = grown_ || cavity_.isWet(e);
   record(m, joined > 0);
 }
 

@@ -101,36 +101,43 @@ void WetCavity::visit(const Model& m, std::vector<Index>& vertices, Index& joine
     wet_vertex_[static_cast<std::size_t>(v)] = 1;
     for (Index k = vertex_start_[static_cast<std::size_t>(v)]; k < vertex_start_[static_cast<std::size_t>(v) + 1]; ++k) {
       const Index c = vertex_cracks_[static_cast<std::size_t>(k)];
-      if (wet_[static_cast<std::size_t>(c)]) continue;
-      if (open(m, c)) {
+      std::uint8_t& state = wet_[static_cast<std::size_t>(c)];
+      if (state == 1) continue;
+      if (open(m, c)) {  // dry, or on the frontier (grow() drops it from there)
         wet(m, c, vertices);
         ++joined;
         joined_volume += elementVolume(m, c);
-      } else if (wet_[static_cast<std::size_t>(c)] == 0) {
-        wet_[static_cast<std::size_t>(c)] = 2;  // on the frontier
+        joined_broken_ += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
+      } else if (state == 0) {
+        state = 2;  // on the frontier
         frontier_.push_back(c);
       }
     }
   }
 }
 
-Index WetCavity::grow(const Model& m, double& joined_volume) {
+Index WetCavity::grow(const Model& m, double& joined_volume, Index& joined_broken) {
   joined_volume = 0.0;
+  joined_broken_ = 0;
   Index joined = 0;
   std::vector<Index> vertices;
   for (std::size_t k = 0; k < frontier_.size();) {
     const Index c = frontier_[k];
-    if (wet_[static_cast<std::size_t>(c)] == 2 && open(m, c)) {
+    const bool wetted = wet_[static_cast<std::size_t>(c)] == 1;  // by a chain through another vertex
+    if (wetted || open(m, c)) {
       frontier_[k] = frontier_.back();
       frontier_.pop_back();
+      if (wetted) continue;
       wet(m, c, vertices);
       ++joined;
       joined_volume += elementVolume(m, c);
+      joined_broken_ += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
       visit(m, vertices, joined, joined_volume);
     } else {
       ++k;
     }
   }
+  joined_broken = joined_broken_;
   return joined;
 }
 

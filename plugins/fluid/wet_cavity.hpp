@@ -23,14 +23,17 @@ class WetCavity {
   void setup(const Model& m, const std::string& source, WetWhen when, const Place& where);
 
   // Wets the open crack elements connected to the cavity (a chain of them in one call).
-  // Returns how many joined; `joined_volume` gets their volume at joining.
-  Index grow(const Model& m, double& joined_volume);
+  // Returns how many joined; `joined_volume` gets their volume at joining, `joined_broken` how
+  // many of them the crack laws broke (pre-existing fractures not counted).
+  Index grow(const Model& m, double& joined_volume, Index& joined_broken);
 
   // Current volume (m^2 per metre): the source's enclosed area, each wet element's area between
   // its faces (at least zero) plus its initial aperture times its length. With `gradient`, also
   // dV/dx per cavity node into gx(), gy() (the force per unit pressure on each node).
   double volume(const Model& m, bool gradient);
-  // Adds p dV/dx to the nodes' forces (call volume(m, true) first in the same step).
+  // Adds p dV/dx to the nodes' forces (call volume(m, true) first in the same step). The
+  // pressure pushes wet faces that have closed too (their area counts as zero): that is how
+  // fluid opens a closed fracture again.
   void addForces(Model& m, double p) const;
   // sum_i |dV/dx_i|^2 / m_i over the cavity's nodes (after volume(m, true)): the fluid's
   // stiffness K/V times this is the square of its highest frequency.
@@ -55,6 +58,7 @@ class WetCavity {
   std::vector<Index> frontier_;                     // dry crack elements on a wet vertex
   std::vector<Index> cavity_nodes_, slot_;          // nodes the fluid presses; node -> slot or kNone
   std::vector<double> gx_, gy_;                     // dV/dx per slot
+  Index joined_broken_ = 0;                         // within the current grow()
 };
 
 }  // namespace crackle::fluid

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "fluid_fixture.hpp"
 
 using namespace crackle;
@@ -172,6 +174,17 @@ TEST_CASE("volume balance: injected volume = cavity change + fluid compression w
   CHECK(worst < 1e-3);
   CHECK(row[5] > 5);  // the cavity did grow into the fractures
   CHECK(s->sim->brokenCount() > 5);
+
+  // Breakdown (wet: broken): the peak pressure before the wet set first grows, from the rows.
+  nlohmann::json summary;
+  for (const auto& p : s->sim->processes()) p->finish(s->sim->model(), s->ctx, summary);
+  const auto& rows = fluid_fixture::fluidSeries(m).rows;
+  double peak = 0.0;
+  for (std::size_t r = 0; r < rows.size() && rows[r + 5] == rows[5]; r += 6) peak = std::max(peak, rows[r + 1]);
+  MESSAGE("breakdown " << summary["fluid"]["breakdown_pressure_Pa"] << " Pa at " << summary["fluid"]["breakdown_time_s"]
+                       << " s; peak of the rows before the wet set grew " << peak << " Pa");
+  CHECK(summary["fluid"]["breakdown_pressure_Pa"].get<double>() >= peak);
+  CHECK(summary["fluid"]["breakdown_pressure_Pa"].get<double>() == doctest::Approx(peak).epsilon(0.01));
 }
 
 TEST_CASE("a scene without fluid runs no fluid stage and spends nothing on it") {
