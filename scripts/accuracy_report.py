@@ -223,6 +223,46 @@ f_recommendation = ("for 1 %% on the fracture energy, h <= %s (%s triangles, %.2
                     "no size of the sweep reaches 1 %")
 fs_spread = max(float(r["error"]) for r in fs_rows) - min(float(r["error"]) for r in fs_rows)
 
+# Sneddon's pressurised crack: the fluid driver under pressure control.
+sn_rows = read("accuracy_sneddon_h.csv") if os.path.exists(os.path.join(figures, "accuracy_sneddon_h.csv")) else []
+sneddon_text = ""
+if sn_rows:
+    sh = np.array([metres(r["geometry.polylines.0.size"]) for r in sn_rows])
+    serr = np.array([float(r["error"]) for r in sn_rows])
+    sp, slog_c = np.polyfit(np.log(sh), np.log(np.abs(serr)), 1)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.loglog(sh * 1e3, 100 * np.abs(serr), "o", color="tab:blue", label="measured |error|")
+    shh = np.geomspace(sh.min(), sh.max(), 50)
+    ax.loglog(shh * 1e3, 100 * np.exp(slog_c) * shh ** sp, "-", color="tab:red", label="fit: |error| ~ h^%.2f" % sp)
+    save_figure(fig, ax, "|crack volume / Sneddon - 1| (%)", "Sneddon crack: convergence in h along the crack",
+                "accuracy_sneddon_convergence.png")
+    s_ok = [i for i in range(len(sh)) if abs(serr[i]) <= 0.02]
+    s_pick = sn_rows[max(s_ok, key=lambda i: sh[i])] if s_ok else None
+    s_recommendation = ("for 2 %% on the volume, crack elements of %s or less (a/%.0f; %s triangles, %.2f s per "
+                        "millisecond simulated)" % (s_pick["geometry.polylines.0.size"], 0.1 / metres(s_pick["geometry.polylines.0.size"]),
+                                                    s_pick["triangles"], per_ms(s_pick)) if s_pick else "no size of the sweep reaches 2 %")
+    table_text = closed_form_table(sn_rows, ["geometry.polylines.0.size"], "volume (mm^2)", lambda v: "%.3f" % (v * 1e6))
+    sneddon_text = f"""
+## Sneddon's pressurised crack (fluid driver, pressure control)
+`configs/verification/sneddon.yaml`: a pre-existing straight crack of half-length a = 0.1 m in a
+plate 40 a wide (E = 30 GPa, nu = 0.25), crack elements on the crack only (`cracks.bulk: false`),
+pressurised by the `injection` driver to 10 MPa over a 1 ms ramp and held; the `sneddon_probe`
+monitor averages the area between the faces from 2 ms to 2.5 ms and compares it with
+2 pi (1 - nu^2) p a^2 / E. The far mesh is 0.1 m, graded over 1 m: with 0.25 m over 0.6 m the
+volume stalled near -4 % whatever the size along the crack (the stiffness of the coarse far field).
+
+{table_text}
+
+Least squares of log|error| against log h: **order {sp:.2f}** (|error| = {np.exp(slog_c):.3g} h^{sp:.2f}).
+Recommended: {s_recommendation}. The time step follows the smallest triangle at the crack, so the
+cost grows like h^-1 in steps on top of the triangles near the crack. The opening at the centre
+converges faster (-1.94, -1.00, -0.52 % at 5, 2.5 and 1.25 mm; `tests/fluid`): the missing volume
+is at the tips, where the linear elements cannot follow sqrt(a^2 - x^2).
+
+![Sneddon convergence](figures/accuracy_sneddon_convergence.png)
+![Sneddon error against wall time](figures/accuracy_sneddon_h.png)
+"""
+
 text = f"""# What accuracy costs in time
 
 The accuracy-against-cost study of issue 5, on the closed-form scenes that report their own
@@ -346,7 +386,7 @@ From safety {fs_rows[0]["time.safety"]} to {fs_rows[-1]["time.safety"]} the ener
 the wall time falls from {float(fs_rows[0]["wall_time_s"]):.2f} s to {float(fs_rows[-1]["wall_time_s"]):.2f} s.
 
 ![fracture energy error against wall time, safety](figures/accuracy_fracture_energy_safety.png)
-
+{sneddon_text}
 ## Recommended defaults
 {recommendation}
 Cost grows like h^-3 in 2-D (h^-2 triangles times h^-1 steps): halving h costs about eight
@@ -378,7 +418,7 @@ probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`
 ## How the numbers were taken
 - `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
   `p_wave_safety.yaml`, `p_wave_seed.yaml`, `p_wave_width.yaml`, `brazilian_h.yaml`,
-  `brazilian_safety.yaml`, `fracture_energy_h.yaml` and `fracture_energy_safety.yaml` with
+  `brazilian_safety.yaml`, `fracture_energy_h.yaml`, `fracture_energy_safety.yaml` and `sneddon_h.yaml` with
   `--threads 1` (each variant in
   `out/accuracy/<sweep>/variant_<k>/`), copies `sweep.csv` and `sweep.png` to
   `docs/figures/accuracy_<sweep>.*`, and rewrites this page with `scripts/accuracy_report.py`.
