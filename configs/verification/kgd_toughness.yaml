@@ -41,5 +41,9 @@ cracks:
 loads:
   - {type: absorbing_boundary, boundary: [outer]}
 fluid: {type: injection, source: notch, rate: 2.2e-3 m^2/s, fluid_bulk_modulus: 2.2 GPa, wet: opened}
+# The fluid front's half-length and the pressure against KGD, into summary.json's verification
+# (and so into `crackle sweep`: configs/sweeps/kgd_h.yaml).
+monitors:
+  - {type: kgd_probe, groups: [notch, path], rate: 2.2e-3 m^2/s, G_I: 50 J/m^2}
 time: {end: 2 ms, safety: 0.5}
 output: {every: 0.1 ms, fields: [broken, damage, opening, wet, fluid_pressure]}

@@ -1,5 +1,5 @@
 crackle_add_plugin(crackle_verification register.cpp wave_speed_probe.cpp brazilian_strength_probe.cpp
-  fracture_energy_probe.cpp sneddon_probe.cpp)
+  fracture_energy_probe.cpp sneddon_probe.cpp kgd_probe.cpp)
 
 # The sweep's plotting script: beside the build tree's bin/ as in the install tree (share/crackle).
 file(GLOB CRACKLE_VERIFICATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.py)

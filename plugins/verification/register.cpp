@@ -1,6 +1,7 @@
 #include "crackle/plugin_export.hpp"
 #include "brazilian_strength_probe.hpp"
 #include "fracture_energy_probe.hpp"
+#include "kgd_probe.hpp"
 #include "sneddon_probe.hpp"
 #include "wave_speed_probe.hpp"
 
@@ -11,4 +12,5 @@ void crackle_register(crackle::Registry& r) {
   r.add<crackle::verification::BrazilianStrengthProbe>();
   r.add<crackle::verification::FractureEnergyProbe>();
   r.add<crackle::verification::SneddonProbe>();
+  r.add<crackle::verification::KgdProbe>();
 }
