@@ -13,7 +13,7 @@ out="$root/out/accuracy"
 figures="$root/docs/figures"
 mkdir -p "$out" "$figures"
 for sweep in p_wave_h p_wave_safety p_wave_seed p_wave_width brazilian_h brazilian_safety fracture_energy_h \
-    fracture_energy_safety sneddon_h; do
+    fracture_energy_safety sneddon_h kgd_h; do
   "$crackle" sweep "$root/configs/sweeps/$sweep.yaml" --out "$out/$sweep" --threads 1
   cp "$out/$sweep/sweep.csv" "$figures/accuracy_$sweep.csv"
   # The width sweep's parameters are geometry lists: its figure says nothing the table does not.

@@ -263,6 +263,46 @@ is at the tips, where the linear elements cannot follow sqrt(a^2 - x^2).
 ![Sneddon error against wall time](figures/accuracy_sneddon_h.png)
 """
 
+# KGD, toughness dominated: the fluid driver under rate control, fracturing a weak interface.
+kgd_rows = read("accuracy_kgd_h.csv") if os.path.exists(os.path.join(figures, "accuracy_kgd_h.csv")) else []
+kgd_text = ""
+if kgd_rows:
+    kh = np.array([metres(r["geometry.polylines.1.size"]) for r in kgd_rows])
+    kerr = np.array([float(r["error"]) for r in kgd_rows])
+    kfin = int(np.argmin(kh))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.semilogx(kh * 1e3, 100 * kerr, "o-", color="tab:blue", label="l_wet / l_KGD - 1")
+    ax.axhline(10, color="0.5", ls="--", lw=1, label="10 % (the test's bound)")
+    ax.axhline(-10, color="0.5", ls="--", lw=1)
+    save_figure(fig, ax, "half-length error (%)", "KGD (toughness dominated): half-length against h", "accuracy_kgd_convergence.png")
+    k_ok = [i for i in range(len(kh)) if all(abs(kerr[j]) <= 0.05 for j in range(len(kh)) if kh[j] <= kh[i])]
+    k_pick = kgd_rows[max(k_ok, key=lambda i: kh[i])] if k_ok else None
+    k_recommendation = ("within 5 %% at this size and every finer one: elements of %s or less along the path "
+                        "(%s triangles, %.2f s per millisecond simulated)" % (
+                            k_pick["geometry.polylines.1.size"], k_pick["triangles"], per_ms(k_pick)) if k_pick else
+                        "no size of the sweep stays within 5 %")
+    k_table = closed_form_table(kgd_rows, ["geometry.polylines.1.size"], "half-length (mm)", lambda v: "%.2f" % (v * 1e3))
+    kgd_text = f"""
+## KGD, toughness dominated (fluid driver, rate control)
+`configs/verification/kgd_toughness.yaml`: water pumped at Q = 2.2e-3 m^2/s into a notch of
+20 mm at the centre of a weak straight interface (Mode I cohesive law, f_t = 14 MPa,
+G_I = 50 J/m^2) in a 2 m plate with absorbing edges, `cracks.bulk: false`, `wet: opened` (no fluid
+lag; see [fluid.md](fluid.md)); the `kgd_probe` monitor takes half the extent of the wet elements
+at t = 2 ms against 0.932388 (E' Q t / K')^(2/3), K' = 4 sqrt(2/pi) sqrt(E' G_I) (99.5 mm). The
+notch and the interface share the element size of the first column.
+
+{k_table}
+
+The error does not fall to zero: from 4 mm down it settles at +{100 * kerr[kfin]:.1f} % (the finest size), the
+fluid front running ahead of the LEFM tip by part of the cohesive zone (E' G_I / f_t^2 = 8 mm here;
+the broken, traction-free extent is 0.91 of KGD's at 2 mm, `tests/hydrofrac`). Coarser than 4 mm
+the zone is not resolved and the fracture lags: {100 * kerr[int(np.argmax(kh))]:+.1f} % at {kgd_rows[int(np.argmax(kh))]["geometry.polylines.1.size"]}. Recommended:
+{k_recommendation}.
+
+![KGD convergence](figures/accuracy_kgd_convergence.png)
+![KGD error against wall time](figures/accuracy_kgd_h.png)
+"""
+
 text = f"""# What accuracy costs in time
 
 The accuracy-against-cost study of issue 5, on the closed-form scenes that report their own
@@ -386,7 +426,7 @@ From safety {fs_rows[0]["time.safety"]} to {fs_rows[-1]["time.safety"]} the ener
 the wall time falls from {float(fs_rows[0]["wall_time_s"]):.2f} s to {float(fs_rows[-1]["wall_time_s"]):.2f} s.
 
 ![fracture energy error against wall time, safety](figures/accuracy_fracture_energy_safety.png)
-{sneddon_text}
+{sneddon_text}{kgd_text}
 ## Recommended defaults
 {recommendation}
 Cost grows like h^-3 in 2-D (h^-2 triangles times h^-1 steps): halving h costs about eight
@@ -418,7 +458,7 @@ probes: [x_a, x_b], tolerance: 1e-6 m}}` (see `crackle plugins wave_speed_probe`
 ## How the numbers were taken
 - `scripts/accuracy.sh [BUILD_DIR]` runs `crackle sweep` on `configs/sweeps/p_wave_h.yaml`,
   `p_wave_safety.yaml`, `p_wave_seed.yaml`, `p_wave_width.yaml`, `brazilian_h.yaml`,
-  `brazilian_safety.yaml`, `fracture_energy_h.yaml`, `fracture_energy_safety.yaml` and `sneddon_h.yaml` with
+  `brazilian_safety.yaml`, `fracture_energy_h.yaml`, `fracture_energy_safety.yaml`, `sneddon_h.yaml` and `kgd_h.yaml` with
   `--threads 1` (each variant in
   `out/accuracy/<sweep>/variant_<k>/`), copies `sweep.csv` and `sweep.png` to
   `docs/figures/accuracy_<sweep>.*`, and rewrites this page with `scripts/accuracy_report.py`.
