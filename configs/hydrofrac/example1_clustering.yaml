@@ -11,10 +11,11 @@
 # compare with the seed's (speeds 870 and 630 m/s).
 #
 # The seed's Table 1 (rock, crack and penalty properties) did not survive text extraction; the
-# values below are typical of the FDEM hydraulic-fracturing and AE literature of the same group
-# (orders of magnitude as in Mahabadi et al. 2010, 2012 (Y-Geo), Lisjak et al. 2013, 2014,
-# Zhao et al. 2014), chosen for a hard sedimentary / crystalline reservoir rock; the same rock
-# and crack values are used in all three scenes (example2_bedding.yaml, example3_dfn.yaml).
+# values below are chosen within the ranges of the same group's FDEM literature (Mahabadi et
+# al. 2010 and 2012 (Y-Geo), Lisjak et al. 2013 and 2014, Zhao et al. 2014) for a hard
+# reservoir rock. They are round values of those orders, not copied from one paper's table (no
+# table was at hand to check them against); the same rock and crack values are used in all
+# three scenes (example2_bedding.yaml, example3_dfn.yaml).
 description: "Seed example 1: HF from a cased borehole perforated east, sigma_v = sigma_h = 25 MPa"
 geometry:
   domain: {rectangle: {min: [-1.2 m, -1.2 m], max: [1.8 m, 1.2 m]}}
@@ -31,9 +32,9 @@ geometry:
       perforations: [{direction: 0 deg, length: 0.15 m, width: 8 mm}]
   mesh: {size: 50 mm, near_distance: 1.2 m}
 materials:
-  # Rock: E, nu, rho of a strong reservoir rock (granite/limestone class), the range used by
-  # Mahabadi et al. 2010 (Barre granite, Rock Mech Rock Eng 43) and Lisjak et al. 2014 (GJI 195,
-  # AE in brittle rock): E 30 GPa, nu 0.25, 2700 kg/m^3. Damping xi 0.1: light viscous damping
+  # Rock: E 30 GPa, nu 0.25, 2700 kg/m^3, the order of the granites and hard rocks of the FDEM
+  # calibrations (Mahabadi et al. 2010, Barre granite; Lisjak et al. 2014, AE in brittle rock)
+  # and of this repository's other scenes. Damping xi 0.1: light viscous damping
   # of the element modes (Y-Geo's eta = h xi sqrt(E rho)), enough to keep the quasi-static
   # pressurisation free of ringing while the fracture's waves still radiate.
   rock: {type: neo_hookean, E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}
@@ -44,13 +45,13 @@ materials:
   cement: {type: neo_hookean, E: 12 GPa, nu: 0.2, density: 1900 kg/m^3, damping: 0.1}
 cracks:
   region: [rock]            # crack elements between every pair of rock triangles; casing and cement unbreakable
-  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza): f_t 6 MPa and c 20 MPa, phi 30 deg are
-  # in the range of the FDEM calibrations of the Grasselli group (Mahabadi et al. 2010: f_t of
-  # granite about 10 MPa, c about 3 f_t; Lisjak et al. 2014: phi 30 deg); G_I 30 J/m^2 and
-  # G_II 150 J/m^2 (G_II about 5 G_I as in those calibrations); the crack penalties 10 E
+  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza 2004): f_t 6 MPa, c 20 MPa (about 3 f_t),
+  # phi 30 deg, G_I 30 J/m^2, G_II 150 J/m^2 (about 5 G_I): within the ranges of the FDEM
+  # calibrations of the Grasselli group (tensile strengths of a few to about 10 MPa, fracture
+  # energies of tens of J/m^2 in Mode I and several times that in Mode II); the penalties 10 E
   # (penalty_factor 10: Munjiza 2004 and Y-Geo recommend 10 to 100 times E; the low end keeps
-  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, above the 4 to
-  # 15 mm elements along the fracture path.
+  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, about the size of
+  # the largest elements the fractures reach (3 to 27 mm in example 1).
   law: {type: mixed_mode, tensile_strength: 6 MPa, cohesion: 20 MPa, friction_angle: 30 deg,
         G_I: 30 J/m^2, G_II: 150 J/m^2, penalty_factor: 10}
 # Broken faces press and slide on each other: penalty contact with the rock's E as its penalty
@@ -65,8 +66,8 @@ loads:
   - {type: in_situ_stress, xx: -25 MPa, yy: -25 MPa, excavated: [borehole], excavation_time: 0.3 ms}
   - {type: absorbing_boundary, boundary: [outer]}
 # The seed's lumped fluid (physics.md section 10): water (K_f 2.2 GPa) pumped at a constant
-# rate into the borehole and the perforation from 0.4 ms on; the wet cavity grows through every
-# broken crack element connected to it.
+# rate into the borehole and the perforation, ramped in between 0.4 and 0.5 ms (after the
+# excavation); the wet cavity grows through every broken crack element connected to it.
 fluid:
   type: injection
   source: borehole

@@ -41,9 +41,9 @@ geometry:
     - {name: bed_12, points: [-1.5 m, 1.25 m, 1.5 m, 1.25 m]}
   mesh: {size: 60 mm, near_distance: 1.0 m}
 materials:
-  # Rock: E, nu, rho of a strong reservoir rock (granite/limestone class), the range used by
-  # Mahabadi et al. 2010 (Barre granite, Rock Mech Rock Eng 43) and Lisjak et al. 2014 (GJI 195,
-  # AE in brittle rock): E 30 GPa, nu 0.25, 2700 kg/m^3. Damping xi 0.1: light viscous damping
+  # Rock: E 30 GPa, nu 0.25, 2700 kg/m^3, the order of the granites and hard rocks of the FDEM
+  # calibrations (Mahabadi et al. 2010, Barre granite; Lisjak et al. 2014, AE in brittle rock)
+  # and of this repository's other scenes. Damping xi 0.1: light viscous damping
   # of the element modes (Y-Geo's eta = h xi sqrt(E rho)), enough to keep the quasi-static
   # pressurisation free of ringing while the fracture's waves still radiate.
   rock: {type: neo_hookean, E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}
@@ -54,17 +54,17 @@ materials:
   cement: {type: neo_hookean, E: 12 GPa, nu: 0.2, density: 1900 kg/m^3, damping: 0.1}
 cracks:
   region: [rock]
-  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza): f_t 6 MPa and c 20 MPa, phi 30 deg are
-  # in the range of the FDEM calibrations of the Grasselli group (Mahabadi et al. 2010: f_t of
-  # granite about 10 MPa, c about 3 f_t; Lisjak et al. 2014: phi 30 deg); G_I 30 J/m^2 and
-  # G_II 150 J/m^2 (G_II about 5 G_I as in those calibrations); the crack penalties 10 E
+  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza 2004): f_t 6 MPa, c 20 MPa (about 3 f_t),
+  # phi 30 deg, G_I 30 J/m^2, G_II 150 J/m^2 (about 5 G_I): within the ranges of the FDEM
+  # calibrations of the Grasselli group (tensile strengths of a few to about 10 MPa, fracture
+  # energies of tens of J/m^2 in Mode I and several times that in Mode II); the penalties 10 E
   # (penalty_factor 10: Munjiza 2004 and Y-Geo recommend 10 to 100 times E; the low end keeps
-  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, above the 4 to
-  # 15 mm elements along the fracture path.
+  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, about the size of
+  # the largest elements the fractures reach (3 to 27 mm in example 1).
   law: {type: mixed_mode, tensile_strength: 6 MPa, cohesion: 20 MPa, friction_angle: 30 deg,
         G_I: 30 J/m^2, G_II: 150 J/m^2, penalty_factor: 10}
-  # Bedding planes: weak cohesive interfaces (Lisjak et al. 2014b treat the bedding of a shale
-  # as cohesive interfaces weaker than the matrix): f_t 1 MPa, c 2 MPa, G_I 5 J/m^2, G_II
+  # Bedding planes: weak cohesive interfaces (the seed, after Lisjak et al. 2014b: bedding
+  # planes as weak interfaces; the values are our choice): f_t 1 MPa, c 2 MPa, G_I 5 J/m^2, G_II
   # 20 J/m^2 (about a sixth of the rock's), and a low friction angle of 15 deg, that of
   # clay-rich bedding surfaces; penalties as the rock's. (At a third of the rock's strength and
   # energy with phi 30 deg, no bedding element broke in 4.5 ms: docs/hydrofrac.md.) Under the

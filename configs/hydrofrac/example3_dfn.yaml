@@ -39,9 +39,9 @@ geometry:
     - {name: dfn_b, orientation: -45 deg, spacing: 0.35 m, length: 0.3 m, gap: 0.2 m, seed: 7}
   mesh: {size: 60 mm, near_distance: 1.0 m}
 materials:
-  # Rock: E, nu, rho of a strong reservoir rock (granite/limestone class), the range used by
-  # Mahabadi et al. 2010 (Barre granite, Rock Mech Rock Eng 43) and Lisjak et al. 2014 (GJI 195,
-  # AE in brittle rock): E 30 GPa, nu 0.25, 2700 kg/m^3. Damping xi 0.1: light viscous damping
+  # Rock: E 30 GPa, nu 0.25, 2700 kg/m^3, the order of the granites and hard rocks of the FDEM
+  # calibrations (Mahabadi et al. 2010, Barre granite; Lisjak et al. 2014, AE in brittle rock)
+  # and of this repository's other scenes. Damping xi 0.1: light viscous damping
   # of the element modes (Y-Geo's eta = h xi sqrt(E rho)), enough to keep the quasi-static
   # pressurisation free of ringing while the fracture's waves still radiate.
   rock: {type: neo_hookean, E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}
@@ -52,20 +52,21 @@ materials:
   cement: {type: neo_hookean, E: 12 GPa, nu: 0.2, density: 1900 kg/m^3, damping: 0.1}
 cracks:
   region: [rock]
-  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza): f_t 6 MPa and c 20 MPa, phi 30 deg are
-  # in the range of the FDEM calibrations of the Grasselli group (Mahabadi et al. 2010: f_t of
-  # granite about 10 MPa, c about 3 f_t; Lisjak et al. 2014: phi 30 deg); G_I 30 J/m^2 and
-  # G_II 150 J/m^2 (G_II about 5 G_I as in those calibrations); the crack penalties 10 E
+  # Mixed-mode crack law (Lisjak et al. 2013; Munjiza 2004): f_t 6 MPa, c 20 MPa (about 3 f_t),
+  # phi 30 deg, G_I 30 J/m^2, G_II 150 J/m^2 (about 5 G_I): within the ranges of the FDEM
+  # calibrations of the Grasselli group (tensile strengths of a few to about 10 MPa, fracture
+  # energies of tens of J/m^2 in Mode I and several times that in Mode II); the penalties 10 E
   # (penalty_factor 10: Munjiza 2004 and Y-Geo recommend 10 to 100 times E; the low end keeps
-  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, above the 4 to
-  # 15 mm elements along the fracture path.
+  # the explicit step longest). Characteristic length E G_I / f_t^2 = 25 mm, about the size of
+  # the largest elements the fractures reach (3 to 27 mm in example 1).
   law: {type: mixed_mode, tensile_strength: 6 MPa, cohesion: 20 MPa, friction_angle: 30 deg,
         G_I: 30 J/m^2, G_II: 150 J/m^2, penalty_factor: 10}
   # Natural fractures: cohesive but weak, f_t 1 MPa, c 2 MPa, phi 25 deg, G_I 5 J/m^2, G_II
-  # 20 J/m^2 (about a sixth of the rock's strength and energies: joints of low cohesion, as the
-  # weak DFN of Lisjak et al. 2014b); under the in-situ stresses alone their Mohr-Coulomb
-  # strength (about 29 MPa at sigma_n = 57.5 MPa) stays above the 7.5 MPa shear on them, so they
-  # reactivate only where the hydraulic fracture loads them.
+  # 20 J/m^2 (about a sixth of the rock's strength and energies, joints of low cohesion: our
+  # choice; natural discontinuities as weak interfaces follow Lisjak et al. 2014b, cited by the
+  # seed). Under the in-situ stresses alone their Mohr-Coulomb strength (about 29 MPa at
+  # sigma_n = 57.5 MPa) stays above the 7.5 MPa shear on them, so they reactivate only where
+  # the hydraulic fracture loads them.
   interfaces:
     - {group: dfn_a, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 25 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
     - {group: dfn_b, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 25 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
