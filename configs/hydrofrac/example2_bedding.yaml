@@ -70,18 +70,18 @@ cracks:
   # energy with phi 30 deg, no bedding element broke in 4.5 ms: docs/hydrofrac.md.) Under the
   # in-situ stresses alone there is no shear on a horizontal plane, so the beds start intact.
   interfaces:
-    - {group: bed_1, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_2, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_3, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_4, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_5, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_6, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_7, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_8, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_9, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_10, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_11, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
-    - {group: bed_12, kind: bedding, law: {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
+    - {group: bed_1, kind: bedding, law: &bed {type: mixed_mode, tensile_strength: 1 MPa, cohesion: 2 MPa, friction_angle: 15 deg, G_I: 5 J/m^2, G_II: 20 J/m^2, penalty_factor: 10}}
+    - {group: bed_2, kind: bedding, law: *bed}
+    - {group: bed_3, kind: bedding, law: *bed}
+    - {group: bed_4, kind: bedding, law: *bed}
+    - {group: bed_5, kind: bedding, law: *bed}
+    - {group: bed_6, kind: bedding, law: *bed}
+    - {group: bed_7, kind: bedding, law: *bed}
+    - {group: bed_8, kind: bedding, law: *bed}
+    - {group: bed_9, kind: bedding, law: *bed}
+    - {group: bed_10, kind: bedding, law: *bed}
+    - {group: bed_11, kind: bedding, law: *bed}
+    - {group: bed_12, kind: bedding, law: *bed}
 # Broken faces press and slide on each other: penalty contact with the rock's E as its penalty
 # (Munjiza 2004: a contact penalty of the order of E; the plugin's default would be the largest
 # E, the steel's, and a 2.6 times shorter step), Coulomb friction 0.6 (phi 31 deg, as the

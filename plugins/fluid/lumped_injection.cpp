@@ -27,6 +27,10 @@ ParamSpec LumpedInjection::validParams() {
   s.real("system_volume", 0.0, "m^2",
          "fluid volume outside the mesh per metre of thickness (wellbore, pipes and pump): adds storage to the cavity")
       .atLeast(0.0);
+  s.choice("fill", "at_start", {"at_start", "at_pumping"},
+           "at_start: the cavity holds the fluid, closed, from t = 0 (a cavity that shrinks meanwhile, e.g. a "
+           "well being excavated, raises its pressure); at_pumping: the well stays open at zero pressure until "
+           "`history` first turns the pump on, and the fluid's mass counts from then");
   s.realOptional("every", "s", "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200); "
                                "a row is also written at every change of the wet set")
       .above(0.0);
@@ -36,6 +40,7 @@ ParamSpec LumpedInjection::validParams() {
 LumpedInjection::LumpedInjection(const Params& p)
     : params_(p), rate_control_(p.has("rate")), value_(0.0), bulk_modulus_(p.real("fluid_bulk_modulus")),
       system_volume_(p.real("system_volume")), every_(p.has("every") ? p.real("every") : 0.0),
+      open_until_pumping_(p.string("fill") == "at_pumping"),
       history_(p.block("history")) {
   if (p.has("rate") == p.has("pressure"))
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
@@ -104,6 +109,13 @@ double LumpedInjection::stableTimeStep(const Model& m, std::string& who) const {
 void LumpedInjection::addForces(Model& m) {
   const double v = cavity_.volume(m, true) + system_volume_;
   const double factor = history_(m.time);
+  if (open_until_pumping_ && factor == 0.0) {
+    // The well is open: the cavity fills or drains at zero pressure, and nothing is counted
+    // until the pump starts, from the cavity it then has.
+    stored_ = stored0_ = volume0_ = v;
+  } else {
+    open_until_pumping_ = false;
+  }
   if (rate_control_) {
     // The pressure at t_n is that of the fluid stored by t_n; what flows in over the step
     // enters the state of t_n+1.
@@ -170,6 +182,7 @@ void LumpedInjection::record(Model& m, bool force) {
   // The row's state is the geometry after the step: the volume measured now, and under rate
   // control the pressure the stored fluid has in it.
   const double v = cavity_.volume(m, false) + system_volume_;
+  if (open_until_pumping_) stored_ = stored0_ = volume0_ = v;  // still open: at zero pressure
   const double p = rate_control_ ? pressureFor(v) : p_;
   if (rate_control_ && injected_ > 0.0) {
     // Mass balance against the geometry: injected = cavity change + compression. Cavitation

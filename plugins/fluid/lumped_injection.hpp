@@ -40,6 +40,7 @@ class LumpedInjection final : public FluidDriver {
   bool rate_control_;
   double value_;  // rate (m^2/s) or pressure (Pa), times history_
   double bulk_modulus_, system_volume_, every_;
+  bool open_until_pumping_;  // fill: at_pumping, until the history first turns the pump on
   loads::TimeHistory history_;
   WetCavity cavity_;
 

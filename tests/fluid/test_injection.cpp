@@ -194,3 +194,34 @@ TEST_CASE("a scene without fluid runs no fluid stage and spends nothing on it") 
   CHECK(s->sim->stageSeconds()[static_cast<size_t>(Stage::Fluid)] == 0.0);
   CHECK(s->sim->model().series.empty());
 }
+
+TEST_CASE("fill: at_pumping keeps a well that is being excavated open at zero pressure until the pump starts; "
+          "at_start holds its fluid from t = 0, so the well's convergence raises the pressure") {
+  const std::vector<std::string> excavated = {
+      "loads=[{type: in_situ_stress, xx: -20 MPa, yy: -20 MPa, boundary: [outer], excavated: [well], excavation_time: "
+      "0.05 ms}, {type: absorbing_boundary, boundary: [outer]}]",
+      "fluid.history={shape: table, times: [0, 0.1 ms, 0.101 ms], values: [0, 0, 1]}", "time.end=0.2 ms"};
+  for (const char* fill : {"at_start", "at_pumping"}) {
+    std::vector<std::string> overrides = excavated;
+    overrides.push_back(std::string("fluid.fill=") + fill);
+    auto s = load("tests/fluid/scenes/stiff_fluid.yaml", overrides);
+    const Model& m = s->sim->model();
+    double before = 0.0, after = 0.0;
+    run(*s, [&](long) {
+      (m.time < 0.1e-3 ? before : after) = std::max(m.time < 0.1e-3 ? before : after, fluid_fixture::lastFluidRow(m)[1]);
+    });
+    MESSAGE(std::string(fill) << ": largest pressure before the pump " << before << " Pa, after " << after << " Pa");
+    if (std::string(fill) == "at_pumping") {
+      CHECK(before == 0.0);
+      // From then on the pumped volume alone: Q (t - 0.1 ms) over the hole's and fluid's compliance.
+      const double closed = 2e-5 * 0.1e-3 / (std::numbers::pi * 25e-6 * (2 * (1 + kNu) / kE + 1 / 50e9));
+      CHECK(after == doctest::Approx(closed).epsilon(0.1));
+    } else {
+      // The closed well converges under 20 MPa against its fluid: its area shrinks by
+      // 2 (1 + nu) (sigma - p) / E and the fluid answers p = K_f dV / V, so p = sigma a / (1 + a)
+      // with a = 2 K_f (1 + nu) / E.
+      const double a = 2 * 50e9 * (1 + kNu) / kE;
+      CHECK(before == doctest::Approx(20e6 * a / (1 + a)).epsilon(0.05));
+    }
+  }
+}
