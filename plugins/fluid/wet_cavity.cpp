@@ -67,7 +67,6 @@ void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, c
       throw InputError(where, "the free edges of '" + source +
                                   "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
   }
-  for (Index n : vertices) wet_vertex_[static_cast<std::size_t>(n)] = 1;
   double unused = 0.0;
   Index joined = 0;
   visit(m, vertices, joined, unused);
@@ -98,6 +97,8 @@ void WetCavity::visit(const Model& m, std::vector<Index>& vertices, Index& joine
   while (!vertices.empty()) {
     const Index v = vertices.back();
     vertices.pop_back();
+    // A vertex seen before has each of its elements wet or on the frontier already.
+    if (wet_vertex_[static_cast<std::size_t>(v)]) continue;
     wet_vertex_[static_cast<std::size_t>(v)] = 1;
     for (Index k = vertex_start_[static_cast<std::size_t>(v)]; k < vertex_start_[static_cast<std::size_t>(v) + 1]; ++k) {
       const Index c = vertex_cracks_[static_cast<std::size_t>(k)];
