@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "crackle/params.hpp"
 #include "crackle/post_processor.hpp"
+#include "crackle/runner.hpp"
 #include "errors.hpp"
 #include "parse.hpp"
 
@@ -63,9 +65,25 @@ PostFile readPostFile(const std::string& file) {
 }
 
 void writeSummary(const fs::path& out_dir, const nlohmann::json& summary) {
-  std::ofstream out(out_dir / "summary.json");
-  out << summary.dump(2) << "\n";
-  if (!out) throw std::runtime_error((out_dir / "summary.json").string() + ": cannot write");
+  writeFileChecked((out_dir / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+// In place (crackle post RUN_DIR): summary.json is written aside and renamed over the run's,
+// so that a failed write leaves the run's summary as it was.
+void replaceSummary(const fs::path& run_dir, const nlohmann::json& summary) {
+  const fs::path target = run_dir / "summary.json", temp = run_dir / "summary.json.partial";
+  writeFileChecked(temp.string(), summary.dump(2) + "\n");
+  std::error_code ec;
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp);
+    throw std::runtime_error(target.string() + ": cannot write: " + ec.message());
+  }
+}
+
+bool sameFolder(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec);
 }
 
 int postCatalog(const std::string& csv, const std::string& pipeline_file, std::string out_dir) {
@@ -75,9 +93,9 @@ int postCatalog(const std::string& csv, const std::string& pipeline_file, std::s
   PostState st;
   CatalogReport report;
   st.raw = readCatalogCsv(csv, mapping, report);
-  st.out_dir = out_dir;
+  OutputFolder folder(out_dir, {csv, pipeline_file});  // written aside, replaces out_dir at the end
+  st.out_dir = folder.path();
   st.share_dir = shareDir();
-  fs::create_directories(out_dir);
   nlohmann::json summary = {{"source", csv},
                             {"rows", report.rows},
                             {"events", st.raw.size()},
@@ -87,7 +105,8 @@ int postCatalog(const std::string& csv, const std::string& pipeline_file, std::s
                             {"duplicate_lines", report.duplicate_lines}};
   summary["post"] = runPipeline(st, pf.pipeline, pipeline_file);
   if (st.clustered) summary["clustered_events"] = st.clustered->events.size();
-  writeSummary(out_dir, summary);
+  writeSummary(folder.path(), summary);
+  folder.commit();
   std::cout << "crackle post: " << st.raw.size() << " events from " << csv << " (" << report.skipped_rows
             << " rows skipped, " << report.duplicates << " duplicates) -> " << out_dir << "/summary.json\n";
   return 0;
@@ -113,13 +132,24 @@ int postRun(const std::string& run_dir, const std::string& pipeline_file, std::s
     pipeline = YAML::LoadFile(source)["post"];
   }
   if (out_dir.empty()) out_dir = run_dir;
+  // Into the run's own folder: an update in place. Elsewhere: a folder of its own, written
+  // aside and replacing out_dir at the end, like a run's.
+  const bool in_place = sameFolder(out_dir, run_dir);
+  std::optional<OutputFolder> folder;
+  if (!in_place) folder.emplace(out_dir, std::vector<std::string>{run_dir, pipeline_file, source});
+  const std::string write_dir = in_place ? run_dir : folder->path();
   long clustered = 0;
-  nlohmann::json post = postProcessRun(run_dir, pipeline, source, out_dir, clustered);
-  if (fs::path(out_dir) != fs::path(run_dir)) summary = {{"run", run_dir}};
+  nlohmann::json post = postProcessRun(run_dir, pipeline, source, write_dir, clustered);
+  if (!in_place) summary = {{"run", run_dir}};
   summary["post"] = post;
   if (!summary.contains("events") || !summary["events"].is_object()) summary["events"] = nlohmann::json::object();
   summary["events"]["clustered"] = clustered;
-  writeSummary(out_dir, summary);
+  if (in_place) {
+    replaceSummary(run_dir, summary);
+  } else {
+    writeSummary(write_dir, summary);
+    folder->commit();
+  }
   std::cout << "crackle post: " << run_dir << " -> " << out_dir << "/summary.json\n";
   return 0;
 }

@@ -236,7 +236,7 @@ struct Row {
 void writeCsv(const std::string& path, const SweepFile& S, const std::vector<Row>& rows) {
   bool verified = false;
   for (const auto& r : rows) verified |= r.summary.contains("verification");
-  std::ofstream os(path);
+  std::ostringstream os;
   os << "variant";
   for (const auto& p : S.parameters) os << "," << csvCell(p.key);
   os << ",status,steps,dt_s,triangles,crack_elements,wall_time_s,simulated_time_s";
@@ -259,10 +259,11 @@ void writeCsv(const std::string& path, const SweepFile& S, const std::vector<Row
     }
     os << "\n";
   }
+  writeFileChecked(path, os.str());
 }
 
 // The figure is a convenience: a missing python or matplotlib is reported, not fatal.
-void plot(const std::string& csv, const std::string& png, bool quiet) {
+void plot(const std::string& csv, const std::string& png, const std::string& shown_png, bool quiet) {
   const fs::path script = fs::path(shareDir()) / "plot_sweep.py";
   const std::string python = "/usr/bin/python3";
   if (!fs::exists(script) || !fs::exists(python)) {
@@ -274,7 +275,7 @@ void plot(const std::string& csv, const std::string& png, bool quiet) {
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     std::cerr << "crackle sweep: warning: plot_sweep.py failed; " << csv << " is complete\n";
   else if (!quiet)
-    std::cout << "wrote " << png << "\n";
+    std::cout << "wrote " << shown_png << "\n";
 }
 
 }  // namespace
@@ -298,9 +299,11 @@ int cmdSweep(int argc, char** argv) {
     const bool quiet = vm.count("quiet") > 0;
     const SweepFile S = readSweep(sweep_file);
     if (out.empty()) out = (fs::path("out") / fs::path(sweep_file).stem()).string();
-    fs::create_directories(out);
+    // The whole sweep is written into OUT.partial and replaces OUT at the end: no variant of an
+    // earlier sweep stays beside this one's (docs/geometry-and-output.md, "The output folder").
+    OutputFolder folder(out, {sweep_file, S.scene});
     const auto all_values = variants(S);
-    const std::string csv = (fs::path(out) / "sweep.csv").string();
+    const std::string csv = (fs::path(folder.path()) / "sweep.csv").string();
 
     PluginLoader loader;
     std::vector<Row> rows;
@@ -314,7 +317,7 @@ int cmdSweep(int argc, char** argv) {
         sets.push_back(S.parameters[i].key + "=" + row.values[i]);
         label += (label.empty() ? "" : ", ") + S.parameters[i].key + " = " + row.values[i];
       }
-      const std::string dir = (fs::path(out) / ("variant_" + std::to_string(k))).string();
+      const std::string dir = (fs::path(folder.path()) / ("variant_" + std::to_string(k))).string();
       if (!quiet)
         std::cout << "variant_" << k << " (" << k + 1 << " of " << all_values.size() << "): " << label << std::endl;
       try {
@@ -358,8 +361,11 @@ int cmdSweep(int argc, char** argv) {
       rows.push_back(std::move(row));
       writeCsv(csv, S, rows);
     }
-    if (!quiet) std::cout << "wrote " << csv << " (" << rows.size() << " variants)" << std::endl;
-    plot(csv, (fs::path(out) / "sweep.png").string(), quiet);
+    plot(csv, (fs::path(folder.path()) / "sweep.png").string(), (fs::path(out) / "sweep.png").string(), quiet);
+    folder.commit();
+    if (!quiet)
+      std::cout << "wrote " << (fs::path(out) / "sweep.csv").string() << " (" << rows.size() << " variants)"
+                << std::endl;
     return all_ok ? 0 : 1;
   });
 }

@@ -1,4 +1,6 @@
 // crackle: FDEM simulation of hydraulic fracturing and its microseismicity.
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -22,7 +24,9 @@ void usage(std::ostream& os) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int dispatch(int argc, char** argv) {
   if (argc < 2) {
     usage(std::cerr);
     return 2;
@@ -46,4 +50,20 @@ int main(int argc, char** argv) {
   std::cerr << "crackle: error: unknown command '" << cmd << "'\n";
   usage(std::cerr);
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int status = dispatch(argc, argv);
+  if (status == 1) {
+    // A failed command (a write error) leaves without the libraries' exit handlers: HDF5 1.10
+    // can crash in its own at-exit close of a file that it could not write (HDFGroup/hdf5#2496).
+    // The results writer never closes such a file; this guards the other HDF5 writers too.
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(status);
+  }
+  return status;
 }

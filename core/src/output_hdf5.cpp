@@ -3,7 +3,9 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +42,7 @@ void writeDataset(H5::Group& group, const std::string& name, const H5::PredType&
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
   H5::DataSet set = replace ? group.openDataSet(name) : group.createDataSet(name, type, space);
   set.write(data, type);
+  set.close();  // a failure throws here (the destructor would only print it)
 }
 
 template <class T>
@@ -62,11 +65,21 @@ struct FieldOut {
   std::size_t count;
 };
 
+// The reason a write failed, when the system gave one (HDF5 says only "H5Fflush failed").
+std::string systemReason() {
+  const int e = errno;
+  if (e == ENOSPC || e == EDQUOT || e == EIO || e == EFBIG || e == EROFS) return std::string(" (") + std::strerror(e) + ")";
+  return "";
+}
+
 }  // namespace
 
 struct ResultsWriter::Impl {
   fs::path dir;
   H5::H5File file;
+  // After a failed write the file is never closed: closing flushes, fails again, and HDF5 1.10
+  // then keeps a freed file in its table, on which it crashes at exit (HDFGroup/hdf5#2496).
+  H5::H5File* abandoned = nullptr;
   std::vector<std::string> names;  // fields written, in order
   std::vector<FieldOut> fields;
   std::vector<double> times;
@@ -76,7 +89,14 @@ struct ResultsWriter::Impl {
   void writeMesh(const Model& model);
   void writeXdmf() const;
   std::string xdmfGrid(std::size_t step, bool cracks) const;
+  [[noreturn]] void fail(const std::string& where, const H5::Exception& e);
 };
+
+void ResultsWriter::Impl::fail(const std::string& where, const H5::Exception& e) {
+  const std::string reason = systemReason();
+  if (!abandoned) abandoned = new H5::H5File(file);  // the last reference, deliberately never closed
+  throw std::runtime_error((dir / kH5Name).string() + ": cannot write" + where + ": " + e.getDetailMsg() + reason);
+}
 
 // A text attribute, e.g. the names that the `region` and `material` indices refer to.
 void writeText(H5::Group& group, const std::string& name, const std::string& text) {
@@ -170,7 +190,8 @@ void ResultsWriter::Impl::writeXdmf() const {
   {
     std::ofstream out(temp, std::ios::trunc);
     out << x.str();
-    if (!out) throw std::runtime_error(temp.string() + ": cannot write");
+    out.close();
+    if (!out) throw std::runtime_error(temp.string() + ": cannot write" + systemReason());
   }
   fs::rename(temp, target);
 }
@@ -202,12 +223,13 @@ ResultsWriter::ResultsWriter(const std::string& out_dir, const Model& model, std
   fs::create_directories(w.dir, ec);
   try {
     H5::Exception::dontPrint();
+    errno = 0;
     w.file = H5::H5File((w.dir / kH5Name).string(), H5F_ACC_TRUNC);
     w.writeMesh(model);
     w.file.createGroup("/steps");
     w.file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error((w.dir / kH5Name).string() + ": " + e.getDetailMsg());
+    w.fail("", e);
   }
 }
 
@@ -222,6 +244,7 @@ void ResultsWriter::write(const Model& model) {
   const bool replace = !w.times.empty() && model.time == w.times.back();
   const std::size_t step = replace ? w.times.size() - 1 : w.times.size();
   try {
+    errno = 0;
     const std::string path = "/steps/" + std::to_string(step);
     H5::Group group = replace ? w.file.openGroup(path) : w.file.createGroup(path);
     writeScalarAttribute(group, "time", H5::PredType::NATIVE_DOUBLE, model.time, replace);
@@ -244,7 +267,7 @@ void ResultsWriter::write(const Model& model) {
     }
     w.file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error((w.dir / kH5Name).string() + ": " + e.getDetailMsg());
+    w.fail("", e);
   }
   if (!replace) w.times.push_back(model.time);
   w.writeXdmf();
@@ -254,7 +277,9 @@ void ResultsWriter::write(const Model& model) {
 void ResultsWriter::writeSeries(const Model& model) {
   if (model.series.empty()) return;
   Impl& w = *impl_;
+  if (w.abandoned) return;  // after a failed write (the run stops with it)
   try {
+    errno = 0;
     if (!w.file.nameExists("/series")) w.file.createGroup("/series");
     H5::Group group = w.file.openGroup("/series");
     for (const TimeSeries& s : model.series) {
@@ -270,7 +295,7 @@ void ResultsWriter::writeSeries(const Model& model) {
     }
     w.file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error((w.dir / kH5Name).string() + ": /series: " + e.getDetailMsg());
+    w.fail(" /series", e);
   }
 }
 

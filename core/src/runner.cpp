@@ -1,15 +1,21 @@
 #include "crackle/runner.hpp"
 
+#include <fcntl.h>
 #include <omp.h>
+#include <signal.h>
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "crackle/output.hpp"
 #include "crackle/post.hpp"
@@ -84,6 +90,20 @@ class Progress {
 
 }  // namespace
 
+namespace {
+
+// Data rows (non-blank lines after the header) of a CSV file.
+long csvDataRows(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  long rows = -1;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) ++rows;
+  return std::max(rows, 0L);
+}
+
+}  // namespace
+
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
   fs::create_directories(options.out_dir);
   const int threads = setThreads(options.threads);
@@ -142,12 +162,31 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   if (writer) writer->writeSeries(m);  // rows the processes added in finish()
   writer.reset();  // closes results.h5
 
+  // The detector appends events.csv as the run goes; a row it could not write (a full disk)
+  // would otherwise pass for fewer events, or for a bad catalogue in the post-processing.
+  const fs::path events_csv = fs::path(options.out_dir) / "events.csv";
+  if (summary.contains("event_detector") && summary["event_detector"].value("file", "") == "events.csv" &&
+      summary["event_detector"].contains("events") && summary["event_detector"]["events"].is_number()) {
+    const long expected = summary["event_detector"]["events"].get<long>(), rows = csvDataRows(events_csv);
+    if (rows != expected)
+      throw std::runtime_error(events_csv.string() + ": cannot write: it holds " + std::to_string(rows) + " of the " +
+                               std::to_string(expected) + " events the run detected (is the disk full?)");
+  }
+
   long clustered = 0;
   summary["events"] = {{"raw", has_detector ? sim.brokenCount() : 0}, {"clustered", 0}};
   summary["post"] = nlohmann::json::object();
   const auto t_post = Clock::now();
-  if (fs::exists(fs::path(options.out_dir) / "events.csv")) {
-    summary["post"] = postProcessRun(options.out_dir, S.root["post"], S.file, options.out_dir, clustered);
+  if (fs::exists(events_csv)) {
+    try {
+      summary["post"] = postProcessRun(options.out_dir, S.root["post"], S.file, options.out_dir, clustered);
+    } catch (const InputError& e) {
+      // The pipeline was validated with the scene: what is left to go wrong is the catalogue
+      // this run wrote, which is not the user's input.
+      std::string why = e.what();
+      if (!e.diagnostics().empty()) why = e.diagnostics().front().str();
+      throw std::runtime_error(events_csv.string() + ": written by this run but cannot be read back (" + why + ")");
+    }
     summary["events"]["clustered"] = clustered;
   }
   sim.stageSeconds()[static_cast<size_t>(Stage::Events)] += std::chrono::duration<double>(Clock::now() - t_post).count();
@@ -157,8 +196,190 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
   summary["stage_seconds"] = stages;
   summary["bytes"] = modelBytes(m);
-  std::ofstream(fs::path(options.out_dir) / "summary.json") << summary.dump(2) << "\n";
+  writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
   return summary;
+}
+
+void writeFileChecked(const std::string& path, const std::string& text) {
+  auto fail = [&](int err) { throw std::runtime_error(path + ": cannot write: " + std::strerror(err)); };
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) fail(errno);
+  if (std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fflush(f) != 0) {
+    const int err = errno;
+    std::fclose(f);
+    fail(err);
+  }
+  if (std::fclose(f) != 0) fail(errno);
+}
+
+// --- The output folder -------------------------------------------------------------------
+
+namespace {
+
+// In OUT.partial while a command writes it: "crackle PID". Removed just before the rename.
+const char* kPartialMark = ".crackle-partial";
+
+// `p` as an absolute path without `.`, `..` or symbolic links in its existing part.
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  if (ec) r = fs::absolute(p).lexically_normal();
+  if (!r.has_filename() && r.has_parent_path() && r != r.root_path()) r = r.parent_path();
+  return r;
+}
+
+// Whether `inner` is `outer` or lies below it (both resolved).
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+// A folder that a crackle command finished: a run's or a post's (summary.json) or a sweep's
+// (sweep.csv). Those are the only non-empty folders that are replaced.
+bool writtenByCrackle(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "summary.json", ec) || fs::is_regular_file(dir / "sweep.csv", ec);
+}
+
+bool isEmptyFolder(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && fs::is_empty(dir, ec) && !ec;
+}
+
+// The process id in a staging folder's mark, 0 when there is none.
+long markedProcess(const fs::path& dir) {
+  std::ifstream in(dir / kPartialMark);
+  std::string word;
+  long pid = 0;
+  if (in >> word >> pid && word == "crackle") return pid;
+  return 0;
+}
+
+// A live crackle process of that id (an id reused by another program does not count).
+bool processAlive(long pid) {
+  if (pid <= 0 || pid == static_cast<long>(getpid())) return false;  // ours: left by an earlier one
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM) return false;
+  std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+  std::string name;
+  return !(comm >> name) || name.rfind("crackle", 0) == 0;
+}
+
+void mark(const fs::path& staging) {
+  writeFileChecked((staging / kPartialMark).string(), "crackle " + std::to_string(getpid()) + "\n");
+}
+
+void checkReplaceable(const fs::path& target, const std::string& shown) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(target, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st))
+    throw InputError(Place{shown}, "the output folder exists and is not a folder; choose another --out");
+  if (!isEmptyFolder(target) && !writtenByCrackle(target))
+    throw InputError(Place{shown}, "the output folder is not empty and no crackle command wrote it (it holds no "
+                                   "summary.json or sweep.csv); crackle replaces only a folder of its own results: "
+                                   "choose another --out, or remove the folder first");
+}
+
+std::string reason(const std::error_code& ec) { return ec.message(); }
+
+}  // namespace
+
+OutputFolder::OutputFolder(const std::string& out, const std::vector<std::string>& inputs) {
+  fs::path p = fs::path(out).lexically_normal();
+  if (!p.empty() && !p.has_filename()) p = p.parent_path();  // "out/x/" -> "out/x"
+  const std::string shown = p.string();
+  if (p.empty() || p == "." || p == ".." || p.filename() == "." || p.filename() == ".." || p == p.root_path())
+    throw InputError(Place{out.empty() ? std::string("--out") : out}, "not a folder crackle can write its results into "
+                                                                      "(it would replace the folder itself); name a "
+                                                                      "folder, e.g. --out out/run1");
+  std::error_code ec;
+  // A link to a folder: its target is replaced, and the link stays.
+  if (fs::is_symlink(p, ec)) p = resolved(p);
+  const fs::path abs = resolved(p);
+  if (within(resolved(fs::current_path()), abs))
+    throw InputError(Place{shown}, "the output folder holds the working folder; choose another --out");
+  for (const std::string& input : inputs) {
+    if (input.empty()) continue;
+    if (within(resolved(input), abs))
+      throw InputError(Place{shown}, "the output folder holds '" + input +
+                                         "', which this command reads, and would be replaced; choose another --out");
+  }
+  checkReplaceable(p, shown);
+
+  target_ = p.string();
+  staging_ = target_ + ".partial";
+  const fs::path staging(staging_);
+  if (fs::exists(fs::symlink_status(staging, ec))) {
+    const long pid = markedProcess(staging);
+    if (pid > 0 && processAlive(pid))
+      throw InputError(Place{staging_}, "crackle process " + std::to_string(pid) +
+                                            " is writing this folder now (for --out " + shown +
+                                            "); wait for it, or choose another --out");
+    if (!fs::is_directory(fs::symlink_status(staging, ec)) || (pid == 0 && !isEmptyFolder(staging)))
+      throw InputError(Place{staging_}, "is in the way of the output folder " + shown +
+                                            " (crackle writes there first) and is not crackle's; remove it");
+    fs::remove_all(staging, ec);  // what a stopped command left
+    if (ec) throw std::runtime_error(staging_ + ": cannot remove the folder a stopped run left: " + reason(ec));
+  }
+  fs::create_directories(staging, ec);
+  if (ec || !fs::is_directory(staging))
+    throw std::runtime_error(staging_ + ": cannot create the folder: " + (ec ? reason(ec) : "not a folder"));
+  mark(staging);
+}
+
+OutputFolder::~OutputFolder() {
+  if (committed_ || keep_ || staging_.empty()) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void OutputFolder::commit() {
+  const fs::path staging(staging_), target(target_);
+  try {
+    checkReplaceable(target, target_);  // it may have changed while the command ran
+  } catch (...) {
+    keep_ = true;  // the results stay where they are
+    throw;
+  }
+  std::error_code ec;
+  fs::remove(staging / kPartialMark, ec);
+  auto fail = [&](const std::string& what, int err) {
+    keep_ = true;
+    try {
+      mark(staging);
+    } catch (const std::exception&) {
+    }
+    throw std::runtime_error(staging_ + ": cannot rename to " + target_ + ": " + what + std::strerror(err) +
+                             " (the results are in " + staging_ + ")");
+  };
+  // No OUT, or an empty one: a plain rename (POSIX replaces an empty folder).
+  if (!fs::exists(fs::symlink_status(target, ec)) || isEmptyFolder(target)) {
+    if (::rename(staging_.c_str(), target_.c_str()) == 0) {
+      committed_ = true;
+      return;
+    }
+    if (errno != ENOTEMPTY && errno != EEXIST) fail("", errno);
+  }
+  // An earlier OUT: swapped with the new one in one step, then removed.
+  std::string old = staging_;
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) fail("", errno);
+    // A file system without exchange: the earlier OUT moves aside first.
+    old = target_ + ".replaced." + std::to_string(getpid());
+    if (::rename(target_.c_str(), old.c_str()) != 0) fail("cannot move the earlier folder aside: ", errno);
+    if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+      const int err = errno;
+      ::rename(old.c_str(), target_.c_str());
+      fail("", err);
+    }
+  }
+  committed_ = true;
+  fs::remove_all(old, ec);
+  if (ec) std::cerr << "crackle: warning: " << old << ": cannot remove the replaced results: " << reason(ec) << "\n";
 }
 
 }  // namespace crackle
