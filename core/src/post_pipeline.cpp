@@ -93,18 +93,23 @@ YAML::Node defaultPipeline() {
       "- {name: fmd, type: fmd_figure, b_value: b_value}\n");
 }
 
-nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std::string& file) {
+namespace {
+
+// Every entry checked (all errors into `diags`, with did-you-mean) and made; an entry with an
+// error is left out.
+std::vector<Entry> readPipeline(const YAML::Node& pipeline, const std::string& file, Diagnostics& diags) {
   Registry& reg = Registry::instance();
   if (reg.ofKind(PostProcessor::kKind).empty()) PluginLoader(reg).loadDefault();
   const bool given = pipeline.IsDefined() && !pipeline.IsNull();
   const YAML::Node list = given ? pipeline : defaultPipeline();
   const std::string source = given ? file : "<default pipeline>";
-  if (!list.IsSequence())
-    throw InputError(placeOf(list, source), "the post-processing pipeline must be a list of {name, type, ...}");
-
-  Diagnostics diags;
   std::vector<Entry> entries;
+  if (!list.IsSequence()) {
+    diags.error(placeOf(list, source), "the post-processing pipeline must be a list of {name, type, ...}");
+    return entries;
+  }
   std::set<std::string> names;
+  bool makes_clustered = false;  // an earlier entry makes equivalent events
   for (const YAML::Node& node : list) {
     const Place where = placeOf(node, source);
     if (!node.IsMap()) {
@@ -138,25 +143,50 @@ nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std:
     spec.block("filter", filterSpec(), "population this entry works on");
     spec.choice("events", "auto", {"auto", "raw", "clustered"},
                 "raw events, equivalent events, or auto: equivalent events once an earlier entry made them");
+    const std::size_t before = diags.list().size();
     Entry e{name, type, validate(spec, node, source, "post." + name, diags), where, {}, {}};
     e.filter = readFilter(e.params, diags);
+    if (diags.list().size() == before && e.params.string("events") == "clustered" && !makes_clustered)
+      diags.error(e.params.place("events"),
+                  "post." + name + ": 'events: clustered' needs an equivalent_events entry before it");
+    makes_clustered |= type == "equivalent_events";
+    if (diags.list().size() != before) continue;
+    // The type's own checks of its parameters together (its constructor).
+    try {
+      e.object = reg.create<PostProcessor>(e.type, e.params, e.name);
+    } catch (const InputError& err) {
+      for (const auto& d : err.diagnostics()) diags.error(d.place.file.empty() ? where : d.place, d.message);
+      if (err.diagnostics().empty()) diags.error(where, "post." + name + ": " + err.what());
+      continue;
+    }
     entries.push_back(std::move(e));
   }
+  return entries;
+}
+
+}  // namespace
+
+void validatePipeline(const YAML::Node& pipeline, const std::string& file, Diagnostics& diags) {
+  readPipeline(pipeline, file, diags);
+}
+
+nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std::string& file) {
+  Diagnostics diags;
+  std::vector<Entry> entries = readPipeline(pipeline, file, diags);
   diags.throwIfAny();
-  for (Entry& e : entries) e.object = reg.create<PostProcessor>(e.type, e.params, e.name);
 
   for (Entry& e : entries) {
     const std::string events = e.params.string("events");
-    if (events == "clustered" && !st.clustered)
-      throw InputError(e.params.place("events"), "post." + e.name +
-                                                     ": 'events: clustered' needs an equivalent_events entry before it");
+    // 'clustered' has an equivalent_events entry before it (checked above), which may have
+    // made nothing (too few events): this entry then has no population.
     const bool clustered = events == "clustered" || (events == "auto" && st.clustered);
-    const Catalog& src = clustered ? st.clustered->events : st.raw;
-    const std::vector<std::size_t> rows = select(src, e.filter);
+    const Catalog& src = clustered && st.clustered ? st.clustered->events : st.raw;
+    const std::vector<std::size_t> rows = clustered && !st.clustered ? std::vector<std::size_t>{} : select(src, e.filter);
     const Catalog population = src.subset(rows);
     PostContext ctx{st, population, rows, clustered, e.name, e.place};
     nlohmann::json result;
     try {
+      if (clustered && !st.clustered) throw InputError("no equivalent events (the equivalent_events entry made none)");
       if (population.empty()) throw InputError("no events in this population");
       result = e.object->run(ctx);
     } catch (const InputError& err) {

@@ -8,6 +8,7 @@
 
 #include "crackle/discretise.hpp"
 #include "crackle/output.hpp"
+#include "crackle/post_processor.hpp"
 
 namespace crackle {
 namespace fs = std::filesystem;
@@ -307,6 +308,8 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
                                 YAML::Node(YAML::NodeType::Map), file, "events", diags),
         "events"));
   }
+  // The post-processing pipeline runs after the simulation: its mistakes are found now.
+  if (R["post"] && !R["post"].IsNull()) validatePipeline(R["post"], file, diags);
   diags.throwIfAny();  // before meshing, which is the slow part
 
   S.mesh = buildMesh(geometry, S.dir);
@@ -374,6 +377,21 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   S.ctx.scene_file = file;
   if (!out_dir.empty()) fs::create_directories(out_dir);  // detectors open their files in setup
   S.sim->initialise(S.ctx);
+
+  // output.fields, now that the processes have added theirs in setup (the fluid's wet, ...).
+  if (R["output"] && R["output"].IsMap() && R["output"]["fields"] && R["output"]["fields"].IsSequence()) {
+    std::vector<std::string> known;
+    for (const FieldSource& f : model.fields) known.push_back(f.name);
+    for (const auto& f : R["output"]["fields"]) {
+      const std::string name = f.IsScalar() ? f.Scalar() : "";
+      if (indexIn(known, name) != kNone) continue;
+      const std::string near = didYouMean(name, known);
+      diags.error(placeOf(f, file), "output.fields: unknown field '" + name + "'" +
+                                        (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                        "; available: " + joined(known));
+    }
+    diags.throwIfAny();
+  }
 
   S.stable_dt = S.sim->stableTimeStep(S.stable_who);
   if (S.time.has("dt")) {

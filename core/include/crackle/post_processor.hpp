@@ -60,6 +60,11 @@ YAML::Node defaultPipeline();
 // Validates every entry first (all errors together, with did-you-mean), then runs them in
 // order. Loads the default plugin folders when no post-processor type is registered.
 nlohmann::json runPipeline(PostState& state, const YAML::Node& pipeline, const std::string& file);
+// The validation step of runPipeline alone, into `diags`: entry blocks and names, types (with
+// did-you-mean), parameters, filters, 'events: clustered' after an equivalent_events entry, and
+// each type's own checks (its constructor). A scene's `post:` is checked with the scene, so that
+// `check` finds what `run` would find only after the simulation.
+void validatePipeline(const YAML::Node& pipeline, const std::string& file, Diagnostics& diags);
 // The `catalog:` block of a POST.yaml: column names (time or datetime over six columns, x, y,
 // z, magnitude, energy) and duplicate tolerances. Unknown keys: InputError with did-you-mean.
 CatalogMapping readCatalogMapping(const YAML::Node& block, const std::string& file);
