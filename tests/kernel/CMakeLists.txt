@@ -42,6 +42,46 @@ add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
 crackle_cli_test(cli_check_default 0 "stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/default.yaml)
 
+# Every block is checked before the first step: what `run` would find only after the simulation
+# (the post-processing pipeline, output fields) `check` finds too, and `run` refuses it before
+# writing anything.
+crackle_cli_test(cli_check_unknown_post_type 2
+  "bad_post_type.yaml:12:[0-9]+: error: unknown post-processor type 'b_valeu' \\(did you mean 'b_value'\\?\\)"
+  ${crackle_exe} check ${scenes}/bad_post_type.yaml)
+crackle_cli_test(cli_check_bad_post_parameter 2
+  "bad_post_parameter.yaml:12:[0-9]+: error: 'post.b.bin' = -0.1 is out of range"
+  ${crackle_exe} check ${scenes}/bad_post_parameter.yaml)
+crackle_cli_test(cli_check_unknown_output_field 2
+  "bad_output_field.yaml:9:[0-9]+: error: output.fields: unknown field 'sigma_one'"
+  ${crackle_exe} check ${scenes}/bad_output_field.yaml)
+# Fields a process adds in its setup (the fluid driver's wet and fluid_pressure) are known.
+crackle_cli_test(cli_check_fluid_fields 0 "ok"
+  ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/verification/kgd_toughness.yaml)
+crackle_cli_test(cli_check_misspelt_fluid_field 2
+  "error: output.fields: unknown field 'fluid_pressur' \\(did you mean 'fluid_pressure'\\?\\)"
+  ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/verification/kgd_toughness.yaml
+  "--set=output.fields=[wet, fluid_pressur]")
+foreach(case_regex
+    "unknown_post_type|bad_post_type|bad_post_type.yaml:12:[0-9]+: error: unknown post-processor type 'b_valeu'"
+    "bad_post_parameter|bad_post_parameter|bad_post_parameter.yaml:12:[0-9]+: error: 'post.b.bin' = -0.1 is out of range"
+    "unknown_output_field|bad_output_field|bad_output_field.yaml:9:[0-9]+: error: output.fields: unknown field 'sigma_one'")
+  string(REPLACE "|" ";" parts "${case_regex}")
+  list(GET parts 0 case)
+  list(GET parts 1 scene)
+  list(GET parts 2 regex)
+  add_test(NAME cli_run_${case} COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DSCENE=${scenes}/${scene}.yaml
+    -DOUT=${PROJECT_BINARY_DIR}/tests/run_refused/${case} "-DREGEX=${regex}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_refused.cmake)
+endforeach()
+
+# The output folder: written aside, replaced wholly, never mixed; a write error is exit 1.
+crackle_add_test(test_output_folder test_output_folder.cpp)
+add_test(NAME cli_output_folder COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DSCENES=${scenes}
+  -DWORK=${PROJECT_BINARY_DIR}/tests/output_folder_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.cmake)
+add_test(NAME cli_output_full_disk COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DSCENES=${scenes}
+  -DWORK=${PROJECT_BINARY_DIR}/tests/output_full_disk -P ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.cmake)
+set_tests_properties(cli_output_full_disk PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
 # Its own executable: it replaces the global operator new to count allocations.
 crackle_add_test(test_no_allocation test_no_allocation.cpp)
 add_dependencies(test_no_allocation crackle_elastic crackle_loads crackle_fracture)
