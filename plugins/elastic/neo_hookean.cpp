@@ -1,5 +1,6 @@
 #include "neo_hookean.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -29,16 +30,69 @@ NeoHookean::NeoHookean(const Params& p)
 double NeoHookean::pWaveSpeed() const { return std::sqrt((lambda_ + 2 * mu_) / rho_); }
 double NeoHookean::sWaveSpeed() const { return std::sqrt(mu_ / rho_); }
 
+// The element limit, viscous damping included (issue 11: the limit used before, (h / c_p)
+// (sqrt(1 + xi^2) - xi), took the highest mode's damping ratio to be xi; it is 2 to 3 xi, and the
+// step was up to 2.9 times too long for xi >= 10, unstable at safety 0.5).
+//
+// Scheme. Simulation::step makes the forces from u(n) and the velocity it holds, v(n-1/2), then
+// updates v and u: linearised, M (u+ - 2u + u-)/dt^2 + C (u - u-)/dt + K u = 0. Writing
+// C (u - u-)/dt = C (u+ - u-)/(2 dt) - (dt/2) C (u+ - 2u + u-)/dt^2, it is central differences
+// with a centred (dissipative) damping term on the mass M - (dt/2) C, stable when
+//     M - (dt/2) C - (dt^2/4) K  is positive definite
+// (then the discrete energy (1/2) w.(M - dt C/2 - dt^2 K/4) w / dt^2 + (1/2) ubar.K ubar, w = u+ - u,
+// ubar = (u+ + u)/2, never grows). For one mode (mass m, spring k, dashpot d; omega^2 = k/m, rate
+// c = d/m = 2 zeta omega): (dt^2/4) omega^2 + (dt/2) c < 1, i.e. dt < (2/omega)(sqrt(1 + zeta^2) -
+// zeta) = 4 / (c + sqrt(c^2 + 4 omega^2)); heavily damped, dt -> 2/c = 2 m/d, not 2/omega.
+// K, C and the lumped M (rho A0 / 3 per node and triangle) are sums over the elements, so the
+// condition holds for the mesh when it holds for each element on its own share of the mass, and
+// for the element when (dt^2/4) omega^2 + (dt/2) c <= 1 with omega^2 = lambda_max(M_e^-1 K_e) and
+// c = lambda_max(M_e^-1 C_e).
+//
+// Damping rate. sigma_v = 2 eta D (no separate bulk viscosity): v.C_e v = 2 eta A |sym L|^2 with
+// L = sum_i v_i (x) grad N_i. |sym L| <= |L| and |L|^2 <= lambda_max(N) sum_i |v_i|^2, where
+// N = sum_i grad N_i grad N_i^T (2x2); both are equalities for the maximiser (L symmetric and of
+// rank one), so c = 2 eta A lambda_max(N) / (rho A / 3) = 6 eta lambda_max(N) / rho exactly. With
+// eta = h xi sqrt(E rho) and kappa = h^2 lambda_max(N) (h the smallest altitude, as in the force
+// loop; kappa = 1.5 for equilateral and right isosceles triangles, in [1.5, 2) for any), the ratio
+// of the highest mode is zeta = c / (2 omega) = (3/2) kappa xi sqrt(E / (lambda + 2 mu)) against
+// omega = 2 c_p / h: 2.05 xi for nu = 0.25 and right isosceles triangles, up to 3 xi.
+//
+// Stiffness. omega = 2 c_p / h, the undamped limit h / c_p the kernel documents, kept so that
+// the undamped step does not change (for a triangle on its own, unshared FDEM nodes and no springs,
+// the exact 2 / omega_max is 0.67 to 0.94 of h / c_p, by shape and nu: covered by the safety
+// factor; shared nodes lower omega_max). For xi >= 10 the c term sets the step, and the limit is
+// the lone triangle's exact one within 0.2 % (tests/kernel/test_damped_step.cpp: stable at 0.98
+// times it, unstable at 1.05 times it).
+//
+// The kernel combines this limit with the crack springs' as 1/dt^2 = sum 1/dt_i^2. A damping-set
+// limit scales with the mass share as alpha, not sqrt(alpha), so that rule is not provably safe
+// (for one mode on which both act it exceeds the limit by up to 15.5 %); measured on FDEM meshes
+// with springs as stiff as the damped bulk, the threshold is 0.98 to 1.0 times the combined limit.
 double NeoHookean::stableTimeStep(const Model& m, Range r, Index& critical) const {
-  // dt = h_min / c_p, reduced for damping of the highest mode: (sqrt(1 + xi^2) - xi).
-  const double factor = (std::sqrt(1 + xi_ * xi_) - xi_) / pWaveSpeed();
+  const double cp = pWaveSpeed();
+  const double c_over_eta = 6.0 / rho_;  // c = 6 eta lambda_max(N) / rho
+  const double eta_over_h = xi_ * std::sqrt(E_ * rho_);
   double best = std::numeric_limits<double>::infinity();
   const double* h = m.triangles.h.data();
-  for (Index t = r.begin; t < r.end; ++t)
-    if (h[t] * factor < best) {
-      best = h[t] * factor;
+  const std::array<double, 4>* G = m.triangles.inv_ref.data();
+  for (Index t = r.begin; t < r.end; ++t) {
+    const double omega = 2 * cp / h[t];
+    double c = 0.0;
+    if (xi_ > 0) {
+      // grad N1 = (g00, g01), grad N2 = (g10, g11), grad N0 = -(grad N1 + grad N2).
+      const double b1 = G[t][0], c1 = G[t][2], b2 = G[t][1], c2 = G[t][3], b0 = -(b1 + b2), c0 = -(c1 + c2);
+      const double nxx = b0 * b0 + b1 * b1 + b2 * b2, nyy = c0 * c0 + c1 * c1 + c2 * c2;
+      const double nxy = b0 * c0 + b1 * c1 + b2 * c2;
+      const double lmax = 0.5 * (nxx + nyy) + std::hypot(0.5 * (nxx - nyy), nxy);
+      c = c_over_eta * eta_over_h * h[t] * lmax;
+    }
+    // dt^2 omega^2 / 4 + dt c / 2 = 1, written without cancellation.
+    const double dt = 4.0 / (c + std::sqrt(c * c + 4 * omega * omega));
+    if (dt < best) {
+      best = dt;
       critical = t;
     }
+  }
   return best;
 }
 

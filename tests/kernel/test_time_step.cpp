@@ -32,13 +32,22 @@ TEST_CASE("the stable step is h_min / c_p and a step above it is refused, naming
   CHECK_NOTHROW(sim->setTimeStep(limit));
 }
 
-TEST_CASE("damping shortens the stable step by sqrt(1 + xi^2) - xi") {
+TEST_CASE("damping: the element limit is (h / c_p)(sqrt(1 + zeta^2) - zeta) with the highest mode's ratio "
+          "zeta = (3/2) kappa xi sqrt(E / (lambda + 2 mu)), kappa = h^2 lambda_max(sum grad N grad N^T) = 1.5 for "
+          "right isosceles triangles") {
+  // The derivation is in plugins/elastic/neo_hookean.cpp (stableTimeStep); tests/kernel/
+  // test_damped_step.cpp checks it against the time loop over the whole range of xi.
   auto plain = test::makeSimulation(structuredRectangle(4, 4, 0, 0, 1, 1), test::kRock);
-  auto damped = test::makeSimulation(structuredRectangle(4, 4, 0, 0, 1, 1),
-                                     "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.75}");
   std::string who;
-  CHECK(damped->stableTimeStep(who) / plain->stableTimeStep(who) ==
-        doctest::Approx(std::sqrt(1 + 0.75 * 0.75) - 0.75).epsilon(1e-12));
+  for (double xi : {0.1, 0.75, 10.0, 1e4}) {
+    auto damped = test::makeSimulation(
+        structuredRectangle(4, 4, 0, 0, 1, 1),
+        "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: " + std::to_string(xi) + "}");
+    const double nu = 0.25;
+    const double zeta = 1.5 * 1.5 * xi * std::sqrt((1 + nu) * (1 - 2 * nu) / (1 - nu));
+    CHECK(damped->stableTimeStep(who) / plain->stableTimeStep(who) ==
+          doctest::Approx(1.0 / (std::sqrt(1 + zeta * zeta) + zeta)).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("an inverted element stops the run as unstable") {
