@@ -29,3 +29,20 @@ fluid_cli_test(cli_fluid_unknown_key
 fluid_cli_test(cli_fluid_perforation_too_long
   "stiff_fluid.yaml:[0-9]+:[0-9]+: error: .*perforation.* longer than the domain"
   $<TARGET_FILE:crackle> check ${stiff} --set "geometry.holes.0.perforations=[{direction: 0 deg, length: 0.2 m, width: 1 mm}]")
+
+# Example 2 at a resolution CI affords (6 mm at the hole, 0.1 m away: 11 290 triangles, 2.6 ms),
+# with its beds at a third of the rock's strength (docs/hydrofrac.md: with the scene's weaker beds
+# the fluid shears the first beds open instead): the main hydraulic fracture (the largest
+# connected set of broken intact-rock elements) runs within 20 degrees of vertical, towards
+# sigma_1 = sigma_v, across the first beds.
+set(strong_bed "{type: mixed_mode, tensile_strength: 2 MPa, cohesion: 7 MPa, friction_angle: 30 deg, G_I: 10 J/m^2, G_II: 50 J/m^2, penalty_factor: 10}")
+set(example2_sets "geometry.holes.0.size=6 mm" "geometry.mesh.size=0.1 m" "time.end=2.6 ms" "post=[]"
+  "output.enabled=false")
+foreach(k RANGE 11)
+  list(APPEND example2_sets "cracks.interfaces.${k}.law=${strong_bed}")
+endforeach()
+add_test(NAME cli_example2_main_fracture_vertical COMMAND ${CMAKE_COMMAND} -DCRACKLE=$<TARGET_FILE:crackle>
+  -DSCENE=${PROJECT_SOURCE_DIR}/configs/hydrofrac/example2_bedding.yaml "-DSETS=${example2_sets}"
+  -DOUT=${PROJECT_BINARY_DIR}/tests/example2_main_fracture -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/main_fracture.py
+  -DMAX_DEGREES=20 -DMIN_ELEMENTS=15 -P ${CMAKE_CURRENT_SOURCE_DIR}/main_fracture.cmake)
+set_tests_properties(cli_example2_main_fracture_vertical PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
