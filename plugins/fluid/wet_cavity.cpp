@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "crackle/crack_geometry.hpp"
 #include "crackle/params.hpp"
 
 namespace crackle::fluid {
@@ -142,15 +143,9 @@ Index WetCavity::grow(const Model& m, double& joined_volume, Index& joined_broke
   return joined;
 }
 
-// Area of the quadrilateral a1 a2 b2 b1 between the faces: A lies left of a1 -> a2, so an
-// opening runs clockwise and the shoelace sum comes out negative.
+// The area between the faces, plus what an initial aperture holds.
 double WetCavity::elementVolume(const Model& m, Index c) const {
-  const Nodes& N = m.nodes;
-  const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
-  const double d1x = N.x(b2) - N.x(a1), d1y = N.y(b2) - N.y(a1);
-  const double d2x = N.x(b1) - N.x(a2), d2y = N.y(b1) - N.y(a2);
-  const double area = -0.5 * (d1x * d2y - d1y * d2x);
-  return std::max(area, 0.0) + m.cracks.aperture0[c] * m.cracks.length0[c];
+  return crackArea(m, c) + m.cracks.aperture0[c] * m.cracks.length0[c];
 }
 
 double WetCavity::volume(const Model& m, bool gradient) {

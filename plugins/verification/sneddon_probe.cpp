@@ -5,7 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "crackle/bulk_law.hpp"
+#include "crackle/crack_geometry.hpp"
+#include "probe_material.hpp"
 #include "verification_block.hpp"
 
 namespace crackle::verification {
@@ -29,21 +30,7 @@ ParamSpec SneddonProbe::validParams() {
 SneddonProbe::SneddonProbe(const Params& p) : p_(p) {}
 
 bool SneddonProbe::setup(Model& m, RunContext&) {
-  const BulkLaw* law = nullptr;
-  std::vector<std::string> materials;
-  for (const auto& g : m.materials) {
-    materials.push_back(g.name);
-    if (g.name == p_.string("material")) law = g.law;
-  }
-  if (!law) {
-    const std::string near = didYouMean(p_.string("material"), materials);
-    throw InputError(p_.place("material"), "no material '" + p_.string("material") + "'" +
-                                               (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-  }
-  // Plane-strain E' = 4 mu (lambda + mu) / (lambda + 2 mu) from the law's wave speeds.
-  const double rho = law->density(), mu = rho * law->sWaveSpeed() * law->sWaveSpeed();
-  const double lambda = rho * law->pWaveSpeed() * law->pWaveSpeed() - 2 * mu;
-  plane_modulus_ = 4 * mu * (lambda + mu) / (lambda + 2 * mu);
+  plane_modulus_ = planeStrainModulus(probedMaterial(m, p_));
 
   Index group = kNone;
   for (std::size_t g = 0; g < m.interface_names.size(); ++g)
@@ -80,14 +67,7 @@ bool SneddonProbe::setup(Model& m, RunContext&) {
 void SneddonProbe::afterStep(Model& m, RunContext&) {
   if (m.time < p_.real("from")) return;
   const Nodes& N = m.nodes;
-  double volume = 0.0;
-  for (Index c : elements_) {
-    const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
-    // Area between the faces: the polygon a1 a2 b2 b1 (clockwise when open), at least zero.
-    const double d1x = N.x(b2) - N.x(a1), d1y = N.y(b2) - N.y(a1), d2x = N.x(b1) - N.x(a2), d2y = N.y(b1) - N.y(a2);
-    volume += std::max(-0.5 * (d1x * d2y - d1y * d2x), 0.0);
-  }
-  volume_sum_ += volume;
+  for (Index c : elements_) volume_sum_ += crackArea(m, c);
   opening_sum_ += std::abs((N.ux[centre_b_] - N.ux[centre_a_]) * nx_ + (N.uy[centre_b_] - N.uy[centre_a_]) * ny_);
   ++samples_;
 }

@@ -15,4 +15,8 @@ struct CrackMeasure {
 // pointing out of triangle A (physics.md section 3).
 CrackMeasure measureCrack(const Model& m, Index e);
 
+// Area between the faces of element e (m^2 per metre): the polygon a1 a2 b2 b1, at least zero
+// (faces pressed into each other hold no fluid).
+double crackArea(const Model& m, Index e);
+
 }  // namespace crackle
