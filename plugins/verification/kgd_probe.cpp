@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "crackle/bulk_law.hpp"
+#include "probe_material.hpp"
 #include "verification_block.hpp"
 
 namespace crackle::verification {
@@ -33,13 +33,7 @@ KgdProbe::KgdProbe(const Params& p) : p_(p) {
 }
 
 bool KgdProbe::setup(Model& m, RunContext&) {
-  const BulkLaw* law = nullptr;
-  for (const auto& g : m.materials)
-    if (g.name == p_.string("material")) law = g.law;
-  if (!law) throw InputError(p_.place("material"), "kgd_probe: no material '" + p_.string("material") + "'");
-  const double rho = law->density(), mu = rho * law->sWaveSpeed() * law->sWaveSpeed();
-  const double lambda = rho * law->pWaveSpeed() * law->pWaveSpeed() - 2 * mu;
-  plane_modulus_ = 4 * mu * (lambda + mu) / (lambda + 2 * mu);  // E / (1 - nu^2)
+  plane_modulus_ = planeStrainModulus(probedMaterial(m, p_));
   for (const std::string& name : p_.stringList("groups")) {
     const auto it = std::find(m.interface_names.begin(), m.interface_names.end(), name);
     if (it == m.interface_names.end())

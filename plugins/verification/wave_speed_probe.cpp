@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "crackle/bulk_law.hpp"
+#include "probe_material.hpp"
 #include "verification_block.hpp"
 
 namespace crackle::verification {
@@ -36,22 +37,8 @@ WaveSpeedProbe::WaveSpeedProbe(const Params& p)
 }
 
 bool WaveSpeedProbe::setup(Model& m, RunContext&) {
-  const std::string& material = p_.string("material");
-  const BulkLaw* law = nullptr;
-  std::vector<std::string> names;
-  for (const auto& g : m.materials) {
-    if (g.name == material) law = g.law;
-    names.push_back(g.name);
-  }
-  if (!law) {
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    const std::string near = didYouMean(material, names);
-    throw InputError(p_.place("material"), "no material '" + material + "'" +
-                                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                                               "; the scene has: " + known);
-  }
-  expected_ = p_wave_ ? law->pWaveSpeed() : law->sWaveSpeed();
+  const BulkLaw& law = probedMaterial(m, p_);
+  expected_ = p_wave_ ? law.pWaveSpeed() : law.sWaveSpeed();
   for (auto& probe : probes_) {
     probe.nodes.clear();
     for (Index i = 0; i < m.nodes.size(); ++i)
