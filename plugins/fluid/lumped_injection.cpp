@@ -67,7 +67,8 @@ bool LumpedInjection::setup(Model& m, RunContext& ctx) {
                          "'aperture', or the driver a 'system_volume'");
   p_ = rate_control_ ? 0.0 : value_ * history_(m.time);
   stored_ = stored0_ = volume0_ * (1.0 + p_ / bulk_modulus_);
-  volume_ = last_volume_ = volume0_;
+  last_volume_ = volume0_;
+  start_stiffness_ = cavity_.stiffnessSum(m);  // after volume(m, true) above
   last_p_ = p_;
 
   m.fields.push_back({FieldSource::On::Crack, "wet", 1, [this, &m](std::vector<double>& out) {
@@ -91,13 +92,13 @@ bool LumpedInjection::setup(Model& m, RunContext& ctx) {
 }
 
 // The fluid is a spring on the cavity's nodes: dp = -(K + p) dV / V, force p dV/dx, so its
-// stiffness is rank one and its frequency is omega^2 = (K + p) / V * sum |dV/dx_i|^2 / m_i.
-// Pressure control prescribes p: no stiffness.
-double LumpedInjection::stableTimeStep(const Model& m, std::string& who) const {
+// stiffness is rank one and its frequency is omega^2 = (K + p) / V * sum |dV/dx_i|^2 / m_i,
+// here of the cavity at the start (addForces() checks it every step). Pressure control
+// prescribes p: no stiffness.
+double LumpedInjection::stableTimeStep(const Model&, std::string& who) const {
   if (!rate_control_) return std::numeric_limits<double>::infinity();
-  WetCavity probe = cavity_;
-  const double v = probe.volume(m, true) + system_volume_;
-  const double omega2 = (bulk_modulus_ + p_) / v * probe.stiffnessSum(m);
+  const double v = volume0_;
+  const double omega2 = (bulk_modulus_ + p_) / v * start_stiffness_;
   if (!(omega2 > 0.0)) return std::numeric_limits<double>::infinity();
   char text[160];
   std::snprintf(text, sizeof text, "fluid in the cavity of '%s' (K_f %.3g Pa, volume %.3g m^2)",
@@ -146,7 +147,6 @@ void LumpedInjection::addForces(Model& m) {
   last_volume_ = v;
   last_p_ = p_;
   joined_volume_ = 0.0;
-  volume_ = v;
   if (p_ > max_p_) {
     max_p_ = p_;
     if (!grown_) {

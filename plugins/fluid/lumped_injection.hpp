@@ -46,7 +46,8 @@ class LumpedInjection final : public FluidDriver {
 
   // Fluid state: stored = fluid volume at zero pressure (mass over the reference density),
   // so that p = K (stored / V - 1) conserves mass exactly whatever the cavity does.
-  double p_ = 0.0, stored_ = 0.0, stored0_ = 0.0, volume_ = 0.0, volume0_ = 0.0;
+  double p_ = 0.0, stored_ = 0.0, stored0_ = 0.0, volume0_ = 0.0;
+  double start_stiffness_ = 0.0;  // sum |dV/dx_i|^2 / m_i of the cavity at setup, for the step's limit
   double injected_ = 0.0, rate_ = 0.0, work_ = 0.0, last_volume_ = 0.0, last_p_ = 0.0, joined_volume_ = 0.0;
   double breakdown_p_ = 0.0, breakdown_t_ = 0.0, max_p_ = 0.0, balance_error_ = 0.0;
   bool grown_ = false, have_last_ = false;
