@@ -4,7 +4,8 @@ add_library(crackle_doctest_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/doct
   ${CMAKE_CURRENT_SOURCE_DIR}/support/crackle_test.cpp)
 target_include_directories(crackle_doctest_main PUBLIC ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(crackle_doctest_main PUBLIC crackle::core)
-target_compile_definitions(crackle_doctest_main PRIVATE CRACKLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_compile_definitions(crackle_doctest_main PRIVATE CRACKLE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  CRACKLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # crackle_add_test(NAME SOURCES...): a doctest executable run by ctest from the build tree.
 function(crackle_add_test name)

@@ -11,32 +11,26 @@
 #include <vector>
 
 #include "crackle/scene.hpp"
+#include "crackle_test.hpp"
 
 namespace fluid_fixture {
 
 inline std::unique_ptr<crackle::Scene> load(const std::string& relative, std::vector<std::string> overrides = {}) {
-  static crackle::PluginLoader loader = [] {
-    crackle::PluginLoader l;
-    l.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
-    return l;
-  }();
-  overrides.push_back("output.enabled=false");
-  return crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/" + relative, overrides, "", loader);
-}
-
-// The last row of the fluid driver's series: time_s, pressure_Pa, rate_m2_s, injected_m2,
-// cavity_m2, wet_elements.
-inline std::vector<double> lastFluidRow(const crackle::Model& m) {
-  auto it = std::find_if(m.series.begin(), m.series.end(), [](const crackle::TimeSeries& s) { return s.name == "fluid"; });
-  REQUIRE(it != m.series.end());
-  REQUIRE(it->rows.size() >= 6);
-  return std::vector<double>(it->rows.end() - 6, it->rows.end());
+  return crackle::test::loadSourceScene(relative, std::move(overrides));
 }
 
 inline const crackle::TimeSeries& fluidSeries(const crackle::Model& m) {
   auto it = std::find_if(m.series.begin(), m.series.end(), [](const crackle::TimeSeries& s) { return s.name == "fluid"; });
   REQUIRE(it != m.series.end());
   return *it;
+}
+
+// The last row of the fluid driver's series: time_s, pressure_Pa, rate_m2_s, injected_m2,
+// cavity_m2, wet_elements.
+inline std::vector<double> lastFluidRow(const crackle::Model& m) {
+  const auto& rows = fluidSeries(m).rows;
+  REQUIRE(rows.size() >= 6);
+  return std::vector<double>(rows.end() - 6, rows.end());
 }
 
 inline std::vector<double> field(const crackle::Model& m, const std::string& name) {

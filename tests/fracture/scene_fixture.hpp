@@ -13,21 +13,14 @@
 #include "crackle/bulk_law.hpp"
 #include "crackle/crack_law.hpp"
 #include "crackle/scene.hpp"
+#include "crackle_test.hpp"
 
 namespace scene_fixture {
 
 // Loads `relative` (from the source tree) without field output; plugins are loaded once per
 // process into the global registry.
 inline std::unique_ptr<crackle::Scene> load(const std::string& relative, const std::string& out_name) {
-  static crackle::PluginLoader loader = [] {
-    crackle::PluginLoader l;
-    l.loadDirectory(std::string(CRACKLE_BINARY_DIR) + "/lib/crackle");
-    return l;
-  }();
-  const auto out = std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / out_name;
-  std::filesystem::create_directories(out);
-  return crackle::loadScene(std::string(CRACKLE_SOURCE_DIR) + "/" + relative, {"output.enabled=false"},
-                            out.string(), loader);
+  return crackle::test::loadSourceScene(relative, {}, out_name);
 }
 
 inline std::vector<crackle::Index> groupNodes(const crackle::Model& m, const std::string& name) {

@@ -1,5 +1,7 @@
 #include "crackle_test.hpp"
 
+#include <filesystem>
+
 #include "crackle/error.hpp"
 #include "crackle/plugin.hpp"
 
@@ -21,6 +23,22 @@ std::shared_ptr<Object> makeObject(const std::string& kind, const std::string& t
   Params p = validate(e->params, YAML::Load(yaml), "<test>", type, d);
   d.throwIfAny();
   return Registry::instance().create(kind, type, p, type);
+}
+
+std::unique_ptr<Scene> loadSourceScene(const std::string& relative, std::vector<std::string> overrides,
+                                       const std::string& out_name) {
+  static PluginLoader loader = [] {
+    PluginLoader l;
+    l.loadDirectory(CRACKLE_BINARY_DIR "/lib/crackle");
+    return l;
+  }();
+  std::string out;
+  if (!out_name.empty()) {
+    out = (std::filesystem::path(CRACKLE_BINARY_DIR) / "tests" / out_name).string();
+    std::filesystem::create_directories(out);
+  }
+  overrides.push_back("output.enabled=false");
+  return loadScene(std::string(CRACKLE_SOURCE_DIR) + "/" + relative, overrides, out, loader);
 }
 
 MeshData meshOf(const std::string& geometry_yaml) {

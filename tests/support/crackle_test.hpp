@@ -3,10 +3,12 @@
 // simulations built without a scene file.
 #include <memory>
 #include <string>
+#include <vector>
 #include <yaml-cpp/yaml.h>
 
 #include "crackle/discretise.hpp"
 #include "crackle/mesh_data.hpp"
+#include "crackle/scene.hpp"
 #include "crackle/simulation.hpp"
 
 namespace crackle::test {
@@ -27,6 +29,11 @@ std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::stri
                                            std::vector<std::shared_ptr<Process>> processes = {},
                                            double safety = 0.5, const std::string& crack_type = {},
                                            const std::string& crack_yaml = {});
+
+// A scene of the source tree (`relative` to it) loaded with this build's plugins, field output
+// off, the overrides applied; its run folder is tests/<out_name> of the build tree ("": none).
+std::unique_ptr<Scene> loadSourceScene(const std::string& relative, std::vector<std::string> overrides = {},
+                                       const std::string& out_name = {});
 
 // A Gmsh mesh of the geometry block written as YAML text (see geometrySpec()).
 MeshData meshOf(const std::string& geometry_yaml);
