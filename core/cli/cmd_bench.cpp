@@ -130,31 +130,32 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles) {
   const std::size_t bare_bytes = residentBytes() - rss_before_bare;  // not the framework's
   mesh = MeshData{};
   sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
-  if (c.fluid) {
-    // The intact case's plate with a weak rock and a notch that water at 8 MPa (four times the
-    // tensile strength) drives a fracture from, from the first step: the fluid stage's cost with
-    // its cavity growing, on top of intact FDEM. Fracture energies scaled to h as below.
+  // The weak rock of the fragmenting and hydrofrac cases. Its fracture energies scale with the
+  // element size (0.5 and 2.5 J/m^2 at h = 1/71 m), so that the softening opening spans the same
+  // share of an element at every size: the same problem in element units, which breaks as far
+  // in as many steps.
+  auto weakRock = [&] {
     const double scale = h * 71.0;
-    sim.setCrackLaws({make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
-                                                       std::to_string(0.5 * scale) + " J/m^2, G_II: " +
-                                                       std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}")});
+    return make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
+                                            std::to_string(0.5 * scale) + " J/m^2, G_II: " + std::to_string(2.5 * scale) +
+                                            " J/m^2, penalty_factor: 10}");
+  };
+  if (c.fluid) {
+    // The intact case's plate of weak rock with a notch that water at 8 MPa (four times the
+    // tensile strength) drives a fracture from, from the first step: the fluid stage's cost with
+    // its cavity growing, on top of intact FDEM.
+    sim.setCrackLaws({weakRock()});
     sim.addProcess(make<FluidDriver>("injection", "{source: notch, pressure: 8 MPa}"));
-  } else if (c.cracks && !c.fragmenting)
+  } else if (c.fragmenting) {
+    // Weak rock that its initial velocity (below) breaks up, in tension and in shear; the
+    // fragments collide and slide on each other through the contact stage.
+    sim.setCrackLaws({weakRock()});
+    sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
+  } else if (c.cracks) {
     // Strong enough that nothing breaks: the intact FDEM cost.
     sim.setCrackLaws({make<CrackLaw>("mixed_mode",
                                      "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
                                      "G_II: 1e5 J/m^2, penalty_factor: 10}")});
-  if (c.fragmenting) {
-    // Weak rock that its initial velocity (below) breaks up, in tension and in shear; the
-    // fragments collide and slide on each other through the contact stage. The fracture energies
-    // scale with the element size (0.5 and 2.5 J/m^2 at h = 1/71 m), so that the softening
-    // opening spans the same share of an element at every size: the same problem in element
-    // units, which breaks as far in as many steps.
-    const double scale = h * 71.0;
-    sim.setCrackLaws({make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
-                                                       std::to_string(0.5 * scale) + " J/m^2, G_II: " +
-                                                       std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}")});
-    sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
   }
   sim.initialise(ctx);
   std::string who;
