@@ -204,12 +204,21 @@ f_rows = read("accuracy_fracture_energy_h.csv")
 fs_rows = sorted(read("accuracy_fracture_energy_safety.csv"), key=lambda r: float(r["time.safety"]))
 fh = np.array([metres(r["geometry.mesh.size"]) for r in f_rows])
 ferr = np.array([float(r["error"]) for r in f_rows])
-fp, flog_c = np.polyfit(np.log(fh), np.log(np.abs(ferr)), 1)
-fig, ax = plt.subplots(figsize=(6, 4.5))
-ax.loglog(fh * 1e3, 100 * np.abs(ferr), "o", color="tab:blue", label="measured |error|")
-fhh = np.geomspace(fh.min(), fh.max(), 50)
-ax.loglog(fhh * 1e3, 100 * np.exp(flog_c) * fhh ** fp, "-", color="tab:red", label="fit: |error| ~ h^%.2f" % fp)
-save_figure(fig, ax, "|dissipated energy / G_I - 1| (%)", "Fracture energy of a bedding plane: convergence in h", "accuracy_fracture_energy_convergence.png")
+
+
+def power_law_figure(h, err, ylabel, title, name):
+    """|error| against h on log axes with its least-squares power law; returns (order, log C)."""
+    p, log_c = np.polyfit(np.log(h), np.log(np.abs(err)), 1)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.loglog(h * 1e3, 100 * np.abs(err), "o", color="tab:blue", label="measured |error|")
+    hh = np.geomspace(h.min(), h.max(), 50)
+    ax.loglog(hh * 1e3, 100 * np.exp(log_c) * hh ** p, "-", color="tab:red", label="fit: |error| ~ h^%.2f" % p)
+    save_figure(fig, ax, ylabel, title, name)
+    return p, log_c
+
+
+fp, flog_c = power_law_figure(fh, ferr, "|dissipated energy / G_I - 1| (%)",
+                              "Fracture energy of a bedding plane: convergence in h", "accuracy_fracture_energy_convergence.png")
 
 
 def energy_table(rows, keys):
@@ -229,13 +238,8 @@ sneddon_text = ""
 if sn_rows:
     sh = np.array([metres(r["geometry.polylines.0.size"]) for r in sn_rows])
     serr = np.array([float(r["error"]) for r in sn_rows])
-    sp, slog_c = np.polyfit(np.log(sh), np.log(np.abs(serr)), 1)
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.loglog(sh * 1e3, 100 * np.abs(serr), "o", color="tab:blue", label="measured |error|")
-    shh = np.geomspace(sh.min(), sh.max(), 50)
-    ax.loglog(shh * 1e3, 100 * np.exp(slog_c) * shh ** sp, "-", color="tab:red", label="fit: |error| ~ h^%.2f" % sp)
-    save_figure(fig, ax, "|crack volume / Sneddon - 1| (%)", "Sneddon crack: convergence in h along the crack",
-                "accuracy_sneddon_convergence.png")
+    sp, slog_c = power_law_figure(sh, serr, "|crack volume / Sneddon - 1| (%)",
+                                  "Sneddon crack: convergence in h along the crack", "accuracy_sneddon_convergence.png")
     s_ok = [i for i in range(len(sh)) if abs(serr[i]) <= 0.02]
     s_pick = sn_rows[max(s_ok, key=lambda i: sh[i])] if s_ok else None
     s_recommendation = ("for 2 %% on the volume, crack elements of %s or less (a/%.0f; %s triangles, %.2f s per "
