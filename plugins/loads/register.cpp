@@ -1,4 +1,5 @@
 #include "crackle/plugin_export.hpp"
+#include "gravity.hpp"
 #include "loads.hpp"
 
 CRACKLE_PLUGIN("crackle_loads", "0.1.0")
@@ -11,4 +12,5 @@ void crackle_register(crackle::Registry& r) {
   r.add<BoundaryTraction>();
   r.add<AbsorbingBoundary>();
   r.add<InitialVelocity>();
+  r.add<Gravity>();
 }
