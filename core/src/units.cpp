@@ -191,6 +191,10 @@ bool isSymbolByte(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || u >= 0x80;
 }
 
+// A unit's exponents, like each one written, stay within +-20: Dimension holds them in 8 bits,
+// and a sum that wrapped round would silently be another dimension (m^255 is m^-1).
+constexpr int kMaxExponent = 20;
+
 // Reads "^n", "^-n", "^(-n)", "²" or "³" at text[i]; returns 1 when there is no exponent.
 int readExponent(std::string_view text, std::size_t& i, std::string_view context) {
   if (text.substr(i).starts_with("\xC2\xB2")) return i += 2, 2;
@@ -202,13 +206,25 @@ int readExponent(std::string_view text, std::size_t& i, std::string_view context
   if (i < text.size() && text[i] == '+') ++i;
   int n = 0;
   const auto [end, ec] = std::from_chars(text.data() + i, text.data() + text.size(), n);
-  if (ec != std::errc{} || n < -20 || n > 20) fail("expected an integer exponent after '^'", context);
+  if (ec != std::errc{} || n < -kMaxExponent || n > kMaxExponent)
+    fail("expected an integer exponent after '^'", context);
   i = static_cast<std::size_t>(end - text.data());
   if (paren) {
     if (i >= text.size() || text[i] != ')') fail("missing ')' after the exponent", context);
     ++i;
   }
   return n;
+}
+
+// total * factor^exponent; refused when one of its exponents leaves +-20.
+Dimension raised(const Dimension& total, const Dimension& factor, int exponent, std::string_view context) {
+  const auto add = [&](int sum, int part) {
+    const int r = sum + part * exponent;
+    if (r < -kMaxExponent || r > kMaxExponent) fail("an exponent of the unit beyond +-20", context);
+    return static_cast<std::int8_t>(r);
+  };
+  return {add(total.length, factor.length), add(total.mass, factor.mass), add(total.time, factor.time),
+          add(total.angle, factor.angle)};
 }
 
 // Left to right: "a/b c" is (a/b)*c, "kg/m/s" is kg m^-1 s^-1.
@@ -259,7 +275,9 @@ Scaled parseScaled(std::string_view text, std::string_view context) {
     if (dividing) exponent = -exponent;
     total.scale *= std::pow(factor.scale, exponent);
     total.decade += factor.decade * exponent;
-    total.dim = total.dim * factor.dim.pow(exponent);
+    // Far beyond any double (1e308) whatever the scale; also keeps the int from overflowing.
+    if (total.decade < -10000 || total.decade > 10000) fail("unit factor out of range", context);
+    total.dim = raised(total.dim, factor.dim, exponent, context);
     have_factor = true;
     pending_operator = false;
     dividing = false;
@@ -286,7 +304,10 @@ bool equalIgnoringCase(std::string_view a, std::string_view b) {
 Unit parseUnit(std::string_view text) {
   const std::string_view unit = trimmed(text);
   const Scaled s = parseScaled(unit, unit);
-  return {applyDecade(s.scale, s.decade), s.dim};
+  const double to_si = applyDecade(s.scale, s.decade);
+  // "Tm^20 Tm^20/m^40" is 1e480: as inf (or 0) it would turn every value into inf (or 0).
+  if (!std::isfinite(to_si) || to_si == 0.0) fail("unit factor out of range", unit);
+  return {to_si, s.dim};
 }
 
 namespace detail {
@@ -308,7 +329,11 @@ QuantityParts splitQuantity(std::string_view text) {
 Quantity convert(double number, std::string_view unit, std::string_view context) {
   if (unit.empty()) return {number, {}, false};
   const Scaled s = parseScaled(unit, context);
-  return {applyDecade(number * s.scale, s.decade), s.dim, true};
+  const double value = applyDecade(number * s.scale, s.decade);
+  // "1e300 GPa" overflows in SI as "1e400" does when written: out of range, not inf (nor 0).
+  if (!std::isfinite(value) || (value == 0.0 && number != 0.0))
+    throw std::invalid_argument("number out of range in " + quoted(context));
+  return {value, s.dim, true};
 }
 
 std::string_view dimensionName(const Dimension& dim) {

@@ -143,3 +143,29 @@ TEST_CASE("refusals name what could not be read") {
   CHECK(messageOf("1 kh").find("unknown unit 'kh'") != std::string::npos);  // no prefix on hours
   CHECK_THROWS_AS(parseUnit("furlong"), std::invalid_argument);
 }
+
+// Found by tests/fuzz/fuzz_units: a unit whose factor or exponents leave what a double and an
+// 8-bit exponent hold was read as inf, 0 or another dimension, silently.
+TEST_CASE("a quantity out of the range of a double through its unit is refused, not inf or 0") {
+  CHECK(messageOf("1e300 GPa") == "number out of range in '1e300 GPa'");
+  CHECK(messageOf("1e-320 nPa") == "number out of range in '1e-320 nPa'");  // 1e-329: 0
+  CHECK(parseQuantity("1e290 GPa").value == doctest::Approx(1e299).epsilon(kRel));  // still in range
+  CHECK(parseQuantity("0 GPa").value == 0.0);
+  // Dimensionless, 1e480 and 1e-360.
+  CHECK_THROWS_WITH_AS(parseUnit("Tm^20/m^20 Tm^20/m^20"), "unit factor out of range in 'Tm^20/m^20 Tm^20/m^20'",
+                       std::invalid_argument);
+  CHECK_THROWS_AS(parseUnit("nm^20/m^20 nm^20/m^20"), std::invalid_argument);
+  CHECK(parseUnit("Tm^20/m^20").to_si == doctest::Approx(1e240).epsilon(kRel));
+}
+
+TEST_CASE("a unit's exponents stay within +-20 rather than wrap round into another dimension") {
+  // 13 x m^20 - m^5 would be m^255, which 8 bits hold as m^-1 (kg m^255 s^-2 read as a pressure).
+  std::string wrapped = "kg";
+  for (int i = 0; i < 13; ++i) wrapped += " m^20";
+  wrapped += " m^-5 s^-2";
+  CHECK_THROWS_WITH_AS(parseUnit(wrapped), ("an exponent of the unit beyond +-20 in '" + wrapped + "'").c_str(),
+                       std::invalid_argument);
+  CHECK(parseUnit("m^20").dim == kLength.pow(20));
+  CHECK(parseUnit("m^10 m^10").dim == kLength.pow(20));
+  CHECK_THROWS_AS(parseUnit("m^20 m"), std::invalid_argument);
+}
