@@ -87,6 +87,7 @@ struct ResultsWriter::Impl {
   std::vector<double> buffer, stored;  // reused at each output
 
   void writeMesh(const Model& model);
+  void resume(long outputs);
   void writeXdmf() const;
   std::string xdmfGrid(std::size_t step, bool cracks) const;
   [[noreturn]] void fail(const std::string& where, const H5::Exception& e);
@@ -134,6 +135,42 @@ void ResultsWriter::Impl::writeMesh(const Model& model) {
     }
     writeDataset(mesh, "cracks", H5::PredType::NATIVE_INT32, lines.data(), n_cracks, 2);
   }
+}
+
+void ResultsWriter::Impl::resume(long outputs) {
+  const std::string path = (dir / kH5Name).string();
+  auto refuse = [&](const std::string& why) {
+    throw std::runtime_error(path + ": cannot continue the stopped run's results: " + why);
+  };
+  try {
+    H5::Exception::dontPrint();
+    errno = 0;
+    if (!fs::exists(path)) refuse("the file is missing");
+    file = H5::H5File(path, H5F_ACC_RDWR);
+    hsize_t dims[2] = {0, 0};
+    file.openDataSet("/mesh/nodes").getSpace().getSimpleExtentDims(dims);
+    hsize_t tri[2] = {0, 0};
+    file.openDataSet("/mesh/triangles").getSpace().getSimpleExtentDims(tri);
+    if (dims[0] != n_nodes || tri[0] != n_triangles)
+      refuse("its mesh has " + std::to_string(dims[0]) + " nodes and " + std::to_string(tri[0]) +
+             " triangles, this model " + std::to_string(n_nodes) + " and " + std::to_string(n_triangles));
+    H5::Group steps = file.openGroup("/steps");
+    const hsize_t present = steps.getNumObjs();
+    if (present < static_cast<hsize_t>(outputs))
+      refuse("it holds " + std::to_string(present) + " outputs, the checkpoint counts " + std::to_string(outputs));
+    // Outputs written after the checkpoint (and the frame a stopped run adds at its end) go:
+    // the restarted run writes them again.
+    for (hsize_t k = static_cast<hsize_t>(outputs); k < present; ++k) steps.unlink(std::to_string(k));
+    for (long k = 0; k < outputs; ++k) {
+      double t = 0.0;
+      steps.openGroup(std::to_string(k)).openAttribute("time").read(H5::PredType::NATIVE_DOUBLE, &t);
+      times.push_back(t);
+    }
+    file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    fail("", e);
+  }
+  writeXdmf();
 }
 
 std::string ResultsWriter::Impl::xdmfGrid(std::size_t step, bool cracks) const {
@@ -197,6 +234,10 @@ void ResultsWriter::Impl::writeXdmf() const {
 }
 
 ResultsWriter::ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields)
+    : ResultsWriter(out_dir, model, std::move(fields), -1) {}
+
+ResultsWriter::ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields,
+                             long resume_outputs)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   w.dir = out_dir;
@@ -221,6 +262,10 @@ ResultsWriter::ResultsWriter(const std::string& out_dir, const Model& model, std
   }
   std::error_code ec;
   fs::create_directories(w.dir, ec);
+  if (resume_outputs >= 0) {
+    w.resume(resume_outputs);
+    return;
+  }
   try {
     H5::Exception::dontPrint();
     errno = 0;

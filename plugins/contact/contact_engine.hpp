@@ -78,6 +78,10 @@ class Engine {
   double endRamp() const { return end_ramp_; }
   long searches() const { return searches_; }
   Index activeCount() const;
+  // A checkpoint: the surface, the candidate pairs with their friction history, the search
+  // bookkeeping and the work (the grid and scratch lists are rebuilt at each search).
+  void save(StateWriter& w) const;
+  void load(const StateReader& r);
 
  private:
   template <class Visit>

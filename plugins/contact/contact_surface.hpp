@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "crackle/model.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::contact {
 
@@ -46,6 +47,9 @@ class Surface {
   const Slaves& slaves() const { return slaves_; }
   Slaves& slaves() { return slaves_; }
   Index slaveOf(Index node) const { return slave_of_node_[node]; }
+  // A checkpoint: the faces and slaves in the order they were added (breakages add them).
+  void save(StateWriter& w) const;
+  void load(const StateReader& r);
 
  private:
   Index slaveFor(Index node);

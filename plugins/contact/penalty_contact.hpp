@@ -21,6 +21,8 @@ class PenaltyContact final : public Contact {
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   double externalWork() const override { return engine_.work(); }
+  void saveState(StateWriter& w) const override { engine_.save(w); }
+  void loadState(StateReader& r) override { engine_.load(r); }
 
   const Engine& engine() const { return engine_; }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -226,6 +227,34 @@ void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
                       {"records", records_}};
   if (!path_.empty()) f["file"] = "fluid_pressure.csv";
   summary["fluid"] = f;
+}
+
+void LumpedInjection::saveState(StateWriter& w) const {
+  cavity_.save(w);
+  w.value("open_until_pumping", open_until_pumping_);
+  w.value("every", every_);
+  const double values[] = {p_, stored_, stored0_, volume0_, injected_, rate_, work_, last_volume_, last_p_,
+                           joined_volume_, breakdown_p_, breakdown_t_, max_p_, balance_error_, next_record_};
+  w.array("fluid", std::vector<double>(std::begin(values), std::end(values)));
+  w.value("grown", grown_);
+  w.value("have_last", have_last_);
+  w.value("records", records_);
+  w.file("fluid_pressure_csv", file_);
+}
+
+void LumpedInjection::loadState(StateReader& r) {
+  cavity_.load(r);
+  r.value("open_until_pumping", open_until_pumping_);
+  r.value("every", every_);
+  std::vector<double> v;
+  r.array("fluid", v, 15);
+  double* const members[] = {&p_, &stored_, &stored0_, &volume0_, &injected_, &rate_, &work_, &last_volume_, &last_p_,
+                             &joined_volume_, &breakdown_p_, &breakdown_t_, &max_p_, &balance_error_, &next_record_};
+  for (std::size_t i = 0; i < v.size(); ++i) *members[i] = v[i];
+  r.value("grown", grown_);
+  r.value("have_last", have_last_);
+  r.value("records", records_);
+  file_ = r.file("fluid_pressure_csv", path_, file_);
 }
 
 }  // namespace crackle::fluid

@@ -27,6 +27,8 @@ class LumpedInjection final : public FluidDriver {
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   double externalWork() const override { return work_; }
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
   double pressure() const { return p_; }
   double injected() const { return injected_; }

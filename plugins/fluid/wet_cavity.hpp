@@ -10,6 +10,7 @@
 
 #include "crackle/error.hpp"
 #include "crackle/model.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::fluid {
 
@@ -42,6 +43,9 @@ class WetCavity {
   Index wetElements() const { return static_cast<Index>(wet_list_.size()); }
   bool isWet(Index crack) const { return wet_[static_cast<std::size_t>(crack)] == 1; }  // 2: on the frontier
   const std::vector<Index>& wetList() const { return wet_list_; }
+  // A checkpoint: what grow() changes (the source and the vertex map come from setup()).
+  void save(StateWriter& w) const;
+  void load(const StateReader& r);
 
  private:
   bool open(const Model& m, Index c) const;

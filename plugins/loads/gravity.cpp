@@ -4,6 +4,7 @@
 
 #include "boundary_set.hpp"
 #include "crackle/bulk_law.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::loads {
 
@@ -64,6 +65,15 @@ void Gravity::addForces(Model& m) {
 void Gravity::afterStep(Model& m, RunContext&) {
   work_ += 0.5 * m.dt * (open_ + power(m));
   open_ = 0.0;
+}
+
+void Gravity::saveState(StateWriter& w) const { w.array("work", std::vector<double>{work_, open_}); }
+
+void Gravity::loadState(StateReader& r) {
+  std::vector<double> v;
+  r.array("work", v, 2);
+  work_ = v[0];
+  open_ = v[1];
 }
 
 }  // namespace crackle::loads

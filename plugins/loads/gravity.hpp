@@ -17,6 +17,8 @@ class Gravity final : public Load {
   void addForces(Model& m) override;
   void afterStep(Model& m, RunContext&) override;
   double externalWork() const override { return work_; }
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
  private:
   // sum of f . v over the loaded nodes: the power of the (constant) forces.

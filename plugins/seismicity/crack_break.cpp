@@ -4,6 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "crackle/state.hpp"
 #include "seismicity.hpp"
 
 namespace crackle::seismicity {
@@ -94,6 +95,22 @@ void CrackBreak::finish(Model&, RunContext&, nlohmann::json& summary) {
   if (std::isfinite(magnitude_min_)) d["magnitude_range"] = {magnitude_min_, magnitude_max_};
   if (!path_.empty()) d["file"] = "events.csv";
   summary["event_detector"] = d;
+}
+
+void CrackBreak::saveState(StateWriter& w) const {
+  w.value("count", count_);
+  w.array("sums", std::vector<double>{energy_sum_, magnitude_min_, magnitude_max_});
+  w.file("events_csv", file_);
+}
+
+void CrackBreak::loadState(StateReader& r) {
+  r.value("count", count_);
+  std::vector<double> sums;
+  r.array("sums", sums, 3);
+  energy_sum_ = sums[0];
+  magnitude_min_ = sums[1];
+  magnitude_max_ = sums[2];
+  file_ = r.file("events_csv", path_, file_);
 }
 
 }  // namespace crackle::seismicity

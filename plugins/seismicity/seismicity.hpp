@@ -22,6 +22,9 @@ class CrackBreak final : public EventDetector {
   bool setup(Model& model, RunContext& ctx) override;
   void afterStep(Model& model, RunContext& ctx) override;
   void finish(Model& model, RunContext& ctx, nlohmann::json& summary) override;
+  // The counters, and events.csv's length: a restart cuts off the rows written after it.
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
  private:
   double thickness_;

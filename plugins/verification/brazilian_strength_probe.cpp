@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "verification_block.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::verification {
 
@@ -69,6 +70,18 @@ void BrazilianStrengthProbe::finish(Model& m, RunContext&, nlohmann::json& summa
   const double measured = 2.0 * peak_ / (std::numbers::pi * diameter_ * m.thickness);
   summary["verification"] = verificationBlock("brazilian_tensile_strength", measured, tensile_strength_, "Pa",
                                               {{"peak_load_N", peak_}, {"peak_time_s", t_peak_}});
+}
+
+void BrazilianStrengthProbe::saveState(StateWriter& w) const {
+  w.array("load", std::vector<double>{peak_, t_peak_, last_});
+}
+
+void BrazilianStrengthProbe::loadState(StateReader& r) {
+  std::vector<double> v;
+  r.array("load", v, 3);
+  peak_ = v[0];
+  t_peak_ = v[1];
+  last_ = v[2];
 }
 
 }  // namespace crackle::verification

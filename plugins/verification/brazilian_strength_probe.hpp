@@ -20,6 +20,8 @@ class BrazilianStrengthProbe final : public Monitor {
   // bulk, crack and contact forces of the step, and no load has added to them yet.
   void addForces(Model& m) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
  private:
   Params p_;

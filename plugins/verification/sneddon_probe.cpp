@@ -8,6 +8,7 @@
 #include "crackle/crack_geometry.hpp"
 #include "probe_material.hpp"
 #include "verification_block.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::verification {
 
@@ -83,6 +84,19 @@ void SneddonProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
        {"centre_opening_m", w},
        {"centre_opening_expected_m", w_expected},
        {"centre_opening_error", w / w_expected - 1}});
+}
+
+void SneddonProbe::saveState(StateWriter& w) const {
+  w.array("sums", std::vector<double>{volume_sum_, opening_sum_});
+  w.value("samples", samples_);
+}
+
+void SneddonProbe::loadState(StateReader& r) {
+  std::vector<double> v;
+  r.array("sums", v, 2);
+  volume_sum_ = v[0];
+  opening_sum_ = v[1];
+  r.value("samples", samples_);
 }
 
 }  // namespace crackle::verification

@@ -15,6 +15,8 @@ class SneddonProbe final : public Monitor {
   bool setup(Model& m, RunContext& ctx) override;
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
  private:
   Params p_;

@@ -8,6 +8,7 @@
 #include "crackle/bulk_law.hpp"
 #include "probe_material.hpp"
 #include "verification_block.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::verification {
 
@@ -90,6 +91,30 @@ void WaveSpeedProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
       verificationBlock(p_wave_ ? "p_wave_speed" : "s_wave_speed", measured, expected_, "m/s",
                         {{"probe_nodes", {probes_[0].nodes.size(), probes_[1].nodes.size()}},
                          {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}});
+}
+
+void WaveSpeedProbe::saveState(StateWriter& w) const {
+  for (std::size_t i = 0; i < probes_.size(); ++i) {
+    const Probe& p = probes_[i];
+    w.array("probe_" + std::to_string(i), std::vector<double>{p.prev, p.prev2, p.t_prev, p.peak, p.t_peak});
+    w.value("probe_" + std::to_string(i) + "_samples", p.samples);
+    w.value("probe_" + std::to_string(i) + "_found", p.found);
+  }
+}
+
+void WaveSpeedProbe::loadState(StateReader& r) {
+  for (std::size_t i = 0; i < probes_.size(); ++i) {
+    Probe& p = probes_[i];
+    std::vector<double> v;
+    r.array("probe_" + std::to_string(i), v, 5);
+    p.prev = v[0];
+    p.prev2 = v[1];
+    p.t_prev = v[2];
+    p.peak = v[3];
+    p.t_peak = v[4];
+    r.value("probe_" + std::to_string(i) + "_samples", p.samples);
+    r.value("probe_" + std::to_string(i) + "_found", p.found);
+  }
 }
 
 }  // namespace crackle::verification

@@ -17,6 +17,8 @@ class WaveSpeedProbe final : public Monitor {
   bool setup(Model& m, RunContext& ctx) override;
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
  private:
   // The largest local maximum of |mean velocity| seen so far at one probe line, with the

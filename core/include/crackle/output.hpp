@@ -14,6 +14,10 @@ class ResultsWriter {
   // `fields`: names of Model::fields to write (empty: all). Writes the mesh (triangles, and the
   // crack elements as line cells when there are any).
   ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields);
+  // A restart: opens the results.h5 of out_dir to append, keeping its first `outputs` outputs
+  // (those written before the checkpoint) and dropping the rest. Throws std::runtime_error
+  // naming the file when it is not this model's or holds fewer outputs.
+  ResultsWriter(const std::string& out_dir, const Model& model, std::vector<std::string> fields, long outputs);
   ~ResultsWriter();
   // One output at model.time; one at the time of the previous output replaces that one.
   void write(const Model& model);

@@ -9,8 +9,11 @@
 
 namespace crackle {
 
+class StateWriter;
+class StateReader;
+
 // Bumped whenever an interface in core/include/crackle changes layout or virtual order.
-inline constexpr int kAbiVersion = 3;
+inline constexpr int kAbiVersion = 4;
 const char* version();     // crackle's version, "0.1.0"
 const char* compilerId();  // compiler and standard library the core was built with
 
@@ -31,6 +34,12 @@ class Object {
   const std::string& typeName() const { return type_name_; }
   const std::string& name() const { return instance_name_; }  // e.g. the material name
   void setNames(std::string type, std::string instance);
+  // Checkpoint and restart: an object with state that changes as the run goes saves it here
+  // (its own members, by name), and reads it back after its setup() has run on the scene's
+  // initial state; a restarted run then continues bit for bit. Objects without such state
+  // keep the defaults.
+  virtual void saveState(StateWriter&) const {}
+  virtual void loadState(StateReader&) {}
 
  private:
   std::string type_name_, instance_name_;
