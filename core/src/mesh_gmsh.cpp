@@ -3,6 +3,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -219,6 +220,110 @@ void requireMsh41(const std::string& file) {
     throw InputError(file + ":2: .msh version '" + version.substr(0, 12) +
                      "' is not supported; crackle reads version 4.1 (save with Mesh.MshFileVersion = 4.1)");
 }
+
+// Gmsh 4.8's reader trusts the tags and counts of an ASCII 4.1 file: an element naming a node
+// that is not in $Nodes (or a negative one) indexes its node table out of bounds and a declared
+// tag range sizes its tables (both found by tests/fuzz/fuzz_msh: a segfault, not an error). So
+// $Nodes and $Elements are read here first: counts and tag ranges as declared, every element's
+// nodes defined. Binary files are left to Gmsh.
+class MshTokens {
+ public:
+  explicit MshTokens(const std::string& file) : file_(file), in_(file) {}
+  bool next(std::string& word) { return static_cast<bool>(in_ >> word); }
+  // A whole number in [lo, hi].
+  long long number(const char* what, long long lo, long long hi) {
+    std::string word;
+    long long v = 0;
+    if (!(in_ >> word)) fail(std::string("it ends inside ") + what);
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (ec != std::errc{} || end != word.data() + word.size() || v < lo || v > hi)
+      fail(std::string(what) + ": '" + word.substr(0, 20) + "' is not a whole number in [" + std::to_string(lo) +
+           ", " + std::to_string(hi) + "]");
+    return v;
+  }
+  void skip(long long n, const char* what) {
+    std::string word;
+    for (long long i = 0; i < n; ++i)
+      if (!(in_ >> word)) fail(std::string("it ends inside ") + what);
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(file_ + ": cannot read the mesh: " + what);
+  }
+
+ private:
+  std::string file_;
+  std::ifstream in_;
+};
+
+// Nodes of the element types a 2-D mesh file may hold (Gmsh's numbering), 0 for others.
+int nodesOfElementType(long long type) {
+  switch (type) {
+    case 15: return 1;  // point
+    case 1: return 2;   // line
+    case 2: return 3;   // triangle
+    case 3: return 4;   // quadrangle
+    case 8: return 3;   // 3-node line
+    case 9: return 6;   // 6-node triangle
+    case 10: return 9;  // 9-node quadrangle
+    case 16: return 8;  // 8-node quadrangle
+    default: return 0;
+  }
+}
+
+void requireConsistentAsciiMsh(const std::string& file) {
+  constexpr long long kMaxTag = 2147483647;  // Gmsh holds tags as int
+  MshTokens t(file);
+  std::string word;
+  t.next(word);  // $MeshFormat
+  t.next(word);  // 4.1
+  if (t.number("$MeshFormat", 0, 1) != 0) return;  // binary
+  std::unordered_set<long long> nodes;
+  while (t.next(word)) {
+    if (word == "$Nodes") {
+      const long long blocks = t.number("$Nodes", 0, kMaxTag), count = t.number("$Nodes", 0, kMaxTag);
+      const long long min_tag = t.number("$Nodes", 0, kMaxTag), max_tag = t.number("$Nodes", 0, kMaxTag);
+      long long seen = 0, lo = kMaxTag, hi = 0;
+      for (long long b = 0; b < blocks; ++b) {
+        const long long dim = t.number("$Nodes", 0, 3);
+        t.number("$Nodes", -kMaxTag, kMaxTag);  // entity tag
+        const long long parametric = t.number("$Nodes", 0, 1), n = t.number("$Nodes", 0, count - seen);
+        for (long long i = 0; i < n; ++i) {
+          const long long tag = t.number("$Nodes (a node tag)", 1, kMaxTag);
+          if (!nodes.insert(tag).second) t.fail("node " + std::to_string(tag) + " is defined twice");
+          lo = std::min(lo, tag), hi = std::max(hi, tag);
+        }
+        t.skip(n * (3 + parametric * dim), "$Nodes");
+        seen += n;
+      }
+      if (seen != count || (count > 0 && (lo != min_tag || hi != max_tag)))
+        t.fail("$Nodes declares " + std::to_string(count) + " nodes tagged " + std::to_string(min_tag) + " to " +
+               std::to_string(max_tag) + ", its blocks hold " + std::to_string(seen));
+    } else if (word == "$Elements") {
+      const long long blocks = t.number("$Elements", 0, kMaxTag), count = t.number("$Elements", 0, kMaxTag);
+      t.number("$Elements", 0, kMaxTag);  // tag range: Gmsh does not size tables by it
+      t.number("$Elements", 0, kMaxTag);
+      long long seen = 0;
+      for (long long b = 0; b < blocks; ++b) {
+        t.number("$Elements", 0, 3);                 // entity dimension
+        t.number("$Elements", -kMaxTag, kMaxTag);    // entity tag
+        const long long type = t.number("$Elements", 0, kMaxTag);
+        const int per = nodesOfElementType(type);
+        if (per == 0) t.fail("element type " + std::to_string(type) + " is not one of a 2-D mesh");
+        const long long n = t.number("$Elements", 0, count - seen);
+        for (long long i = 0; i < n; ++i) {
+          t.number("$Elements (an element tag)", 1, kMaxTag);
+          for (int k = 0; k < per; ++k) {
+            const long long tag = t.number("$Elements (a node tag)", 1, kMaxTag);
+            if (!nodes.count(tag)) t.fail("an element refers to node " + std::to_string(tag) + ", which $Nodes does not define");
+          }
+        }
+        seen += n;
+      }
+      if (seen != count)
+        t.fail("$Elements declares " + std::to_string(count) + " elements, its blocks hold " + std::to_string(seen));
+    }
+  }
+}
 }  // namespace
 
 MeshData readMsh(const std::string& file) {
@@ -226,6 +331,7 @@ MeshData readMsh(const std::string& file) {
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(file + ": no such mesh file");
   requireMsh41(file);
+  requireConsistentAsciiMsh(file);
   gmsh_detail::Session session;
   gmsh::open(file);
   if (std::string errors = session.errors(); !errors.empty())

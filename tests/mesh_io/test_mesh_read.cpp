@@ -176,6 +176,23 @@ $EndElements
 )");
   expectInputError(lines_only.string(), "no triangles");
 
+  // Found by tests/fuzz/fuzz_msh: Gmsh 4.8 indexes its node table by an element's node tags
+  // unchecked (a segfault), and sizes tables by the declared tag range; both refused first.
+  const char* kHead = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n";
+  const char* kNodes = "2 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n";
+  const fs::path undefined_node = scratch("undefined_node.msh");
+  writeText(undefined_node, std::string(kHead) + "1 3 1 3\n" + kNodes +
+                                "$EndNodes\n$Elements\n1 1 1 1\n2 1 2 1\n1 1 2 -7\n$EndElements\n");
+  expectInputError(undefined_node.string(), "(a node tag): '-7' is not a whole number");
+  writeText(undefined_node, std::string(kHead) + "1 3 1 3\n" + kNodes +
+                                "$EndNodes\n$Elements\n1 1 1 1\n2 1 2 1\n1 1 2 9\n$EndElements\n");
+  expectInputError(undefined_node.string(), "refers to node 9, which $Nodes does not define");
+  const fs::path wrong_range = scratch("wrong_range.msh");
+  writeText(wrong_range, std::string(kHead) + "1 3 1 4000000000\n" + kNodes);
+  expectInputError(wrong_range.string(), "not a whole number in [0, 2147483647]");
+  writeText(wrong_range, std::string(kHead) + "1 3 1 2000000000\n" + kNodes);
+  expectInputError(wrong_range.string(), "$Nodes declares 3 nodes tagged 1 to 2000000000, its blocks hold 3");
+
   // A file named by the scene but absent: the error names the resolved path.
   try {
     buildMesh(geometryParams("{file: nowhere.msh}"), "/tmp/crackle_scene_dir");
