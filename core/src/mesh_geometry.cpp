@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <numeric>
 #include <random>
 
 namespace crackle::mesh_detail {
@@ -37,12 +38,63 @@ std::vector<Point> clip(std::vector<Point> a, const std::array<Point, 4>& b) {
   return a;
 }
 
+// Triangles a feature adds to the background count by its finer size h. Gmsh's Threshold
+// grows the size linearly from h to H over the near distance D; the offset of a closed curve
+// of length L (or of both sides of an open one, L counted twice) at distance d has length
+// L + 2 pi d, so the count 1 / (0.433 size^2) over the strip is
+//   [L D / (h H) + 2 pi (D / (H - h))^2 (ln(H / h) + h / H - 1)] / 0.433,
+// less the background's (L D + pi D^2) / (0.433 H^2); and a strip narrower than an element
+// still holds a row of triangles of side h (2 per h of length).
+double featureTriangles(double length, double h, const MeshOptions& m) {
+  const double H = m.size;
+  if (!(h < H)) return 0.0;  // coarser than the background: capped at H by Gmsh
+  const double near = m.near_distance > 0 ? m.near_distance : 5.0 * (H - h);
+  const double spread = near / (H - h);
+  const double graded = length * near / (h * H) + kTwoPi * spread * spread * (std::log(H / h) + h / H - 1.0);
+  const double background = (length * near + 0.5 * kTwoPi * near * near) / (H * H);
+  return std::max((graded - background) / 0.433, 2.0 * length / h);
+}
+
+// Curve length of a hole's refined boundary (its wall and its slots' faces), one solid side each.
+double refinedLength(const Hole& h) {
+  double length = kTwoPi * h.radii[0];
+  for (const Perforation& p : h.perforations) length += 2.0 * p.length + p.width;
+  return length;
+}
+
+double polylineLength(const Polyline& p) {
+  double length = 0;
+  for (std::size_t i = 2; i + 1 < p.points.size(); i += 2)
+    length += std::hypot(p.points[i] - p.points[i - 2], p.points[i + 1] - p.points[i - 1]);
+  return length;
+}
+
+// Triangles of side H filling the domain (an equilateral triangle of side h has area 0.433 h^2).
+double backgroundTriangles(const Domain& d, double H) {
+  const double area = d.disc ? 0.5 * kTwoPi * d.r * d.r : (d.x1 - d.x0) * (d.y1 - d.y0);
+  return area / (0.433 * H * H);
+}
+
+std::string count(double n) {
+  char text[32];
+  std::snprintf(text, sizeof text, n < 1e9 ? "%.0f" : "%.3g", n);
+  return text;
+}
+
 std::string degrees(double radians) {
   char text[32];
   std::snprintf(text, sizeof text, "%g deg", radians * 360 / kTwoPi);
   return text;
 }
 }  // namespace
+
+std::vector<double> triangleEstimates(const Geometry& geo) {
+  std::vector<double> parts{backgroundTriangles(geo.domain, geo.mesh.size)};
+  for (const Hole& h : geo.holes) parts.push_back(featureTriangles(refinedLength(h), h.size, geo.mesh));
+  // A polyline has solid on both sides.
+  for (const Polyline& p : geo.polylines) parts.push_back(featureTriangles(2.0 * polylineLength(p), p.size, geo.mesh));
+  return parts;
+}
 
 Geometry readGeometry(const Params& g) {
   Diagnostics diags;
@@ -79,6 +131,19 @@ Geometry readGeometry(const Params& g) {
   const std::string& algorithm = m.string("algorithm");
   geo.mesh.algorithm = algorithm == "meshadapt" ? 1 : algorithm == "delaunay" ? 5 : 6;
   geo.mesh.seed = static_cast<int>(m.integer("seed"));
+  // Where each size comes from, for the triangle-count check: mesh.size, then one per hole,
+  // polyline and fracture set; `owner` maps each hole and polyline to its source.
+  struct Source {
+    Place place;
+    std::string key;
+    double size;
+  };
+  std::vector<Source> sources{{m.place("size"), "geometry.mesh.size", geo.mesh.size}};
+  std::vector<std::size_t> owner;
+  auto sizeSource = [&](const Params& p, const std::string& what, double size) {
+    if (p.has("size")) sources.push_back({p.place("size"), p.dottedPath() + ".size (" + what + ")", size});
+    owner.push_back(p.has("size") ? sources.size() - 1 : 0);
+  };
 
   std::vector<std::string> names{"outer", "hole"};
   if (rect) names.insert(names.end(), {"left", "right", "bottom", "top"});
@@ -154,6 +219,7 @@ Geometry readGeometry(const Params& g) {
           diags.error(h.where(), "geometry.holes: hole '" + hole.name + "' overlaps hole '" +
                                      other.name + "'");
       }
+      sizeSource(h, "hole '" + hole.name + "'", hole.size);
       geo.holes.push_back(std::move(hole));
     }
   }
@@ -171,6 +237,7 @@ Geometry readGeometry(const Params& g) {
           diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
                                              "' repeats the point (" + std::to_string(pts[i]) + ", " +
                                              std::to_string(pts[i + 1]) + ")");
+      sizeSource(p, "polyline '" + line.name + "'", line.size);
       geo.polylines.push_back(std::move(line));
     }
   }
@@ -194,6 +261,7 @@ Geometry readGeometry(const Params& g) {
                                    " segments (at most 20000): increase spacing or length");
         continue;
       }
+      const std::size_t first = geo.polylines.size();
       std::mt19937_64 rng(static_cast<std::uint64_t>(f.integer("seed")));
       std::uniform_real_distribution<double> unit(0.0, 1.0);
       for (double s = -half + spacing * unit(rng); s < half; s += spacing)
@@ -205,18 +273,31 @@ Geometry readGeometry(const Params& g) {
             continue;
           geo.polylines.push_back(Polyline{name, {ax, ay, bx, by}, size});
         }
+      if (geo.polylines.size() > first) {
+        sizeSource(f, "fracture set '" + name + "'", size);
+        owner.insert(owner.end(), geo.polylines.size() - first - 1, owner.back());
+      }
     }
   }
-  // Refuse what would exhaust memory rather than let Gmsh try (an equilateral triangle of
-  // side h has area 0.433 h^2).
-  const Domain& d = geo.domain;
-  const double area = d.disc ? 3.14159 * d.r * d.r : (d.x1 - d.x0) * (d.y1 - d.y0);
-  const double estimate = area / (0.433 * geo.mesh.size * geo.mesh.size);
-  if (estimate > kMaxTriangles)
-    diags.error(m.place("size"), "geometry.mesh.size: " + std::to_string(geo.mesh.size) +
-                                     " m would make about " + std::to_string(static_cast<long>(estimate)) +
-                                     " triangles (at most " + std::to_string(static_cast<long>(kMaxTriangles)) +
-                                     ")");
+  // Refuse what would exhaust memory rather than let Gmsh try: every local size counts, not
+  // only mesh.size. The error names the size key that adds the most triangles.
+  const std::vector<double> parts = triangleEstimates(geo);
+  std::vector<double> by_source(sources.size(), 0.0);
+  for (std::size_t k = 0; k < parts.size(); ++k) by_source[k == 0 ? 0 : owner[k - 1]] += parts[k];
+  const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
+  if (total > kMaxTriangles) {
+    const Source& worst = sources[static_cast<std::size_t>(
+        std::max_element(by_source.begin(), by_source.end()) - by_source.begin())];
+    char text[160];
+    std::snprintf(text, sizeof text, ": %g m would make about %s triangles (at most %s)", worst.size,
+                  count(total).c_str(), count(kMaxTriangles).c_str());
+    std::string message = worst.key + text;
+    if (&worst != &sources[0]) {
+      std::snprintf(text, sizeof text, " with mesh.size %g m", geo.mesh.size);
+      message += text;
+    }
+    diags.error(worst.place, message);
+  }
   diags.throwIfAny();
   return geo;
 }

@@ -103,6 +103,10 @@ struct Geometry {
   MeshOptions mesh;
 };
 
+// Estimated triangle counts: the domain at mesh.size, then what each hole and each polyline
+// adds by its finer size (graded over the near distance as Gmsh's Threshold field does).
+std::vector<double> triangleEstimates(const Geometry& geo);
+
 // Reads and checks the block (all problems reported together as one InputError).
 Geometry readGeometry(const Params& geometry);
 
