@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -84,15 +86,34 @@ long daysFromCivil(long y, long m, long d) {
   return era * 146097 + doe - 719468;
 }
 
+// The number as written, shortest ("1e+12", "-0.5").
+std::string shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 class Reader {
  public:
-  Reader(const std::string& path, std::vector<std::string> header) : path_(path), header_(std::move(header)) {
-    for (std::size_t i = 0; i < header_.size(); ++i) index_[header_[i]] = i;
+  Reader(const std::string& path, const std::vector<Field>& header) : path_(path) {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      header_.push_back(header[i].text);
+      header_columns_.push_back(header[i].column);
+      columns_[header[i].text].push_back(i);
+    }
   }
+  // A column the mapping reads; given twice, which one is meant is ambiguous.
   std::optional<std::size_t> find(const std::string& name) const {
-    const auto it = index_.find(name);
-    if (it == index_.end()) return std::nullopt;
-    return it->second;
+    const auto it = columns_.find(name);
+    if (it == columns_.end()) return std::nullopt;
+    const std::vector<std::size_t>& cols = it->second;
+    if (cols.size() > 1)
+      throw InputError(Place{path_, 1, header_columns_[cols[1]]},
+                       "columns " + std::to_string(cols[0] + 1) + " and " + std::to_string(cols[1] + 1) +
+                           " of the header are both named '" + name + "' (at 1:" +
+                           std::to_string(header_columns_[cols[0]]) + " and 1:" +
+                           std::to_string(header_columns_[cols[1]]) + "): rename or remove one");
+    return cols[0];
   }
   std::size_t require(const std::string& name, const std::string& what) const {
     if (auto i = find(name)) return *i;
@@ -103,13 +124,18 @@ class Reader {
     for (std::size_t i = 0; i < header_.size(); ++i) msg += (i ? ", " : "") + header_[i];
     throw InputError(Place{path_, 1, 1}, msg);
   }
-  // A needed number: nullopt when missing; InputError when it is text.
+  // A needed number: nullopt when missing; InputError when it is text or infinite (an
+  // infinity is no measurement, and NaN spelled other than as a missing value is a typo).
   std::optional<double> number(const std::vector<Field>& row, std::size_t col, long line) const {
     const Field& f = row[col];
     if (isMissing(f.text)) return std::nullopt;
-    if (auto v = parseNumber(f.text)) return v;
-    throw InputError(Place{path_, static_cast<int>(line), f.column},
-                     "column '" + header_[col] + "': '" + f.text + "' is not a number");
+    const auto v = parseNumber(f.text);
+    if (!v)
+      throw InputError(place(line, f.column), "column '" + header_[col] + "': '" + f.text + "' is not a number");
+    if (!std::isfinite(*v))
+      throw InputError(place(line, f.column),
+                       "column '" + header_[col] + "': '" + f.text + "' is not a finite number");
+    return v;
   }
   // An optional number: `fallback` when the column is absent or the value missing.
   double optional(const std::vector<Field>& row, std::optional<std::size_t> col, long line, double fallback) const {
@@ -122,8 +148,49 @@ class Reader {
  private:
   std::string path_;
   std::vector<std::string> header_;
-  std::map<std::string, std::size_t> index_;
+  std::vector<int> header_columns_;
+  std::map<std::string, std::vector<std::size_t>> columns_;
 };
+
+bool leapYear(long y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+
+// Seconds since 1970 of year, month, day, hour, minute, second (UTC); an impossible date or
+// time (month 13, 31 February, hour 25) is an InputError at its field.
+double checkedDateTime(const double part[6], const std::vector<std::size_t>& cols, const std::vector<Field>& row,
+                       const Reader& r, long line) {
+  auto refuse = [&](int k, const std::string& why) {
+    const std::size_t col = cols[static_cast<std::size_t>(k)];
+    throw InputError(r.place(line, row[col].column), "column '" + r.name(col) + "': " + row[col].text + " " + why);
+  };
+  static const char* const kWhat[5] = {"year", "month", "day", "hour", "minute"};
+  for (int k = 0; k < 5; ++k)
+    if (part[k] != std::floor(part[k])) refuse(k, std::string("is not a whole ") + kWhat[k]);
+  const long year = static_cast<long>(std::clamp(part[0], -1e6, 1e6)), month = static_cast<long>(part[1]);
+  if (year < 1 || year > 9999) refuse(0, "is not a year from 1 to 9999");
+  if (month < 1 || month > 12) refuse(1, "is not a month (1 to 12)");
+  static const int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const int days = kDays[month - 1] + (month == 2 && leapYear(year) ? 1 : 0);
+  if (part[2] < 1 || part[2] > days)
+    refuse(2, "is not a day of " + std::to_string(year) + "-" + (month < 10 ? "0" : "") + std::to_string(month) +
+                  " (1 to " + std::to_string(days) + ")");
+  if (part[3] < 0 || part[3] > 23) refuse(3, "is not an hour (0 to 23)");
+  if (part[4] < 0 || part[4] > 59) refuse(4, "is not a minute (0 to 59)");
+  if (part[5] < 0 || part[5] >= 61) refuse(5, "is not a second (0 to 60.999..., 60 for a leap second)");
+  return static_cast<double>(daysFromCivil(year, month, static_cast<long>(part[2]))) * 86400.0 + part[3] * 3600.0 +
+         part[4] * 60.0 + part[5];
+}
+
+// A magnitude outside [kMagnitudeMin, kMagnitudeMax], read or from an energy, refused at its field.
+void checkMagnitude(double magnitude, const Field& field, const std::string& column, bool from_energy,
+                    const Reader& r, long line) {
+  if (magnitude >= kMagnitudeMin && magnitude <= kMagnitudeMax) return;
+  const std::string range = "[" + shortest(kMagnitudeMin) + ", " + shortest(kMagnitudeMax) + "]";
+  throw InputError(r.place(line, field.column),
+                   "column '" + column + "': " +
+                       (from_energy ? field.text + " J is magnitude " + shortest(magnitude) + ", outside "
+                                    : "magnitude " + field.text + " is outside ") +
+                       range + " (no physical event; binning over it would never end)");
+}
 
 void markDuplicates(Catalog& cat, std::vector<long>& lines, const CatalogMapping& m, CatalogReport& report) {
   std::vector<std::size_t> order(cat.size());
@@ -156,13 +223,17 @@ void markDuplicates(Catalog& cat, std::vector<long>& lines, const CatalogMapping
 Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, CatalogReport& report) {
   report = CatalogReport{};
   report.file = path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(Place{path, 0, 0}, "is a directory, not a catalogue file");
   std::ifstream in(path);
   if (!in) throw InputError(Place{path, 0, 0}, "cannot open the catalogue");
   std::string line;
   if (!std::getline(in, line) || trim(line).empty())
     throw InputError(Place{path, 1, 1}, "empty catalogue: no header row");
-  std::vector<std::string> header;
-  for (const Field& f : splitCsv(line)) header.push_back(f.text);
+  // Spreadsheet programs start a UTF-8 file with a byte-order mark; it is no part of a name.
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+  const std::vector<Field> header = splitCsv(line);
   const Reader r(path, header);
 
   std::vector<std::size_t> dt_cols;
@@ -209,15 +280,14 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
     } else {
       double part[6];
       for (int k = 0; k < 6; ++k) part[k] = need(dt_cols[static_cast<std::size_t>(k)]);
-      if (!missing)
-        e.time = static_cast<double>(daysFromCivil(std::lround(part[0]), std::lround(part[1]), std::lround(part[2]))) * 86400.0 +
-                 part[3] * 3600.0 + part[4] * 60.0 + part[5];
+      if (!missing) e.time = checkedDateTime(part, dt_cols, row, r, line_no);
     }
     e.x = need(x_col);
     e.y = need(y_col);
     if (z_col) e.z = need(*z_col);
     if (mag_col) {
       e.magnitude = need(*mag_col);
+      if (std::isfinite(e.magnitude)) checkMagnitude(e.magnitude, row[*mag_col], m.magnitude, false, r, line_no);
       e.energy = r.optional(row, energy_col, line_no, kNaN);
       if (!std::isfinite(e.energy) && std::isfinite(e.magnitude)) e.energy = energyFromMagnitude(e.magnitude);
     } else {
@@ -225,6 +295,7 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
       if (!(e.energy > 0.0) && !missing)
         throw InputError(r.place(line_no, row[*energy_col].column), "column '" + m.energy + "': energy must be > 0");
       e.magnitude = magnitudeFromEnergy(e.energy);
+      if (std::isfinite(e.magnitude)) checkMagnitude(e.magnitude, row[*energy_col], m.energy, true, r, line_no);
     }
     if (missing) {
       ++report.skipped_rows;

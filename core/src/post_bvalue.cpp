@@ -3,6 +3,8 @@
 // depends on how 0.1 is rounded.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -14,6 +16,12 @@ namespace crackle {
 namespace {
 
 long binIndex(double m, double bin) { return std::lround(m / bin); }
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 struct Fit {
   double b = 0, mean = 0, sigma = 0;
@@ -32,6 +40,12 @@ Fit fitAbove(std::span<const double> binned, long k_mc, double bin, const std::s
   if (f.n < 2) return f;
   f.mean = sum / static_cast<double>(f.n);
   const double mc = static_cast<double>(k_mc) * bin;
+  // Every event in the bin of Mc: no spread, and the estimators' 2 log10(e) / dM (8.69 at
+  // dM 0.1) or infinity would be an artefact of the bin width, not a b-value.
+  if (binIndex(f.mean, bin) == k_mc && std::abs(f.mean - mc) < 1e-9 * bin) {
+    f.b = f.sigma = kNaN;
+    return f;
+  }
   if (method == "tinti_mulargia")
     f.b = std::log(1.0 + bin / (f.mean - mc)) / bin / std::numbers::ln10;
   else
@@ -70,9 +84,19 @@ BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& o) 
     throw InputError("b-value: unknown method '" + o.method + "' (utsu, tinti_mulargia)");
   std::vector<double> binned;
   binned.reserve(magnitudes.size());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double m : magnitudes)
+    if (std::isfinite(m)) {
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+    }
+  if (!(lo <= hi)) throw InputError("b-value: no magnitudes");
+  // The FMD and the Mc searches go bin by bin: bound them before the work starts.
+  if ((hi - lo) / o.bin + 1.0 > static_cast<double>(kMaxBins))
+    throw InputError("b-value: magnitudes from " + number(lo) + " to " + number(hi) + " at bin " + number(o.bin) +
+                     " make more than " + std::to_string(kMaxBins) + " bins: widen the bin");
   for (double m : magnitudes)
     if (std::isfinite(m)) binned.push_back(roundToBin(m, o.bin));
-  if (binned.empty()) throw InputError("b-value: no magnitudes");
 
   BValueResult r;
   r.method = o.method;
@@ -89,14 +113,15 @@ BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& o) 
   const double mc_maxc = mcMaxCurvature(binned, o.bin, o.mc_correction);
   long k_mc = binIndex(mc_maxc, o.bin);
   if (o.mc_method == "fixed") {
-    k_mc = binIndex(o.mc_fixed, o.bin);
+    // Clamped to just outside the FMD, so that a far Mc means no events rather than overflow.
+    k_mc = binIndex(std::clamp(o.mc_fixed, r.bin_magnitude.front() - o.bin, r.bin_magnitude.back() + o.bin), o.bin);
   } else if (o.mc_method == "gft") {
     // Wiemer and Wyss (2000): the lowest Mc whose GR fit explains gft_level percent of the
     // cumulative FMD above it; else 90 percent; else MAXC.
     std::vector<std::pair<long, double>> residuals;
     for (long k = k_lo; k <= k_hi; ++k) {
       const Fit f = fitAbove(binned, k, o.bin, o.method);
-      if (f.n < o.min_events) break;
+      if (f.n < o.min_events || !std::isfinite(f.b)) break;
       const double a = std::log10(static_cast<double>(f.n)) + f.b * static_cast<double>(k) * o.bin;
       double diff = 0.0, total = 0.0;
       long cumulative = f.n;
@@ -127,12 +152,12 @@ BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& o) 
     bool found = false;
     for (long k = k_lo; k <= k_hi && !found; ++k) {
       const Fit f = fitAbove(binned, k, o.bin, o.method);
-      if (f.n < o.min_events) break;
+      if (f.n < o.min_events || !std::isfinite(f.b)) break;
       double sum = 0.0;
       long used = 0;
       for (long j = k; j < k + window; ++j) {
         const Fit g = fitAbove(binned, j, o.bin, o.method);
-        if (g.n < 2) break;
+        if (g.n < 2 || !std::isfinite(g.b)) break;
         sum += g.b;
         ++used;
       }
@@ -149,8 +174,12 @@ BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& o) 
   const Fit f = fitAbove(binned, k_mc, o.bin, o.method);
   r.mc = static_cast<double>(k_mc) * o.bin;
   if (f.n < std::max(2L, o.min_events))
-    throw InputError("b-value: " + std::to_string(f.n) + " events at or above Mc = " + std::to_string(r.mc) +
-                     ", need at least " + std::to_string(std::max(2L, o.min_events)));
+    throw InputError("b-value: " + std::to_string(f.n) + " events at or above Mc = " + number(r.mc) +
+                     ", need at least " + std::to_string(std::max(2L, o.min_events)) + ": b is not estimable");
+  if (!std::isfinite(f.b))
+    throw InputError("b-value: all " + std::to_string(f.n) + " events at or above Mc = " + number(r.mc) +
+                     " lie in one bin of width " + number(o.bin) +
+                     ": with no magnitude spread b is not estimable");
   r.b = f.b;
   r.n = f.n;
   r.mean = f.mean;

@@ -1,5 +1,6 @@
 # Runs `crackle post --catalog CSV --out OUT` and checks its exit status and output.
 #   -DCRACKLE=... -DCSV=... -DOUT=... -DEXPECT_RC=N [-DEXPECT_REGEX=...] [-DEXPECT_SUMMARY=ON]
+#   [-DEXPECT_NOT_ESTIMABLE=ENTRY]: summary.json has post.ENTRY.error saying why, and no b
 execute_process(COMMAND ${CRACKLE} post --catalog ${CSV} --out ${OUT}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL EXPECT_RC)
@@ -28,5 +29,16 @@ if(EXPECT_SUMMARY)
   endif()
   if(NOT EXISTS ${OUT}/fmd.png)
     message(FATAL_ERROR "no fmd.png in ${OUT}")
+  endif()
+endif()
+if(DEFINED EXPECT_NOT_ESTIMABLE)
+  file(READ ${OUT}/summary.json summary)
+  string(JSON why ERROR_VARIABLE missing GET "${summary}" post ${EXPECT_NOT_ESTIMABLE} error)
+  if(missing OR NOT why MATCHES "not estimable")
+    message(FATAL_ERROR "summary.json post.${EXPECT_NOT_ESTIMABLE} has no 'not estimable' error: ${summary}")
+  endif()
+  string(JSON b ERROR_VARIABLE no_b GET "${summary}" post ${EXPECT_NOT_ESTIMABLE} b)
+  if(NOT no_b)
+    message(FATAL_ERROR "summary.json post.${EXPECT_NOT_ESTIMABLE} still has b = ${b}")
   endif()
 endif()

@@ -13,6 +13,11 @@ namespace crackle {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The magnitudes a catalogue may hold: M 12 (6e22 J) is beyond any earthquake (the largest
+// recorded is M 9.5) and M -20 (6e-26 J) below any event a laboratory or a simulation resolves.
+// A value outside is a typo or a sentinel, and binning over it would be unbounded work.
+inline constexpr double kMagnitudeMin = -20.0, kMagnitudeMax = 12.0;
+
 // Gutenberg (1956): log10 E = 1.5 M + 4.8, E in J.
 double magnitudeFromEnergy(double energy_J);
 double energyFromMagnitude(double magnitude);
@@ -81,8 +86,11 @@ struct CatalogReport {
 
 // A run folder's events.csv (the columns the crack_break detector writes).
 Catalog readEventsCsv(const std::string& path, CatalogReport& report);
-// An external catalogue. Missing column, empty catalogue, text in a number column: InputError
-// naming the file, line and column. Rows with a missing needed value are skipped and counted.
+// An external catalogue. Missing column, empty catalogue, text in a number column, an infinite
+// number, a magnitude outside [kMagnitudeMin, kMagnitudeMax], an impossible date, a column name
+// the mapping reads given twice: InputError naming the file, line and column. A UTF-8 byte-order
+// mark before the header is skipped. Rows with a missing needed value (empty, NaN, NA, null)
+// are skipped and counted.
 Catalog readCatalogCsv(const std::string& path, const CatalogMapping& mapping, CatalogReport& report);
 
 // The events.csv layout: id,time_s,x_m,y_m,mode,energy_J,magnitude,damage_I,damage_II,

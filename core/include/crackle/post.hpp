@@ -60,6 +60,8 @@ struct BValueOptions {
   double mbs_window = 0.5;          // magnitude span averaged by MBS
   long min_events = 10;             // fewer above Mc: InputError
 };
+// The most FMD bins bValue works over ((max - min) / bin + 1); more is an InputError.
+inline constexpr long kMaxBins = 10000;
 struct BValueResult {
   double b = 0, sigma_b = 0, sigma_b_aki = 0, a = 0, mc = 0, mean = 0;
   long n = 0;
@@ -73,6 +75,8 @@ double roundToBin(double m, double bin);
 double mcMaxCurvature(std::span<const double> binned, double bin, double correction);
 // The estimator alone, over the magnitudes >= mc (binned ones).
 double bMaxLikelihood(std::span<const double> binned, double mc, double bin, const std::string& method);
+// Not estimable (InputError, which a pipeline records as the entry's "error"): fewer than
+// min_events at or above Mc, or all of them in Mc's bin (no spread), or more than kMaxBins bins.
 BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& options);
 
 // --- Correlation dimension (physics.md section 15) ---------------------------------------
