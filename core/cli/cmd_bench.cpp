@@ -23,6 +23,7 @@
 #include "crackle/simulation.hpp"
 #include "crackle/structured_mesh.hpp"
 #include "errors.hpp"
+#include "parse.hpp"
 
 namespace po = boost::program_options;
 
@@ -272,6 +273,7 @@ int cmdBench(int argc, char** argv) {
     } catch (const po::error& e) {
       throw InputError(Place{"crackle bench"}, e.what());
     }
+    checkThreadCounts(vm, "crackle bench");
     if (vm.count("help")) {
       std::cout << opts << "\n";
       return 0;

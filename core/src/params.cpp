@@ -354,8 +354,23 @@ std::string didYouMean(const std::string& word, const std::vector<std::string>& 
   return best;
 }
 
+namespace {
+// Few entries (one per --set and per node it copies): a linear search by identity.
+thread_local std::vector<std::pair<YAML::Node, Place>> noted_places;
+}  // namespace
+
+void notePlace(const YAML::Node& node, Place place) { noted_places.emplace_back(node, std::move(place)); }
+
+NotedPlaces::NotedPlaces() : begin_(noted_places.size()) {}
+NotedPlaces::~NotedPlaces() {
+  noted_places.erase(noted_places.begin() + static_cast<std::ptrdiff_t>(std::min(begin_, noted_places.size())),
+                     noted_places.end());
+}
+
 Place placeOf(const YAML::Node& node, const std::string& file) {
   if (!node.IsDefined()) return Place{file};
+  for (auto it = noted_places.rbegin(); it != noted_places.rend(); ++it)
+    if (it->first.is(node)) return it->second;
   const YAML::Mark mark = node.Mark();
   if (mark.line < 0) return Place{file};
   return Place{file, mark.line + 1, mark.column + 1};

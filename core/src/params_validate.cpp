@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
@@ -26,6 +27,10 @@ std::string describeNode(const YAML::Node& node) {
   return quoted(node.Scalar());
 }
 
+std::string duplicateKeyMessage(const std::string& key, const std::string& path, const Place& first) {
+  return "duplicate key " + quoted(key) + (path.empty() ? "" : " in " + path) + " (first given at " + first.str() + ")";
+}
+
 // Bounds are in the declared unit; NaN is out of any range.
 bool outOfRange(const ParamDecl& d, double x) {
   const bool low = d.min && (d.min_exclusive ? !(x > *d.min) : !(x >= *d.min));
@@ -46,9 +51,10 @@ class Validator {
   Params block(const ParamSpec& spec, const YAML::Node& node, const std::string& path, Place where) const;
 
  private:
+  // A node without a mark (made, not read) is placed at `fallback`; one from a --set at the option.
   Place at(const YAML::Node& node, const Place& fallback) const {
     Place p = placeOf(node, file_);
-    return p.line > 0 ? p : fallback;
+    return p.line > 0 || p.file != file_ ? p : fallback;
   }
   void error(const Place& place, std::string message) const { diags_.error(place, std::move(message)); }
 
@@ -339,6 +345,8 @@ Params Validator::block(const ParamSpec& spec, const YAML::Node& node, const std
     return p;
   }
 
+  if (spec.isValidatedByOwner()) return p;
+
   std::vector<std::string> names;
   for (const ParamDecl& d : spec.decls()) names.push_back(d.name);
   names.insert(names.end(), spec.allowedKeys().begin(), spec.allowedKeys().end());
@@ -355,8 +363,7 @@ Params Validator::block(const ParamSpec& spec, const YAML::Node& node, const std
       }
       const std::string& name = key.Scalar();
       if (const auto [first, inserted] = seen.emplace(name, key_place); !inserted) {
-        error(key_place, "duplicate key " + quoted(name) + (path.empty() ? "" : " in " + path) +
-                             " (first given at " + first->second.str() + ")");
+        error(key_place, duplicateKeyMessage(name, path, first->second));
         continue;
       }
       if (const ParamDecl* d = spec.find(name)) {
@@ -391,7 +398,35 @@ Params Validator::block(const ParamSpec& spec, const YAML::Node& node, const std
   return p;
 }
 
+// Walks every mapping once: an alias is the node it names (the same mark), so a YAML bomb of
+// aliases costs its distinct nodes, not its expansion.
+void duplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file, Diagnostics& diags,
+                   std::set<std::size_t>& visited) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  const YAML::Mark mark = node.Mark();
+  if (mark.pos >= 0 && !visited.insert(static_cast<std::size_t>(mark.pos)).second) return;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      duplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file, diags, visited);
+    return;
+  }
+  std::map<std::string, Place> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) continue;  // validate() says a key must be a word
+    const std::string& key = it->first.Scalar();
+    const Place place = placeOf(it->first, file);
+    if (const auto [first, inserted] = seen.emplace(key, place); !inserted)
+      diags.error(place, duplicateKeyMessage(key, path, first->second));
+    duplicateKeys(it->second, path.empty() ? key : path + "." + key, file, diags, visited);
+  }
+}
+
 }  // namespace
+
+void checkDuplicateKeys(const YAML::Node& root, const std::string& file, Diagnostics& diags) {
+  std::set<std::size_t> visited;
+  duplicateKeys(root, "", file, diags, visited);
+}
 
 Params validate(const ParamSpec& spec, const YAML::Node& node, const std::string& file, const std::string& path,
                 Diagnostics& diags) {

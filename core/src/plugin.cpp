@@ -3,8 +3,13 @@
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
+#include <cerrno>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <elf.h>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -129,6 +134,47 @@ std::string executableDir() {
   return p.parent_path().string();
 }
 
+namespace {
+
+// dlopen maps a library's segments as its headers describe them: a file shorter than they say
+// (a copy cut off, a build still writing) is mapped past its end, and touching that is SIGBUS,
+// not an error. So the headers are read first and each part they name must lie in the file.
+void checkElfFile(const std::string& file) {
+  const auto refuse = [&](const std::string& why) {
+    throw InputError(Place{file}, "not a loadable plugin library: " + why);
+  };
+  std::ifstream in(file, std::ios::binary);
+  if (!in) refuse(std::string("cannot open it: ") + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  const auto read = [&](std::uint64_t offset, void* out, std::size_t bytes) {
+    in.seekg(static_cast<std::streamoff>(offset));
+    return static_cast<bool>(in.read(static_cast<char*>(out), static_cast<std::streamsize>(bytes)));
+  };
+  // Parts named by offset and length, checked without overflow.
+  const auto inside = [&](std::uint64_t offset, std::uint64_t bytes) { return offset <= size && bytes <= size - offset; };
+  Elf64_Ehdr eh{};
+  if (size < sizeof eh || !read(0, &eh, sizeof eh) || std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0)
+    refuse("no ELF header (" + std::to_string(size) + " bytes)");
+  if (eh.e_ident[EI_CLASS] != ELFCLASS64 || eh.e_ident[EI_DATA] != ELFDATA2LSB || eh.e_type != ET_DYN)
+    refuse("not a 64-bit little-endian shared library");
+  const std::string cut = " lies past the file's end (" + std::to_string(size) + " bytes): the file is truncated";
+  if (eh.e_phentsize != sizeof(Elf64_Phdr) || !inside(eh.e_phoff, std::uint64_t{eh.e_phnum} * sizeof(Elf64_Phdr)))
+    refuse("its program header table" + cut);
+  if (eh.e_shnum > 0 && (eh.e_shentsize != sizeof(Elf64_Shdr) ||
+                         !inside(eh.e_shoff, std::uint64_t{eh.e_shnum} * sizeof(Elf64_Shdr))))
+    refuse("its section header table" + cut);
+  for (unsigned k = 0; k < eh.e_phnum; ++k) {
+    Elf64_Phdr ph{};
+    if (!read(eh.e_phoff + std::uint64_t{k} * sizeof ph, &ph, sizeof ph)) refuse("cannot read program header " + std::to_string(k));
+    if (ph.p_type != PT_NULL && !inside(ph.p_offset, ph.p_filesz))
+      refuse("segment " + std::to_string(k) + " (bytes " + std::to_string(ph.p_offset) + " to " +
+             std::to_string(ph.p_offset + ph.p_filesz) + ")" + cut);
+  }
+}
+
+}  // namespace
+
 PluginLoader::PluginLoader(Registry& registry) : registry_(registry) {}
 
 void PluginLoader::loadLibrary(const std::string& file) {
@@ -138,6 +184,7 @@ void PluginLoader::loadLibrary(const std::string& file) {
     if (std::find(loaded_.begin(), loaded_.end(), canonical) == loaded_.end()) loaded_.push_back(canonical);
     return;
   }
+  checkElfFile(canonical);
   auto lib = std::make_shared<boost::dll::shared_library>();
   try {
     lib->load(canonical, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
@@ -183,9 +230,13 @@ void PluginLoader::loadDirectory(const std::string& dir) {
   if (dir.empty()) return;
   registry_.noteSearched(dir);
   if (!fs::is_directory(dir, ec)) return;
+  // A folder that is there but cannot be listed hides its plugins: the scene would then fail
+  // with an unknown type far from the cause.
   std::vector<fs::path> libs;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.is_regular_file() && entry.path().extension() == ".so") libs.push_back(entry.path());
+  fs::directory_iterator it(dir, ec), end;
+  for (std::error_code entry_ec; !ec && it != end; it.increment(ec))  // a dangling link is no library: skipped
+    if (it->is_regular_file(entry_ec) && it->path().extension() == ".so") libs.push_back(it->path());
+  if (ec) throw InputError(Place{dir}, "cannot read the plugin folder: " + ec.message());
   std::sort(libs.begin(), libs.end());  // a fixed order: duplicate-type errors are reproducible
   for (const auto& p : libs) loadLibrary(p.string());
 }

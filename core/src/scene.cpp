@@ -2,8 +2,11 @@
 #include "crackle/scene.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "crackle/discretise.hpp"
@@ -15,16 +18,16 @@ namespace fs = std::filesystem;
 
 ParamSpec timeSpec() {
   ParamSpec s("time integration: explicit central differences");
-  s.realOptional("end", "s", "simulated time at which the run stops");
+  s.realOptional("end", "s", "simulated time at which the run stops").above(0);
   s.integer("steps", 0, "number of steps (0: until 'end')").atLeast(0);
-  s.realOptional("dt", "s", "time step; left out: the automatic step safety * stable limit");
+  s.realOptional("dt", "s", "time step; left out: the automatic step safety * stable limit").above(0);
   s.real("safety", 0.5, "", "fraction of the stable limit used by the automatic step").above(0).atMost(1);
   return s;
 }
 
 ParamSpec outputSpec() {
   ParamSpec s("fields written to results.h5 / results.xdmf");
-  s.realOptional("every", "s", "simulated time between outputs (default: end / 20)");
+  s.realOptional("every", "s", "simulated time between outputs (default: end / 20)").above(0);
   s.stringList("fields", {}, "fields to write (default: all the scene offers)");
   s.boolean("enabled", true, "write results.h5 / results.xdmf");
   return s;
@@ -35,7 +38,8 @@ ParamSpec cracksSpec() {
   interface.stringRequired("group", "edge group of the mesh (a polyline name, or a physical curve of a .msh)");
   interface.choice("kind", "bedding", {"bedding", "pre_existing"},
                    "bedding: crack elements with their own law; pre_existing: no cohesion, contact and friction only");
-  interface.block("law", ParamSpec("crack law of the interface: {type: ..., parameters}"), "law (bedding only)");
+  interface.block("law", ParamSpec("crack law of the interface: {type: ..., parameters}").validatedByOwner(),
+                  "law (bedding only)");
   interface.real("aperture", 0.0, "m",
                  "pre_existing only: initial aperture of a partly open fracture; its faces close by this "
                  "much before contact pushes back")
@@ -45,7 +49,8 @@ ParamSpec cracksSpec() {
   s.boolean("bulk", true,
             "false: crack elements only along `interfaces` (a Sneddon crack, a KGD path), plain FEM "
             "triangles elsewhere, whose penalty compliance would otherwise soften the whole solid");
-  s.block("law", ParamSpec("crack law: {type: ..., parameters}; type defaults to mixed_mode"), "crack law of intact rock");
+  s.block("law", ParamSpec("crack law: {type: ..., parameters}; type defaults to mixed_mode").validatedByOwner(),
+          "crack law of intact rock");
   s.blockList("interfaces", interface, "bedding planes and pre-existing fractures");
   return s;
 }
@@ -115,49 +120,97 @@ std::string joined(const std::vector<std::string>& v) {
   return out.empty() ? "none" : out;
 }
 
+// "'rok' (did you mean 'rock'?); regions: rock, steel": a name the mesh lacks, and what it has.
+std::string andKnown(const std::string& name, const std::vector<std::string>& known, const std::string& what) {
+  const std::string near = didYouMean(name, known);
+  return "'" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; " + what + ": " + joined(known);
+}
+
 }  // namespace
 
-void applyOverride(YAML::Node& root, const std::string& assignment) {
+namespace {
+
+// Every node of a --set value is placed at the option: their marks are those of its text.
+void noteOverride(const YAML::Node& node, const Place& option, std::vector<YAML::Node>& noted) {
+  for (const auto& n : noted)
+    if (n.is(node)) return;  // an alias: noted once, not expanded
+  noted.push_back(node);
+  notePlace(node, option);
+  if (node.IsSequence()) {
+    for (const auto& item : node) noteOverride(item, option, noted);
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      noteOverride(kv.first, option, noted);
+      noteOverride(kv.second, option, noted);
+    }
+  }
+}
+
+// `node` with the value at parts[i..] set, as a copy of each container on the path: the other
+// nodes are shared, so that an anchor's other aliases keep their value, and keep their marks.
+YAML::Node withValue(const YAML::Node& node, const std::vector<std::string>& parts, size_t i, const YAML::Node& value,
+                     const std::string& file, const Place& option, const std::string& key) {
+  if (i == parts.size()) return value;
+  const std::string& part = parts[i];
+  std::string parent;  // what parts[..i) names, for the messages
+  for (size_t j = 0; j < i; ++j) parent += (j ? "." : "") + parts[j];
+  parent = i == 0 ? "the scene" : "'" + parent + "'";
+  YAML::Node out;
+  if (node.IsSequence()) {
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(option, "'" + key + "': " + parent + " is a list: '" + part + "' must be an index 0, 1, ...");
+    const size_t k = std::stoul(part);
+    if (k >= node.size())
+      throw InputError(option, "'" + key + "': index " + part + " is past the end of " + parent + " (length " +
+                                   std::to_string(node.size()) + ")");
+    out = YAML::Node(YAML::NodeType::Sequence);
+    for (size_t j = 0; j < node.size(); ++j)
+      out.push_back(j == k ? withValue(node[j], parts, i + 1, value, file, option, key) : node[j]);
+  } else if (!node.IsDefined() || node.IsNull() || node.IsMap()) {
+    out = YAML::Node(YAML::NodeType::Map);
+    bool found = false;
+    if (node.IsMap())
+      for (const auto& kv : node) {
+        const bool here = !found && kv.first.IsScalar() && kv.first.Scalar() == part;
+        out.force_insert(kv.first, here ? withValue(kv.second, parts, i + 1, value, file, option, key) : kv.second);
+        found = found || here;
+      }
+    if (!found) {
+      YAML::Node name(part);
+      notePlace(name, option);
+      out.force_insert(name, withValue(YAML::Node(), parts, i + 1, value, file, option, key));
+    }
+  } else {
+    throw InputError(option, "'" + key + "': " + parent + " is the value '" + node.Scalar() +
+                                 "', not a block: it has no '" + part + "' to set");
+  }
+  notePlace(out, node.IsDefined() && node.Mark().line >= 0 ? placeOf(node, file) : option);
+  return out;
+}
+
+}  // namespace
+
+void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file) {
+  const Place option{"--set " + assignment};
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError(Place{"--set"}, "'" + assignment + "' is not KEY=VALUE (e.g. --set time.end=2ms)");
+    throw InputError(option, "'" + assignment + "' is not KEY=VALUE (e.g. --set time.end=2ms)");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(Place{"--set"}, "cannot read the value of '" + key + "': " + e.msg);
+    throw InputError(option, "cannot read the value of '" + key + "': " + e.msg);
   }
+  std::vector<YAML::Node> noted;
+  noteOverride(value, option, noted);
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
-  // Walk with fresh handles: yaml-cpp nodes are references, and assignment rebinds them.
-  std::vector<YAML::Node> chain{root};
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node cur = chain.back();
-    const std::string& p = parts[i];
-    if (cur.IsSequence()) {
-      size_t k = 0;
-      try {
-        k = std::stoul(p);
-      } catch (...) {
-        throw InputError(Place{"--set"}, "'" + key + "': '" + p + "' indexes a list and must be a number");
-      }
-      if (k >= cur.size()) throw InputError(Place{"--set"}, "'" + key + "': index " + p + " is past the list's end");
-      chain.push_back(cur[k]);
-    } else {
-      if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
-      chain.push_back(cur[p]);
-    }
-  }
-  YAML::Node parent = chain.back();
-  if (parent.IsSequence()) {
-    const size_t k = std::stoul(parts.back());
-    if (k >= parent.size()) throw InputError(Place{"--set"}, "'" + key + "': index past the list's end");
-    parent[k] = value;
-  } else {
-    parent[parts.back()] = value;
-  }
+  if (key.back() == '.') parts.emplace_back();
+  for (const auto& part : parts)
+    if (part.empty()) throw InputError(option, "'" + key + "' has an empty name between its dots");
+  root = withValue(root, parts, 0, value, file, option, key);
 }
 
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
@@ -168,25 +221,32 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   S.dir = fs::absolute(file).parent_path().string();
   S.stem = fs::path(file).stem().string();
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InputError(Place{file}, "no such scene file");
+  const fs::file_status status = fs::status(file, ec);
+  if (!fs::exists(status)) throw InputError(Place{file}, "no such scene file");
+  if (fs::is_directory(status)) throw InputError(Place{file}, "is a directory, not a scene file");
+  if (!fs::is_regular_file(status)) throw InputError(Place{file}, "not a regular file: a scene is a YAML file");
+  std::ifstream in(file);
+  if (!in) throw InputError(Place{file}, std::string("cannot read the scene: ") + std::strerror(errno));
   try {
-    S.root = YAML::LoadFile(file);
+    S.root = YAML::Load(in);
   } catch (const YAML::ParserException& e) {
     throw InputError(Place{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw InputError(Place{file}, std::string("cannot read the scene: ") + e.what());
   }
   if (!S.root.IsMap()) throw InputError(Place{file}, "a scene is a YAML mapping of blocks (geometry, materials, ...)");
-  for (const auto& o : overrides) applyOverride(S.root, o);
-  const YAML::Node& R = S.root;
   Diagnostics diags;
+  checkDuplicateKeys(S.root, file, diags);  // before --set, which would hide one of the two
+  diags.throwIfAny();
+  const NotedPlaces override_places;  // --set values are placed at their option
+  for (const auto& o : overrides) applyOverride(S.root, o, file);
+  const YAML::Node& R = S.root;
 
   // Top level: unknown blocks get "did you mean".
   const ParamSpec top = topSpec();
   YAML::Node shallow(YAML::NodeType::Map);
   for (const auto& kv : R) {
-    const auto key = kv.first.as<std::string>();
-    const ParamDecl* d = top.find(key);
+    const ParamDecl* d = kv.first.IsScalar() ? top.find(kv.first.Scalar()) : nullptr;
     if (d && d->type == ParamType::Block) continue;  // validated below by its owner
     shallow[kv.first] = kv.second;
   }
@@ -239,13 +299,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   bool bulk_cracks = true;
   Index bedding_laws = 0;
   if (has_cracks) {
-    YAML::Node c = YAML::Clone(R["cracks"]);
-    if (c.IsMap()) {
-      c.remove("law");
-      if (c["interfaces"] && c["interfaces"].IsSequence())
-        for (auto i : c["interfaces"]) i.remove("law");
-    }
-    cracks = validate(cracksSpec(), c, file, "cracks", diags);
+    cracks = validate(cracksSpec(), R["cracks"], file, "cracks", diags);  // the laws by their types, below
     const YAML::Node law = R["cracks"]["law"] ? R["cracks"]["law"] : YAML::Node(YAML::NodeType::Map);
     // With bulk: false and no law given, no crack element is of intact rock: no law to make.
     bulk_cracks = !cracks.has("bulk") || cracks.boolean("bulk");
@@ -323,13 +377,12 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   for (size_t r = 0; r < mesh.region_names.size(); ++r) {
     opt.region_material[r] = indexIn(material_names, mesh.region_names[r]);
     if (opt.region_material[r] == kNone)
-      diags.error(mat_place, "the mesh region '" + mesh.region_names[r] + "' has no material; materials: " +
-                                 joined(material_names));
+      diags.error(mat_place, "no material for the mesh region " + andKnown(mesh.region_names[r], material_names, "materials"));
   }
   for (const auto& name : material_names)
     if (indexIn(mesh.region_names, name) == kNone)
-      diags.error(placeOf(R["materials"][name], file), "material '" + name + "' is used by no region of the mesh; regions: " +
-                                                            joined(mesh.region_names));
+      diags.error(placeOf(R["materials"][name], file),
+                  "no region of the mesh uses the material " + andKnown(name, mesh.region_names, "regions"));
   if (has_cracks) {
     opt.crack_law_names = crack_law_names;
     opt.region_crack_law.assign(mesh.region_names.size(), kNone);
@@ -338,9 +391,10 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
       if (regions.empty() || indexIn(regions, mesh.region_names[r]) != kNone) opt.region_crack_law[r] = 0;
     if (!bulk_cracks && !regions.empty())
       diags.error(cracks.place("region"), "cracks.region names regions for bulk crack elements, but 'bulk' is false");
-    for (const auto& name : regions)
-      if (indexIn(mesh.region_names, name) == kNone)
-        diags.error(cracks.place("region"), "cracks.region: no mesh region '" + name + "'; regions: " + joined(mesh.region_names));
+    for (size_t k = 0; k < regions.size(); ++k)
+      if (indexIn(mesh.region_names, regions[k]) == kNone)
+        diags.error(placeOf(R["cracks"]["region"][k], file),
+                    "cracks.region: no mesh region " + andKnown(regions[k], mesh.region_names, "regions"));
     opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
     opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
     opt.group_aperture.assign(mesh.edge_group_names.size(), 0.0);
@@ -349,8 +403,8 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
       const Index g = indexIn(mesh.edge_group_names, i.string("group"));
       const bool bedding = i.string("kind") == "bedding";
       if (g == kNone) {
-        diags.error(i.place("group"), "no edge group '" + i.string("group") + "' in the mesh; groups: " +
-                                          joined(mesh.edge_group_names));
+        diags.error(i.place("group"), i.dottedPath() + ": no edge group in the mesh named " +
+                                          andKnown(i.string("group"), mesh.edge_group_names, "groups"));
       } else {
         opt.group_crack_law[g] = bedding ? law : kPreExistingLaw;
         opt.group_interface[g] = bedding ? Interface::Bedding : Interface::PreExisting;

@@ -7,7 +7,8 @@ foreach(plugin crackle_fluid crackle_elastic crackle_loads crackle_fracture crac
   add_dependencies(test_fluid ${plugin})
 endforeach()
 
-# Bad fluid input: exit status 2, the place, did-you-mean where it fits.
+# Bad fluid input: exit status 2, the place (here the --set that gives the value), did-you-mean
+# where it fits.
 set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
 set(scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 function(fluid_cli_test name regex)
@@ -15,19 +16,19 @@ function(fluid_cli_test name regex)
 endfunction()
 set(stiff ${scenes}/stiff_fluid.yaml)
 fluid_cli_test(cli_fluid_unknown_source
-  "stiff_fluid.yaml:[0-9]+:[0-9]+: error: no edge group 'wel' .*did you mean 'well'"
+  "--set fluid.source=wel: error: no edge group 'wel' .*did you mean 'well'"
   $<TARGET_FILE:crackle> check ${stiff} --set fluid.source=wel)
 fluid_cli_test(cli_fluid_rate_and_pressure
-  "stiff_fluid.yaml:[0-9]+:[0-9]+: error: fluid: give exactly one of 'rate' .* or 'pressure'"
+  "--set fluid.pressure=10 MPa: error: fluid: give exactly one of 'rate' .* or 'pressure'"
   $<TARGET_FILE:crackle> check ${stiff} --set "fluid.pressure=10 MPa")
 fluid_cli_test(cli_fluid_negative_modulus
-  "stiff_fluid.yaml:[0-9]+:[0-9]+: error: 'fluid.fluid_bulk_modulus' = -2 GPa .*out of range"
+  "--set fluid.fluid_bulk_modulus=-2 GPa: error: 'fluid.fluid_bulk_modulus' = -2 GPa .*out of range"
   $<TARGET_FILE:crackle> check ${stiff} --set "fluid.fluid_bulk_modulus=-2 GPa")
 fluid_cli_test(cli_fluid_unknown_key
-  "stiff_fluid.yaml:[0-9]+:[0-9]+: error: unknown key 'bulk_modulus' in fluid .*did you mean 'fluid_bulk_modulus'"
+  "--set fluid.bulk_modulus=2 GPa: error: unknown key 'bulk_modulus' in fluid .*did you mean 'fluid_bulk_modulus'"
   $<TARGET_FILE:crackle> check ${stiff} --set "fluid.bulk_modulus=2 GPa")
 fluid_cli_test(cli_fluid_perforation_too_long
-  "stiff_fluid.yaml:[0-9]+:[0-9]+: error: .*perforation.* longer than the domain"
+  "--set geometry.holes.0.perforations=.*: error: .*perforation.* longer than the domain"
   $<TARGET_FILE:crackle> check ${stiff} --set "geometry.holes.0.perforations=[{direction: 0 deg, length: 0.2 m, width: 1 mm}]")
 
 # Example 2 at a resolution CI affords (6 mm at the hole, 0.1 m away: 11 290 triangles, 2.6 ms),

@@ -2,7 +2,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -119,10 +121,14 @@ TEST_CASE("a step above the fluid's stable limit is refused, naming the fluid; a
   auto probe = load("tests/fluid/scenes/stiff_fluid.yaml", {stiff});
   CHECK(probe->stable_who.find("fluid") != std::string::npos);
   try {
-    load("tests/fluid/scenes/stiff_fluid.yaml", {stiff, "time.dt=" + std::to_string(1.2 * probe->stable_dt)});
+    // Written in full: std::to_string's six decimals would make 1.3e-8 s a step of 0.
+    std::ostringstream dt;
+    dt << std::setprecision(17) << 1.2 * probe->stable_dt;
+    load("tests/fluid/scenes/stiff_fluid.yaml", {stiff, "time.dt=" + dt.str()});
     FAIL("a step above the limit was accepted");
   } catch (const InputError& e) {
-    CHECK(std::string(e.what()).find("fluid") != std::string::npos);
+    CHECK(std::string(e.what()).find("exceeds the stable limit") != std::string::npos);
+    CHECK(std::string(e.what()).find("set by injection: fluid") != std::string::npos);
   }
   // The rank-one estimate of the fluid's frequency holds: at 0.98 of the limit the energy stays
   // bounded, and the pressure (which rings about its mean: a nanometre of the wall is 1e5 Pa here)

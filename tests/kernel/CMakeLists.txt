@@ -94,3 +94,38 @@ add_test(NAME cli_events_same_on_1_and_2_threads COMMAND ${CMAKE_COMMAND} -DCRAC
 # The bench's JSON carries the fields of issue 5, and absent stages cost zero.
 add_test(NAME cli_bench_fields COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_fields.cmake)
+
+# Smaller input defects (issue 11, item 7): each is an input error (exit 2) at its place.
+crackle_cli_test(cli_duplicate_key_names_both_lines 2
+  "bad_duplicate_key.yaml:6:72: error: duplicate key 'E' in materials.rock \\(first given at [^)]*bad_duplicate_key.yaml:6:29\\).*bad_duplicate_key.yaml:8:1: error: duplicate key 'time' \\(first given at [^)]*bad_duplicate_key.yaml:7:1\\)"
+  ${crackle_exe} check ${scenes}/bad_duplicate_key.yaml)
+crackle_cli_test(cli_set_value_error_names_the_option 2
+  "--set time.end=-1ms: error: 'time.end' = -1ms \\(-0.001 s\\) is out of range: must be > 0 s"
+  ${crackle_exe} check ${scenes}/small_elastic.yaml --set time.end=-1ms)
+crackle_cli_test(cli_set_path_through_a_value 2
+  "--set materials.rock.E.x=1: error: 'materials.rock.E.x': 'materials.rock.E' is the value '30 GPa', not a block"
+  ${crackle_exe} check ${scenes}/small_elastic.yaml --set materials.rock.E.x=1)
+crackle_cli_test(cli_set_word_as_list_index 2
+  "--set loads.first.vx=1: error: 'loads.first.vx': 'loads' is a list: 'first' must be an index"
+  ${crackle_exe} check ${scenes}/small_elastic.yaml --set loads.first.vx=1)
+crackle_cli_test(cli_negative_thread_count 2
+  "crackle run: error: --threads -3: the thread count must be 0 \\(all cores\\) to [0-9]+"
+  ${crackle_exe} run ${scenes}/small_elastic.yaml --threads -3 --out ${PROJECT_BINARY_DIR}/tests/threads_refused)
+crackle_cli_test(cli_absurd_thread_count 2 "crackle bench: error: --threads 1000000: the thread count must be"
+  ${crackle_exe} bench --threads 1 --threads 1000000)
+crackle_cli_test(cli_end_and_output_interval_must_be_positive 2
+  "bad_time_range.yaml:8:8: error: 'time.end' = -1 ms \\(-0.001 s\\) is out of range: must be > 0 s.*bad_time_range.yaml:10:10: error: 'output.every' = 0 s is out of range: must be > 0 s"
+  ${crackle_exe} check ${scenes}/bad_time_range.yaml)
+crackle_cli_test(cli_zero_output_interval_by_set 2 "--set output.every=0: error: 'output.every' = 0 is out of range"
+  ${crackle_exe} check ${scenes}/small_elastic.yaml --set output.every=0)
+crackle_cli_test(cli_names_not_in_the_mesh_at_their_key 2
+  "bad_mesh_names.yaml:9:18: error: cracks.region: no mesh region 'rok' \\(did you mean 'rock'\\?\\).*bad_mesh_names.yaml:12:15: error: cracks.interfaces\\[0\\]: no edge group in the mesh named 'lfet' \\(did you mean 'left'\\?\\)"
+  ${crackle_exe} check ${scenes}/bad_mesh_names.yaml)
+crackle_cli_test(cli_scene_is_a_directory 2 "scenes: error: is a directory, not a scene file"
+  ${crackle_exe} check ${scenes})
+foreach(case truncated unreadable)
+  add_test(NAME cli_${case}_plugin_is_an_error COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DCASE=${case}
+    -DLIBRARY=$<TARGET_FILE:crackle_elastic> -DWORK=${PROJECT_BINARY_DIR}/tests/damaged_plugin_${case}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/damaged_plugin.cmake)
+  set_tests_properties(cli_${case}_plugin_is_an_error PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endforeach()

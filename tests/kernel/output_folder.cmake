@@ -54,7 +54,7 @@ folder_digest(${out} first)
 # 2. Runs that fail before the first step leave the first run's files exactly as they were: a step
 #    above the stable limit (found after the detectors opened events.csv), an unknown output
 #    field, an unknown post-processor type.
-crackle_expect(2 "small_break.yaml:.*error: time step .* exceeds the stable limit"
+crackle_expect(2 "--set time.dt=1ms: error: time step .* exceeds the stable limit"
   run ${SCENES}/small_break.yaml --out ${out} --set time.dt=1ms --quiet)
 crackle_expect(2 "error: output.fields: unknown field 'sigma_one'"
   run ${SCENES}/small_break.yaml --out ${out} "--set=output.fields=[displacement, sigma_one]" --quiet)

@@ -28,7 +28,7 @@ crackle_sweep_refusal(cli_sweep_misspelt_range
 crackle_sweep_refusal(cli_sweep_zip_lengths
   "bad_zip.yaml:6:[0-9]+: error: mode zip: 'time.safety' has 3 values, 'geometry.mesh.size' has 2" bad_zip.yaml)
 crackle_sweep_refusal(cli_sweep_bad_scene_key
-  "bad_key.yaml:4:[0-9]+: error: variant 0 .*not a valid scene.*p_wave.yaml.*did you mean 'density'"
+  "bad_key.yaml:4:[0-9]+: error: variant 0 .*not a valid scene.*--set materials.rock.densty=2700 kg/m\\^3: error: .*did you mean 'density'"
   bad_key.yaml)
 add_test(NAME cli_sweep_failed_variant COMMAND ${CMAKE_COMMAND} -DCODE=1
   "-DREGEX=variant_1 .*failed: wave_speed_probe: no velocity peak at x = 1.2 m.*wrote .*sweep.csv \\(2 variants\\)"

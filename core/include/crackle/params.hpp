@@ -81,12 +81,20 @@ class ParamSpec {
   // Keys accepted without a declaration (e.g. "type" of a plugin block).
   void allowKey(const std::string& key) { extra_keys_.push_back(key); }
   const std::vector<std::string>& allowedKeys() const { return extra_keys_; }
+  // A block whose keys its owner validates (a plugin block, against its type's declaration):
+  // validate() checks only that it is a mapping. Its place in the docs stays.
+  ParamSpec& validatedByOwner() {
+    by_owner_ = true;
+    return *this;
+  }
+  bool isValidatedByOwner() const { return by_owner_; }
 
  private:
   ParamDecl& push(ParamDecl d);
   std::string doc_;
   std::vector<ParamDecl> decls_;
   std::vector<std::string> extra_keys_;
+  bool by_owner_ = false;
 };
 
 // Validated values (SI), with the place each was written for later error messages.
@@ -139,7 +147,26 @@ Params validate(const ParamSpec& spec, const YAML::Node& node, const std::string
 // The nearest of `candidates` to `word` within an edit distance of 1 + len/5, or "".
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 
-// Place of a YAML node (1-based), in `file`.
+// Place of a YAML node (1-based), in `file`; a node given a place by notePlace has that one.
 Place placeOf(const YAML::Node& node, const std::string& file);
+
+// Gives `node` a place that its mark cannot: a `--set` value (parsed from the option's text,
+// its mark is line 1 of nothing) is placed at the option; a copy of a node at the original.
+// The places are forgotten when the innermost NotedPlaces alive on this thread ends.
+void notePlace(const YAML::Node& node, Place place);
+class NotedPlaces {
+ public:
+  NotedPlaces();
+  ~NotedPlaces();
+  NotedPlaces(const NotedPlaces&) = delete;
+  NotedPlaces& operator=(const NotedPlaces&) = delete;
+
+ private:
+  std::size_t begin_;
+};
+
+// A key given twice in one mapping, anywhere in the document: yaml-cpp keeps both and reads
+// the first, silently. Each is an error at the second key naming the first's place.
+void checkDuplicateKeys(const YAML::Node& root, const std::string& file, Diagnostics& diags);
 
 }  // namespace crackle

@@ -30,8 +30,11 @@ struct Scene {
   std::vector<std::string> plugin_libraries;
 };
 
-// Applies `--set key.path=value` overrides (value parsed as YAML) to a loaded document.
-void applyOverride(YAML::Node& root, const std::string& assignment);
+// Applies a `--set key.path=value` override (value parsed as YAML) to `root`, read from `file`.
+// Only the path named changes (an anchor's other aliases keep their value); errors in the
+// value are placed at the option (within a NotedPlaces scope). A path through a value, or an
+// index past a list's end, is an InputError at the option.
+void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file);
 
 // Loads plugins (default places plus the scene's plugins.paths), validates every block,
 // meshes the geometry and builds the simulation, with `out_dir` as the run's folder.
