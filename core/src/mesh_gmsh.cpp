@@ -202,7 +202,7 @@ MeshData extractMesh(const std::string& source) {
 namespace {
 // Gmsh reads a file by its content as well as its name, and a .geo script it finds runs
 // (`SystemCall` included). A scene's mesh must be a mesh: its first line is $MeshFormat and the
-// version 4.1 (ASCII or binary), checked here before Gmsh sees the file.
+// version 4.1, checked here before Gmsh sees the file.
 void requireMsh41(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   std::string first, version;
@@ -225,7 +225,8 @@ void requireMsh41(const std::string& file) {
 // that is not in $Nodes (or a negative one) indexes its node table out of bounds and a declared
 // tag range sizes its tables (both found by tests/fuzz/fuzz_msh: a segfault, not an error). So
 // $Nodes and $Elements are read here first: counts and tag ranges as declared, every element's
-// nodes defined. Binary files are left to Gmsh.
+// nodes defined. Binary files are refused: Gmsh's binary reader, given a corrupt one (or text
+// flagged binary), throws out of gmsh::open or reads past its buffers.
 class MshTokens {
  public:
   explicit MshTokens(const std::string& file) : file_(file), in_(file) {}
@@ -276,7 +277,8 @@ void requireConsistentAsciiMsh(const std::string& file) {
   std::string word;
   t.next(word);  // $MeshFormat
   t.next(word);  // 4.1
-  if (t.number("$MeshFormat", 0, 1) != 0) return;  // binary
+  if (t.number("$MeshFormat", 0, 1) != 0)
+    throw InputError(file + ":2: binary .msh files are not read; save the mesh as ASCII (Mesh.Binary = 0)");
   std::unordered_set<long long> nodes;
   while (t.next(word)) {
     if (word == "$Nodes") {

@@ -187,6 +187,9 @@ $EndElements
   writeText(undefined_node, std::string(kHead) + "1 3 1 3\n" + kNodes +
                                 "$EndNodes\n$Elements\n1 1 1 1\n2 1 2 1\n1 1 2 9\n$EndElements\n");
   expectInputError(undefined_node.string(), "refers to node 9, which $Nodes does not define");
+  const fs::path binary = scratch("binary.msh");  // text flagged binary: std::length_error in Gmsh
+  writeText(binary, "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n$Nodes\n1 3 1 3\n" + std::string(kNodes));
+  expectInputError(binary.string(), "binary .msh files are not read");
   const fs::path wrong_range = scratch("wrong_range.msh");
   writeText(wrong_range, std::string(kHead) + "1 3 1 4000000000\n" + kNodes);
   expectInputError(wrong_range.string(), "not a whole number in [0, 2147483647]");
