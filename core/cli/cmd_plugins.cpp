@@ -40,7 +40,8 @@ int cmdPlugins(int argc, char** argv) {
                    "do not edit by hand.\n\nA bare number is read in the parameter's unit; a number with a unit "
                    "(`25 MPa`, `30 deg`) is converted to SI and its dimension checked.\n\n";
       const std::pair<const char*, ParamSpec> blocks[] = {
-          {"geometry", geometrySpec()}, {"time", timeSpec()}, {"output", outputSpec()}, {"cracks", cracksSpec()}};
+          {"geometry", geometrySpec()}, {"time", timeSpec()}, {"output", outputSpec()}, {"cracks", cracksSpec()},
+          {"guards", guardsSpec()}};
       std::cout << "## Core blocks\n\n";
       for (const auto& [block, spec] : blocks)
         std::cout << "### `" << block << "`\n\n" << spec.doc() << "\n\n" << toMarkdown(spec) << "\n";

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,8 +16,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
+#include "crackle/checkpoint.hpp"
+#include "crackle/energy_balance.hpp"
+#include "crackle/error.hpp"
 #include "crackle/output.hpp"
 #include "crackle/post.hpp"
 
@@ -104,6 +109,39 @@ long csvDataRows(const fs::path& path) {
 
 }  // namespace
 
+namespace {
+
+// SIGINT and SIGTERM while the loop runs: the loop stops at its next checkpoint step, writes a
+// checkpoint and closes its files. A second signal ends the process at once (SA_RESETHAND).
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void onStopSignal(int sig) { g_stop_signal = sig; }
+
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction a {};
+    a.sa_handler = onStopSignal;
+    sigemptyset(&a.sa_mask);
+    a.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  static int received() { return g_stop_signal; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+}  // namespace
+
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
   fs::create_directories(options.out_dir);
   const int threads = setThreads(options.threads);
@@ -111,28 +149,72 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   Model& m = sim.model();
   const auto start = Clock::now();
 
+  // A restart: the stopped run's files are back in the run folder, and its checkpoint is
+  // checked against this scene before anything is read.
+  const fs::path checkpoint = fs::path(options.out_dir) / kCheckpointName;
+  RunnerState resumed;
+  if (options.restart) {
+    unstageRestart(options.out_dir);
+    checkCheckpointScene(checkpoint.string(), S);
+    resumed = readCheckpoint(checkpoint.string(), S);
+  }
   std::unique_ptr<ResultsWriter> writer;
-  if (S.output_every > 0) writer = std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields);
-  double last_output = -1.0;
+  if (S.output_every > 0)
+    writer = options.restart ? std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields, resumed.outputs)
+                             : std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields);
+  double last_output = resumed.last_output;
   auto timed_output = [&] {
     const auto t0 = Clock::now();
     writer->write(m);
     last_output = m.time;
     sim.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  double next_output = 0;
-  if (writer) {
+  double next_output = resumed.next_output;
+  if (writer && !options.restart) {
     timed_output();
     next_output = S.output_every;
   }
+  // Built on the restored state: it begins its first check there, as the stopped run did at
+  // the checkpoint's step (a multiple of energy_every, below).
+  const long energy_every = std::max(1L, S.guards.integer("energy_every"));
+  EnergyBalance energy(sim, {S.guards.real("energy_tolerance"), energy_every});
+  if (options.restart) readCheckpointBalance(checkpoint.string(), S, energy);
+  const fs::path energy_csv = fs::path(options.out_dir) / "energy.csv";
   Progress progress(options.quiet, S.max_steps);
-  for (long k = 0; k < S.max_steps; ++k) {
-    sim.step(S.ctx);
-    if (writer && m.time >= next_output - 1e-12 * S.output_every) {
-      timed_output();
-      next_output += S.output_every;
+  StopSignals signals;
+  int stop = 0;
+  auto last_checkpoint = Clock::now();
+  auto save = [&] {
+    writeCheckpoint(options.out_dir, S, {next_output, last_output, writer ? writer->outputs() : 0L}, energy);
+    last_checkpoint = Clock::now();
+  };
+  try {
+    for (long k = m.step; k < S.max_steps; ++k) {
+      sim.step(S.ctx);
+      energy.afterStep(S.max_steps - k - 1);
+      if (writer && m.time >= next_output - 1e-12 * S.output_every) {
+        timed_output();
+        next_output += S.output_every;
+      }
+      progress.update(m.step, m.time);
+      if (k + 1 == S.max_steps) break;
+      // Checkpoints (and stops) fall on a step where the energy balance begins a check: its
+      // open check is then the one a restart begins again, and the run continues bit for bit.
+      if (m.step % energy_every != 0) continue;
+      if (options.stop_after_steps > 0 && m.step >= options.stop_after_steps) stop = SIGTERM;
+      if (StopSignals::received()) stop = StopSignals::received();
+      const bool due =
+          (options.checkpoint_steps > 0 && m.step % options.checkpoint_steps < energy_every) ||
+          (options.checkpoint_minutes > 0 &&
+           std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= 60.0 * options.checkpoint_minutes);
+      if (stop || due) save();
+      if (stop) break;
     }
-    progress.update(m.step, m.time);
+  } catch (const InstabilityError&) {
+    // The balance up to the stop is part of the diagnosis (the fields' last frame is the last
+    // state written before it).
+    writeFileChecked(energy_csv.string(), energy.csv());
+    throw;
   }
   if (writer && m.time > last_output) timed_output();  // the final state, unless just written
   progress.update(m.step, m.time, true);
@@ -153,6 +235,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   for (Index c = 0; c < m.cracks.size(); ++c) broken += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
   summary["counts"]["broken_crack_elements"] = broken;
   summary["energy_J_per_m"] = {{"kinetic", sim.kineticEnergy()}, {"strain", sim.strainEnergy()}};
+  summary["energy_balance"] = energy.summary();
   summary["stages"] = sim.activeStages();
   bool has_detector = false;
   for (const auto& p : sim.processes()) {
@@ -177,7 +260,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   summary["events"] = {{"raw", has_detector ? sim.brokenCount() : 0}, {"clustered", 0}};
   summary["post"] = nlohmann::json::object();
   const auto t_post = Clock::now();
-  if (fs::exists(events_csv)) {
+  if (fs::exists(events_csv) && !stop) {  // a stopped run is post-processed when it ends
     try {
       summary["post"] = postProcessRun(options.out_dir, S.root["post"], S.file, options.out_dir, clustered);
     } catch (const InputError& e) {
@@ -196,7 +279,24 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
   summary["stage_seconds"] = stages;
   summary["bytes"] = modelBytes(m);
+  if (stop) {
+    summary["interrupted"] = {{"signal", stop == SIGINT ? "SIGINT" : "SIGTERM"},
+                              {"step", m.step},
+                              {"time_s", m.time},
+                              {"checkpoint", kCheckpointName}};
+    if (options.stop_after_steps > 0 && !StopSignals::received()) summary["interrupted"]["signal"] = "--stop-after-steps";
+  }
+  writeFileChecked(energy_csv.string(), energy.csv());
   writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  if (stop) {
+    std::ostringstream s;
+    s << "interrupted (" << summary["interrupted"]["signal"].get<std::string>() << ") at step " << m.step
+      << ", t = " << m.time << " s, after writing " << checkpoint.string();
+    throw Interrupted(stop, s.str());
+  }
+  // A finished run has no use for its last checkpoint.
+  std::error_code ec;
+  fs::remove(checkpoint, ec);
   return summary;
 }
 
@@ -288,7 +388,7 @@ std::string reason(const std::error_code& ec) { return ec.message(); }
 
 }  // namespace
 
-OutputFolder::OutputFolder(const std::string& out, const std::vector<std::string>& inputs) {
+OutputFolder::OutputFolder(const std::string& out, const std::vector<std::string>& inputs, bool resume) {
   fs::path p = fs::path(out).lexically_normal();
   if (!p.empty() && !p.has_filename()) p = p.parent_path();  // "out/x/" -> "out/x"
   const std::string shown = p.string();
@@ -322,9 +422,17 @@ OutputFolder::OutputFolder(const std::string& out, const std::vector<std::string
     if (!fs::is_directory(fs::symlink_status(staging, ec)) || (pid == 0 && !isEmptyFolder(staging)))
       throw InputError(Place{staging_}, "is in the way of the output folder " + shown +
                                             " (crackle writes there first) and is not crackle's; remove it");
+    if (resume) {
+      keep_ = true;  // the stopped run's files and checkpoint outlive a failed restart
+      mark(staging);
+      return;
+    }
     fs::remove_all(staging, ec);  // what a stopped command left
     if (ec) throw std::runtime_error(staging_ + ": cannot remove the folder a stopped run left: " + reason(ec));
   }
+  if (resume)
+    throw InputError(Place{staging_}, "there is no stopped run of --out " + shown +
+                                          " to continue (crackle run writes it there and keeps it when stopped)");
   fs::create_directories(staging, ec);
   if (ec || !fs::is_directory(staging))
     throw std::runtime_error(staging_ + ": cannot create the folder: " + (ec ? reason(ec) : "not a folder"));

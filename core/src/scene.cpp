@@ -33,6 +33,15 @@ ParamSpec outputSpec() {
   return s;
 }
 
+ParamSpec guardsSpec() {
+  ParamSpec s("checks made while the run goes, which stop it (exit 3) with a diagnosis");
+  s.real("energy_tolerance", 0.05, "",
+         "largest energy-balance residual, relative to the run's energy scale, before the run stops")
+      .above(0);
+  s.integer("energy_every", 100, "steps between energy-balance checks").atLeast(1);
+  return s;
+}
+
 ParamSpec cracksSpec() {
   ParamSpec interface("a mesh curve group whose edges are crack elements of their own kind");
   interface.stringRequired("group", "edge group of the mesh (a polyline name, or a physical curve of a .msh)");
@@ -63,7 +72,7 @@ ParamSpec topSpec() {
   s.real("thickness", 1.0, "m", "out-of-plane thickness: energies in J are per metre times this").above(0);
   ParamSpec dyn("see the block's own reference");
   for (const char* b : {"geometry", "materials", "cracks", "contact", "fluid", "loads", "events", "monitors", "time",
-                        "output", "post", "plugins"})
+                        "output", "post", "plugins", "guards"})
     s.block(b, dyn, "");
   return s;
 }
@@ -274,6 +283,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   const Params geometry = validate(geometrySpec(), orEmptyMap(R["geometry"]), file, "geometry", diags);
   S.time = validate(timeSpec(), orEmptyMap(R["time"]), file, "time", diags);
   S.output = validate(outputSpec(), orEmptyMap(R["output"]), file, "output", diags);
+  S.guards = validate(guardsSpec(), orEmptyMap(R["guards"]), file, "guards", diags);
   if (!S.time.has("end") && S.time.integer("steps") == 0)
     diags.error(placeOf(orEmptyMap(R["time"]), file), "'time' needs 'end' or 'steps'");
 

@@ -68,6 +68,13 @@ void Simulation::initialise(RunContext& ctx) {
 
   std::fill(m.nodes.fx.begin(), m.nodes.fx.end(), 0.0);
   std::fill(m.nodes.fy.begin(), m.nodes.fy.end(), 0.0);
+  // Viscous forces apart only where a law has them: an undamped scene pays nothing.
+  const bool viscous = std::any_of(bulk_.begin(), bulk_.end(), [](const auto& b) { return b->viscous(); });
+  const auto nn = static_cast<size_t>(m.nodes.size());
+  m.nodes.vfx.assign(viscous ? nn : 0, 0.0);
+  m.nodes.vfy.assign(viscous ? nn : 0, 0.0);
+  viscous_partial_.assign(viscous ? 2 * ((nn + kChunk - 1) / kChunk) : 0, 0.0);
+  viscous_work_ = 0.0;
   // Lumped mass: a third of each triangle's mass to each of its nodes.
   std::fill(m.nodes.mass.begin(), m.nodes.mass.end(), 0.0);
   Triangles& T = m.triangles;
@@ -282,12 +289,45 @@ void Simulation::step(RunContext& ctx) {
   double* vx = N.vx.data();
   double* vy = N.vy.data();
   const double* dt_over_mass = dt_over_mass_.data();
+  if (N.vfx.empty()) {
 #pragma omp parallel for schedule(static) if (parallel_nodes)
-  for (Index i = 0; i < nn; ++i) {
-    const double a = dt_over_mass[i];
-    vx[i] += a * fx[i];
-    vy[i] += a * fy[i];
-    fx[i] = fy[i] = 0.0;
+    for (Index i = 0; i < nn; ++i) {
+      const double a = dt_over_mass[i];
+      vx[i] += a * fx[i];
+      vy[i] += a * fy[i];
+      fx[i] = fy[i] = 0.0;
+    }
+  } else {
+    // Viscous forces join the others here, and their work f . (v(n-1/2) + v(n+1/2)) dt / 2 is
+    // summed per fixed chunk of nodes, so that it does not depend on the thread count.
+    double* vfx = N.vfx.data();
+    double* vfy = N.vfy.data();
+    // Also f . (v(n+1/2) - v(n-1/2)), for the energy balance's measure of step n (viscousPairing).
+    double* partial = viscous_partial_.data();
+    const Index nchunks = static_cast<Index>(viscous_partial_.size()) / 2;
+#pragma omp parallel for schedule(static) if (parallel_nodes)
+    for (Index c = 0; c < nchunks; ++c) {
+      double w = 0.0, d = 0.0;
+      for (Index i = c * kChunk; i < std::min<Index>(nn, (c + 1) * kChunk); ++i) {
+        const double a = dt_over_mass[i];
+        const double gx = fx[i] + vfx[i], gy = fy[i] + vfy[i];
+        const double v0x = vx[i], v0y = vy[i];
+        vx[i] += a * gx;
+        vy[i] += a * gy;
+        w += vfx[i] * (v0x + vx[i]) + vfy[i] * (v0y + vy[i]);
+        d += vfx[i] * (vx[i] - v0x) + vfy[i] * (vy[i] - v0y);
+        fx[i] = fy[i] = vfx[i] = vfy[i] = 0.0;
+      }
+      partial[2 * c] = w;
+      partial[2 * c + 1] = d;
+    }
+    double w = 0.0, d = 0.0;
+    for (Index c = 0; c < nchunks; ++c) {
+      w += partial[2 * c];
+      d += partial[2 * c + 1];
+    }
+    viscous_work_ += 0.5 * dt * w;
+    viscous_pairing_ = 0.25 * dt * d;
   }
   lap(Stage::Other);
   for (const auto& p : processes_) {
@@ -329,6 +369,28 @@ double Simulation::strainEnergy() const {
     for (const Range& r : model_.materials[i].batches)
       for (Index s = r.begin; s < r.end; s += kChunk)
         total += bulk_[i]->strainEnergy(model_, {s, std::min<Index>(s + kChunk, r.end)});
+  return total;
+}
+
+double Simulation::prestressEnergy() const {
+  if (!model_.triangles.has_initial_stress) return 0.0;
+  double total = 0;
+  for (size_t i = 0; i < model_.materials.size(); ++i)
+    for (const Range& r : model_.materials[i].batches)
+      for (Index s = r.begin; s < r.end; s += kChunk)
+        total += bulk_[i]->prestressEnergy(model_, {s, std::min<Index>(s + kChunk, r.end)});
+  return total;
+}
+
+double Simulation::crackWork(bool& complete) const {
+  complete = true;
+  double total = 0;
+  for (size_t i = 0; i < model_.crack_laws.size(); ++i)
+    for (const Range& r : model_.crack_laws[i].batches) {
+      double w = 0.0;
+      if (crack_[i]->absorbedWork(model_, r, w)) total += w;
+      else if (!r.empty()) complete = false;
+    }
   return total;
 }
 

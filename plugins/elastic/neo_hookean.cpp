@@ -98,8 +98,9 @@ double NeoHookean::stableTimeStep(const Model& m, Range r, Index& critical) cons
 
 // One pass over the triangles of `r`, compiled for each combination of damping and initial
 // stress, so that a scene without them reads and computes nothing for them. For each triangle
-// it hands the Cauchy stress and F to `use(t, nodes, sxx, syy, sxy, szz, F00, F01, F10, F11)`:
-// the force loop turns them into nodal forces, the stress query stores them.
+// it hands the Cauchy stress (elastic plus initial, and viscous) and F to
+// `use(t, nodes, elastic, viscous, szz, F00, F01, F10, F11)`: the force loop turns them into
+// nodal forces, the stress query stores their sum.
 template <bool kDamped, bool kPrestressed, class Use>
 Index NeoHookean::eachStress(const Model& m, Range r, Use&& use) const {
   const Nodes& N = m.nodes;
@@ -155,14 +156,15 @@ Index NeoHookean::eachStress(const Model& m, Range r, Use&& use) const {
       s11v = eta * (-Fd10 * F01 + Fd11 * F00);
       s01v = 0.5 * eta * ((-Fd00 * F01 + Fd01 * F00) + (Fd10 * F11 - Fd11 * F10));
     }
-    // Cauchy stress, including the in-situ stress.
-    double sxx = t00 * iJ + s00v, syy = t11 * iJ + s11v, sxy = t01 * iJ + s01v;
+    // Cauchy stress, including the in-situ stress; the viscous part apart (the kernel
+    // measures the work of viscous forces).
+    double sxx = t00 * iJ, syy = t11 * iJ, sxy = t01 * iJ;
     if constexpr (kPrestressed) {
       sxx += s0xx[t];
       syy += s0yy[t];
       sxy += s0xy[t];
     }
-    use(t, n, sxx, syy, sxy, tzz * iJ, F00, F01, F10, F11);
+    use(t, n, Stress{sxx, syy, sxy}, Stress{s00v, s11v, s01v}, tzz * iJ, F00, F01, F10, F11);
   }
   return inverted;
 }
@@ -171,11 +173,13 @@ template <bool kDamped, bool kPrestressed>
 Index NeoHookean::forces(Model& m, Range r) const {
   double* __restrict fx = m.nodes.fx.data();
   double* __restrict fy = m.nodes.fy.data();
+  double* __restrict vfx = m.nodes.vfx.data();
+  double* __restrict vfy = m.nodes.vfy.data();
   const std::array<double, 4>* __restrict inv_ref = m.triangles.inv_ref.data();
   const double* __restrict area0 = m.triangles.area0.data();
   return eachStress<kDamped, kPrestressed>(
       m, r,
-      [&](Index t, const std::array<Index, 3>& n, double sxx, double syy, double sxy, double, double F00, double F01,
+      [&](Index t, const std::array<Index, 3>& n, const Stress& s, const Stress& v, double, double F00, double F01,
           double F10, double F11) {
         // f_i = -A sigma grad_x N_i with A grad_x N_i = A0 J F^-T grad_X N_i = A0 cof(F) grad_X N_i.
         const auto& G = inv_ref[t];
@@ -185,14 +189,18 @@ Index NeoHookean::forces(Model& m, Range r) const {
         // grad_X N1 = (g00, g01), grad_X N2 = (g10, g11).
         const double a1x = A0 * (c00 * g00 + c01 * g01), a1y = A0 * (c10 * g00 + c11 * g01);
         const double a2x = A0 * (c00 * g10 + c01 * g11), a2y = A0 * (c10 * g10 + c11 * g11);
-        const double f1x = -(sxx * a1x + sxy * a1y), f1y = -(sxy * a1x + syy * a1y);
-        const double f2x = -(sxx * a2x + sxy * a2y), f2y = -(sxy * a2x + syy * a2y);
-        fx[n[1]] += f1x;
-        fy[n[1]] += f1y;
-        fx[n[2]] += f2x;
-        fy[n[2]] += f2y;
-        fx[n[0]] -= f1x + f2x;
-        fy[n[0]] -= f1y + f2y;
+        auto scatter = [&](const Stress& q, double* __restrict gx, double* __restrict gy) {
+          const double f1x = -(q.xx * a1x + q.xy * a1y), f1y = -(q.xy * a1x + q.yy * a1y);
+          const double f2x = -(q.xx * a2x + q.xy * a2y), f2y = -(q.xy * a2x + q.yy * a2y);
+          gx[n[1]] += f1x;
+          gy[n[1]] += f1y;
+          gx[n[2]] += f2x;
+          gy[n[2]] += f2y;
+          gx[n[0]] -= f1x + f2x;
+          gy[n[0]] -= f1y + f2y;
+        };
+        scatter(s, fx, fy);
+        if constexpr (kDamped) scatter(v, vfx, vfy);
       });
 }
 
@@ -203,12 +211,12 @@ Index NeoHookean::addForces(Model& m, Range r) const {
 }
 
 void NeoHookean::stress(const Model& m, Range r, double* out) const {
-  auto store = [out](Index t, const std::array<Index, 3>&, double sxx, double syy, double sxy, double szz, double,
+  auto store = [out](Index t, const std::array<Index, 3>&, const Stress& e, const Stress& v, double szz, double,
                      double, double, double) {
     double* s = out + 4 * static_cast<std::size_t>(t);
-    s[0] = sxx;
-    s[1] = syy;
-    s[2] = sxy;
+    s[0] = e.xx + v.xx;
+    s[1] = e.yy + v.yy;
+    s[2] = e.xy + v.xy;
     s[3] = szz;
   };
   const bool damped = xi_ > 0, prestressed = m.triangles.has_initial_stress;
@@ -231,6 +239,30 @@ double NeoHookean::strainEnergy(const Model& m, Range r) const {
     const double trBm2 = 2 * H00 + H00 * H00 + H01 * H01 + 2 * H11 + H10 * H10 + H11 * H11;
     // W = mu/2 (tr B - 2) - mu ln J + lambda/2 (ln J)^2, plane strain (B33 = 1).
     total += T.area0[t] * (0.5 * mu_ * trBm2 - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ);
+  }
+  return total;
+}
+
+// The initial stress s0 (a Cauchy stress, tension positive) stores what the boundary tractions
+// s0 n that hold it do: with A grad_x N_i = A0 cof(F) grad_X N_i and cof(F) = (1 + tr H) I - H^T
+// in 2D, its power is A0 s0 : (Hdot cof(F)^T). From H = 0 that integrates to A0 (s0 : H + p0 det H)
+// exactly for an isotropic s0 = p0 I (A0 p0 (J - 1)); a deviatoric s0 adds a path-dependent term
+// of second order in H (a constant Cauchy stress is not conservative under finite rotation), far
+// below the balance's tolerance at the strains of rock (s0 / E ~ 1e-3).
+double NeoHookean::prestressEnergy(const Model& m, Range r) const {
+  const Nodes& N = m.nodes;
+  const Triangles& T = m.triangles;
+  if (!T.has_initial_stress) return 0.0;
+  double total = 0;
+  for (Index t = r.begin; t < r.end; ++t) {
+    const auto& n = T.nodes[t];
+    const auto& G = T.inv_ref[t];
+    const double du1x = N.ux[n[1]] - N.ux[n[0]], du2x = N.ux[n[2]] - N.ux[n[0]];
+    const double du1y = N.uy[n[1]] - N.uy[n[0]], du2y = N.uy[n[2]] - N.uy[n[0]];
+    const double H00 = du1x * G[0] + du2x * G[1], H01 = du1x * G[2] + du2x * G[3];
+    const double H10 = du1y * G[0] + du2y * G[1], H11 = du1y * G[2] + du2y * G[3];
+    const double p0 = 0.5 * (T.s0xx[t] + T.s0yy[t]);
+    total += T.area0[t] * (T.s0xx[t] * H00 + T.s0yy[t] * H11 + T.s0xy[t] * (H01 + H10) + p0 * (H00 * H11 - H01 * H10));
   }
   return total;
 }

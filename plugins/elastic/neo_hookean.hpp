@@ -19,10 +19,15 @@ class NeoHookean final : public BulkLaw {
   double sWaveSpeed() const override;
   double stableTimeStep(const Model& m, Range r, Index& critical) const override;
   Index addForces(Model& m, Range r) const override;
+  bool viscous() const override { return xi_ > 0; }
   double strainEnergy(const Model& m, Range r) const override;
+  double prestressEnergy(const Model& m, Range r) const override;
   void stress(const Model& m, Range r, double* out) const override;
 
  private:
+  struct Stress {
+    double xx, yy, xy;
+  };
   template <bool kDamped, bool kPrestressed, class Use>
   Index eachStress(const Model& m, Range r, Use&& use) const;
   template <bool kDamped, bool kPrestressed>

@@ -44,6 +44,17 @@ void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, c
           vertices.push_back(m.nodes.vertex[n]);
         }
       }
+  // In FDEM the wall's edges have nodes of their own, one edge's end and the next edge's start
+  // held together by a crack element's spring: the mouths between them close the wall into a
+  // polygon, whose area does not depend on the origin and whose gradient is the force on it.
+  {
+    std::vector<Index> starting_at(static_cast<std::size_t>(n_vertices), kNone);
+    for (const auto& [a, b] : source_edges_) starting_at[static_cast<std::size_t>(m.nodes.vertex[a])] = a;
+    for (const auto& [a, b] : source_edges_) {
+      const Index c = starting_at[static_cast<std::size_t>(m.nodes.vertex[b])];
+      if (c != kNone && c != b) mouths_.push_back({b, c});
+    }
+  }
   Index source_cracks = 0;
   if (igroup != kNone)
     for (Index c = 0; c < nc; ++c)
@@ -166,10 +177,11 @@ double WetCavity::volume(const Model& m, bool gradient) {
     gy_[sj] += 0.5 * dx;
   };
   double twice = 0.0;
-  for (const auto& [a, b] : source_edges_) {
-    twice += N.x(a) * N.y(b) - N.x(b) * N.y(a);
-    if (gradient) face(a, b);
-  }
+  for (const auto& edges : {&source_edges_, &mouths_})
+    for (const auto& [a, b] : *edges) {
+      twice += N.x(a) * N.y(b) - N.x(b) * N.y(a);
+      if (gradient) face(a, b);
+    }
   double v = -0.5 * twice;
   for (Index c : wet_list_) {
     v += elementVolume(m, c);

@@ -56,6 +56,7 @@ class WetCavity {
 
   WetWhen when_ = WetWhen::Broken;
   std::vector<std::array<Index, 2>> source_edges_;  // boundary node pairs, solid on the left
+  std::vector<std::array<Index, 2>> mouths_;        // from one wall edge's end to the next one's start
   std::vector<Index> wet_list_;                     // wet crack elements, in joining order
   std::vector<std::uint8_t> wet_, wet_vertex_;      // per crack element, per mesh vertex
   std::vector<Index> vertex_start_, vertex_cracks_; // mesh vertex -> crack elements (CSR)

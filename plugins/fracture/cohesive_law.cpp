@@ -6,6 +6,7 @@
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/error.hpp"
+#include "crackle/state.hpp"
 
 namespace crackle::fracture {
 
@@ -154,6 +155,26 @@ bool CohesiveLaw::fractureWork(const Model& m, Range r, double& joules) const {
   for (Index e = r.begin; e < r.end; ++e)
     if (m.cracks.broken[e]) joules += data_.work[e];
   return true;
+}
+
+bool CohesiveLaw::absorbedWork(const Model&, Range r, double& joules) const {
+  if (!track_work_) return false;
+  joules = 0.0;
+  for (Index e = r.begin; e < r.end; ++e) joules += data_.work[e];
+  return true;
+}
+
+void CohesiveLaw::saveState(StateWriter& w) const {
+  w.array("reached", data_.reached);
+  w.array("work", data_.work);
+  w.array("last", data_.last);
+}
+
+void CohesiveLaw::loadState(StateReader& r) {
+  // setup() sized the arrays for this scene: the checkpoint's must match them.
+  r.array("reached", data_.reached, static_cast<long>(data_.reached.size()));
+  r.array("work", data_.work, static_cast<long>(data_.work.size()));
+  r.array("last", data_.last, static_cast<long>(data_.last.size()));
 }
 
 }  // namespace crackle::fracture

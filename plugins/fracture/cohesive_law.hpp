@@ -16,6 +16,10 @@ class CohesiveLaw : public CrackLaw {
   // a mesh vertex does not, as a whole mesh run at 0.8 of the lone-spring step showed.)
   double stableTimeStep(const Model& m, Range r, Index& critical) const override;
   bool fractureWork(const Model& m, Range r, double& joules) const override;
+  bool absorbedWork(const Model& m, Range r, double& joules) const override;
+  // The damage reached at each end and, with track_work, the work and last step's values.
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
 
   // Per-element data after setup (read by tests and diagnostics).
   const CrackElementData& elementData() const { return data_; }

@@ -57,6 +57,7 @@ void AbsorbingBoundary::constrain(Model& m) {
     const double x = vx[n], y = vy[n];
     vx[n] = (d * x - b * y) / det;
     vy[n] = (a * y - b * x) / det;
+    work_.constraint(m, k, n, x, y);
   }
 }
 

@@ -45,6 +45,8 @@ void BoundaryTraction::addForces(Model& m) {
     fy[i] += gy;
     fx[j] += gx;
     fy[j] += gy;
+    work_.force(m, i, gx, gy);
+    work_.force(m, j, gx, gy);
   }
 }
 

@@ -24,9 +24,12 @@ bool FixedBoundary::setup(Model& m, RunContext&) {
 void FixedBoundary::constrain(Model& m) {
   double* vx = m.nodes.vx.data();
   double* vy = m.nodes.vy.data();
-  for (Index n : nodes_) {
+  for (size_t k = 0; k < nodes_.size(); ++k) {
+    const Index n = nodes_[k];
+    const double vx0 = vx[n], vy0 = vy[n];
     if (x_) vx[n] = 0.0;
     if (y_) vy[n] = 0.0;
+    work_.constraint(m, k, n, vx0, vy0);
   }
 }
 

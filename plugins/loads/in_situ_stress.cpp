@@ -86,12 +86,14 @@ void InSituStress::addForces(Model& m) {
   for (size_t k = 0; k < nodes_.size(); ++k) {
     fx[nodes_[k]] += fx_[k];
     fy[nodes_[k]] += fy_[k];
+    work_.force(m, nodes_[k], fx_[k], fy_[k]);
   }
   if (dug_nodes_.empty() || m.time >= excavation_time_) return;
   const double left = 0.5 * (1.0 + std::cos(std::numbers::pi * m.time / excavation_time_));
   for (size_t k = 0; k < dug_nodes_.size(); ++k) {
     fx[dug_nodes_[k]] += left * dug_fx_[k];
     fy[dug_nodes_[k]] += left * dug_fy_[k];
+    work_.force(m, dug_nodes_[k], left * dug_fx_[k], left * dug_fy_[k]);
   }
 }
 

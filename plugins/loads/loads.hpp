@@ -3,10 +3,20 @@
 #include <vector>
 
 #include "boundary_set.hpp"
+#include "crackle/nodal_work.hpp"
 #include "crackle/process.hpp"
+#include "crackle/state.hpp"
 #include "time_history.hpp"
 
 namespace crackle::loads {
+
+// A checkpoint of a load whose only state is its work (between steps a NodalWork holds no more).
+inline void saveWork(StateWriter& w, const NodalWork& work) { w.value("work", work.work()); }
+inline void loadWork(StateReader& r, NodalWork& work) {
+  double v = 0.0;
+  r.value("work", v);
+  work.setWork(v);
+}
 
 // Initial stress in every triangle (of the listed materials) with the matching tractions
 // sigma_0 n on the listed boundaries, so that the initial state is in equilibrium; excavated
@@ -19,9 +29,14 @@ class InSituStress final : public Load {
   explicit InSituStress(const Params& p);
   bool setup(Model& m, RunContext&) override;
   void addForces(Model& m) override;
+  void afterStep(Model& m, RunContext&) override { work_.close(m); }
+  double externalWork() const override { return work_.work(); }
+  void saveState(StateWriter& w) const override { saveWork(w, work_); }
+  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
+  NodalWork work_;
   double sxx_, syy_, sxy_, excavation_time_;
   std::vector<Index> nodes_, dug_nodes_;
   std::vector<double> fx_, fy_, dug_fx_, dug_fy_;  // per node: sigma_0 n of its edges
@@ -49,10 +64,15 @@ class FixedBoundary final : public Load {
   static ParamSpec validParams();
   explicit FixedBoundary(const Params& p);
   bool setup(Model& m, RunContext&) override;
+  void addForces(Model& m) override { work_.before(m, nodes_); }
   void constrain(Model& m) override;
+  double externalWork() const override { return work_.work(); }
+  void saveState(StateWriter& w) const override { saveWork(w, work_); }
+  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
+  NodalWork work_;
   bool x_, y_;
   std::vector<Index> nodes_;
 };
@@ -65,10 +85,15 @@ class PrescribedVelocity final : public Load {
   static ParamSpec validParams();
   explicit PrescribedVelocity(const Params& p);
   bool setup(Model& m, RunContext&) override;
+  void addForces(Model& m) override { work_.before(m, nodes_); }
   void constrain(Model& m) override;
+  double externalWork() const override { return work_.work(); }
+  void saveState(StateWriter& w) const override { saveWork(w, work_); }
+  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
+  NodalWork work_;
   bool has_x_, has_y_;
   double vx_, vy_;
   TimeHistory history_;
@@ -85,9 +110,14 @@ class BoundaryTraction final : public Load {
   explicit BoundaryTraction(const Params& p);
   bool setup(Model& m, RunContext&) override;
   void addForces(Model& m) override;
+  void afterStep(Model& m, RunContext&) override { work_.close(m); }
+  double externalWork() const override { return work_.work(); }
+  void saveState(StateWriter& w) const override { saveWork(w, work_); }
+  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
+  NodalWork work_;
   double pressure_, tx_, ty_;
   TimeHistory history_;
   std::vector<std::array<Index, 2>> edges_;
@@ -101,10 +131,16 @@ class AbsorbingBoundary final : public Load {
   static ParamSpec validParams();
   explicit AbsorbingBoundary(const Params& p);
   bool setup(Model& m, RunContext&) override;
+  void addForces(Model& m) override { work_.before(m, nodes_); }
   void constrain(Model& m) override;
+  // The dashpots' work (negative: what the waves took out of the model).
+  double externalWork() const override { return work_.work(); }
+  void saveState(StateWriter& w) const override { saveWork(w, work_); }
+  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
+  NodalWork work_;
   std::vector<Index> nodes_;
   std::vector<double> cxx_, cxy_, cyy_;  // per node: f = -C v
 };

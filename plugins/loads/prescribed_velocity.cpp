@@ -33,9 +33,12 @@ void PrescribedVelocity::constrain(Model& m) {
   const double a = history_(m.time + 0.5 * m.dt);
   double* vx = m.nodes.vx.data();
   double* vy = m.nodes.vy.data();
-  for (Index n : nodes_) {
+  for (size_t k = 0; k < nodes_.size(); ++k) {
+    const Index n = nodes_[k];
+    const double vx0 = vx[n], vy0 = vy[n];
     if (has_x_) vx[n] = a * vx_;
     if (has_y_) vy[n] = a * vy_;
+    work_.constraint(m, k, n, vx0, vy0);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,10 +48,17 @@ inline std::vector<double> field(const crackle::Model& m, const std::string& nam
 inline double cavityVolume(const crackle::Model& m, const std::string& source) {
   double twice = 0.0;
   const crackle::Index g = m.boundaryGroup(source);
+  // The wall as a closed polygon: each edge, and the mouth from its end to the start of the
+  // edge that follows at the same mesh vertex (FDEM nodes are the triangles' own).
+  std::map<crackle::Index, crackle::Index> start_at_vertex;
+  for (crackle::Index e = 0; e < m.boundary.size(); ++e)
+    if (m.boundary.group[e] == g) start_at_vertex[m.nodes.vertex[m.boundary.nodes[e][0]]] = m.boundary.nodes[e][0];
   for (crackle::Index e = 0; e < m.boundary.size(); ++e) {
     if (m.boundary.group[e] != g) continue;
     const auto [a, b] = m.boundary.nodes[e];
+    const crackle::Index c = start_at_vertex.at(m.nodes.vertex[b]);
     twice -= m.nodes.x(a) * m.nodes.y(b) - m.nodes.x(b) * m.nodes.y(a);
+    twice -= m.nodes.x(b) * m.nodes.y(c) - m.nodes.x(c) * m.nodes.y(b);
   }
   double v = 0.5 * twice;
   const std::vector<double> wet = field(m, "wet");

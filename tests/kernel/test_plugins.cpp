@@ -24,7 +24,7 @@ TEST_CASE("a plugin of another ABI is refused, naming both ABI numbers") {
 
 TEST_CASE("a library that is not a plugin, or does not load, is an error quoting the reason") {
   PluginLoader loader;
-  CHECK_THROWS_WITH_AS(loader.loadLibrary(CRACKLE_SOURCE_DIR "/LICENSE"), doctest::Contains("cannot load plugin library"),
+  CHECK_THROWS_WITH_AS(loader.loadLibrary(CRACKLE_SOURCE_DIR "/LICENSE"), doctest::Contains("not a loadable plugin library"),
                        InputError);
 }
 

@@ -23,6 +23,9 @@ class CrackLaw : public Object {
   // of thickness): what breaking them dissipated, as a broken element holds no elastic energy.
   // False when the law does not keep it (the default: it costs memory traffic every step).
   virtual bool fractureWork(const Model&, Range, double& /*joules*/) const { return false; }
+  // The work its tractions did on every element of `r` over the run (J per metre): what the
+  // elements store plus what they dissipated, for the energy balance. False when not kept.
+  virtual bool absorbedWork(const Model&, Range, double& /*joules*/) const { return false; }
 };
 
 }  // namespace crackle

@@ -25,6 +25,9 @@ struct Nodes {
   std::vector<double> ux, uy;  // displacement (current position = X + u; exact under translation)
   std::vector<double> vx, vy;  // velocity at the half step
   std::vector<double> fx, fy;  // force accumulator of the current step
+  // Viscous forces of the step from bulk laws that are viscous(): added to f by the kernel,
+  // which measures their work (the energy balance's damping term). Empty when no law is.
+  std::vector<double> vfx, vfy;
   std::vector<double> mass;    // lumped
   std::vector<Index> vertex;   // the undivided mesh vertex this node comes from
   Index size() const { return static_cast<Index>(X.size()); }

@@ -12,6 +12,13 @@ struct RunOptions {
   std::string out_dir;
   bool quiet = false;
   int threads = 0;  // 0: OpenMP's default
+  // Checkpoints (checkpoint.hpp): every this many steps and/or minutes of wall time (0: never);
+  // always on SIGINT or SIGTERM, which then end the run (Interrupted).
+  long checkpoint_steps = 0;
+  double checkpoint_minutes = 0.0;
+  long stop_after_steps = 0;  // > 0: stop as on SIGTERM at that step (tests, debugging)
+  // out_dir holds a stopped run's files in out_dir/.restart (stageRestart): continue it.
+  bool restart = false;
 };
 
 // Writes results.h5/.xdmf, events (through the scene's detectors), summary.json and the post
@@ -33,7 +40,9 @@ class OutputFolder {
   // (the scene, the run folder or catalogue being read). Removes a stale OUT.partial that a
   // stopped command left; refuses one that a live crackle process is writing or that is not
   // crackle's. Creates OUT.partial (cannot: std::runtime_error naming it, exit 1).
-  explicit OutputFolder(const std::string& out, const std::vector<std::string>& inputs = {});
+  // With `resume`, the OUT.partial a stopped run left is kept, to be continued (a restart),
+  // and kept too when the command fails; without one there is nothing to resume (InputError).
+  explicit OutputFolder(const std::string& out, const std::vector<std::string>& inputs = {}, bool resume = false);
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
   // Removes OUT.partial unless committed or kept.

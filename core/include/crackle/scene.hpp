@@ -16,7 +16,7 @@ namespace crackle {
 struct Scene {
   std::string file, dir, stem;
   YAML::Node root;
-  Params time, output;
+  Params time, output, guards;
   MeshData mesh;
   std::unique_ptr<Simulation> sim;
   RunContext ctx;
@@ -45,6 +45,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
 // The core blocks' declarations, for validation and docs.
 ParamSpec timeSpec();
 ParamSpec outputSpec();
+ParamSpec guardsSpec();
 ParamSpec cracksSpec();
 
 }  // namespace crackle

@@ -41,12 +41,24 @@ class Simulation {
 
   double kineticEnergy() const;
   double strainEnergy() const;
+  // The initial stress's potential (BulkLaw::prestressEnergy) over the model.
+  double prestressEnergy() const;
+  // The work the crack laws' tractions did on the crack elements (stored plus dissipated);
+  // `complete` is false when a law does not keep it (its elements are then left out).
+  double crackWork(bool& complete) const;
+  // The work of the bulk laws' viscous forces so far (<= 0: minus what damping dissipated).
+  double viscousWork() const { return viscous_work_; }
+  void setViscousWork(double w) { viscous_work_ = w; }  // for a restart
+  // dt/4 f_v . (v(n+1/2) - v(n-1/2)) of the last step's viscous forces: what the energy balance's
+  // E(n) misses of their work, which matters near a damped step's limit (energy_balance.cpp).
+  double viscousPairing() const { return viscous_pairing_; }
   const StageSeconds& stageSeconds() const { return stage_seconds_; }
   StageSeconds& stageSeconds() { return stage_seconds_; }
   // Names of the stages that run in this scene, in order.
   std::vector<std::string> activeStages() const;
   const std::vector<std::shared_ptr<Process>>& processes() const { return processes_; }
   long brokenCount() const { return broken_count_; }
+  void setBrokenCount(long n) { broken_count_ = n; }  // a restart (checkpoint.hpp)
 
  private:
   struct Task { Index law; Range range; };
@@ -65,6 +77,8 @@ class Simulation {
   std::vector<Index> broke_;
   std::vector<Index> inverted_per_task_;
   std::vector<double> dt_over_mass_;  // for the velocity update, at step dt_of_rates_
+  std::vector<double> viscous_partial_;  // per node chunk: the viscous work of the step
+  double viscous_work_ = 0.0, viscous_pairing_ = 0.0;
   double dt_of_rates_ = 0.0;
   StageSeconds stage_seconds_{};
   long broken_count_ = 0;

@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""Checkpoint and restart through the command line (docs/geometry-and-output.md, "Checkpoint and
+restart"). A run stopped at a step (--stop-after-steps, SIGTERM or SIGINT) and restarted gives
+the same events.csv, fluid_pressure.csv and energy.csv byte for byte, the same results.h5 (every
+frame's time, the last frame's arrays and the series exactly) and the same summary counts and
+energies as the run left alone; a stopped run's files are valid; a restart with another scene
+is refused naming what differs.
+
+usage: restart_check.py CRACKLE SCENE WORK_DIR CASE   (CASE: stop_after_steps, sigterm, sigint, refusal)
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+crackle, scene, work, case = sys.argv[1:5]
+# Contact on (broken faces touch), frames often enough that a stop falls between two of them.
+SETS = ["--set", "contact.type=penalty_contact", "--set", "output.enabled=true", "--set", "output.every=0.1 ms"]
+BASE = [crackle, "run", scene, "--threads", "1", "--quiet"] + SETS
+failures = []
+
+
+def check(ok, what):
+    print(("ok: " if ok else "FAILED: ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def run(out, *extra, expect=0):
+    p = subprocess.run(BASE + ["--out", out] + list(extra), capture_output=True, text=True)
+    check(p.returncode == expect, f"crackle run {' '.join(extra)} exits {expect} (got {p.returncode}): {p.stderr.strip()[-400:]}")
+    return p
+
+
+def summary(folder):
+    with open(os.path.join(folder, "summary.json")) as f:
+        return json.load(f)
+
+
+def same_bytes(a, b, name):
+    with open(os.path.join(a, name), "rb") as fa, open(os.path.join(b, name), "rb") as fb:
+        da, db = fa.read(), fb.read()
+    check(da == db, f"{name} identical byte for byte ({len(da)} and {len(db)} bytes)")
+
+
+def same_results(a, b):
+    with h5py.File(os.path.join(a, "results.h5"), "r") as fa, h5py.File(os.path.join(b, "results.h5"), "r") as fb:
+        na, nb = len(fa["steps"]), len(fb["steps"])
+        check(na == nb, f"results.h5 has {na} and {nb} frames")
+        times_a = [fa["steps"][str(k)].attrs["time"] for k in range(na)]
+        times_b = [fb["steps"][str(k)].attrs["time"] for k in range(min(na, nb))]
+        check(times_a[: len(times_b)] == times_b, "results.h5 frames at the same times")
+        last = str(min(na, nb) - 1)
+        for name, data in fa["steps"][last].items():
+            check(np.array_equal(data[()], fb["steps"][last][name][()]), f"last frame's {name} identical")
+        for name, data in fa["series"].items():
+            check(np.array_equal(data[()], fb["series"][name][()]), f"series {name} identical")
+
+
+def same_summary(a, b):
+    sa, sb = summary(a), summary(b)
+    for key in ["steps", "simulated_time_s", "counts", "energy_J_per_m", "events", "event_detector", "fluid",
+                "contact", "energy_balance", "post"]:
+        check(sa.get(key) == sb.get(key), f"summary.json {key} equal: {sa.get(key)} / {sb.get(key)}")
+
+
+def same_run(ref, other):
+    for name in ["events.csv", "fluid_pressure.csv", "energy.csv"]:
+        same_bytes(ref, other, name)
+    same_results(ref, other)
+    same_summary(ref, other)
+
+
+def valid_stopped(partial, sig_name):
+    s = summary(partial)
+    inter = s.get("interrupted", {})
+    check(inter.get("signal") == sig_name, f"summary.json marks the run interrupted by {sig_name}: {inter}")
+    check(os.path.isfile(os.path.join(partial, "checkpoint.h5")), "the stopped run left checkpoint.h5")
+    with h5py.File(os.path.join(partial, "results.h5"), "r") as f:
+        n = len(f["steps"])
+        t = f["steps"][str(n - 1)].attrs["time"]
+        check(t == inter.get("time_s"), f"results.h5 opens; its last frame is at the stop, t = {t}")
+    with open(os.path.join(partial, "events.csv")) as f:
+        rows = sum(1 for line in f if line.strip()) - 1
+    check(rows == s["event_detector"]["events"],
+          f"events.csv complete to the stop: {rows} rows, {s['event_detector']['events']} events")
+    check(inter.get("step", 0) < s.get("steps", 0) + 1 and 0 < inter.get("step", 0), "stopped before the end")
+
+
+def reference():
+    ref = os.path.join(work, "reference")
+    run(ref)
+    s = summary(ref)
+    check(s["counts"]["broken_crack_elements"] > 0, f"the reference breaks crack elements ({s['counts']['broken_crack_elements']})")
+    check(s.get("contact", {}).get("faces", 0) > 0, f"contact takes part ({s.get('contact')})")
+    check(s.get("fluid", {}).get("injected_m2", 0) > 0, "fluid is injected")
+    return ref, s["steps"]
+
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+
+if case == "stop_after_steps":
+    ref, steps = reference()
+    out = os.path.join(work, "stopped")
+    # After the breakdown (at 80 % of the run): cracks have broken, contact holds their faces
+    # and the fluid has entered them. A multiple of the energy check's interval (100).
+    k = int(0.86 * steps) // 100 * 100
+    run(out, "--stop-after-steps", str(k), expect=128 + signal.SIGTERM)
+    valid_stopped(out + ".partial", "--stop-after-steps")
+    s = summary(out + ".partial")
+    check(s["interrupted"]["step"] == k, f"stopped at step {k}")
+    check(s["event_detector"]["events"] > 0 and s.get("contact", {}).get("faces", 0) > 0,
+          f"stopped after breakage: {s['event_detector']['events']} events, contact {s.get('contact')}")
+    # Stopped again once restarted, then restarted: two restarts in one run folder.
+    run(out, "--restart", out + ".partial", "--stop-after-steps", str(int(0.93 * steps) // 100 * 100),
+        expect=128 + signal.SIGTERM)
+    run(out, "--restart", out + ".partial")
+    check(not os.path.exists(out + ".partial"), "the restarted run's folder was renamed to --out")
+    check(not os.path.exists(os.path.join(out, "checkpoint.h5")), "a finished run keeps no checkpoint")
+    same_run(ref, out)
+elif case in ("sigterm", "sigint"):
+    ref, steps = reference()
+    out = os.path.join(work, "signalled")
+    sig = signal.SIGTERM if case == "sigterm" else signal.SIGINT
+    p = subprocess.Popen(BASE + ["--out", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # Once the first events are out the run is under way, and far from its end.
+    events = os.path.join(out + ".partial", "events.csv")
+    deadline = time.time() + 120
+    while time.time() < deadline and p.poll() is None:
+        if os.path.exists(events) and sum(1 for _ in open(events)) > 3:  # three events
+            break
+        time.sleep(0.02)
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=120)
+    check(p.returncode == 128 + sig, f"{case} ends the run with exit {128 + sig} (got {p.returncode}): {err.strip()[-300:]}")
+    check("--restart" in err, "the message says how to continue")
+    valid_stopped(out + ".partial", signal.Signals(sig).name)
+    # Restarted from a copy into another folder: the stopped run's folder is left as it was.
+    copy = os.path.join(work, "copy_of_stopped")
+    shutil.copytree(out + ".partial", copy)
+    other = os.path.join(work, "restarted_elsewhere")
+    run(other, "--restart", copy)
+    same_run(ref, other)
+    run(out, "--restart", out + ".partial")
+    same_run(ref, out)
+elif case == "refusal":
+    out = os.path.join(work, "stopped")
+    run(out, "--stop-after-steps", "200", expect=128 + signal.SIGTERM)
+    p = run(out, "--restart", out + ".partial", "--set", "loads.0.xx=-5 MPa", expect=2)
+    check("checkpoint is of another scene" in p.stderr and "'loads.0.xx'" in p.stderr,
+          f"a changed parameter is named: {p.stderr.strip()}")
+    p = run(out, "--restart", out + ".partial", "--set", "geometry.mesh.size=25 mm", expect=2)
+    check("'geometry.mesh.size'" in p.stderr, f"a changed mesh is named: {p.stderr.strip()}")
+    p = run(out, "--restart", work, expect=2)
+    check("holds no checkpoint.h5" in p.stderr, f"a folder without a checkpoint is refused: {p.stderr.strip()}")
+    # The refusals left the stopped run as it was: it still continues.
+    run(out, "--restart", out + ".partial")
+else:
+    sys.exit(f"unknown case {case}")
+
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
