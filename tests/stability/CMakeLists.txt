@@ -17,34 +17,40 @@ function(stability_cli name scene)
     ${scene} ${PROJECT_BINARY_DIR}/tests/stability/${name} ${ARGN})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1")
 endfunction()
+# The energy balance with complete accounting (the crack laws keep their work): measured residuals
+# 2e-5 to 3.5e-3 (docs/stability.md), 1.3-1.5e-2 with damping 100-1000, where the bar's driven
+# ends move against strongly viscous neighbours (the constraint's share of E(n)'s half-step
+# pairing, second order in dt and not measured, is largest there).
 set(unstable "numerically unstable: ")
 
 # Steel (200 GPa) cased in soft rock (5 GPa) under injection; past its limit (an in-situ stress
 # of 5 GPa, as stiff as the rock) the cavity collapses and the fluid's guard stops the run.
-stability_cli(stability_casing_injection casing_injection.yaml)
+stability_cli(stability_casing_injection casing_injection.yaml --set=cracks.law.track_work=true --max-residual 1e-3)
 stability_cli(stability_casing_injection_past_limit casing_injection.yaml "--set=loads.0.xx=-5 GPa"
   "--set=loads.0.yy=-5 GPa" --expect-exit 3 --expect "${unstable}fluid: at t = [0-9.e-]+ s .*needs a step below")
 # A mesh graded 1:100 from a pressurised borehole; past its limit (100 GPa on the wall) the
 # smallest elements invert.
-stability_cli(stability_graded_borehole graded_borehole.yaml)
+stability_cli(stability_graded_borehole graded_borehole.yaml --max-residual 1e-3)
 stability_cli(stability_graded_borehole_past_limit graded_borehole.yaml "--set=loads.0.pressure=100 GPa"
   --expect-exit 3 --expect "${unstable}[0-9]+ triangle\\(s\\) inverted \\(J <= 0\\) at step [0-9]+")
 # The automatic step at safety 1.0 for 10^5 undamped steps: the energy stays that of the start
 # (at most 0.5 rho A v^2 = 0.54 J/m: the moving half's kinetic energy is less). A step above the
 # stable limit cannot be given: the scene is refused, naming the limit and what sets it.
-stability_cli(stability_auto_step_safety_1 auto_step.yaml --max-final-energy 0.54)
+stability_cli(stability_auto_step_safety_1 auto_step.yaml --max-final-energy 0.54 --set=cracks.law.track_work=true --max-residual 1e-3)
 stability_cli(stability_auto_step_past_limit auto_step.yaml --set=time.dt=3e-7 --expect-exit 2
   --expect "time step 3e-07 s exceeds the stable limit [0-9.e-]+ s set by crack element")
 # Damping over its range (the step falls as 1/xi when heavily damped: the stiffest case runs a
 # tenth of the time).
 foreach(xi 0 0.1 1 10 100)
-  stability_cli(stability_damping_${xi} damped_bar.yaml --set=materials.rock.damping=${xi})
+  stability_cli(stability_damping_${xi} damped_bar.yaml --set=materials.rock.damping=${xi} --set=cracks.law.track_work=true --max-residual 0.03)
 endforeach()
-stability_cli(stability_damping_1000 damped_bar.yaml --set=materials.rock.damping=1000 "--set=time.end=6 us")
+stability_cli(stability_damping_1000 damped_bar.yaml --set=materials.rock.damping=1000 "--set=time.end=6 us" --set=cracks.law.track_work=true
+  --max-residual 0.03)
 # Injection at ten times the tensile strength (pressure control: no volume balance, null on purpose).
-stability_cli(stability_injection_10ft injection_10ft.yaml --allow-null summary.fluid.volume_balance_error)
-stability_cli(stability_gravity_settling gravity_settling.yaml)
-stability_cli(stability_slivers slivers.yaml)
+stability_cli(stability_injection_10ft injection_10ft.yaml --allow-null summary.fluid.volume_balance_error --set=cracks.law.track_work=true
+  --max-residual 0.01)
+stability_cli(stability_gravity_settling gravity_settling.yaml --set=cracks.law.track_work=true --max-residual 0.005)
+stability_cli(stability_slivers slivers.yaml --set=cracks.law.track_work=true --max-residual 1e-3)
 # Two blocks colliding at 100 m/s across a joint, with contact.
 set(collision ${PROJECT_SOURCE_DIR}/configs/verification/two_blocks_collision.yaml)
 stability_cli(stability_collision_100 ${collision} "--set=loads.0.vx=100 m/s" "--set=time.end=60 us"
