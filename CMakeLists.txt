@@ -47,6 +47,7 @@ if(CRACKLE_NATIVE)
 endif()
 
 include(CracklePlugin)
+include(CrackleSanitize)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
