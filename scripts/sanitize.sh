@@ -2,10 +2,12 @@
 # The whole test suite once under AddressSanitizer + UndefinedBehaviorSanitizer (clang, -O1 -g,
 # leaks detected), then the fuzzers for SECONDS each (scripts/fuzz.sh), from one sanitized
 # build in build-asan/. Fails on any test failure or sanitizer report, printing the report.
-#   scripts/sanitize.sh [SECONDS per fuzzer (60); 0: no fuzzing]
+#   scripts/sanitize.sh [SECONDS per fuzzer (60); 0: no fuzzing] [LABEL: only the tests of this ctest label]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+only=()
+[ -n "${2:-}" ] && only=(-L "$2")
 build=build-asan
 src=$PWD
 
@@ -25,13 +27,13 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=$r
 export LSAN_OPTIONS="suppressions=$src/tests/fuzz/lsan.supp:print_suppressions=0"
 rc=0
 # Label asan_slow: tests too slow under ASan, each with its reason where it is labelled.
-ctest --test-dir $build --output-on-failure --parallel "$(nproc)" --timeout 900 -LE asan_slow || rc=$?
+ctest --test-dir $build --output-on-failure --parallel "$(nproc)" --timeout 900 -LE asan_slow "${only[@]}" || rc=$?
 if [ -n "$(ls -A "$reports")" ]; then
   for f in "$reports"/*; do echo "== sanitizer report $f"; cat "$f"; done
   echo "sanitize: sanitizer reports in $reports"
   rc=1
 fi
 [ "$rc" -eq 0 ] || { echo "sanitize: the sanitized test suite failed"; exit "$rc"; }
-echo "sanitize: the test suite is clean under ASan + UBSan"
+echo "sanitize: the tests ran are clean under ASan + UBSan"
 
 [ "$seconds" -eq 0 ] || ./scripts/fuzz.sh $build "$seconds"
