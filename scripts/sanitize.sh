@@ -11,9 +11,10 @@ only=()
 build=build-asan
 src=$PWD
 
+mkdir -p $build
 cmake -S . -B $build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DCRACKLE_BUILD_TESTS=ON -DCRACKLE_FUZZ=ON \
-  > $build-configure.log || { cat $build-configure.log; exit 1; }
+  > $build/configure.log || { cat $build/configure.log; exit 1; }
 cmake --build $build --parallel "$(nproc)"
 
 # Every process of a test (the crackle runs of the CLI tests too) writes its reports to
