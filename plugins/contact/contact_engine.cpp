@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+
+#include "crackle/error.hpp"
 
 namespace crackle::contact {
 namespace {
@@ -232,7 +235,12 @@ void Engine::computePairForces(const Model& m) {
   const double pn = s_.normal_penalty, pt = s_.tangential_penalty, mu = s_.friction, ramp = end_ramp_;
   Pairs& P = pairs_;
   const Index n_slaves = sl.count();
-#pragma omp parallel for schedule(static) if (P.size() > kParallelPairs)
+  // A pair that touched in the last step and is now past the contact band (deeper than the
+  // depth, within the face's span) went through it: the penalty could not stop the node within
+  // max_depth in one step. Its force fades to zero there by design, so the faces would pass
+  // through each other without a word; the run stops instead.
+  Index overruns = 0, overrun_node = kNone;
+#pragma omp parallel for schedule(static) reduction(+ : overruns) if (P.size() > kParallelPairs)
   for (Index s = 0; s < n_slaves; ++s) {
     const Index node = sl.node[s];
     // Pass 1: penetration and end weight of each of the slave's pairs.
@@ -251,6 +259,11 @@ void Engine::computePairForces(const Model& m) {
       const bool open = c <= 0.0 && f.gap[e] >= 0.0;
       if (open) P.offset[k] = 0.0;  // the start overlap is gone
       if (open || (c > 0.0 && c * c >= reach * reach * len2) || beyond_start || beyond_end) {
+        if (P.active[k] && !open && !beyond_start && !beyond_end) {
+          ++overruns;
+#pragma omp critical(contact_overrun)
+          overrun_node = overrun_node == kNone ? node : std::min(overrun_node, node);
+        }
         P.weight[k] = 0.0;
         continue;
       }
@@ -263,6 +276,11 @@ void Engine::computePairForces(const Model& m) {
       const double pen = pen_start - P.offset[k];
       const double w = contactWeight(along, len, ramp);
       const bool touching = w > 0.0 && pen > 0.0 && pen < f.depth[e];
+      if (P.active[k] && w > 0.0 && pen >= f.depth[e]) {
+        ++overruns;
+#pragma omp critical(contact_overrun)
+        overrun_node = overrun_node == kNone ? node : std::min(overrun_node, node);
+      }
       P.pen[k] = touching ? pen : 0.0;
       P.weight[k] = touching ? w : 0.0;
       P.xi[k] = along / len;
@@ -331,6 +349,17 @@ void Engine::computePairForces(const Model& m) {
       P.f1x[k] = -xi * fn * nx + f1wx - xc * stick * ex;
       P.f1y[k] = -xi * fn * ny + f1wy - xc * stick * ey;
     }
+  }
+  if (overruns > 0 && s_.stop_on_overrun) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "contact: %ld node(s) went through a face at step %ld, t = %.6g s (first: node %ld at (%.6g, %.6g) "
+                  "m): deeper than max_depth (%.3g of the element size) in one step, where contact lets go. The "
+                  "impact is too fast for the step or the penalty: lower time.safety, or raise normal_penalty or "
+                  "max_depth",
+                  static_cast<long>(overruns), m.step, m.time, static_cast<long>(overrun_node), nd.x(overrun_node),
+                  nd.y(overrun_node), s_.max_depth);
+    throw InstabilityError(text);
   }
 }
 

@@ -16,6 +16,9 @@ struct Settings {
   double friction = 0.0;            // Coulomb coefficient mu_c
   double buffer = 0.5;              // search margin, fraction of the mean face length
   double max_depth = 0.25;          // deepest penetration treated as contact, fraction of h
+  // A node that goes through a face (past max_depth in one step) stops the run (exit 3). Off
+  // only for tests of the search, which move nodes by jumps no time step would make.
+  bool stop_on_overrun = true;
 };
 
 // Candidate (slave, face) pairs, sorted by (slave, face), with the friction history of each.

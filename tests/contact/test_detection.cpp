@@ -17,6 +17,7 @@ using crackle::contact::Settings;
 namespace {
 Settings penalties() {
   Settings s;
+  s.stop_on_overrun = false;  // the search's tests move nodes by jumps
   s.normal_penalty = 1e11;
   s.tangential_penalty = 1e11;
   s.friction = 0.5;
@@ -184,6 +185,7 @@ TEST_CASE("frictionless contact forces are the gradient of the contact potential
   std::mt19937 rng(7);
   Model m = fragments(300, rng);
   Settings s;
+  s.stop_on_overrun = false;
   s.normal_penalty = 1e11;
   Engine e(s);
   e.setup(m, {0});

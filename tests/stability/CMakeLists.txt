@@ -27,7 +27,8 @@ set(unstable "numerically unstable: ")
 # of 5 GPa, as stiff as the rock) the cavity collapses and the fluid's guard stops the run.
 stability_cli(stability_casing_injection casing_injection.yaml --set=cracks.law.track_work=true --max-residual 1e-3)
 stability_cli(stability_casing_injection_past_limit casing_injection.yaml "--set=loads.0.xx=-5 GPa"
-  "--set=loads.0.yy=-5 GPa" --expect-exit 3 --expect "${unstable}fluid: at t = [0-9.e-]+ s .*needs a step below")
+  "--set=loads.0.yy=-5 GPa" --expect-exit 3
+  --expect "${unstable}contact: [0-9]+ node\\(s\\) went through a face at step [0-9]+")
 # A mesh graded 1:100 from a pressurised borehole; past its limit (100 GPa on the wall) the
 # smallest elements invert.
 stability_cli(stability_graded_borehole graded_borehole.yaml --max-residual 1e-3)
@@ -59,8 +60,7 @@ stability_cli(stability_collision_100 ${collision} "--set=loads.0.vx=100 m/s" "-
 # right one (the overlap outgrows contact's max_depth and is then ignored) and the run ends with
 # exit 0; no guard stops it.
 stability_cli(stability_collision_1000_past_limit ${collision} "--set=loads.0.vx=1000 m/s" "--set=time.end=60 us"
-  --set=post=[] --expect-exit 3 --expect "contact")
-set_tests_properties(stability_collision_1000_past_limit PROPERTIES WILL_FAIL TRUE)
+  --set=post=[] --expect-exit 3 --expect "${unstable}contact: [0-9]+ node\\(s\\) went through a face at step [0-9]+")
 # Two crossing sets of closed pre-existing fractures at 60 and -30 degrees, nothing loaded and
 # no gravity: contact finds overlaps in the reference mesh at step 1 and does work on the block
 # (0.03 J/m in one step); a block at rest must stay at rest.
