@@ -9,6 +9,14 @@ cd "$(dirname "$0")/.."
 build=${1:-build-asan}
 seconds=${2:-60}
 targets=(scene units msh catalog)
+# A fixed seed and a fixed number of inputs per target, about a minute each here: the same inputs
+# on every run, so that a CI run passes or fails by the code, not by the luck of a random seed
+# (a slower machine stops at the time limit, on a prefix of the same inputs). FUZZ_SEED=random
+# (0) and a larger FUZZ_RUNS_SCALE explore further, by hand.
+seed=${FUZZ_SEED:-1}
+[ "$seed" = random ] && seed=0
+scale=${FUZZ_RUNS_SCALE:-1}
+declare -A runs=([scene]=$((400 * scale)) [units]=$((50000 * scale)) [msh]=$((15000 * scale)) [catalog]=$((30000 * scale)))
 src=$PWD/tests/fuzz
 
 # llvm-symbolizer-14 (package llvm-14) turns the stacks of reports into file:line.
@@ -29,7 +37,8 @@ run_one() {
   # -timeout: one input that takes 30 s is unbounded work (issue 11, item 5), not a slow seed.
   local dict=()
   [ -f "$src/$t.dict" ] && dict=(-dict="$src/$t.dict")
-  "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$build/bin/fuzz_$t" -seed="$seed" -runs="${runs[$t]}" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+    -print_final_stats=1 \
     "${dict[@]}" -artifact_prefix="$dir/artifacts/" "$dir/corpus" > "$dir/fuzz.log" 2>&1
 }
 
@@ -38,7 +47,7 @@ report() {
   local execs
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/fuzz.log" | tail -1)
   if [ "$rc" -eq 0 ] && [ -z "$(ls -A "$dir/artifacts")" ]; then
-    echo "fuzz_$t: ok, ${execs:-?} inputs in ${seconds} s"
+    echo "fuzz_$t: ok, ${execs:-?} inputs (seed $seed, at most ${seconds} s)"
     return 0
   fi
   echo "fuzz_$t: FAILED (exit $rc); the end of $dir/fuzz.log:"
