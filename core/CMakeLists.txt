@@ -11,6 +11,16 @@ target_include_directories(crackle_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(crackle_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_compile_options(crackle_core PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
+# The fuzzers' coverage hooks (CRACKLE_FUZZ) on what reads their inputs, not on the per-step loops
+# that no fuzzer runs and the sanitized suite spends its time in.
+if(CRACKLE_FUZZ_COVERAGE)
+  foreach(src ${CRACKLE_CORE_SOURCES})
+    get_filename_component(src_name ${src} NAME)
+    if(NOT src_name MATCHES "^(simulation|energy_balance|triangle_stress|state)\\.cpp$")
+      set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS ${CRACKLE_FUZZ_COVERAGE})
+    endif()
+  endforeach()
+endif()
 target_link_libraries(crackle_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp Boost::boost Boost::filesystem ${CMAKE_DL_LIBS}

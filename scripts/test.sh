@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite with ctest; then, in one
-# ASan + UBSan build, the fuzzers' seeds and reproducers (ctest label fuzz) and each fuzzer for
-# 60 s (scripts/sanitize.sh; the whole suite sanitized is `scripts/sanitize.sh`, docs/testing.md).
+# ASan + UBSan build, the suite again (the fuzzers' seeds and reproducers with it; the label
+# asan_slow left to the Release run) and each fuzzer for 60 s (scripts/sanitize.sh, docs/testing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh --test
 ./scripts/build.sh -DCRACKLE_BUILD_TESTS=ON
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600
-./scripts/sanitize.sh 60 fuzz
+./scripts/sanitize.sh 60

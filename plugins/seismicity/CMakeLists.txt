@@ -8,7 +8,7 @@ add_library(crackle::seismology ALIAS crackle_seismology)
 target_include_directories(crackle_seismology PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(crackle_seismology PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
+target_compile_options(crackle_seismology PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT} ${CRACKLE_FUZZ_COVERAGE})
 target_link_libraries(crackle_seismology PUBLIC crackle::core PRIVATE yaml-cpp HDF5::HDF5 PkgConfig::FFTW3)
 set_target_properties(crackle_seismology PROPERTIES EXPORT_NAME seismology)
 install(DIRECTORY include/crackle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

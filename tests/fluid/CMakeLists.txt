@@ -47,8 +47,8 @@ add_test(NAME cli_example2_main_fracture_vertical COMMAND ${CMAKE_COMMAND} -DCRA
   -DOUT=${PROJECT_BINARY_DIR}/tests/example2_main_fracture -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/main_fracture.py
   -DMAX_DEGREES=20 -DMIN_ELEMENTS=15 -P ${CMAKE_CURRENT_SOURCE_DIR}/main_fracture.cmake)
 set_tests_properties(cli_example2_main_fracture_vertical PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
-# Too slow under ASan + UBSan (scripts/sanitize.sh skips the label asan_slow): the fluid suite
-# took 857 s and example 2 more than 900 s there (2 cores), against the sanitized suite's budget
-# of a few minutes; both run in the Release suite. The fluid and scene code they drive is
-# covered sanitized by test_hydrofrac, test_fracture and the CLI fluid refusals.
-set_tests_properties(test_fluid cli_example2_main_fracture_vertical PROPERTIES LABELS asan_slow)
+# Too slow under ASan + UBSan (scripts/sanitize.sh skips the label asan_slow): the seed's example 2
+# (2.6 ms of a bedded plate, 73 s in Release) would take about 6 min of the CI's sanitized suite;
+# it runs in the Release suite. The bedding interfaces, injection and contact it drives run
+# sanitized in test_hydrofrac, test_fracture and the restart tests.
+set_tests_properties(cli_example2_main_fracture_vertical PROPERTIES LABELS asan_slow)

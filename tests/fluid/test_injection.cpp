@@ -44,8 +44,9 @@ double centreOpening(const Model& m) {
 
 }  // namespace
 
+// Skipped under ASan (three meshes, the finest 1.25 mm): gold_sneddon runs the scene sanitized.
 TEST_CASE("Sneddon: a pressurised crack's centre opening and volume are within 3 % of the closed form, the error "
-          "falling with the element size") {
+          "falling with the element size" * doctest::skip(crackle::test::kSanitized)) {
   // w(0) = 4 (1 - nu^2) p a / E, V = 2 pi (1 - nu^2) p a^2 / E; a = 0.1 m, p = 10 MPa.
   const double a = 0.1, p = 10e6;
   const double w0 = 4 * (1 - kNu * kNu) * p * a / kE, v0 = 2 * std::numbers::pi * (1 - kNu * kNu) * p * a * a / kE;

@@ -7,9 +7,6 @@ target_link_libraries(test_fracture_flow PRIVATE crackle_wet_cavity crackle_time
 foreach(plugin crackle_fluid crackle_elastic crackle_loads crackle_fracture)
   add_dependencies(test_fracture_flow ${plugin})
 endforeach()
-# Scenes of a few thousand steps: too slow under ASan + UBSan (as test_fluid); the network's
-# own test runs in the Release suite with them.
-set_tests_properties(test_fracture_flow PROPERTIES LABELS asan_slow)
 
 # crackle check prints the dimensionless toughness of a rate-controlled fracture_flow scene.
 add_test(NAME cli_fracture_flow_check_prints_K_m COMMAND ${CMAKE_COMMAND} -DCODE=0

@@ -67,8 +67,10 @@ std::vector<Sample> runKgd(const std::string& scene_file, std::vector<std::strin
 }
 }  // namespace
 
+// Skipped under ASan: gold_kgd_viscosity runs the same scene sanitized.
 TEST_CASE("KGD viscosity dominated (K_m = 0.24): over the last third of the injection the fluid front's half-length "
-          "is within 15 % of 0.6162 (E' Q^3 t^4 / mu')^(1/6), the well's net pressure within 25 % of 0.54 (mu' E'^2 / t)^(1/3)") {
+          "is within 15 % of 0.6162 (E' Q^3 t^4 / mu')^(1/6), the well's net pressure within 25 % of 0.54 (mu' E'^2 / t)^(1/3)" *
+          doctest::skip(crackle::test::kSanitized)) {
   nlohmann::json summary;
   const std::vector<Sample> samples = runKgd("configs/verification/kgd_viscosity.yaml", {}, &summary);
   const double Ep = kE / (1 - kNu * kNu), mup = 12 * 1e-3, end = samples.back().t;
@@ -100,8 +102,10 @@ TEST_CASE("KGD viscosity dominated (K_m = 0.24): over the last third of the inje
   CHECK(summary["fluid"]["K_m"].get<double>() < 1.0);
 }
 
+// Skipped under ASan: gold_kgd_toughness and gold_kgd_viscosity run both drivers' scenes sanitized.
 TEST_CASE("small viscosity: fracture_flow with mu = 1 uPa s (K_m = 4.2, toughness dominated) reproduces the lumped "
-          "injection driver's KGD-toughness half-length within 10 % over the last third") {
+          "injection driver's KGD-toughness half-length within 10 % over the last third" *
+          doctest::skip(crackle::test::kSanitized)) {
   // Both drivers on configs/verification/kgd_toughness.yaml, with the same fluid compressibility
   // (a tenth of water's, so that the flow's sub-steps, 6 mu ds^2 / (K_f a^2) each, stay about a
   // thousand per step at this viscosity); to 1.2 ms.

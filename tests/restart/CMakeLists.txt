@@ -6,7 +6,12 @@ function(restart_test name case)
            ${scene} ${PROJECT_BINARY_DIR}/tests/restart/${case} ${case})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 900)
 endfunction()
+# The run left alone, once: the three bit-for-bit cases compare with it (a ctest fixture).
+restart_test(restart_reference_run_breaks_and_injects reference)
+set_tests_properties(restart_reference_run_breaks_and_injects PROPERTIES FIXTURES_SETUP restart_reference)
 restart_test(restart_stopped_twice_at_steps_continues_bit_for_bit stop_after_steps)
 restart_test(restart_after_sigterm_files_valid_and_bit_for_bit sigterm)
 restart_test(restart_after_sigint_files_valid_and_bit_for_bit sigint)
 restart_test(restart_with_another_scene_or_no_checkpoint_refused refusal)
+set_tests_properties(restart_stopped_twice_at_steps_continues_bit_for_bit restart_after_sigterm_files_valid_and_bit_for_bit
+  restart_after_sigint_files_valid_and_bit_for_bit PROPERTIES FIXTURES_REQUIRED restart_reference)

@@ -6,7 +6,9 @@ frame's time, the last frame's arrays and the series exactly) and the same summa
 energies as the run left alone; a stopped run's files are valid; a restart with another scene
 is refused naming what differs.
 
-usage: restart_check.py CRACKLE SCENE WORK_DIR CASE   (CASE: stop_after_steps, sigterm, sigint, refusal)
+usage: restart_check.py CRACKLE SCENE WORK_DIR CASE
+  CASE: reference (the run left alone, into WORK_DIR/../reference: ctest's fixture that the three
+  bit-for-bit cases share, so the suite runs it once), stop_after_steps, sigterm, sigint, refusal
 """
 import json
 import os
@@ -93,15 +95,25 @@ def valid_stopped(partial, sig_name):
     check(inter.get("step", 0) < s.get("steps", 0) + 1 and 0 < inter.get("step", 0), "stopped before the end")
 
 
+REF = os.path.join(os.path.dirname(os.path.abspath(work)), "reference")
+
+
 def reference():
-    ref = os.path.join(work, "reference")
-    run(ref)
-    s = summary(ref)
+    """The run left alone, made by the case 'reference' (ctest fixture restart_reference)."""
+    if not os.path.isfile(os.path.join(REF, "summary.json")):
+        sys.exit(f"no reference run in {REF}: run the case 'reference' first (ctest -R restart runs it)")
+    return REF, summary(REF)["steps"]
+
+
+if case == "reference":
+    shutil.rmtree(REF, ignore_errors=True)
+    run(REF)
+    s = summary(REF)
     check(s["counts"]["broken_crack_elements"] > 0, f"the reference breaks crack elements ({s['counts']['broken_crack_elements']})")
     check(s.get("contact", {}).get("faces", 0) > 0, f"contact takes part ({s.get('contact')})")
     check(s.get("fluid", {}).get("injected_m2", 0) > 0, "fluid is injected")
-    return ref, s["steps"]
-
+    print(f"{len(failures)} failure(s)")
+    sys.exit(1 if failures else 0)
 
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)

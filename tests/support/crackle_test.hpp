@@ -13,6 +13,22 @@
 
 namespace crackle::test {
 
+// True in a build under AddressSanitizer (scripts/sanitize.sh). A case that repeats, at finer
+// meshes or for a longer run, a scene that another test runs sanitized is skipped there
+// (`TEST_CASE("..." * doctest::skip(kSanitized))`, naming that test beside it); the Release
+// suite runs every case.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 // Loads every plugin of the build tree once.
 void loadPlugins();
 
