@@ -129,6 +129,9 @@ void Simulation::initialise(RunContext& ctx) {
   std::stable_sort(processes_.begin(), processes_.end(), [](const auto& a, const auto& b) {
     return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
   });
+  flow_of_.assign(processes_.size(), nullptr);
+  for (std::size_t i = 0; i < processes_.size(); ++i)
+    if (auto* f = dynamic_cast<FluidDriver*>(processes_[i].get()); f && f->hasFlow()) flow_of_[i] = f;
   ctx.broke_this_step = &broke_;
   dt_over_mass_.reserve(static_cast<size_t>(m.nodes.size()));
   initialised_ = true;
@@ -233,9 +236,13 @@ void Simulation::step(RunContext& ctx) {
     throw InstabilityError(s.str());
   }
 
-  for (const auto& p : processes_) {
-    p->addForces(m);
-    lap(p->stage());
+  for (std::size_t i = 0; i < processes_.size(); ++i) {
+    processes_[i]->addForces(m);
+    lap(processes_[i]->stage());
+    if (FluidDriver* f = flow_of_[i]) {
+      f->advanceFlow(m);
+      lap(Stage::FluidFlow);
+    }
   }
   updateVelocities();
   lap(Stage::Other);
@@ -417,7 +424,11 @@ double Simulation::crackWork(bool& complete) const {
 std::vector<std::string> Simulation::activeStages() const {
   std::vector<std::string> out{"bulk"};
   if (has_crack_tasks_) out.push_back("cracks");
-  for (const auto& p : processes_) out.push_back(std::string(toString(p->stage())) + ":" + p->typeName());
+  for (std::size_t i = 0; i < processes_.size(); ++i) {
+    out.push_back(std::string(toString(processes_[i]->stage())) + ":" + processes_[i]->typeName());
+    if (flow_of_.size() == processes_.size() && flow_of_[i])
+      out.push_back(std::string(toString(Stage::FluidFlow)) + ":" + processes_[i]->typeName());
+  }
   return out;
 }
 
@@ -427,6 +438,7 @@ const char* toString(Stage s) {
     case Stage::Cracks: return "cracks";
     case Stage::Contact: return "contact";
     case Stage::Fluid: return "fluid";
+    case Stage::FluidFlow: return "fluid_flow";
     case Stage::Events: return "events";
     case Stage::Output: return "output";
     case Stage::Other: return "other";

@@ -54,16 +54,16 @@ ParamSpec FractureFlow::validParams() {
 FractureFlow::FractureFlow(const Params& p)
     : params_(p), rate_control_(p.has("rate")), value_(0.0), bulk_modulus_(p.real("fluid_bulk_modulus")),
       viscosity_(p.real("viscosity")), min_aperture_(p.real("min_aperture")), system_volume_(p.real("system_volume")),
-      every_(p.has("every") ? p.real("every") : 0.0), history_(p.block("history")) {
+      history_(p.block("history")) {
   if (p.has("rate") == p.has("pressure"))
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
                      "fluid: give exactly one of 'rate' (rate control) or 'pressure' (pressure control)");
   value_ = rate_control_ ? p.real("rate") : p.real("pressure");
   if (p.has("leak_off")) leak_coefficient_ = p.block("leak_off").real("coefficient");
+  record_.setEvery(p.has("every") ? p.real("every") : 0.0);
 }
 
 FractureFlow::~FractureFlow() {
-  if (file_) std::fclose(file_);
   if (profile_) std::fclose(profile_);
 }
 
@@ -193,14 +193,8 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
                           out[static_cast<std::size_t>(c)] = k > 0 ? net_.stored[static_cast<std::size_t>(k)] : 0.0;
                         }
                       }});
-  series_ = m.series.size();
-  m.series.push_back({"fluid", {"time_s", "pressure_Pa", "rate_m2_s", "injected_m2", "cavity_m2", "wet_elements"}, {}});
+  record_.setup(m, ctx);
   if (!ctx.out_dir.empty()) {
-    std::filesystem::create_directories(ctx.out_dir);
-    path_ = (std::filesystem::path(ctx.out_dir) / "fluid_pressure.csv").string();
-    file_ = std::fopen(path_.c_str(), "w");
-    if (!file_) throw std::runtime_error(path_ + ": cannot write");
-    std::fputs("time_s,pressure_Pa,rate_m2_s,injected_m2,cavity_m2,wet_elements\n", file_);
     profile_path_ = (std::filesystem::path(ctx.out_dir) / "fluid_profile.csv").string();
     profile_ = std::fopen(profile_path_.c_str(), "w");
     if (!profile_) throw std::runtime_error(profile_path_ + ": cannot write");
@@ -337,9 +331,12 @@ void FractureFlow::addForces(Model& m) {
       breakdown_t_ = m.time;
     }
   }
+}
 
-  // The flow over the step, with the geometry of t_n: its inflow enters the state of t_n+1.
-  rate_ = rate_control_ ? value_ * factor : 0.0;
+// The flow over the step, with the geometry and pressures addForces() took at t_n: its inflow
+// enters the state of t_n+1. The kernel calls it right after addForces() (stage fluid_flow).
+void FractureFlow::advanceFlow(Model& m) {
+  rate_ = rate_control_ ? value_ * history_(m.time) : 0.0;
   const long n = net_.advance(m.dt, bulk_modulus_, rate_control_ ? 0 : -1, rate_);
   substeps_ += n;
   max_substeps_ = std::max(max_substeps_, n);
@@ -369,12 +366,10 @@ void FractureFlow::addForces(Model& m) {
 }
 
 void FractureFlow::afterStep(Model& m, RunContext& ctx) {
-  if (every_ <= 0.0) {
-    every_ = ctx.end_time / 200.0;
-    if (ctx.output_every > 0.0) every_ = std::min(every_, ctx.output_every);
-    if (!(every_ > 0.0)) every_ = std::numeric_limits<double>::infinity();
-    next_record_ = every_;
+  record_.schedule(ctx);
+  if (!profile_scheduled_) {
     next_profile_ = ctx.output_every > 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+    profile_scheduled_ = true;
   }
   double joined_volume = 0.0;
   Index joined_broken = 0;
@@ -391,8 +386,7 @@ void FractureFlow::afterStep(Model& m, RunContext& ctx) {
 }
 
 void FractureFlow::record(Model& m, bool force) {
-  if (!force && m.time < next_record_ - 1e-9 * every_) return;
-  if (every_ > 0.0) next_record_ = every_ * (std::floor(m.time / every_ + 1e-9) + 1.0);
+  if (!record_.due(m.time, force)) return;
   // The state after the step: the pressures of the fluid now stored in the geometry now.
   measure(m);
   net_.updatePressures(bulk_modulus_);
@@ -400,15 +394,7 @@ void FractureFlow::record(Model& m, bool force) {
   for (double x : net_.volume) v += x;
   if (injected_ > 0.0)
     balance_error_ = std::max(balance_error_, std::abs(injected_ - (storedTotal() - stored0_) - leaked_) / injected_);
-  const double row[6] = {m.time, wellPressure(), rate_, injected_, v, static_cast<double>(cavity_.wetElements())};
-  std::vector<double>& rows = m.series[series_].rows;
-  rows.insert(rows.end(), row, row + 6);
-  ++records_;
-  if (file_) {
-    std::fprintf(file_, "%.10g,%.10g,%.10g,%.10g,%.10g,%ld\n", row[0], row[1], row[2], row[3], row[4],
-                 static_cast<long>(row[5]));
-    std::fflush(file_);
-  }
+  record_.write(m, {m.time, wellPressure(), rate_, injected_, v, cavity_.wetElements()});
 }
 
 void FractureFlow::writeProfile(const Model& m) {
@@ -427,11 +413,10 @@ void FractureFlow::writeProfile(const Model& m) {
 }
 
 void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
-  const std::vector<double>& rows = m.series[series_].rows;
-  if (rows.empty() || rows[rows.size() - 6] < m.time) record(m, true);
-  if (file_) std::fclose(file_);
+  if (record_.lastTime(m) < m.time) record(m, true);
+  record_.close();
   if (profile_) std::fclose(profile_);
-  file_ = profile_ = nullptr;
+  profile_ = nullptr;
   double v = 0.0;
   for (double x : net_.volume) v += x;
   nlohmann::json f = {{"type", kType},
@@ -453,9 +438,9 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
                       {"flow_substeps_per_step", steps_ > 0 ? static_cast<double>(substeps_) / static_cast<double>(steps_) : 0.0},
                       {"K_m", km_ > 0.0 ? nlohmann::json(km_) : nlohmann::json()},
                       {"work_J_per_m", work_},
-                      {"records", records_},
+                      {"records", record_.records()},
                       {"profiles", profiles_}};
-  if (profiles_ > 0 || records_ > 0) f["file"] = "fluid_pressure.csv";
+  if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
   if (profiles_ > 0) f["profile_file"] = "fluid_profile.csv";
   summary["fluid"] = f;
 }
@@ -468,10 +453,11 @@ void FractureFlow::saveState(StateWriter& w) const {
   w.array("last_geometric", last_geometric_);
   w.array("last_pressure", last_pressure_);
   const std::vector<double> values = {injected_, leaked_, stored0_, rate_, work_, breakdown_p_, breakdown_t_, max_p_,
-                                      balance_error_, next_record_, next_profile_, every_, net_.boundaryInflow()};
+                                      balance_error_, next_profile_, net_.boundaryInflow()};
   w.array("fluid", values);
-  w.array("counts", std::vector<long>{substeps_, max_substeps_, steps_, records_, profiles_, grown_ ? 1L : 0L});
-  w.file("fluid_pressure_csv", file_);
+  w.array("counts", std::vector<long>{substeps_, max_substeps_, steps_, profiles_, grown_ ? 1L : 0L,
+                                      profile_scheduled_ ? 1L : 0L});
+  record_.save(w);
   w.file("fluid_profile_csv", profile_);
 }
 
@@ -492,16 +478,17 @@ void FractureFlow::loadState(StateReader& r) {
   r.array("last_geometric", last_geometric_, cells);
   r.array("last_pressure", last_pressure_, cells);
   std::vector<double> v;
-  r.array("fluid", v, 13);
+  r.array("fluid", v, 11);
   double* const members[] = {&injected_, &leaked_, &stored0_, &rate_, &work_, &breakdown_p_, &breakdown_t_,
-                             &max_p_, &balance_error_, &next_record_, &next_profile_, &every_};
-  for (std::size_t i = 0; i < 12; ++i) *members[i] = v[i];
-  net_.setBoundaryInflow(v[12]);
+                             &max_p_, &balance_error_, &next_profile_};
+  for (std::size_t i = 0; i < 10; ++i) *members[i] = v[i];
+  net_.setBoundaryInflow(v[10]);
   std::vector<long> counts;
   r.array("counts", counts, 6);
-  substeps_ = counts[0], max_substeps_ = counts[1], steps_ = counts[2], records_ = counts[3], profiles_ = counts[4];
-  grown_ = counts[5] != 0;
-  file_ = r.file("fluid_pressure_csv", path_, file_);
+  substeps_ = counts[0], max_substeps_ = counts[1], steps_ = counts[2], profiles_ = counts[3];
+  grown_ = counts[4] != 0;
+  profile_scheduled_ = counts[5] != 0;
+  record_.load(r);
   profile_ = r.file("fluid_profile_csv", profile_path_, profile_);
 }
 

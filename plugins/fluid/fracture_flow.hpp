@@ -12,6 +12,7 @@
 #include "crackle/process.hpp"
 #include "crackle/state.hpp"
 #include "flow_network.hpp"
+#include "fluid_record.hpp"
 #include "time_history.hpp"
 #include "wet_cavity.hpp"
 
@@ -28,6 +29,8 @@ class FractureFlow final : public FluidDriver {
   bool setup(Model& m, RunContext& ctx) override;
   double stableTimeStep(const Model& m, std::string& who) const override;
   void addForces(Model& m) override;
+  bool hasFlow() const override { return true; }
+  void advanceFlow(Model& m) override;
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   double externalWork() const override { return work_; }
@@ -45,7 +48,7 @@ class FractureFlow final : public FluidDriver {
 
   Params params_;
   bool rate_control_;
-  double value_, bulk_modulus_, viscosity_, min_aperture_, system_volume_, every_;
+  double value_, bulk_modulus_, viscosity_, min_aperture_, system_volume_;
   double leak_coefficient_ = 0.0;
   loads::TimeHistory history_;
   WetCavity cavity_;
@@ -61,14 +64,14 @@ class FractureFlow final : public FluidDriver {
   double km_ = 0.0;
   bool grown_ = false;
   long substeps_ = 0, max_substeps_ = 0, steps_ = 0;
-  double next_record_ = 0.0, next_profile_ = 0.0;
-  long records_ = 0, profiles_ = 0;
+  FluidRecord record_;
+  double next_profile_ = 0.0;
+  bool profile_scheduled_ = false;
+  long profiles_ = 0;
   double source_x_ = 0.0, source_y_ = 0.0;
-  std::FILE* file_ = nullptr;
   std::FILE* profile_ = nullptr;
-  std::string path_, profile_path_;
+  std::string profile_path_;
   const Model* model_ = nullptr;  // for loadState's rebuild of the network
-  std::size_t series_ = 0;
 };
 
 }  // namespace crackle::fluid

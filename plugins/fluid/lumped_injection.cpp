@@ -40,18 +40,16 @@ ParamSpec LumpedInjection::validParams() {
 
 LumpedInjection::LumpedInjection(const Params& p)
     : params_(p), rate_control_(p.has("rate")), value_(0.0), bulk_modulus_(p.real("fluid_bulk_modulus")),
-      system_volume_(p.real("system_volume")), every_(p.has("every") ? p.real("every") : 0.0),
-      open_until_pumping_(p.string("fill") == "at_pumping"),
+      system_volume_(p.real("system_volume")), open_until_pumping_(p.string("fill") == "at_pumping"),
       history_(p.block("history")) {
   if (p.has("rate") == p.has("pressure"))
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
                      "fluid: give exactly one of 'rate' (rate control) or 'pressure' (pressure control)");
   value_ = rate_control_ ? p.real("rate") : p.real("pressure");
+  record_.setEvery(p.has("every") ? p.real("every") : 0.0);
 }
 
-LumpedInjection::~LumpedInjection() {
-  if (file_) std::fclose(file_);
-}
+LumpedInjection::~LumpedInjection() = default;
 
 double LumpedInjection::pressureFor(double volume) const {
   return std::max(0.0, bulk_modulus_ * (stored_ / volume - 1.0));
@@ -79,15 +77,7 @@ bool LumpedInjection::setup(Model& m, RunContext& ctx) {
                         for (Index c = 0; c < m.cracks.size(); ++c)
                           out[static_cast<std::size_t>(c)] = cavity_.isWet(c) ? p_ : 0.0;
                       }});
-  series_ = m.series.size();
-  m.series.push_back({"fluid", {"time_s", "pressure_Pa", "rate_m2_s", "injected_m2", "cavity_m2", "wet_elements"}, {}});
-  if (!ctx.out_dir.empty()) {
-    std::filesystem::create_directories(ctx.out_dir);
-    path_ = (std::filesystem::path(ctx.out_dir) / "fluid_pressure.csv").string();
-    file_ = std::fopen(path_.c_str(), "w");
-    if (!file_) throw std::runtime_error(path_ + ": cannot write");
-    std::fputs("time_s,pressure_Pa,rate_m2_s,injected_m2,cavity_m2,wet_elements\n", file_);
-  }
+  record_.setup(m, ctx);
   record(m, true);
   return true;
 }
@@ -159,12 +149,7 @@ void LumpedInjection::addForces(Model& m) {
 }
 
 void LumpedInjection::afterStep(Model& m, RunContext& ctx) {
-  if (every_ <= 0.0) {
-    every_ = ctx.end_time / 200.0;
-    if (ctx.output_every > 0.0) every_ = std::min(every_, ctx.output_every);
-    if (!(every_ > 0.0)) every_ = std::numeric_limits<double>::infinity();
-    next_record_ = every_;
-  }
+  record_.schedule(ctx);
   double joined_volume = 0.0;
   Index joined_broken = 0;
   const Index joined = cavity_.grow(m, joined_volume, joined_broken);
@@ -178,8 +163,7 @@ void LumpedInjection::afterStep(Model& m, RunContext& ctx) {
 }
 
 void LumpedInjection::record(Model& m, bool force) {
-  if (!force && m.time < next_record_ - 1e-9 * every_) return;
-  if (every_ > 0.0) next_record_ = every_ * (std::floor(m.time / every_ + 1e-9) + 1.0);
+  if (!record_.due(m.time, force)) return;
   // The row's state is the geometry after the step: the volume measured now, and under rate
   // control the pressure the stored fluid has in it.
   const double v = cavity_.volume(m, false) + system_volume_;
@@ -191,24 +175,12 @@ void LumpedInjection::record(Model& m, bool force) {
     const double change = v * (1.0 + p / bulk_modulus_) - stored0_;
     balance_error_ = std::max(balance_error_, std::abs(injected_ - change) / injected_);
   }
-  const double row[6] = {m.time, p, rate_, injected_, v, static_cast<double>(cavity_.wetElements())};
-  std::vector<double>& rows = m.series[series_].rows;
-  rows.insert(rows.end(), row, row + 6);
-  ++records_;
-  if (file_) {
-    std::fprintf(file_, "%.10g,%.10g,%.10g,%.10g,%.10g,%ld\n", row[0], row[1], row[2], row[3], row[4],
-                 static_cast<long>(row[5]));
-    std::fflush(file_);  // a stopped run keeps its history
-  }
+  record_.write(m, {m.time, p, rate_, injected_, v, cavity_.wetElements()});
 }
 
 void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
-  const std::vector<double>& rows = m.series[series_].rows;
-  if (rows.empty() || rows[rows.size() - 6] < m.time) record(m, true);  // the final state
-  if (file_) {
-    std::fclose(file_);
-    file_ = nullptr;
-  }
+  if (record_.lastTime(m) < m.time) record(m, true);  // the final state
+  record_.close();
   const double v = cavity_.volume(m, false) + system_volume_;
   nlohmann::json f = {{"type", kType},
                       {"control", rate_control_ ? "rate" : "pressure"},
@@ -224,37 +196,33 @@ void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
                       // Under pressure control the injected volume is what the balance makes it.
                       {"volume_balance_error", rate_control_ ? nlohmann::json(balance_error_) : nlohmann::json()},
                       {"work_J_per_m", work_},
-                      {"records", records_}};
-  if (!path_.empty()) f["file"] = "fluid_pressure.csv";
+                      {"records", record_.records()}};
+  if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
   summary["fluid"] = f;
 }
 
 void LumpedInjection::saveState(StateWriter& w) const {
   cavity_.save(w);
   w.value("open_until_pumping", open_until_pumping_);
-  w.value("every", every_);
   const double values[] = {p_, stored_, stored0_, volume0_, injected_, rate_, work_, last_volume_, last_p_,
-                           joined_volume_, breakdown_p_, breakdown_t_, max_p_, balance_error_, next_record_};
+                           joined_volume_, breakdown_p_, breakdown_t_, max_p_, balance_error_};
   w.array("fluid", std::vector<double>(std::begin(values), std::end(values)));
   w.value("grown", grown_);
   w.value("have_last", have_last_);
-  w.value("records", records_);
-  w.file("fluid_pressure_csv", file_);
+  record_.save(w);
 }
 
 void LumpedInjection::loadState(StateReader& r) {
   cavity_.load(r);
   r.value("open_until_pumping", open_until_pumping_);
-  r.value("every", every_);
   std::vector<double> v;
-  r.array("fluid", v, 15);
+  r.array("fluid", v, 14);
   double* const members[] = {&p_, &stored_, &stored0_, &volume0_, &injected_, &rate_, &work_, &last_volume_, &last_p_,
-                             &joined_volume_, &breakdown_p_, &breakdown_t_, &max_p_, &balance_error_, &next_record_};
+                             &joined_volume_, &breakdown_p_, &breakdown_t_, &max_p_, &balance_error_};
   for (std::size_t i = 0; i < v.size(); ++i) *members[i] = v[i];
   r.value("grown", grown_);
   r.value("have_last", have_last_);
-  r.value("records", records_);
-  file_ = r.file("fluid_pressure_csv", path_, file_);
+  record_.load(r);
 }
 
 }  // namespace crackle::fluid

@@ -4,10 +4,10 @@
 // follows from it and the cavity's volume through the fluid's bulk modulus) or pressure control
 // (p = p(t)); the pressure pushes every wet face. Fluid viscosity is not modelled: a scene
 // whose regime is viscosity dominated needs a fracture-flow driver instead.
-#include <cstdio>
 #include <string>
 
 #include "crackle/process.hpp"
+#include "fluid_record.hpp"
 #include "time_history.hpp"
 #include "wet_cavity.hpp"
 
@@ -41,7 +41,7 @@ class LumpedInjection final : public FluidDriver {
   Params params_;
   bool rate_control_;
   double value_;  // rate (m^2/s) or pressure (Pa), times history_
-  double bulk_modulus_, system_volume_, every_;
+  double bulk_modulus_, system_volume_;
   bool open_until_pumping_;  // fill: at_pumping, until the history first turns the pump on
   loads::TimeHistory history_;
   WetCavity cavity_;
@@ -53,11 +53,7 @@ class LumpedInjection final : public FluidDriver {
   double injected_ = 0.0, rate_ = 0.0, work_ = 0.0, last_volume_ = 0.0, last_p_ = 0.0, joined_volume_ = 0.0;
   double breakdown_p_ = 0.0, breakdown_t_ = 0.0, max_p_ = 0.0, balance_error_ = 0.0;
   bool grown_ = false, have_last_ = false;
-  double next_record_ = 0.0;
-  long records_ = 0;
-  std::FILE* file_ = nullptr;
-  std::string path_;
-  std::size_t series_ = 0;
+  FluidRecord record_;
 };
 
 }  // namespace crackle::fluid

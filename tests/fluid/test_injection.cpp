@@ -200,6 +200,7 @@ TEST_CASE("a scene without fluid runs no fluid stage and spends nothing on it") 
   for (const auto& stage : s->sim->activeStages()) CHECK(stage.rfind("fluid", 0) == std::string::npos);
   run(*s, [](long) {});
   CHECK(s->sim->stageSeconds()[static_cast<size_t>(Stage::Fluid)] == 0.0);
+  CHECK(s->sim->stageSeconds()[static_cast<size_t>(Stage::FluidFlow)] == 0.0);
   CHECK(s->sim->model().series.empty());
 }
 

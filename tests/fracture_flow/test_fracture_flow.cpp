@@ -107,6 +107,11 @@ TEST_CASE("fracture_flow mass balance: injected = stored (from the geometry and 
   CHECK(summary["fluid"]["volume_balance_error"].get<double>() < 1e-9);
   CHECK(summary["fluid"]["flow_substeps_max_per_step"].get<long>() > 1);
   CHECK(worst_drop > 0.05);  // viscosity: the far end lags the well
+  // The kernel clocks the flow apart from the driver's forces (stage fluid_flow), and lists it.
+  const auto stages = s->sim->activeStages();
+  CHECK(std::find(stages.begin(), stages.end(), "fluid_flow:fracture_flow") != stages.end());
+  CHECK(s->sim->stageSeconds()[static_cast<size_t>(Stage::FluidFlow)] > 0.0);
+  CHECK(s->sim->stageSeconds()[static_cast<size_t>(Stage::Fluid)] > 0.0);
 }
 
 TEST_CASE("shut-in: after the pump stops the well pressure falls monotonically as the fluid spreads and leaks off, "

@@ -15,7 +15,7 @@ class StateWriter;
 class StateReader;
 
 // Bumped whenever an interface in core/include/crackle changes layout or virtual order.
-inline constexpr int kAbiVersion = 5;  // 5: FieldSource gained constant, integer, component_names; Model notes
+inline constexpr int kAbiVersion = 6;  // 6: FluidDriver::hasFlow/advanceFlow, Stage::FluidFlow; 5: FieldSource gained constant, integer, component_names; Model notes
 const char* version();     // crackle's version, "0.1.0"
 const char* compilerId();  // compiler and standard library the core was built with
 

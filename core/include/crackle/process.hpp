@@ -12,7 +12,9 @@
 namespace crackle {
 
 // Timing buckets of summary.json's stage_seconds, and the order of the force stages.
-enum class Stage { Bulk = 0, Cracks, Contact, Fluid, Events, Output, Other, Count };
+// FluidFlow is no process's stage: the kernel clocks a fluid driver's advanceFlow() into it, apart
+// from the rest of the driver's work (Fluid).
+enum class Stage { Bulk = 0, Cracks, Contact, Fluid, FluidFlow, Events, Output, Other, Count };
 const char* toString(Stage);
 
 // What a process may use while it sets up and at the end of a run.
@@ -64,6 +66,11 @@ class FluidDriver : public Process {
   static constexpr const char* kKind = "fluid";
   ~FluidDriver() override;
   Stage stage() const override { return Stage::Fluid; }
+  // A driver whose fluid moves by a flow of its own (sub-cycled inside the step) says so, and
+  // advances it in advanceFlow(), which the kernel calls right after the driver's addForces()
+  // and clocks as stage_seconds' fluid_flow: what the flow costs, apart from the driver's forces.
+  virtual bool hasFlow() const { return false; }
+  virtual void advanceFlow(Model&) {}
 };
 
 class EventDetector : public Process {

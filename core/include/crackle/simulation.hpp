@@ -79,6 +79,7 @@ class Simulation {
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
   std::vector<std::shared_ptr<CrackLaw>> crack_;
   std::vector<std::shared_ptr<Process>> processes_;
+  std::vector<FluidDriver*> flow_of_;  // per process: the fluid driver with a flow of its own, or null
   std::vector<std::vector<TileWork>> tasks_;  // per colour, its tiles
   bool has_crack_tasks_ = false;
   std::vector<std::array<double, 2>> seconds_per_task_;  // bulk, cracks: thread-seconds of the last colour
