@@ -1,5 +1,6 @@
 # Checkpoint and restart through the command line: a run stopped (--stop-after-steps, SIGTERM,
-# SIGINT) and restarted is bit for bit the run left alone; a restart with another scene is refused.
+# SIGINT) and restarted is bit for bit the run left alone (with either fluid driver); a restart
+# with another scene is refused.
 set(scene ${PROJECT_SOURCE_DIR}/tests/fluid/scenes/hole_breakdown.yaml)
 function(restart_test name case)
   add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py $<TARGET_FILE:crackle>
@@ -10,3 +11,5 @@ restart_test(restart_stopped_twice_at_steps_continues_bit_for_bit stop_after_ste
 restart_test(restart_after_sigterm_files_valid_and_bit_for_bit sigterm)
 restart_test(restart_after_sigint_files_valid_and_bit_for_bit sigint)
 restart_test(restart_with_another_scene_or_no_checkpoint_refused refusal)
+# The same scene with the fracture_flow driver: its network's state travels in the checkpoint.
+restart_test(restart_fracture_flow_stopped_twice_continues_bit_for_bit fracture_flow)

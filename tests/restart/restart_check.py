@@ -6,7 +6,12 @@ frame's time, the last frame's arrays and the series exactly) and the same summa
 energies as the run left alone; a stopped run's files are valid; a restart with another scene
 is refused naming what differs.
 
-usage: restart_check.py CRACKLE SCENE WORK_DIR CASE   (CASE: stop_after_steps, sigterm, sigint, refusal)
+With CASE fracture_flow the scene's fluid is the `fracture_flow` driver (viscous flow in the
+fractures: per-element pressures, the well's, injected volume, sub-step counts travel in the
+checkpoint), stopped twice at steps as stop_after_steps, and fluid_profile.csv is compared too.
+
+usage: restart_check.py CRACKLE SCENE WORK_DIR CASE
+       (CASE: stop_after_steps, sigterm, sigint, refusal, fracture_flow)
 """
 import json
 import os
@@ -22,6 +27,9 @@ import numpy as np
 crackle, scene, work, case = sys.argv[1:5]
 # Contact on (broken faces touch), frames often enough that a stop falls between two of them.
 SETS = ["--set", "contact.type=penalty_contact", "--set", "output.enabled=true", "--set", "output.every=0.1 ms"]
+FLOW = case == "fracture_flow"
+if FLOW:
+    SETS += ["--set", "fluid.type=fracture_flow", "--set", "fluid.viscosity=1 mPa s"]
 BASE = [crackle, "run", scene, "--threads", "1", "--quiet"] + SETS
 failures = []
 
@@ -71,7 +79,7 @@ def same_summary(a, b):
 
 
 def same_run(ref, other):
-    for name in ["events.csv", "fluid_pressure.csv", "energy.csv"]:
+    for name in ["events.csv", "fluid_pressure.csv", "energy.csv"] + (["fluid_profile.csv"] if FLOW else []):
         same_bytes(ref, other, name)
     same_results(ref, other)
     same_summary(ref, other)
@@ -100,13 +108,17 @@ def reference():
     check(s["counts"]["broken_crack_elements"] > 0, f"the reference breaks crack elements ({s['counts']['broken_crack_elements']})")
     check(s.get("contact", {}).get("faces", 0) > 0, f"contact takes part ({s.get('contact')})")
     check(s.get("fluid", {}).get("injected_m2", 0) > 0, "fluid is injected")
+    if FLOW:
+        f = s["fluid"]
+        check(f.get("type") == "fracture_flow" and f.get("flow_cells", 0) > 1 and f.get("flow_substeps", 0) >= s["steps"],
+              f"fracture_flow's network grew and sub-cycled: {f.get('flow_cells')} cells, {f.get('flow_substeps')} sub-steps")
     return ref, s["steps"]
 
 
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 
-if case == "stop_after_steps":
+if case in ("stop_after_steps", "fracture_flow"):
     ref, steps = reference()
     out = os.path.join(work, "stopped")
     # After the breakdown (at 80 % of the run): cracks have broken, contact holds their faces
