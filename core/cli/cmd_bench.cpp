@@ -45,6 +45,7 @@ struct Case {
   bool fragmenting;  // weak rock stretched and squeezed: breakage and contact active
   bool fluid = false;  // fluid injected into a central notch grows a hydraulic fracture
   bool geophones = false;  // 100 receivers sampled every 1 us (their cost: the events stage)
+  bool flow = false;       // with viscous flow in the fracture (fracture_flow) instead of one pressure
 };
 
 // A notch of four cells along the plate's middle line y = size / 2 (a grid line for even n):
@@ -150,11 +151,26 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
                                             " J/m^2, penalty_factor: 10}");
   };
   if (c.fluid) {
-    // The intact case's plate of weak rock with a notch that water at 8 MPa (four times the
-    // tensile strength) drives a fracture from, from the first step: the fluid stage's cost with
-    // its cavity growing, on top of intact FDEM.
+    // The intact case's plate of weak rock under in-situ stress (sigma_yy = -2 MPa across the
+    // notch, sigma_xx = -4 MPa along it; absorbing outer edges), water pumped into the notch at
+    // Q = 1e-2 m^2/s per metre: the well pressurises, breaks down and drives a hydraulic fracture
+    // along x that the confinement holds in the plate; closed broken faces touch through penalty
+    // contact. The same scene for both drivers: hydrofrac (injection, one pressure) and
+    // hydrofrac_flow (fracture_flow, water's viscosity along the fracture, its sub-steps in the
+    // fluid_flow stage). Both at a fifth of water's bulk modulus, as the KGD
+    // verification scene: at 2.2 GPa the spring of the fluid in a thin full element (K_f L /
+    // (a m), docs/fluid.md) needs a step below the solid's. (Before, the plate was free and the
+    // notch held at 8 MPa: the fracture ran to the plate's edges and split it, the halves pushed
+    // apart by the pressure with no contact between faces that overlapped: not a hydraulic
+    // fracture, and fracture_flow stopped on its step guard at 1.46 ms, or at 0.22 GPa on an
+    // inverted triangle at 1.82 ms with 770 wet elements.)
     sim.setCrackLaws({weakRock()});
-    sim.addProcess(make<FluidDriver>("injection", "{source: notch, pressure: 8 MPa}"));
+    sim.addProcess(make<Load>("in_situ_stress", "{xx: -4 MPa, yy: -2 MPa, boundary: [outer]}"));
+    sim.addProcess(make<Load>("absorbing_boundary", "{boundary: [outer]}"));
+    sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
+    const std::string fluid = "{source: notch, rate: 1e-2 m^2/s, fluid_bulk_modulus: 0.44 GPa";
+    sim.addProcess(c.flow ? make<FluidDriver>("fracture_flow", fluid + ", viscosity: 1 mPa s}")
+                          : make<FluidDriver>("injection", fluid + "}"));
   } else if (c.fragmenting) {
     // Weak rock that its initial velocity (below) breaks up, in tension and in shear; the
     // fragments collide and slide on each other through the contact stage.
@@ -230,6 +246,13 @@ void runBlock(Run& r, long b) {
 double bestCost(const Run& r) { return r.best_block / static_cast<double>(r.triangles); }
 double wholeCost(const Run& r) { return r.wall / (static_cast<double>(r.triangles) * static_cast<double>(r.steps)); }
 
+// The last row's wet_elements of the fluid series (0 without fluid).
+double wetElements(const Model& m) {
+  for (const auto& s : m.series)
+    if (s.name == "fluid" && !s.rows.empty()) return s.rows.back();
+  return 0.0;
+}
+
 nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Run& first_threads, int threads) {
   const Simulation& sim = r.sim;
   const Model& m = sim.model();
@@ -253,7 +276,7 @@ nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Ru
           {"bytes_per_triangle", r.bytes_per_triangle},
           {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
           {"broken_crack_elements", sim.brokenCount()},
-          {"wet_crack_elements", m.series.empty() ? 0.0 : m.series.front().rows.back()},
+          {"wet_crack_elements", wetElements(m)},
           {"stage_seconds", stages},
           // The sizes of a case run their blocks in turn, in one process: these ratios do not
           // mix phases of a noisy machine.
@@ -289,7 +312,8 @@ int cmdBench(int argc, char** argv) {
         "in turn, so that speed-ups come from one run")(
         "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(),
-        "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, elastic_geophones)")(
+        "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
+        "elastic_geophones); hydrofrac and hydrofrac_flow run their blocks in turn")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
     po::variables_map vm;
     try {
@@ -311,26 +335,41 @@ int cmdBench(int argc, char** argv) {
     PluginLoader loader;
     loader.loadDefault();
     if (thread_counts.empty()) thread_counts = {1};
-    const std::vector<Case> cases = {{"elastic", false, false}, {"intact_fdem", true, false},
-                                     {"fragmenting_contact", true, true}, {"hydrofrac", true, false, true},
-                                     {"elastic_geophones", false, false, false, true}};
+    // Cases of one group run their blocks in turn, so that their ratio comes from the same phases
+    // of the machine: the two fluid drivers on the same scene.
+    const std::vector<std::vector<Case>> groups = {{{"elastic", false, false}},
+                                                   {{"intact_fdem", true, false}},
+                                                   {{"fragmenting_contact", true, true}},
+                                                   {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
+                                                   {{"elastic_geophones", false, false, false, true}}};
     nlohmann::json out = nlohmann::json::array();
-    for (const Case& c : cases) {
-      if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-      // Every size and thread count of the case is set up first, then they run their blocks in
-      // turn: ratios between them (size scaling, speed-up) come from the same phases of the machine.
-      std::vector<std::unique_ptr<Run>> runs;
-      for (int requested : thread_counts)
-        for (Index n : sizes) {
-          const int threads = setThreads(requested);
-          runs.push_back(setUp(c, n, guards));
-          runs.back()->threads = threads;
-        }
+    for (const auto& group : groups) {
+      // Every size and thread count of the group's cases is set up first, then they run their
+      // blocks in turn: ratios between them (size scaling, speed-up, one driver against the
+      // other) come from the same phases of the machine.
+      std::vector<const Case*> chosen;
+      for (const Case& c : group)
+        if (only.empty() || std::find(only.begin(), only.end(), c.name) != only.end()) chosen.push_back(&c);
+      if (chosen.empty()) continue;
+      std::vector<std::unique_ptr<Run>> runs;  // case by case, then thread count, then size
+      for (const Case* c : chosen)
+        for (int requested : thread_counts)
+          for (Index n : sizes) {
+            const int threads = setThreads(requested);
+            runs.push_back(setUp(*c, n, guards));
+            runs.back()->threads = threads;
+          }
       for (long b = 0; b < kBlocks; ++b)
         for (auto& r : runs) runBlock(*r, b);
+      const std::size_t per_case = thread_counts.size() * sizes.size();
       for (std::size_t i = 0; i < runs.size(); ++i) {
-        const Run& smallest = *runs[i - i % sizes.size()];
-        auto r = report(c, *runs[i], smallest, *runs[i % sizes.size()], runs[i]->threads);
+        const Case& c = *chosen[i / per_case];
+        const std::size_t first = i - i % per_case, j = i % per_case;
+        const Run& smallest = *runs[first + j - j % sizes.size()];
+        auto r = report(c, *runs[i], smallest, *runs[first + j % sizes.size()], runs[i]->threads);
+        if (c.flow && chosen.front()->fluid && !chosen.front()->flow)
+          // Against the lumped driver on the same scene, size and thread count, fastest blocks.
+          r["cost_vs_injection"] = bestCost(*runs[i]) / bestCost(*runs[j]);
         if (!vm.count("json"))
           std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
                     << r["crack_elements"] << "  threads " << r["threads"] << "  steps " << r["steps"] << "  wall "
