@@ -2,8 +2,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "crackle/error.hpp"
 #include "crackle/post.hpp"
 #include "synthetic.hpp"
 
@@ -95,4 +97,28 @@ TEST_CASE("D-value subsamples deterministically beyond max_points") {
   CHECK(a.n_points == 500);
   CHECK(a.C == b.C);
   CHECK(a.C.back() == doctest::Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("D-value of too few events says the automatic range is empty, not an inverted range") {
+  // 30 events on a line: 435 pairs, so 100 pairs (min_pairs) lie below a radius only where
+  // C >= 100 / 435 > c_max = 0.1.
+  Cloud c;
+  for (int i = 0; i < 30; ++i) {
+    c.x.push_back(0.01 * i * i);
+    c.y.push_back(0.0);
+  }
+  std::string what;
+  try {
+    autoD(c);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  CHECK(what.find("the automatic fit range is empty") != std::string::npos);
+  CHECK(what.find("give r_min and r_max") != std::string::npos);
+  // A range given by hand still fits.
+  DValueOptions given;
+  given.r_min = 0.05;
+  given.r_max = 5.0;
+  const DValueResult r = dValue(correlationIntegral(c.x, c.y, c.z), given);
+  CHECK(r.n_fit >= 3);
 }

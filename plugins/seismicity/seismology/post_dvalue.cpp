@@ -128,6 +128,14 @@ DValueResult dValue(const CorrelationIntegral& ci, const DValueOptions& o) {
       lx.push_back(std::log10(ci.r[k]));
       ly.push_back(std::log10(ci.C[k]));
     }
+  // Few events: min_pairs pairs lie below a radius only where C already exceeds c_max, so the
+  // automatic rule gives r_min above r_max; say that rather than print an inverted range.
+  if (r.automatic && lo > hi * (1 + tol))
+    throw InputError("D-value: the automatic fit range is empty: " + std::to_string(o.min_pairs) +
+                     " of the " + std::to_string(ci.n_pairs) + " pairs lie below r = " + std::to_string(lo) +
+                     " m, beyond the last radius where C <= c_max = " + std::to_string(o.c_max) + " (" +
+                     std::to_string(hi) + " m); give r_min and r_max, lower min_pairs or raise c_max, or use more "
+                     "events");
   if (lx.size() < 3)
     throw InputError("D-value: fewer than 3 radii with pairs in the fit range [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "] m; give r_min and r_max, or more events");
