@@ -6,6 +6,23 @@
 
 namespace crackle::elastic {
 
+namespace {
+
+// The gradient of a nodal field (u, or v) over triangle `n` in the reference frame, uh * G with G
+// the column-major inverse of the reference edge matrix: H = grad u (F = I + H, accurate at small
+// strain and exact under translation: no X + u cancellation), or Fdot = grad v.
+struct Gradient {
+  double xx, xy, yx, yy;  // d(field_x)/dX, d(field_x)/dY, d(field_y)/dX, d(field_y)/dY
+};
+[[gnu::always_inline]] inline Gradient gradient(const double* fx, const double* fy, const std::array<Index, 3>& n,
+                                                const std::array<double, 4>& G) {
+  const double d1x = fx[n[1]] - fx[n[0]], d2x = fx[n[2]] - fx[n[0]];
+  const double d1y = fy[n[1]] - fy[n[0]], d2y = fy[n[2]] - fy[n[0]];
+  return {d1x * G[0] + d2x * G[1], d1x * G[2] + d2x * G[3], d1y * G[0] + d2y * G[1], d1y * G[2] + d2y * G[3]};
+}
+
+}  // namespace
+
 std::string NeoHookean::doc() {
   return "Compressible neo-Hookean constant-strain triangle (plane strain) with viscous damping "
          "sigma_v = 2 eta D, eta = h xi sqrt(E rho).";
@@ -122,14 +139,8 @@ Index NeoHookean::eachStress(const Model& m, Range r, Use&& use) const {
   Index inverted = 0;
   for (Index t = r.begin; t < r.end; ++t) {
     const auto& n = nodes[t];
-    const auto& G = inv_ref[t];  // column-major inverse of the reference edge matrix
-    const double g00 = G[0], g10 = G[1], g01 = G[2], g11 = G[3];
-    // Displacement gradient H = uh * G: F = I + H, accurate at small strain and exact under
-    // translation (no X + u cancellation).
-    const double du1x = ux[n[1]] - ux[n[0]], du2x = ux[n[2]] - ux[n[0]];
-    const double du1y = uy[n[1]] - uy[n[0]], du2y = uy[n[2]] - uy[n[0]];
-    const double H00 = du1x * g00 + du2x * g10, H01 = du1x * g01 + du2x * g11;
-    const double H10 = du1y * g00 + du2y * g10, H11 = du1y * g01 + du2y * g11;
+    const Gradient H = gradient(ux, uy, n, inv_ref[t]);  // F = I + H
+    const double H00 = H.xx, H01 = H.xy, H10 = H.yx, H11 = H.yy;
     const double Jm1 = H00 + H11 + H00 * H11 - H01 * H10;  // J - 1
     const double J = 1 + Jm1;
     // Counted without a branch: the step is refused anyway, the NaN forces never move a node.
@@ -146,10 +157,8 @@ Index NeoHookean::eachStress(const Model& m, Range r, Use&& use) const {
     // Rate of deformation D = sym(Fdot F^-1); damping Kirchhoff stress J 2 eta D.
     double s00v = 0, s11v = 0, s01v = 0;
     if constexpr (kDamped) {
-      const double dv1x = vx[n[1]] - vx[n[0]], dv2x = vx[n[2]] - vx[n[0]];
-      const double dv1y = vy[n[1]] - vy[n[0]], dv2y = vy[n[2]] - vy[n[0]];
-      const double Fd00 = dv1x * g00 + dv2x * g10, Fd01 = dv1x * g01 + dv2x * g11;
-      const double Fd10 = dv1y * g00 + dv2y * g10, Fd11 = dv1y * g01 + dv2y * g11;
+      const Gradient Fd = gradient(vx, vy, n, inv_ref[t]);
+      const double Fd00 = Fd.xx, Fd01 = Fd.xy, Fd10 = Fd.yx, Fd11 = Fd.yy;
       // L = Fdot F^-1 with F^-1 = (1/J) [F11 -F01; -F10 F00]; the 1/J goes into eta.
       const double eta = 2 * damp * h[t] * iJ;
       s00v = eta * (Fd00 * F11 - Fd01 * F10);
@@ -229,12 +238,8 @@ double NeoHookean::strainEnergy(const Model& m, Range r) const {
   const Triangles& T = m.triangles;
   double total = 0;
   for (Index t = r.begin; t < r.end; ++t) {
-    const auto& n = T.nodes[t];
-    const auto& G = T.inv_ref[t];
-    const double du1x = N.ux[n[1]] - N.ux[n[0]], du2x = N.ux[n[2]] - N.ux[n[0]];
-    const double du1y = N.uy[n[1]] - N.uy[n[0]], du2y = N.uy[n[2]] - N.uy[n[0]];
-    const double H00 = du1x * G[0] + du2x * G[1], H01 = du1x * G[2] + du2x * G[3];
-    const double H10 = du1y * G[0] + du2y * G[1], H11 = du1y * G[2] + du2y * G[3];
+    const Gradient H = gradient(N.ux.data(), N.uy.data(), T.nodes[t], T.inv_ref[t]);
+    const double H00 = H.xx, H01 = H.xy, H10 = H.yx, H11 = H.yy;
     const double lnJ = std::log1p(H00 + H11 + H00 * H11 - H01 * H10);
     const double trBm2 = 2 * H00 + H00 * H00 + H01 * H01 + 2 * H11 + H10 * H10 + H11 * H11;
     // W = mu/2 (tr B - 2) - mu ln J + lambda/2 (ln J)^2, plane strain (B33 = 1).
@@ -255,12 +260,8 @@ double NeoHookean::prestressEnergy(const Model& m, Range r) const {
   if (!T.has_initial_stress) return 0.0;
   double total = 0;
   for (Index t = r.begin; t < r.end; ++t) {
-    const auto& n = T.nodes[t];
-    const auto& G = T.inv_ref[t];
-    const double du1x = N.ux[n[1]] - N.ux[n[0]], du2x = N.ux[n[2]] - N.ux[n[0]];
-    const double du1y = N.uy[n[1]] - N.uy[n[0]], du2y = N.uy[n[2]] - N.uy[n[0]];
-    const double H00 = du1x * G[0] + du2x * G[1], H01 = du1x * G[2] + du2x * G[3];
-    const double H10 = du1y * G[0] + du2y * G[1], H11 = du1y * G[2] + du2y * G[3];
+    const Gradient H = gradient(N.ux.data(), N.uy.data(), T.nodes[t], T.inv_ref[t]);
+    const double H00 = H.xx, H01 = H.xy, H10 = H.yx, H11 = H.yy;
     const double p0 = 0.5 * (T.s0xx[t] + T.s0yy[t]);
     total += T.area0[t] * (T.s0xx[t] * H00 + T.s0yy[t] * H11 + T.s0xy[t] * (H01 + H10) + p0 * (H00 * H11 - H01 * H10));
   }
