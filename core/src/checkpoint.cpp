@@ -31,6 +31,44 @@ std::string readText(const H5::Group& g, const std::string& name) {
   return text == " " ? std::string() : text;
 }
 
+// The energy balance's carried state as one table, which both the writer and the reader walk:
+// a field of EnergyBalance::State named here is saved and restored alike. visit(key, field).
+template <class State, class Visit>
+void energyFields(State& e, Visit&& visit) {
+  visit("energy_initial", e.initial);
+  visit("energy_scale", e.scale);
+  visit("energy_max_relative", e.max_relative);
+  visit("energy_max_rayleigh", e.max_rayleigh);
+  visit("energy_checks", e.checks);
+  visit("energy_overlap_warned", e.overlap_warned);
+  visit("energy_warnings", e.warnings);
+}
+
+// A value of the table; a list of lines is saved as their bytes, one '\n' after each.
+template <class T>
+void put(StateWriter& w, const std::string& key, const T& v) {
+  w.value(key, v);
+}
+void put(StateWriter& w, const std::string& key, const std::vector<std::string>& lines) {
+  std::vector<char> bytes;
+  for (const std::string& text : lines) {
+    bytes.insert(bytes.end(), text.begin(), text.end());
+    bytes.push_back('\n');
+  }
+  w.putBytes(key, bytes.data(), bytes.size(), 1);
+}
+template <class T>
+void get(const StateReader& r, const std::string& key, T& v) {
+  r.value(key, v);
+}
+void get(const StateReader& r, const std::string& key, std::vector<std::string>& lines) {
+  const std::vector<unsigned char> text = r.bytes(key, 1);
+  for (auto begin = text.begin(), end = begin; end != text.end(); begin = ++end) {
+    end = std::find(begin, text.end(), '\n');
+    lines.emplace_back(begin, end);
+  }
+}
+
 // The plugin objects of a scene, in a fixed order: bulk laws, crack laws, processes.
 struct Member {
   std::string group;  // "bulk/0", "crack/1", "process/3"
@@ -63,7 +101,10 @@ std::string firstDifference(const YAML::Node& a, const YAML::Node& b, const std:
     if (!n.IsDefined() || n.IsNull()) return std::string("nothing");
     YAML::Emitter e;
     e << YAML::Flow << n;
-    return "'" + std::string(e.c_str()) + "'";
+    std::string s = "'";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "'" + std::string(...)
+    s += e.c_str();
+    s += '\'';
+    return s;
   };
   auto here = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
   const std::string where = path.empty() ? "the scene" : "'" + path + "'";
@@ -149,19 +190,7 @@ void writeCheckpoint(const std::string& dir, const Scene& S, const RunnerState& 
       w.value("last_output", runner.last_output);
       w.value("outputs", runner.outputs);
       w.value("viscous_work", S.sim->viscousWork());
-      const EnergyBalance::State& e = energy.state();
-      w.value("energy_initial", e.initial);
-      w.value("energy_scale", e.scale);
-      w.value("energy_max_relative", e.max_relative);
-      w.value("energy_max_rayleigh", e.max_rayleigh);
-      w.value("energy_checks", e.checks);
-      w.value("energy_overlap_warned", e.overlap_warned);
-      std::vector<char> warnings;  // one per line
-      for (const std::string& text : e.warnings) {
-        warnings.insert(warnings.end(), text.begin(), text.end());
-        warnings.push_back('\n');
-      }
-      w.putBytes("energy_warnings", warnings.data(), warnings.size(), 1);
+      energyFields(energy.state(), [&](const char* key, const auto& field) { put(w, key, field); });
       for (const TimeSeries& series : m.series) w.array("series/" + series.name, series.rows);
     }
     // Each plugin object's own state.
@@ -282,17 +311,7 @@ void readCheckpointBalance(const std::string& path, Scene& S, EnergyBalance& ene
     r.value("viscous_work", viscous);
     S.sim->setViscousWork(viscous);
     EnergyBalance::State e;
-    r.value("energy_initial", e.initial);
-    r.value("energy_scale", e.scale);
-    r.value("energy_max_relative", e.max_relative);
-    r.value("energy_max_rayleigh", e.max_rayleigh);
-    r.value("energy_checks", e.checks);
-    r.value("energy_overlap_warned", e.overlap_warned);
-    const std::vector<unsigned char> text = r.bytes("energy_warnings", 1);
-    for (auto begin = text.begin(), end = begin; end != text.end(); begin = ++end) {
-      end = std::find(begin, text.end(), '\n');
-      e.warnings.emplace_back(begin, end);
-    }
+    energyFields(e, [&](const char* key, auto& field) { get(r, key, field); });
     energy.setState(e);  // and begins its open check again, on the restored viscous work
     for (TimeSeries& series : m.series) r.array("series/" + series.name, series.rows);
   } catch (const H5::Exception& e) {
