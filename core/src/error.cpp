@@ -1,5 +1,7 @@
 #include "crackle/error.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <utility>
 
 namespace crackle {
@@ -35,6 +37,11 @@ std::string joined(const std::vector<Diagnostic>& diagnostics) {
 
 void Diagnostics::error(Place place, std::string message) {
   list_.push_back({std::move(place), std::move(message)});
+}
+
+void Diagnostics::insert(std::size_t index, const std::vector<Diagnostic>& diagnostics) {
+  list_.insert(list_.begin() + static_cast<std::ptrdiff_t>(std::min(index, list_.size())), diagnostics.begin(),
+               diagnostics.end());
 }
 
 std::string Diagnostics::str() const { return joined(list_); }

@@ -276,24 +276,46 @@ Params readTopLevel(const YAML::Node& R, const std::string& file, Diagnostics& d
 }
 
 // Plugins: the default places, then the scene's own folders.
-void loadScenePlugins(const YAML::Node& R, const std::string& file, const std::string& dir, PluginLoader& loader,
-                      Diagnostics& diags) {
-  std::error_code ec;
+// plugins.paths: folders (or library files) relative to the scene, searched after the default
+// places. One that is not there is a search place that holds nothing, like a PATH entry: harmless
+// while every type the scene names is found elsewhere (the build tree's lib/crackle holds the SDK
+// examples' plugins too), and the likely cause when one is not. So it is returned, one error each
+// at its entry, for loadScene to report only when the blocks that name plugin types have errors.
+std::vector<Diagnostic> loadScenePlugins(const YAML::Node& R, const std::string& file, const std::string& dir,
+                                         PluginLoader& loader, Diagnostics& diags) {
+  std::vector<Diagnostic> missing;
   loader.loadDefault();
-  if (!R["plugins"]) return;
+  if (!R["plugins"]) return missing;
   ParamSpec ps("plugin libraries to load besides the default places");
   ps.stringList("paths", {}, "folders (or library files) relative to the scene");
   const Params pp = validate(ps, R["plugins"], file, "plugins", diags);
-  if (!pp.has("paths")) return;
-  for (const auto& path : pp.stringList("paths")) {
-    fs::path p = fs::path(path).is_absolute() ? fs::path(path) : fs::path(dir) / path;
+  if (!pp.has("paths")) return missing;
+  const std::vector<std::string> paths = pp.stringList("paths");
+  const YAML::Node list = R["plugins"]["paths"];
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const std::string key = "plugins.paths[" + std::to_string(k) + "]";
+    const Place place = list.IsSequence() && k < list.size() ? placeOf(list[k], file) : pp.place("paths");
+    const fs::path p = (fs::path(paths[k]).is_absolute() ? fs::path(paths[k]) : fs::path(dir) / paths[k]).lexically_normal();
+    std::error_code ec;
+    if (!fs::exists(p, ec)) {
+      std::string msg = key + ": no folder or library file '" + paths[k] + "' (" + p.string() +
+                        "): no plugin was loaded from it";
+      if (fs::exists(fs::path(dir) / "CMakeLists.txt", ec))
+        msg += "; the scene's folder has a CMakeLists.txt: build its plugin first, against an installed crackle: cmake -S " +
+               dir + " -B " + p.string() + " -DCMAKE_PREFIX_PATH=<crackle's install prefix> && cmake --build " + p.string() +
+               " (sdk/README.md)";
+      missing.push_back({place, msg});
+      continue;
+    }
     try {
       if (fs::is_directory(p, ec)) loader.loadDirectory(p.string());
       else loader.loadLibrary(p.string());
     } catch (const InputError& e) {
-      diags.error(pp.place("paths"), e.what());
+      for (const Diagnostic& d : e.diagnostics())
+        diags.error(place, key + ": " + (d.place.file.empty() ? d.message : d.place.str() + ": " + d.message));
     }
   }
+  return missing;
 }
 
 // The kernel's own blocks: geometry, time, output, guards.
@@ -508,12 +530,15 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   // Every block is validated and its plugins made before meshing, which is the slow part.
   SceneBlocks B;
   B.top = readTopLevel(R, file, diags);
-  loadScenePlugins(R, file, S.dir, loader, diags);
+  const std::vector<Diagnostic> missing_plugin_paths = loadScenePlugins(R, file, S.dir, loader, diags);
   readKernelBlocks(R, file, S, B, diags);
+  const std::size_t before_plugin_blocks = diags.list().size();
   readMaterials(R, file, B, diags);
   readCracks(R, file, B, diags);
   readProcesses(R, file, B, diags);
   validatePost(R, file, diags);
+  if (diags.list().size() > before_plugin_blocks)  // the cause before what it caused
+    diags.insert(before_plugin_blocks, missing_plugin_paths);
   diags.throwIfAny();
 
   S.mesh = buildMesh(B.geometry, S.dir);

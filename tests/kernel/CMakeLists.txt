@@ -42,6 +42,13 @@ add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
 crackle_cli_test(cli_check_default 0 "stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/default.yaml)
 
+# A plugins.paths folder that is not there: named at its entry, with the build step when the
+# scene's folder holds the plugin's CMakeLists.txt, where a type is then unknown; harmless when
+# every type is found elsewhere.
+add_test(NAME cli_missing_plugin_folder_is_named COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+  -DEXAMPLES=${PROJECT_SOURCE_DIR}/sdk/examples -DWORK=${PROJECT_BINARY_DIR}/tests/missing_plugin_folder
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/missing_plugin_folder.cmake)
+
 # Every block is checked before the first step: what `run` would find only after the simulation
 # (the post-processing pipeline, output fields) `check` finds too, and `run` refuses it before
 # writing anything.

@@ -1,5 +1,6 @@
 #pragma once
 // Errors and diagnostics. Exit codes follow docs/interface: 2 bad input, 3 unstable, 1 other.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ struct Diagnostic {
 class Diagnostics {
  public:
   void error(Place place, std::string message);
+  // Errors placed before the one at `index` (a cause reported before what it caused).
+  void insert(std::size_t index, const std::vector<Diagnostic>& diagnostics);
   bool empty() const { return list_.empty(); }
   const std::vector<Diagnostic>& list() const { return list_; }
   std::string str() const;  // one line per diagnostic
