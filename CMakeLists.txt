@@ -14,6 +14,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CRACKLE_BUILD_TESTS "Build the doctest suite" ON)
 option(CRACKLE_NATIVE "Tune for this CPU (-march=native)" OFF)
+# The plugins of sdk/examples built in the tree too, from their own CMakeLists.txt, into
+# lib/crackle beside the tree's plugins (and not installed): the build tree's crackle then checks
+# and runs the examples' committed scenes. On with the tests, which check every committed scene.
+option(CRACKLE_BUILD_SDK_EXAMPLES "Build the sdk/examples plugins in the tree (not installed)" ${CRACKLE_BUILD_TESTS})
 
 # The layout of the install tree is also the layout of the build tree, so that
 # `crackle` finds its plugins relative to its own location in both.

@@ -17,8 +17,12 @@ function(crackle_add_plugin name)
     set_target_properties(${name} PROPERTIES
       LIBRARY_OUTPUT_DIRECTORY ${CRACKLE_PLUGIN_OUTPUT_DIR}
       INSTALL_RPATH "$ORIGIN/..")
-    install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/crackle)
-    set_property(GLOBAL APPEND PROPERTY CRACKLE_PLUGINS ${name})
+    if(CRACKLE_PLUGIN_EXAMPLE)  # an example of sdk/examples: built beside the plugins, not installed
+      set_property(GLOBAL APPEND PROPERTY CRACKLE_EXAMPLE_PLUGINS ${name})
+    else()
+      install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/crackle)
+      set_property(GLOBAL APPEND PROPERTY CRACKLE_PLUGINS ${name})
+    endif()
   else()  # against an installed crackle
     target_link_libraries(${name} PRIVATE crackle::sdk)
     install(TARGETS ${name} LIBRARY DESTINATION lib/crackle)

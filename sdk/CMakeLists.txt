@@ -28,3 +28,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/crackleConfigVersion.cmak
   VERSION ${PROJECT_VERSION} COMPATIBILITY ExactVersion)
 install(FILES ${PROJECT_BINARY_DIR}/crackleConfig.cmake ${PROJECT_BINARY_DIR}/crackleConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/CracklePlugin.cmake DESTINATION ${crackle_cmake_dir})
+
+if(CRACKLE_BUILD_SDK_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -40,8 +40,30 @@ add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
   "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI 5"
   "-DCOMMAND=${crackle_exe};plugins" -DENV=CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/bad_abi_plugins -P ${expect})
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
-crackle_cli_test(cli_check_default 0 "stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/configs/default.yaml)
 
+# Every committed scene checks, as a user runs it from the tree: configs/ and sdk/examples (whose
+# plugins the tree builds too, CRACKLE_BUILD_SDK_EXAMPLES, into lib/crackle). A scene is a YAML
+# file with a top-level geometry block; the others there are sweeps (scene: ...) and post pipelines.
+file(GLOB_RECURSE committed_yaml RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/configs/*.yaml ${PROJECT_SOURCE_DIR}/sdk/examples/*.yaml)
+set(committed_scenes 0)
+set(expected_scenes 16)  # in configs/; and the 2 of sdk/examples when built: a glob that stops finding them fails
+if(CRACKLE_BUILD_SDK_EXAMPLES)
+  set(expected_scenes 18)
+endif()
+foreach(yaml ${committed_yaml})
+  file(STRINGS ${PROJECT_SOURCE_DIR}/${yaml} geometry REGEX "^geometry:")
+  if(NOT geometry OR (yaml MATCHES "^sdk/" AND NOT CRACKLE_BUILD_SDK_EXAMPLES))
+    continue()
+  endif()
+  string(REGEX REPLACE "[/.]" "_" name "${yaml}")
+  crackle_cli_test(cli_check_${name} 0 "scene .*: ok.*stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/${yaml})
+  math(EXPR committed_scenes "${committed_scenes} + 1")
+endforeach()
+if(committed_scenes LESS expected_scenes)
+  message(FATAL_ERROR "tests/kernel: ${committed_scenes} committed scenes found under configs/ and sdk/examples, "
+                      "not the ${expected_scenes} known")
+endif()
 # A plugins.paths folder that is not there: named at its entry, with the build step when the
 # scene's folder holds the plugin's CMakeLists.txt, where a type is then unknown; harmless when
 # every type is found elsewhere.
