@@ -45,6 +45,18 @@ double chunkedSum(Index n, F f) {
   return total;
 }
 
+// An energy of the bulk laws (strainEnergy, prestressEnergy) summed over every material's
+// triangles, chunk by chunk in a fixed order.
+double overBulk(const Model& m, const std::vector<std::shared_ptr<BulkLaw>>& bulk,
+                double (BulkLaw::*energy)(const Model&, Range) const) {
+  double total = 0;
+  for (size_t i = 0; i < m.materials.size(); ++i)
+    for (const Range& r : m.materials[i].batches)
+      for (Index s = r.begin; s < r.end; s += kChunk)
+        total += (bulk[i].get()->*energy)(m, {s, std::min<Index>(s + kChunk, r.end)});
+  return total;
+}
+
 }  // namespace
 
 Simulation::Simulation() = default;
@@ -383,23 +395,10 @@ double Simulation::kineticEnergy() const {
   return chunkedSum(N.size(), [&](Index i) { return 0.5 * N.mass[i] * (N.vx[i] * N.vx[i] + N.vy[i] * N.vy[i]); });
 }
 
-double Simulation::strainEnergy() const {
-  double total = 0;
-  for (size_t i = 0; i < model_.materials.size(); ++i)
-    for (const Range& r : model_.materials[i].batches)
-      for (Index s = r.begin; s < r.end; s += kChunk)
-        total += bulk_[i]->strainEnergy(model_, {s, std::min<Index>(s + kChunk, r.end)});
-  return total;
-}
+double Simulation::strainEnergy() const { return overBulk(model_, bulk_, &BulkLaw::strainEnergy); }
 
 double Simulation::prestressEnergy() const {
-  if (!model_.triangles.has_initial_stress) return 0.0;
-  double total = 0;
-  for (size_t i = 0; i < model_.materials.size(); ++i)
-    for (const Range& r : model_.materials[i].batches)
-      for (Index s = r.begin; s < r.end; s += kChunk)
-        total += bulk_[i]->prestressEnergy(model_, {s, std::min<Index>(s + kChunk, r.end)});
-  return total;
+  return model_.triangles.has_initial_stress ? overBulk(model_, bulk_, &BulkLaw::prestressEnergy) : 0.0;
 }
 
 double Simulation::crackWork(bool& complete) const {
