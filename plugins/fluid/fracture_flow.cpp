@@ -9,7 +9,6 @@
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/crack_geometry.hpp"
-#include "fluid_record.hpp"
 
 namespace crackle::fluid {
 
@@ -194,8 +193,14 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
                           out[static_cast<std::size_t>(c)] = k > 0 ? net_.stored[static_cast<std::size_t>(k)] : 0.0;
                         }
                       }});
-  series_ = beginFluidRecord(m, ctx.out_dir, path_, file_);
+  series_ = m.series.size();
+  m.series.push_back({"fluid", {"time_s", "pressure_Pa", "rate_m2_s", "injected_m2", "cavity_m2", "wet_elements"}, {}});
   if (!ctx.out_dir.empty()) {
+    std::filesystem::create_directories(ctx.out_dir);
+    path_ = (std::filesystem::path(ctx.out_dir) / "fluid_pressure.csv").string();
+    file_ = std::fopen(path_.c_str(), "w");
+    if (!file_) throw std::runtime_error(path_ + ": cannot write");
+    std::fputs("time_s,pressure_Pa,rate_m2_s,injected_m2,cavity_m2,wet_elements\n", file_);
     profile_path_ = (std::filesystem::path(ctx.out_dir) / "fluid_profile.csv").string();
     profile_ = std::fopen(profile_path_.c_str(), "w");
     if (!profile_) throw std::runtime_error(profile_path_ + ": cannot write");
@@ -395,8 +400,15 @@ void FractureFlow::record(Model& m, bool force) {
   for (double x : net_.volume) v += x;
   if (injected_ > 0.0)
     balance_error_ = std::max(balance_error_, std::abs(injected_ - (storedTotal() - stored0_) - leaked_) / injected_);
-  appendFluidRow(m, series_, file_, {m.time, wellPressure(), rate_, injected_, v, static_cast<double>(cavity_.wetElements())});
+  const double row[6] = {m.time, wellPressure(), rate_, injected_, v, static_cast<double>(cavity_.wetElements())};
+  std::vector<double>& rows = m.series[series_].rows;
+  rows.insert(rows.end(), row, row + 6);
   ++records_;
+  if (file_) {
+    std::fprintf(file_, "%.10g,%.10g,%.10g,%.10g,%.10g,%ld\n", row[0], row[1], row[2], row[3], row[4],
+                 static_cast<long>(row[5]));
+    std::fflush(file_);
+  }
 }
 
 void FractureFlow::writeProfile(const Model& m) {

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
-
-#include "fluid_record.hpp"
 
 namespace crackle::fluid {
 
@@ -80,7 +79,15 @@ bool LumpedInjection::setup(Model& m, RunContext& ctx) {
                         for (Index c = 0; c < m.cracks.size(); ++c)
                           out[static_cast<std::size_t>(c)] = cavity_.isWet(c) ? p_ : 0.0;
                       }});
-  series_ = beginFluidRecord(m, ctx.out_dir, path_, file_);
+  series_ = m.series.size();
+  m.series.push_back({"fluid", {"time_s", "pressure_Pa", "rate_m2_s", "injected_m2", "cavity_m2", "wet_elements"}, {}});
+  if (!ctx.out_dir.empty()) {
+    std::filesystem::create_directories(ctx.out_dir);
+    path_ = (std::filesystem::path(ctx.out_dir) / "fluid_pressure.csv").string();
+    file_ = std::fopen(path_.c_str(), "w");
+    if (!file_) throw std::runtime_error(path_ + ": cannot write");
+    std::fputs("time_s,pressure_Pa,rate_m2_s,injected_m2,cavity_m2,wet_elements\n", file_);
+  }
   record(m, true);
   return true;
 }
@@ -184,8 +191,15 @@ void LumpedInjection::record(Model& m, bool force) {
     const double change = v * (1.0 + p / bulk_modulus_) - stored0_;
     balance_error_ = std::max(balance_error_, std::abs(injected_ - change) / injected_);
   }
-  appendFluidRow(m, series_, file_, {m.time, p, rate_, injected_, v, static_cast<double>(cavity_.wetElements())});
+  const double row[6] = {m.time, p, rate_, injected_, v, static_cast<double>(cavity_.wetElements())};
+  std::vector<double>& rows = m.series[series_].rows;
+  rows.insert(rows.end(), row, row + 6);
   ++records_;
+  if (file_) {
+    std::fprintf(file_, "%.10g,%.10g,%.10g,%.10g,%.10g,%ld\n", row[0], row[1], row[2], row[3], row[4],
+                 static_cast<long>(row[5]));
+    std::fflush(file_);  // a stopped run keeps its history
+  }
 }
 
 void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
