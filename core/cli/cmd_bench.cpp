@@ -4,6 +4,7 @@
 #include <malloc.h>
 #endif
 
+#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
@@ -13,7 +14,6 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "bare_elastic_loop.hpp"
 #include "commands.hpp"
@@ -42,8 +42,8 @@ std::size_t residentBytes() {
 struct Case {
   std::string name;
   bool cracks;
-  bool fragmenting;  // weak rock stretched and squeezed: breakage and contact active
-  bool fluid = false;  // fluid injected into a central notch grows a hydraulic fracture
+  bool fragmenting;        // weak rock stretched and squeezed: breakage and contact active
+  bool fluid = false;      // fluid injected into a central notch grows a hydraulic fracture
   bool geophones = false;  // 100 receivers sampled every 1 us (their cost: the events stage)
   bool flow = false;       // with viscous flow in the fracture (fracture_flow) instead of one pressure
 };
@@ -146,9 +146,10 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   // in as many steps.
   auto weakRock = [&] {
     const double scale = h * 71.0;
-    return make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
-                                            std::to_string(0.5 * scale) + " J/m^2, G_II: " + std::to_string(2.5 * scale) +
-                                            " J/m^2, penalty_factor: 10}");
+    return make<CrackLaw>(
+        "mixed_mode",
+        "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " + std::to_string(0.5 * scale) +
+            " J/m^2, G_II: " + std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}");
   };
   if (c.fluid) {
     // The intact case's plate of weak rock under in-situ stress (sigma_yy = -2 MPa across the
@@ -178,12 +179,14 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
     sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
   } else if (c.cracks) {
     // Strong enough that nothing breaks: the intact FDEM cost.
-    sim.setCrackLaws({make<CrackLaw>("mixed_mode",
-                                     "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
-                                     "G_II: 1e5 J/m^2, penalty_factor: 10}")});
+    sim.setCrackLaws(
+        {make<CrackLaw>("mixed_mode",
+                        "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
+                        "G_II: 1e5 J/m^2, penalty_factor: 10}")});
   }
   if (c.geophones)
-    sim.addProcess(make<Monitor>("geophones", "{line: {from: [0.005, 0.5], to: [0.995, 0.5], count: 100}, every: 1 us}"));
+    sim.addProcess(
+        make<Monitor>("geophones", "{line: {from: [0.005, 0.5], to: [0.995, 0.5], count: 100}, every: 1 us}"));
   sim.initialise(ctx);
   std::string who;
   sim.setTimeStep(0.5 * sim.stableTimeStep(who));
@@ -263,27 +266,27 @@ nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Ru
   long contact_active = 0;
   for (const auto& p : sim.processes()) contact_active += p->stage() == Stage::Contact;
   nlohmann::json result = {{"name", c.name},
-          {"contact_stage", contact_active > 0},
-          {"triangles", nt},
-          {"crack_elements", m.cracks.size()},
-          {"nodes", m.nodes.size()},
-          {"element_size_m", r.h},
-          {"threads", threads},
-          {"steps", r.steps},
-          {"wall_s", r.wall},
-          {"element_steps_per_s", 1.0 / wholeCost(r)},
-          {"best_block_element_steps_per_s", 1.0 / bestCost(r)},
-          {"bytes_per_triangle", r.bytes_per_triangle},
-          {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
-          {"broken_crack_elements", sim.brokenCount()},
-          {"wet_crack_elements", wetElements(m)},
-          {"stage_seconds", stages},
-          // The sizes of a case run their blocks in turn, in one process: these ratios do not
-          // mix phases of a noisy machine.
-          {"cost_vs_smallest_size", bestCost(r) / bestCost(smallest)},
-          {"whole_loop_cost_vs_smallest_size", wholeCost(r) / wholeCost(smallest)},
-          // Against the same size on the first --threads count, likewise.
-          {"speed_up", bestCost(first_threads) / bestCost(r)}};
+                           {"contact_stage", contact_active > 0},
+                           {"triangles", nt},
+                           {"crack_elements", m.cracks.size()},
+                           {"nodes", m.nodes.size()},
+                           {"element_size_m", r.h},
+                           {"threads", threads},
+                           {"steps", r.steps},
+                           {"wall_s", r.wall},
+                           {"element_steps_per_s", 1.0 / wholeCost(r)},
+                           {"best_block_element_steps_per_s", 1.0 / bestCost(r)},
+                           {"bytes_per_triangle", r.bytes_per_triangle},
+                           {"registry_bytes_per_triangle", static_cast<double>(modelBytes(m)) / nt},
+                           {"broken_crack_elements", sim.brokenCount()},
+                           {"wet_crack_elements", wetElements(m)},
+                           {"stage_seconds", stages},
+                           // The sizes of a case run their blocks in turn, in one process: these ratios do not
+                           // mix phases of a noisy machine.
+                           {"cost_vs_smallest_size", bestCost(r) / bestCost(smallest)},
+                           {"whole_loop_cost_vs_smallest_size", wholeCost(r) / wholeCost(smallest)},
+                           // Against the same size on the first --threads count, likewise.
+                           {"speed_up", bestCost(first_threads) / bestCost(r)}};
   if (r.bare) {
     // Per triangle-step, fastest blocks against fastest blocks, measured in the same run.
     result["bare_loop_element_steps_per_s"] = static_cast<double>(nt) / r.bare_best;
@@ -305,12 +308,13 @@ int cmdBench(int argc, char** argv) {
     std::vector<int> thread_counts;
     std::string size = "default";
     std::vector<std::string> only;
-    po::options_description opts("crackle bench [--json] [--threads N]... [--size default|large|small] [--case NAME]... [--no-guards]");
+    po::options_description opts(
+        "crackle bench [--json] [--threads N]... [--size default|large|small] [--case NAME]... [--no-guards]");
     opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
         "threads,t", po::value(&thread_counts)->composing(),
         "OpenMP threads (default 1); given several times, each case runs with each count, their blocks "
-        "in turn, so that speed-ups come from one run")(
-        "size", po::value(&size), "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
+        "in turn, so that speed-ups come from one run")("size", po::value(&size),
+                                                        "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(),
         "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
         "elastic_geophones); hydrofrac and hydrofrac_flow run their blocks in turn")(
@@ -337,11 +341,12 @@ int cmdBench(int argc, char** argv) {
     if (thread_counts.empty()) thread_counts = {1};
     // Cases of one group run their blocks in turn, so that their ratio comes from the same phases
     // of the machine: the two fluid drivers on the same scene.
-    const std::vector<std::vector<Case>> groups = {{{"elastic", false, false}},
-                                                   {{"intact_fdem", true, false}},
-                                                   {{"fragmenting_contact", true, true}},
-                                                   {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
-                                                   {{"elastic_geophones", false, false, false, true}}};
+    const std::vector<std::vector<Case>> groups = {
+        {{"elastic", false, false}},
+        {{"intact_fdem", true, false}},
+        {{"fragmenting_contact", true, true}},
+        {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
+        {{"elastic_geophones", false, false, false, true}}};
     nlohmann::json out = nlohmann::json::array();
     for (const auto& group : groups) {
       // Every size and thread count of the group's cases is set up first, then they run their

@@ -30,14 +30,15 @@ int cmdCheck(int argc, char** argv) {
     std::cout << "\ncrack laws:";
     if (m.crack_laws.empty()) std::cout << " none";
     for (const auto& g : m.crack_laws) std::cout << " " << g.name << " (" << g.law->typeName() << ")";
-    std::cout << "\ncounts: " << m.nodes.size() << " nodes, " << m.triangles.size() << " triangles, "
-              << m.cracks.size() << " crack elements, " << m.boundary.size() << " boundary edges\n";
+    std::cout << "\ncounts: " << m.nodes.size() << " nodes, " << m.triangles.size() << " triangles, " << m.cracks.size()
+              << " crack elements, " << m.boundary.size() << " boundary edges\n";
     std::cout << "stable time step: " << scene->stable_dt << " s (set by " << scene->stable_who << ")\n";
     std::cout << "time step: " << m.dt << " s (" << (scene->user_dt ? "scene" : "automatic") << "), "
               << scene->max_steps << " steps to t = " << scene->end_time << " s\n";
     for (const std::string& note : m.notes) std::cout << note << "\n";
     std::cout << "memory estimate: " << modelBytes(m) / 1024 << " KiB ("
-              << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)\n";
+              << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size())
+              << " bytes per triangle)\n";
     return 0;
   });
 }

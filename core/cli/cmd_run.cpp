@@ -35,19 +35,19 @@ int cmdRun(int argc, char** argv) {
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle run", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle run"}, "no scene file given (crackle run SCENE.yaml)");
     if (ro.checkpoint_steps < 0 || ro.checkpoint_minutes < 0 || ro.stop_after_steps < 0)
-      throw InputError(Place{"crackle run"}, "--checkpoint-steps, --checkpoint-minutes and --stop-after-steps take "
-                                             "a number >= 0");
+      throw InputError(Place{"crackle run"},
+                       "--checkpoint-steps, --checkpoint-minutes and --stop-after-steps take "
+                       "a number >= 0");
     if (out.empty()) out = (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string();
     if (!restart.empty() && !std::filesystem::is_directory(restart))
-      throw InputError(Place{restart}, "--restart: not a folder (give the stopped run's folder, e.g. " + out +
-                                           ".partial)");
+      throw InputError(Place{restart},
+                       "--restart: not a folder (give the stopped run's folder, e.g. " + out + ".partial)");
     if (!restart.empty()) requireCheckpoint(restart);  // before OUT.partial is touched
     // The run writes into OUT.partial and replaces OUT with it at the end: a run that fails
     // leaves an earlier OUT as it was (docs/geometry-and-output.md, "The output folder"). A
     // restart of OUT.partial itself continues it in place.
     std::error_code ec;
-    const bool in_place =
-        !restart.empty() && std::filesystem::equivalent(restart, out + ".partial", ec);
+    const bool in_place = !restart.empty() && std::filesystem::equivalent(restart, out + ".partial", ec);
     std::vector<std::string> inputs{scene_file};
     if (!restart.empty() && !in_place) inputs.push_back(restart);
     OutputFolder folder(out, inputs, in_place);
@@ -66,8 +66,8 @@ int cmdRun(int argc, char** argv) {
     } catch (const Interrupted& e) {
       scene.reset();
       folder.keep();
-      std::cerr << "crackle: " << e.what() << "\ncrackle: continue with: crackle run " << scene_file << " --out "
-                << out << " --restart " << folder.path() << " (and the same --set options)\n";
+      std::cerr << "crackle: " << e.what() << "\ncrackle: continue with: crackle run " << scene_file << " --out " << out
+                << " --restart " << folder.path() << " (and the same --set options)\n";
       return e.exitCode();
     } catch (const std::exception&) {
       folder.keep();  // what the run wrote, for a look

@@ -2,6 +2,7 @@
 // folder, and collects the metrics (error against the closed form, wall time, steps, element
 // counts) into one CSV and one figure.
 
+#include <yaml-cpp/yaml.h>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,6 @@
 #include <iostream>
 #include <set>
 #include <sstream>
-#include <yaml-cpp/yaml.h>
 
 #include "commands.hpp"
 #include "crackle/child_process.hpp"
@@ -85,8 +85,8 @@ std::vector<std::string> rangeValues(const YAML::Node& node, const std::string& 
     return {};
   }
   if (from_unit != to_unit) {
-    diags.error(placeOf(node["to"], file), "'" + key + "': 'from' and 'to' must be written in one unit ('" +
-                                               from_unit + "' and '" + to_unit + "')");
+    diags.error(placeOf(node["to"], file), "'" + key + "': 'from' and 'to' must be written in one unit ('" + from_unit +
+                                               "' and '" + to_unit + "')");
     return {};
   }
   if (!splitQuantity(node["count"].Scalar(), count_value, count_unit) || !count_unit.empty() || count_value < 1 ||
@@ -146,7 +146,8 @@ SweepFile readSweep(const std::string& file) {
   if (root["mode"]) {
     const std::string mode = root["mode"].IsScalar() ? root["mode"].Scalar() : "";
     if (mode != "grid" && mode != "zip")
-      diags.error(placeOf(root["mode"], file), "'mode' is 'grid' (every combination) or 'zip' (the i-th values together)");
+      diags.error(placeOf(root["mode"], file),
+                  "'mode' is 'grid' (every combination) or 'zip' (the i-th values together)");
     S.zip = mode == "zip";
   }
   const YAML::Node params = root["parameters"];
@@ -164,7 +165,8 @@ SweepFile readSweep(const std::string& file) {
           if (item.IsScalar()) {
             p.values.push_back(item.Scalar());
           } else {
-            diags.error(placeOf(item, file), "values of '" + p.key + "' must be scalars (numbers with or without a unit)");
+            diags.error(placeOf(item, file),
+                        "values of '" + p.key + "' must be scalars (numbers with or without a unit)");
           }
         }
       } else if (v.IsMap()) {
@@ -247,7 +249,9 @@ void writeCsv(const std::string& path, const SweepFile& S, const std::vector<Row
   for (size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     const nlohmann::json& s = r.summary;
-    auto field = [&](const nlohmann::json& obj, const char* key) { return obj.contains(key) ? jsonCell(obj[key]) : ""; };
+    auto field = [&](const nlohmann::json& obj, const char* key) {
+      return obj.contains(key) ? jsonCell(obj[key]) : "";
+    };
     const nlohmann::json counts = s.contains("counts") ? s["counts"] : nlohmann::json::object();
     os << k;
     for (const auto& v : r.values) os << "," << csvCell(v);
@@ -279,10 +283,8 @@ void plot(const std::string& csv, const std::string& png, const std::string& sho
   } catch (const std::runtime_error& e) {
     std::cerr << e.what() << "\n";
   }
-  if (status != 0)
-    std::cerr << "crackle sweep: warning: plot_sweep.py failed; " << csv << " is complete\n";
-  else if (!quiet)
-    std::cout << "wrote " << shown_png << "\n";
+  if (status != 0) std::cerr << "crackle sweep: warning: plot_sweep.py failed; " << csv << " is complete\n";
+  else if (!quiet) std::cout << "wrote " << shown_png << "\n";
 }
 
 }  // namespace
@@ -293,8 +295,8 @@ int cmdSweep(int argc, char** argv) {
     int threads = 0;
     po::options_description opts("crackle sweep SWEEP.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
-        "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
-        "quiet,q", "no progress output");
+        "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")("quiet,q",
+                                                                                             "no progress output");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, sweep_file, "crackle sweep", vm)) {
       std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"

@@ -7,8 +7,8 @@
 
 #include <boost/program_options.hpp>
 #include <cerrno>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -42,7 +42,8 @@ int runPython(const std::string& python, std::vector<std::string> words) {
   }
   int status = 0;
   while (waitpid(child, &status, 0) == -1)
-    if (errno != EINTR) throw std::runtime_error(std::string("crackle view: lost the drawing process: ") + std::strerror(errno));
+    if (errno != EINTR)
+      throw std::runtime_error(std::string("crackle view: lost the drawing process: ") + std::strerror(errno));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
@@ -69,8 +70,8 @@ int cmdView(int argc, char** argv) {
         "out,o", po::value(&out), "folder of the pictures (default RUN_DIR/view)")(
         "warp", po::value(&warp), "displacement scale of the drawn mesh (default 1: true scale)")(
         "width", po::value(&width), "picture width in pixels (default 800)")(
-        "height", po::value(&height), "picture height in pixels (default 500)")(
-        "fps", po::value(&fps), "movie frames per second (default 8)");
+        "height", po::value(&height), "picture height in pixels (default 500)")("fps", po::value(&fps),
+                                                                                "movie frames per second (default 8)");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, run, "crackle view", vm)) {
       std::cout << "Draws the field on the deformed mesh, broken crack elements as lines coloured by mode\n"
@@ -81,7 +82,8 @@ int cmdView(int argc, char** argv) {
     const Place where{"crackle view"};
     if (run.empty()) throw InputError(where, "no run folder given (crackle view RUN_DIR)");
     const fs::path h5 = fs::path(run) / "results.h5";
-    if (!fs::is_regular_file(h5)) throw InputError(where, h5.string() + ": no such file (is '" + run + "' a run's folder?)");
+    if (!fs::is_regular_file(h5))
+      throw InputError(where, h5.string() + ": no such file (is '" + run + "' a run's folder?)");
     const int choices = static_cast<int>(vm.count("time") + vm.count("every") + vm.count("movie") + vm.count("strip"));
     if (choices > 1) throw InputError(where, "give at most one of --time, --every, --movie, --strip");
     if (vm.count("gif") && !vm.count("movie")) throw InputError(where, "--gif goes with --movie");
@@ -95,11 +97,23 @@ int cmdView(int argc, char** argv) {
 
     const std::string python = "/usr/bin/python3";
     const fs::path script = fs::path(shareDir()) / "view.py";
-    if (!fs::exists(python)) throw std::runtime_error("crackle view: " + python + " not found (needs python3 with matplotlib, h5py)");
-    if (!fs::exists(script)) throw std::runtime_error("crackle view: drawing script '" + script.string() + "' not found");
-    std::vector<std::string> args{script.string(), run, out, "--field", field, "--warp", exact(warp),
-                                  "--width", std::to_string(width), "--height", std::to_string(height),
-                                  "--fps", std::to_string(fps)};
+    if (!fs::exists(python))
+      throw std::runtime_error("crackle view: " + python + " not found (needs python3 with matplotlib, h5py)");
+    if (!fs::exists(script))
+      throw std::runtime_error("crackle view: drawing script '" + script.string() + "' not found");
+    std::vector<std::string> args{script.string(),
+                                  run,
+                                  out,
+                                  "--field",
+                                  field,
+                                  "--warp",
+                                  exact(warp),
+                                  "--width",
+                                  std::to_string(width),
+                                  "--height",
+                                  std::to_string(height),
+                                  "--fps",
+                                  std::to_string(fps)};
     if (vm.count("time")) args.insert(args.end(), {"--time", exact(time)});
     if (vm.count("every")) args.push_back("--every");
     if (vm.count("strip")) args.insert(args.end(), {"--strip", std::to_string(strip)});

@@ -82,7 +82,8 @@ std::vector<Member> members(const Scene& S) {
   for (std::size_t i = 0; i < m.crack_laws.size(); ++i)
     out.push_back({"crack/" + std::to_string(i), static_cast<Object*>(m.crack_laws[i].law)});
   const auto& processes = S.sim->processes();
-  for (std::size_t i = 0; i < processes.size(); ++i) out.push_back({"process/" + std::to_string(i), processes[i].get()});
+  for (std::size_t i = 0; i < processes.size(); ++i)
+    out.push_back({"process/" + std::to_string(i), processes[i].get()});
   return out;
 }
 
@@ -108,8 +109,7 @@ std::string firstDifference(const YAML::Node& a, const YAML::Node& b, const std:
   };
   auto here = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
   const std::string where = path.empty() ? "the scene" : "'" + path + "'";
-  if (a.Type() != b.Type())
-    return where + ": " + shown(b) + " in this scene, " + shown(a) + " in the checkpoint's";
+  if (a.Type() != b.Type()) return where + ": " + shown(b) + " in this scene, " + shown(a) + " in the checkpoint's";
   if (a.IsMap()) {
     for (const auto& kv : a) {
       const std::string key = kv.first.as<std::string>();
@@ -352,10 +352,8 @@ void stageRestart(const std::string& source, const std::string& run_dir) {
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
       if (!carried(e)) continue;
       const fs::path to = staged / e.path().filename();
-      if (in_place)
-        fs::rename(e.path(), to, ec);
-      else
-        fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing, ec);
+      if (in_place) fs::rename(e.path(), to, ec);
+      else fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing, ec);
       if (ec) throw std::runtime_error(e.path().string() + ": cannot carry to " + to.string() + ": " + ec.message());
     }
   };

@@ -25,8 +25,10 @@ std::vector<Index> spatialOrder(const MeshData& mesh) {
   const Index nt = static_cast<Index>(mesh.triangles.size());
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (size_t i = 0; i < mesh.x.size(); ++i) {
-    xmin = std::min(xmin, mesh.x[i]); xmax = std::max(xmax, mesh.x[i]);
-    ymin = std::min(ymin, mesh.y[i]); ymax = std::max(ymax, mesh.y[i]);
+    xmin = std::min(xmin, mesh.x[i]);
+    xmax = std::max(xmax, mesh.x[i]);
+    ymin = std::min(ymin, mesh.y[i]);
+    ymax = std::max(ymax, mesh.y[i]);
   }
   const double sx = 65535.0 / std::max(xmax - xmin, 1e-300), sy = 65535.0 / std::max(ymax - ymin, 1e-300);
   std::vector<std::uint64_t> key(nt);
@@ -51,7 +53,8 @@ struct UnionFind {
     return a;
   }
   void unite(Index a, Index b) {
-    a = find(a); b = find(b);
+    a = find(a);
+    b = find(b);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
 };
@@ -112,7 +115,9 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   if (nt == 0) throw std::runtime_error("the mesh has no triangle with a material");
 
   // 2. Edges: each (sorted vertex pair) with the triangles on it.
-  struct EdgeSlot { Index v0, v1, tri, local; };
+  struct EdgeSlot {
+    Index v0, v1, tri, local;
+  };
   std::vector<EdgeSlot> slots;
   slots.reserve(3 * nt);
   for (Index t = 0; t < nt; ++t) {
@@ -126,7 +131,9 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
     return a.v0 != b.v0 ? a.v0 < b.v0 : a.v1 != b.v1 ? a.v1 < b.v1 : a.tri < b.tri;
   });
   // Edge groups of the mesh, by sorted vertex pair.
-  struct GroupEdge { Index v0, v1, group; };
+  struct GroupEdge {
+    Index v0, v1, group;
+  };
   std::vector<GroupEdge> groups;
   for (size_t e = 0; e < mesh.edges.size(); ++e) {
     Index a = mesh.edges[e][0], b = mesh.edges[e][1];
@@ -146,7 +153,12 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   };
 
   // 3. Which interior edges carry a crack element, and with which law and interface.
-  struct CrackEdge { Index ta, ka, tb; Index law; Interface iface; Index group; };
+  struct CrackEdge {
+    Index ta, ka, tb;
+    Index law;
+    Interface iface;
+    Index group;
+  };
   std::vector<CrackEdge> crack_edges;
   UnionFind uf(3 * nt);
   const auto& tri = mesh.triangles;
@@ -225,16 +237,15 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
   for (Index c = 0; c < nc; ++c) {
     const CrackEdge& e = crack_edges[c];
     const Index v1 = tri[order[e.ta]][e.ka], v2 = tri[order[e.ta]][(e.ka + 1) % 3];
-    cn[c] = {slot_node[3 * e.ta + e.ka], slot_node[3 * e.ta + (e.ka + 1) % 3],
-             slot_node[3 * e.tb + localOf(e.tb, v1)], slot_node[3 * e.tb + localOf(e.tb, v2)]};
+    cn[c] = {slot_node[3 * e.ta + e.ka], slot_node[3 * e.ta + (e.ka + 1) % 3], slot_node[3 * e.tb + localOf(e.tb, v1)],
+             slot_node[3 * e.tb + localOf(e.tb, v2)]};
   }
   Index n_with_law = 0;
   while (n_with_law < nc && crack_edges[n_with_law].law != kPreExistingLaw) ++n_with_law;
   const Index tile = tileSize(nt);
   const Index ntiles = (nt + tile - 1) / tile;
   std::vector<Index> crack_start(ntiles + 1, n_with_law);  // first crack edge of each tile
-  for (Index c = n_with_law - 1; c >= 0; --c)
-    crack_start[std::min(crack_edges[c].ta, crack_edges[c].tb) / tile] = c;
+  for (Index c = n_with_law - 1; c >= 0; --c) crack_start[std::min(crack_edges[c].ta, crack_edges[c].tb) / tile] = c;
   for (Index k = ntiles - 1; k >= 0; --k) crack_start[k] = std::min(crack_start[k], crack_start[k + 1]);
   const std::vector<int> tile_colour = colourTiles(ntiles, nn, [&](Index k, auto visit) {
     for (Index t = k * tile; t < std::min(nt, (k + 1) * tile); ++t)
@@ -273,7 +284,9 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
     const double a = nodes.X[n[1]] - nodes.X[n[0]], b = nodes.X[n[2]] - nodes.X[n[0]];
     const double c = nodes.Y[n[1]] - nodes.Y[n[0]], d = nodes.Y[n[2]] - nodes.Y[n[0]];
     const double det = a * d - b * c;
-    if (!(det > 0)) throw std::runtime_error("mesh triangle " + std::to_string(order[o]) + " is not counter-clockwise or is degenerate");
+    if (!(det > 0))
+      throw std::runtime_error("mesh triangle " + std::to_string(order[o]) +
+                               " is not counter-clockwise or is degenerate");
     T.inv_ref[i] = {d / det, -c / det, -b / det, a / det};
     T.area0[i] = 0.5 * det;
     double lmax = 0;
@@ -359,9 +372,13 @@ void discretise(const MeshData& mesh, const DiscretiseOptions& opt, Model& model
       const std::array<Index, 2> en = {slot_node[3 * s.tri + s.local], slot_node[3 * s.tri + (s.local + 1) % 3]};
       auto [lo, hi] = groupsOf(s.v0, s.v1);
       for (auto g = lo; g != hi; ++g) {
-        B.nodes.push_back(en); B.tri.push_back(t); B.group.push_back(g->group);
+        B.nodes.push_back(en);
+        B.tri.push_back(t);
+        B.group.push_back(g->group);
       }
-      B.nodes.push_back(en); B.tri.push_back(t); B.group.push_back(all_group);
+      B.nodes.push_back(en);
+      B.tri.push_back(t);
+      B.group.push_back(all_group);
     }
     i = j;
   }

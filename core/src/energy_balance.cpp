@@ -13,13 +13,13 @@
 namespace crackle {
 
 namespace {
-const std::vector<std::string> kColumns = {"step",     "time_s",   "kinetic",           "strain",
-                                           "cracks",   "damping",  "external",          "residual",
-                                           "relative_residual", "rayleigh_ratio"};
+const std::vector<std::string> kColumns = {
+    "step",     "time_s",   "kinetic",           "strain",        "cracks", "damping",
+    "external", "residual", "relative_residual", "rayleigh_ratio"};
 // (omega dt / 2)^2 of the velocity field above which it is taken for an unstable mode: 1 is the
 // limit for a linear system; the margin is for the crack and contact springs' nonlinearity.
 constexpr double kRayleighLimit = 1.1;
-}
+}  // namespace
 
 EnergyBalance::EnergyBalance(Simulation& sim, const EnergyGuardSettings& settings) : sim_(sim), settings_(settings) {
   if (settings_.every < 1) settings_.every = 1;
@@ -113,8 +113,8 @@ void EnergyBalance::finish() {
   const long step = begun_at_;
   const double time = m.time - 2.0 * m.dt;  // of step n
   const double total = t.kinetic + t.strain + t.cracks + t.damping - t.external;
-  const double excess = half_kinetic_ - t.kinetic + 0.5 * (potential_next_ - t.strain) + 0.5 * (cracks_next - t.cracks) -
-                        0.5 * step_work_ - sim_.viscousPairing();
+  const double excess = half_kinetic_ - t.kinetic + 0.5 * (potential_next_ - t.strain) +
+                        0.5 * (cracks_next - t.cracks) - 0.5 * step_work_ - sim_.viscousPairing();
   const double rayleigh = half_kinetic_ > 0.0 ? excess / (2.0 * half_kinetic_) : 0.0;
   double magnitude = half_kinetic_ + std::abs(t.strain) + std::abs(t.cracks) + std::abs(t.damping);
   for (double w : t.by_process) magnitude += std::abs(w);
@@ -158,13 +158,15 @@ void EnergyBalance::finish() {
   std::ostringstream s;
   s.precision(4);
   s << "energy balance: "
-    << (too_stiff ? "the velocity field oscillates faster than the step can follow" : created ? "energy created" : "energy lost")
-    << " at step " << step << ", t = " << time
-    << " s: residual " << residual << " J/m, " << 100.0 * relative << " % of the energy scale " << state_.scale
-    << " J/m (tolerance " << 100.0 * settings_.tolerance << " %), (omega dt / 2)^2 of the velocity field " << rayleigh
-    << " (stable: at most 1); kinetic " << t.kinetic << ", strain " << t.strain
-    << ", cracks " << t.cracks << ", damping " << t.damping << ", external work " << t.external << ", initial "
-    << state_.initial << " J/m; largest kinetic energy at node " << hot << " (" << N.x(hot) << ", " << N.y(hot)
+    << (too_stiff ? "the velocity field oscillates faster than the step can follow"
+        : created ? "energy created"
+                  : "energy lost")
+    << " at step " << step << ", t = " << time << " s: residual " << residual << " J/m, " << 100.0 * relative
+    << " % of the energy scale " << state_.scale << " J/m (tolerance " << 100.0 * settings_.tolerance
+    << " %), (omega dt / 2)^2 of the velocity field " << rayleigh << " (stable: at most 1); kinetic " << t.kinetic
+    << ", strain " << t.strain << ", cracks " << t.cracks << ", damping " << t.damping << ", external work "
+    << t.external << ", initial " << state_.initial << " J/m; largest kinetic energy at node " << hot << " ("
+    << N.x(hot) << ", " << N.y(hot)
     << ") m. The step is too large for the scene, or a plugin's forces are not what it reports; "
        "a smaller time.safety or dt tells which";
   throw InstabilityError(s.str());
@@ -184,8 +186,8 @@ void EnergyBalance::warnOfOverlaps() {
   if (deep == 0) return;
   state_.overlap_warned = true;
   std::ostringstream s;
-  s << deep << " broken crack element(s) have faces overlapping by more than half their size (first: element "
-    << first << ", step " << m.step << ", t = " << m.time
+  s << deep << " broken crack element(s) have faces overlapping by more than half their size (first: element " << first
+    << ", step " << m.step << ", t = " << m.time
     << " s), and the scene has no 'contact' block: contact is off, so broken faces pass through each other";
   state_.warnings.push_back(s.str());
   std::cerr << "warning: " << s.str() << "\n";

@@ -35,9 +35,7 @@ std::string joined(const std::vector<Diagnostic>& diagnostics) {
 }
 }  // namespace
 
-void Diagnostics::error(Place place, std::string message) {
-  list_.push_back({std::move(place), std::move(message)});
-}
+void Diagnostics::error(Place place, std::string message) { list_.push_back({std::move(place), std::move(message)}); }
 
 void Diagnostics::insert(std::size_t index, const std::vector<Diagnostic>& diagnostics) {
   list_.insert(list_.begin() + static_cast<std::ptrdiff_t>(std::min(index, list_.size())), diagnostics.begin(),
@@ -55,8 +53,7 @@ InputError::InputError(const std::string& message)
     : std::runtime_error(message), diagnostics_{Diagnostic{Place{}, message}} {}
 
 InputError::InputError(Place place, const std::string& message)
-    : std::runtime_error(Diagnostic{place, message}.str()),
-      diagnostics_{Diagnostic{std::move(place), message}} {}
+    : std::runtime_error(Diagnostic{place, message}.str()), diagnostics_{Diagnostic{std::move(place), message}} {}
 
 InputError::InputError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(joined(diagnostics)), diagnostics_(std::move(diagnostics)) {}

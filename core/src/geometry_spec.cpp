@@ -20,21 +20,19 @@ ParamSpec geometrySpec() {
   disc.blockList("arcs", arc, "named parts of the rim, e.g. where loading platens press");
 
   ParamSpec domain("The solid's outline: give exactly one shape.");
-  domain.block("rectangle", rectangle,
-               "rectangular domain; edge groups outer, left, right, bottom, top");
+  domain.block("rectangle", rectangle, "rectangular domain; edge groups outer, left, right, bottom, top");
   domain.block("disc", disc, "circular domain; edge group outer");
 
   ParamSpec ring("An annulus around a hole (casing, cement), listed from the hole outwards.");
   ring.stringRequired("material", "region (material) name of the annulus");
   ring.realRequired("thickness", "m", "radial thickness").above(0.0);
 
-  ParamSpec perforation("A slot from the hole wall through the rings into the rock, empty like "
-                         "the hole; its faces join the hole's edge groups.");
+  ParamSpec perforation(
+      "A slot from the hole wall through the rings into the rock, empty like "
+      "the hole; its faces join the hole's edge groups.");
   perforation.real("direction", 0.0, "deg", "direction of the slot, counter-clockwise from +x");
-  perforation.realRequired("length", "m", "radial length from the hole wall; longer than the rings")
-      .above(0.0);
-  perforation.realRequired("width", "m", "width of the slot; less than the hole's diameter")
-      .above(0.0);
+  perforation.realRequired("length", "m", "radial length from the hole wall; longer than the rings").above(0.0);
+  perforation.realRequired("width", "m", "width of the slot; less than the hole's diameter").above(0.0);
 
   ParamSpec hole("A circular hole; the rings around it are solid, the inside is empty.");
   hole.string("name", "",
@@ -42,8 +40,7 @@ ParamSpec geometrySpec() {
               "in list order");
   hole.realListRequired("center", "m", "centre [x, y]").size(2);
   hole.realRequired("radius", "m", "radius of the empty hole").above(0.0);
-  hole.realOptional("size", "m", "element size on the hole's surface; default mesh.size")
-      .above(0.0);
+  hole.realOptional("size", "m", "element size on the hole's surface; default mesh.size").above(0.0);
   hole.blockList("rings", ring,
                  "annular regions from the hole outwards; the outer circle of ring k is the "
                  "edge group <name>_ring<k>");
@@ -53,14 +50,13 @@ ParamSpec geometrySpec() {
 
   ParamSpec polyline("A polyline embedded in the mesh: element edges follow it.");
   polyline.stringRequired("name", "edge group of the polyline's edges");
-  polyline.realListRequired("points", "m", "x0, y0, x1, y1, ...: two points or more; parts "
-                                           "outside the solid are dropped");
-  polyline.realOptional("size", "m", "element size along the polyline; default mesh.size")
-      .above(0.0);
+  polyline.realListRequired("points", "m",
+                            "x0, y0, x1, y1, ...: two points or more; parts "
+                            "outside the solid are dropped");
+  polyline.realOptional("size", "m", "element size along the polyline; default mesh.size").above(0.0);
 
   ParamSpec mesh("Element sizes and the mesher's options.");
-  mesh.real("size", 0.0, "m",
-            "element size away from features; 0: a fortieth of the domain's smaller extent")
+  mesh.real("size", 0.0, "m", "element size away from features; 0: a fortieth of the domain's smaller extent")
       .atLeast(0.0);
   mesh.real("near_distance", 0.0, "m",
             "distance over which the size grows linearly from a feature's size to `size`; "
@@ -68,19 +64,18 @@ ParamSpec geometrySpec() {
       .atLeast(0.0);
   mesh.choice("algorithm", "frontal_delaunay", {"frontal_delaunay", "delaunay", "meshadapt"},
               "Gmsh's 2-D meshing algorithm");
-  mesh.integer("seed", 1, "the mesher's random seed: one scene and one seed give one mesh")
-      .atLeast(0.0);
+  mesh.integer("seed", 1, "the mesher's random seed: one scene and one seed give one mesh").atLeast(0.0);
 
-  ParamSpec set("A set of straight fractures (a DFN): parallel traces of one orientation, spaced "
-                "evenly across the domain, each broken into segments of one length and gap, with "
-                "random offsets from the seed. The segments are embedded like polylines, clipped to "
-                "the solid, and form one edge group.");
+  ParamSpec set(
+      "A set of straight fractures (a DFN): parallel traces of one orientation, spaced "
+      "evenly across the domain, each broken into segments of one length and gap, with "
+      "random offsets from the seed. The segments are embedded like polylines, clipped to "
+      "the solid, and form one edge group.");
   set.stringRequired("name", "edge group of all the set's segments");
   set.realRequired("orientation", "deg", "angle of the traces from the x axis, counter-clockwise");
   set.realRequired("spacing", "m", "distance between neighbouring traces").above(0.0);
   set.realRequired("length", "m", "length of each segment").above(0.0);
-  set.realOptional("gap", "m", "rock bridge between segments along a trace; default `length`")
-      .atLeast(0.0);
+  set.realOptional("gap", "m", "rock bridge between segments along a trace; default `length`").atLeast(0.0);
   set.integer("seed", 1, "random seed of the traces' and segments' offsets").atLeast(0.0);
   set.realOptional("size", "m", "element size along the segments; default mesh.size").above(0.0);
 

@@ -47,14 +47,12 @@ struct CurveGroups {
 // size over the near distance; returns the Threshold's tag, or -1 when there is nothing to
 // grade.
 int gradingField(const std::vector<int>& curves, double size, const MeshOptions& options) {
-  const double near = options.near_distance > 0 ? options.near_distance
-                                                : 5.0 * std::abs(options.size - size);
+  const double near = options.near_distance > 0 ? options.near_distance : 5.0 * std::abs(options.size - size);
   if (curves.empty() || near <= 0) return -1;
   double longest = 0;
   for (int c : curves) longest = std::max(longest, curveLength(c));
   const int distance = gmsh::model::mesh::field::add("Distance");
-  gmsh::model::mesh::field::setNumbers(distance, "CurvesList",
-                                       std::vector<double>(curves.begin(), curves.end()));
+  gmsh::model::mesh::field::setNumbers(distance, "CurvesList", std::vector<double>(curves.begin(), curves.end()));
   // Samples four per element along the curve, so the distance is accurate to size/8.
   gmsh::model::mesh::field::setNumber(distance, "NumPointsPerCurve",
                                       std::clamp(std::ceil(4 * longest / size), 20.0, 2e5));
@@ -75,8 +73,7 @@ int discWithArcs(const Domain& d) {
     breaks.push_back(std::fmod(a.to, kTwoPi));
   }
   std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end(),
-                           [](double a, double b) { return b - a < 1e-9; }),
+  breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-9; }),
                breaks.end());
   if (breaks.size() > 1 && breaks.back() - breaks.front() > kTwoPi - 1e-9) breaks.pop_back();
   std::vector<double> angles;
@@ -110,9 +107,9 @@ struct Shapes {
 Shapes addShapes(const Geometry& geo) {
   namespace occ = gmsh::model::occ;
   const Domain& d = geo.domain;
-  const int domain = !d.disc ? occ::addRectangle(d.x0, d.y0, 0, d.x1 - d.x0, d.y1 - d.y0)
-                   : d.arcs.empty() ? occ::addDisk(d.cx, d.cy, 0, d.r, d.r)
-                                    : discWithArcs(d);
+  const int domain = !d.disc          ? occ::addRectangle(d.x0, d.y0, 0, d.x1 - d.x0, d.y1 - d.y0)
+                     : d.arcs.empty() ? occ::addDisk(d.cx, d.cy, 0, d.r, d.r)
+                                      : discWithArcs(d);
   Shapes shapes;
   gmsh::vectorpair tools;
   shapes.hole_disks.resize(geo.holes.size());
@@ -124,8 +121,7 @@ Shapes addShapes(const Geometry& geo) {
     const Hole& hole = geo.holes[h];
     for (const Perforation& p : hole.perforations) {
       const double start = hole.slotStart(p);
-      const int slot = occ::addRectangle(hole.cx + start, hole.cy - 0.5 * p.width, 0,
-                                         hole.slotEnd(p) - start, p.width);
+      const int slot = occ::addRectangle(hole.cx + start, hole.cy - 0.5 * p.width, 0, hole.slotEnd(p) - start, p.width);
       occ::rotate({{2, slot}}, hole.cx, hole.cy, 0, 0, 0, 1, p.direction);
       shapes.slots.push_back(tools.size());
       tools.emplace_back(2, slot);
@@ -191,8 +187,7 @@ std::vector<std::string> groupNames(const Geometry& geo) {
   std::vector<std::string> names{"outer"};
   if (geo.domain.disc)
     for (const Arc& a : geo.domain.arcs) names.push_back(a.name);
-  else
-    names.insert(names.end(), {"left", "right", "bottom", "top"});
+  else names.insert(names.end(), {"left", "right", "bottom", "top"});
   if (!geo.holes.empty()) names.push_back("hole");
   for (const Hole& h : geo.holes) {
     names.push_back(h.name);
@@ -228,8 +223,7 @@ void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
   for (std::size_t p = 0; p < geo.polylines.size(); ++p) {
     for (std::size_t t : shapes.line_tools[p]) {
       for (const auto& [dim, tag] : shapes.pieces[1 + t]) {
-        if (dim != 1 || std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end())
-          continue;
+        if (dim != 1 || std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end()) continue;
         line_pieces.push_back(tag);
         const auto m = midpoint(tag);
         if (!d.contains(m[0], m[1], tol) || inHole(m)) {
@@ -309,13 +303,11 @@ void setSizes(const Geometry& geo, const Classified& c) {
   double smallest = geo.mesh.size;
   for (std::size_t h = 0; h < geo.holes.size(); ++h) {
     smallest = std::min(smallest, geo.holes[h].size);
-    if (int f = gradingField(c.hole_curves[h], geo.holes[h].size, geo.mesh); f > 0)
-      thresholds.push_back(f);
+    if (int f = gradingField(c.hole_curves[h], geo.holes[h].size, geo.mesh); f > 0) thresholds.push_back(f);
   }
   for (std::size_t p = 0; p < geo.polylines.size(); ++p) {
     smallest = std::min(smallest, geo.polylines[p].size);
-    if (int f = gradingField(c.polyline_curves[p], geo.polylines[p].size, geo.mesh); f > 0)
-      thresholds.push_back(f);
+    if (int f = gradingField(c.polyline_curves[p], geo.polylines[p].size, geo.mesh); f > 0) thresholds.push_back(f);
   }
   if (!thresholds.empty()) {
     const int least = gmsh::model::mesh::field::add("Min");
@@ -349,8 +341,7 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source, const std:
   gmsh::option::setNumber("Mesh.ElementOrder", 1);
   gmsh::option::setNumber("General.NumThreads", 1);
   gmsh::model::mesh::generate(2);
-  if (std::string errors = session.errors(); !errors.empty())
-    throw InputError(source + ": meshing failed: " + errors);
+  if (std::string errors = session.errors(); !errors.empty()) throw InputError(source + ": meshing failed: " + errors);
   if (!save_msh.empty()) {
     gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
     gmsh::write(save_msh);
@@ -362,9 +353,7 @@ MeshData meshGeometry(const Geometry& geo, const std::string& source, const std:
 
 }  // namespace
 
-MeshData buildMesh(const Params& geometry, const std::string& scene_dir) {
-  return buildMesh(geometry, scene_dir, "");
-}
+MeshData buildMesh(const Params& geometry, const std::string& scene_dir) { return buildMesh(geometry, scene_dir, ""); }
 
 MeshData buildMesh(const Params& geometry, const std::string& scene_dir, const std::string& save_msh) {
   const std::string& file = geometry.string("file");

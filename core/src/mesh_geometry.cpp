@@ -20,9 +20,7 @@ using Point = std::array<double, 2>;
 std::vector<Point> clip(std::vector<Point> a, const std::array<Point, 4>& b) {
   for (int k = 0; k < 4 && !a.empty(); ++k) {
     const Point &p = b[k], &q = b[(k + 1) % 4];
-    const auto left = [&](const Point& v) {
-      return (q[0] - p[0]) * (v[1] - p[1]) - (q[1] - p[1]) * (v[0] - p[0]);
-    };
+    const auto left = [&](const Point& v) { return (q[0] - p[0]) * (v[1] - p[1]) - (q[1] - p[1]) * (v[0] - p[0]); };
     std::vector<Point> out;
     for (std::size_t i = 0; i < a.size(); ++i) {
       const Point &u = a[i], &v = a[(i + 1) % a.size()];
@@ -176,20 +174,22 @@ Geometry readGeometry(const Params& g) {
       if (h.has("perforations")) {
         for (const Params& pf : h.blocks("perforations")) {
           const Perforation p{pf.real("direction"), pf.real("length"), pf.real("width")};
-          const std::string what = "geometry.holes: the perforation of hole '" + hole.name +
-                                   "' at " + degrees(p.direction);
+          const std::string what =
+              "geometry.holes: the perforation of hole '" + hole.name + "' at " + degrees(p.direction);
           if (p.width >= 2 * hole.radii[0]) {
             diags.error(pf.place("width"), what + " is wider than the hole's diameter");
             continue;
           }
           if (p.length <= hole.radii.back() - hole.radii[0])
-            diags.error(pf.place("length"), what + " ends inside the rings: it must be longer "
-                                                  "than their thickness to reach the rock");
+            diags.error(pf.place("length"), what +
+                                                " ends inside the rings: it must be longer "
+                                                "than their thickness to reach the rock");
           const auto corners = hole.slotCorners(p);
           for (int k : {1, 2})
             if (!geo.domain.contains(corners[k][0], corners[k][1], -tol)) {
-              diags.error(pf.place("length"), what + " is longer than the domain: its end must "
-                                                     "lie strictly inside the domain");
+              diags.error(pf.place("length"), what +
+                                                  " is longer than the domain: its end must "
+                                                  "lie strictly inside the domain");
               break;
             }
           // Slots may meet inside the hole, which is empty anyway, but not in the solid.
@@ -204,20 +204,18 @@ Geometry readGeometry(const Params& g) {
         }
       }
       claimName(hole.name, h.where());
-      for (std::size_t k = 1; k < hole.radii.size(); ++k)
-        claimName(hole.name + "_ring" + std::to_string(k), h.where());
+      for (std::size_t k = 1; k < hole.radii.size(); ++k) claimName(hole.name + "_ring" + std::to_string(k), h.where());
       const double outer = hole.radii.back();
       const Domain& d = geo.domain;
-      const bool inside = d.disc ? std::hypot(hole.cx - d.cx, hole.cy - d.cy) + outer < d.r
-                                 : hole.cx - outer > d.x0 && hole.cx + outer < d.x1 &&
-                                       hole.cy - outer > d.y0 && hole.cy + outer < d.y1;
+      const bool inside =
+          d.disc ? std::hypot(hole.cx - d.cx, hole.cy - d.cy) + outer < d.r
+                 : hole.cx - outer > d.x0 && hole.cx + outer < d.x1 && hole.cy - outer > d.y0 && hole.cy + outer < d.y1;
       if (!inside)
-        diags.error(h.where(), "geometry.holes: hole '" + hole.name +
-                                   "' (with its rings) must lie strictly inside the domain");
+        diags.error(h.where(),
+                    "geometry.holes: hole '" + hole.name + "' (with its rings) must lie strictly inside the domain");
       for (const Hole& other : geo.holes) {
         if (std::hypot(hole.cx - other.cx, hole.cy - other.cy) <= outer + other.radii.back())
-          diags.error(h.where(), "geometry.holes: hole '" + hole.name + "' overlaps hole '" +
-                                     other.name + "'");
+          diags.error(h.where(), "geometry.holes: hole '" + hole.name + "' overlaps hole '" + other.name + "'");
       }
       sizeSource(h, "hole '" + hole.name + "'", hole.size);
       geo.holes.push_back(std::move(hole));
@@ -225,18 +223,16 @@ Geometry readGeometry(const Params& g) {
   }
   if (g.has("polylines")) {
     for (const Params& p : g.blocks("polylines")) {
-      Polyline line{p.string("name"), p.realList("points"),
-                    p.has("size") ? p.real("size") : geo.mesh.size};
+      Polyline line{p.string("name"), p.realList("points"), p.has("size") ? p.real("size") : geo.mesh.size};
       claimName(line.name, p.where());
       const auto& pts = line.points;
       if (pts.size() < 4 || pts.size() % 2 != 0)
-        diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
-                                           "' needs x, y pairs of two points or more");
+        diags.error(p.place("points"),
+                    "geometry.polylines: polyline '" + line.name + "' needs x, y pairs of two points or more");
       for (std::size_t i = 2; i + 1 < pts.size(); i += 2)
         if (std::hypot(pts[i] - pts[i - 2], pts[i + 1] - pts[i - 1]) <= 1e-12 * geo.domain.extent())
-          diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name +
-                                             "' repeats the point (" + std::to_string(pts[i]) + ", " +
-                                             std::to_string(pts[i + 1]) + ")");
+          diags.error(p.place("points"), "geometry.polylines: polyline '" + line.name + "' repeats the point (" +
+                                             std::to_string(pts[i]) + ", " + std::to_string(pts[i + 1]) + ")");
       sizeSource(p, "polyline '" + line.name + "'", line.size);
       geo.polylines.push_back(std::move(line));
     }
@@ -286,8 +282,8 @@ Geometry readGeometry(const Params& g) {
   for (std::size_t k = 0; k < parts.size(); ++k) by_source[k == 0 ? 0 : owner[k - 1]] += parts[k];
   const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
   if (total > kMaxTriangles) {
-    const Source& worst = sources[static_cast<std::size_t>(
-        std::max_element(by_source.begin(), by_source.end()) - by_source.begin())];
+    const Source& worst =
+        sources[static_cast<std::size_t>(std::max_element(by_source.begin(), by_source.end()) - by_source.begin())];
     char text[160];
     std::snprintf(text, sizeof text, ": %g m would make about %s triangles (at most %s)", worst.size,
                   count(total).c_str(), count(kMaxTriangles).c_str());

@@ -17,9 +17,7 @@ inline constexpr double kTwoPi = 6.283185307179586;
 struct Arc {
   std::string name;
   double from = 0, to = 0;
-  bool holds(double angle) const {
-    return std::fmod(angle - from + 2 * kTwoPi, kTwoPi) < to - from;
-  }
+  bool holds(double angle) const { return std::fmod(angle - from + 2 * kTwoPi, kTwoPi) < to - from; }
 };
 
 struct Domain {
@@ -46,8 +44,8 @@ struct Perforation {
 struct Hole {
   std::string name;
   double cx = 0, cy = 0;
-  std::vector<double> radii;            // hole, then the outer radius of each ring
-  std::vector<std::string> materials;   // one per ring
+  std::vector<double> radii;           // hole, then the outer radius of each ring
+  std::vector<std::string> materials;  // one per ring
   double size = 0;
   std::vector<Perforation> perforations;
 
@@ -66,8 +64,7 @@ struct Hole {
     const double c = std::cos(p.direction), s = std::sin(p.direction), h = 0.5 * p.width;
     std::array<std::array<double, 2>, 4> out;
     const double st[4][2] = {{slotStart(p), -h}, {slotEnd(p), -h}, {slotEnd(p), h}, {slotStart(p), h}};
-    for (int k = 0; k < 4; ++k)
-      out[k] = {cx + st[k][0] * c - st[k][1] * s, cy + st[k][0] * s + st[k][1] * c};
+    for (int k = 0; k < 4; ++k) out[k] = {cx + st[k][0] * c - st[k][1] * s, cy + st[k][0] * s + st[k][1] * c};
     return out;
   }
   bool inSlot(const Perforation& p, double x, double y, double tol) const {
@@ -76,8 +73,7 @@ struct Hole {
   }
   bool onSlot(const Perforation& p, double x, double y, double tol) const {
     const auto [a, t] = alongAcross(p, x, y);
-    const bool side = std::abs(std::abs(t) - 0.5 * p.width) < tol && a > slotStart(p) - tol &&
-                      a < slotEnd(p) + tol;
+    const bool side = std::abs(std::abs(t) - 0.5 * p.width) < tol && a > slotStart(p) - tol && a < slotEnd(p) + tol;
     const bool end = std::abs(a - slotEnd(p)) < tol && std::abs(t) < 0.5 * p.width + tol;
     return side || end;
   }

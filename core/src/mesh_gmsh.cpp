@@ -92,8 +92,7 @@ void appendTriangles(const std::string& source, const std::vector<int>& surfaces
         std::string type_name;
         int dim = 0, order = 0, num_nodes = 0, num_primary = 0;
         std::vector<double> local;
-        gmsh::model::mesh::getElementProperties(types[t], type_name, dim, order, num_nodes, local,
-                                                num_primary);
+        gmsh::model::mesh::getElementProperties(types[t], type_name, dim, order, num_nodes, local, num_primary);
         throw InputError(source + ": surface " + std::to_string(surface) + " holds " + type_name +
                          " elements; crackle needs 3-node triangles");
       }
@@ -157,8 +156,7 @@ MeshData extractMesh(const std::string& source) {
   }
   if (std::find(found.begin(), found.end(), 0) != found.end())
     throw InputError(source + ": a triangle refers to a node the mesh does not define");
-  if (max_abs_z > 1e-9 * std::max(extent, 1.0))
-    throw InputError(source + ": the mesh is not planar (nodes off z = 0)");
+  if (max_abs_z > 1e-9 * std::max(extent, 1.0)) throw InputError(source + ": the mesh is not planar (nodes off z = 0)");
 
   const std::size_t n_tri = tri_nodes.size() / 3;
   mesh.triangles.resize(n_tri);
@@ -187,8 +185,7 @@ MeshData extractMesh(const std::string& source) {
       for (std::size_t e = 0; e < tags.size(); ++e) {
         auto a = vertex_of.find(nodes[2 * e]), b = vertex_of.find(nodes[2 * e + 1]);
         if (a == vertex_of.end() || b == vertex_of.end())
-          throw InputError(source + ": curve group '" + name +
-                           "' has an edge whose nodes are on no triangle");
+          throw InputError(source + ": curve group '" + name + "' has an edge whose nodes are on no triangle");
         mesh.edges.push_back({a->second, b->second});
         mesh.edge_group.push_back(group);
       }
@@ -214,8 +211,9 @@ void requireMsh41(const std::string& file) {
   trim(first);
   trim(version);
   if (!in || first != "$MeshFormat")
-    throw InputError(file + ":1: not a Gmsh .msh file (its first line must be $MeshFormat; scripts such as .geo "
-                            "files are refused: a mesh file must not run anything)");
+    throw InputError(file +
+                     ":1: not a Gmsh .msh file (its first line must be $MeshFormat; scripts such as .geo "
+                     "files are refused: a mesh file must not run anything)");
   if (version.rfind("4.1 ", 0) != 0)
     throw InputError(file + ":2: .msh version '" + version.substr(0, 12) +
                      "' is not supported; crackle reads version 4.1 (save with Mesh.MshFileVersion = 4.1)");
@@ -238,8 +236,8 @@ class MshTokens {
     if (!(in_ >> word)) fail(std::string("it ends inside ") + what);
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
     if (ec != std::errc{} || end != word.data() + word.size() || v < lo || v > hi)
-      fail(std::string(what) + ": '" + word.substr(0, 20) + "' is not a whole number in [" + std::to_string(lo) +
-           ", " + std::to_string(hi) + "]");
+      fail(std::string(what) + ": '" + word.substr(0, 20) + "' is not a whole number in [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
     return v;
   }
   // The rest of the current line, without its line ending.
@@ -259,9 +257,7 @@ class MshTokens {
     for (long long i = 0; i < n; ++i)
       if (!(in_ >> word)) fail(std::string("it ends inside ") + what);
   }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(file_ + ": cannot read the mesh: " + what);
-  }
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": cannot read the mesh: " + what); }
 
  private:
   std::string file_;
@@ -285,9 +281,7 @@ int nodesOfElementType(long long type) {
 
 // Gmsh takes a line beginning with a section's name as that section ("$PhysicalNames" followed
 // by anything): so does this check, or a name with a suffix would be read by Gmsh alone.
-bool section(const std::string& word, const char* name) {
-  return word.rfind(name, 0) == 0;
-}
+bool section(const std::string& word, const char* name) { return word.rfind(name, 0) == 0; }
 
 void requireConsistentAsciiMsh(const std::string& file) {
   constexpr long long kMaxTag = 2147483647;  // Gmsh holds tags as int
@@ -309,8 +303,7 @@ void requireConsistentAsciiMsh(const std::string& file) {
         std::string name = t.restOfLine();
         const auto start = name.find_first_not_of(" \t");
         name = start == std::string::npos ? std::string() : name.substr(start);
-        if (name.size() < 2 || name.front() != '"' || name.back() != '"' ||
-            name.find('"', 1) != name.size() - 1)
+        if (name.size() < 2 || name.front() != '"' || name.back() != '"' || name.find('"', 1) != name.size() - 1)
           t.fail("$PhysicalNames entry " + std::to_string(i + 1) + " of " + std::to_string(count) +
                  ": the name must be one quoted string, it is '" + name.substr(0, 40) + "'");
       }
@@ -325,7 +318,8 @@ void requireConsistentAsciiMsh(const std::string& file) {
           t.number("$Entities (an entity tag)", 1, kMaxTag);
           t.skip(dim == 0 ? 3 : 6, "$Entities (a bounding box)");
           t.skip(t.number("$Entities (a physical-tag count)", 0, kMaxTag), "$Entities (physical tags)");
-          if (dim > 0) t.skip(t.number("$Entities (a bounding-entity count)", 0, kMaxTag), "$Entities (bounding entities)");
+          if (dim > 0)
+            t.skip(t.number("$Entities (a bounding-entity count)", 0, kMaxTag), "$Entities (bounding entities)");
         }
       t.expect("$EndEntities");
     } else if (section(word, "$Nodes")) {
@@ -354,8 +348,8 @@ void requireConsistentAsciiMsh(const std::string& file) {
       t.number("$Elements", 0, kMaxTag);
       long long seen = 0;
       for (long long b = 0; b < blocks; ++b) {
-        t.number("$Elements", 0, 3);                 // entity dimension
-        t.number("$Elements", -kMaxTag, kMaxTag);    // entity tag
+        t.number("$Elements", 0, 3);               // entity dimension
+        t.number("$Elements", -kMaxTag, kMaxTag);  // entity tag
         const long long type = t.number("$Elements", 0, kMaxTag);
         const int per = nodesOfElementType(type);
         if (per == 0) t.fail("element type " + std::to_string(type) + " is not one of a 2-D mesh");
@@ -364,7 +358,8 @@ void requireConsistentAsciiMsh(const std::string& file) {
           t.number("$Elements (an element tag)", 1, kMaxTag);
           for (int k = 0; k < per; ++k) {
             const long long tag = t.number("$Elements (a node tag)", 1, kMaxTag);
-            if (!nodes.count(tag)) t.fail("an element refers to node " + std::to_string(tag) + ", which $Nodes does not define");
+            if (!nodes.count(tag))
+              t.fail("an element refers to node " + std::to_string(tag) + ", which $Nodes does not define");
           }
         }
         seen += n;
@@ -379,8 +374,7 @@ void requireConsistentAsciiMsh(const std::string& file) {
 
 MeshData readMsh(const std::string& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(file + ": no such mesh file");
+  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file + ": no such mesh file");
   requireMsh41(file);
   requireConsistentAsciiMsh(file);
   gmsh_detail::Session session;

@@ -43,8 +43,8 @@ int storedComponents(int components) { return components == 2 ? 3 : components; 
 
 // Creates the dataset, or overwrites it when `replace` (same name, same shape).
 template <class T>
-void writeDataset(H5::Group& group, const std::string& name, const H5::PredType& type,
-                  const T* data, hsize_t rows, hsize_t cols, bool replace = false) {
+void writeDataset(H5::Group& group, const std::string& name, const H5::PredType& type, const T* data, hsize_t rows,
+                  hsize_t cols, bool replace = false) {
   const hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
   H5::DataSet set = replace ? group.openDataSet(name) : group.createDataSet(name, type, space);
@@ -53,10 +53,9 @@ void writeDataset(H5::Group& group, const std::string& name, const H5::PredType&
 }
 
 template <class T>
-void writeScalarAttribute(H5::Group& group, const std::string& name, const H5::PredType& type,
-                          const T& value, bool replace) {
-  H5::Attribute a = replace ? group.openAttribute(name)
-                            : group.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+void writeScalarAttribute(H5::Group& group, const std::string& name, const H5::PredType& type, const T& value,
+                          bool replace) {
+  H5::Attribute a = replace ? group.openAttribute(name) : group.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   a.write(type, &value);
 }
 
@@ -94,7 +93,8 @@ std::vector<ArrayOut> arraysOf(const FieldSource& f) {
 // The reason a write failed, when the system gave one (HDF5 says only "H5Fflush failed").
 std::string systemReason() {
   const int e = errno;
-  if (e == ENOSPC || e == EDQUOT || e == EIO || e == EFBIG || e == EROFS) return std::string(" (") + std::strerror(e) + ")";
+  if (e == ENOSPC || e == EDQUOT || e == EIO || e == EFBIG || e == EROFS)
+    return std::string(" (") + std::strerror(e) + ")";
   return "";
 }
 
@@ -154,8 +154,8 @@ void ResultsWriter::Impl::writeMesh(const Model& model) {
   }
   writeDataset(mesh, "nodes", H5::PredType::NATIVE_DOUBLE, xyz.data(), n_nodes, 3);
   static_assert(sizeof(std::array<Index, 3>) == 3 * sizeof(Index));
-  writeDataset(mesh, "triangles", H5::PredType::NATIVE_INT32, reinterpret_cast<const Index*>(model.triangles.nodes.data()),
-               n_triangles, 3);
+  writeDataset(mesh, "triangles", H5::PredType::NATIVE_INT32,
+               reinterpret_cast<const Index*>(model.triangles.nodes.data()), n_triangles, 3);
   if (n_cracks > 0) {
     std::vector<Index> lines(2 * n_cracks);
     for (std::size_t c = 0; c < n_cracks; ++c) {
@@ -247,8 +247,8 @@ std::string ResultsWriter::Impl::xdmfGrid(std::size_t step, bool cracks) const {
   std::ostringstream x;
   const std::string h5 = std::string(kH5Name) + ":";
   auto item = [&](const std::string& dims, const char* type, int precision, const std::string& path) {
-    x << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
-      << precision << "\" Format=\"HDF\">" << h5 << path << "</DataItem>";
+    x << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
+      << "\" Format=\"HDF\">" << h5 << path << "</DataItem>";
   };
   const std::size_t cells = cracks ? n_cracks : n_triangles;
   x << "   <Grid Name=\"" << (cracks ? "cracks" : "bulk") << "\" GridType=\"Uniform\">\n"
@@ -326,8 +326,8 @@ ResultsWriter::ResultsWriter(const std::string& out_dir, const Model& model, std
   if (fields.empty())
     for (const FieldSource& f : model.fields) fields.push_back(f.name);
   for (const std::string& name : fields) {
-    auto it = std::find_if(model.fields.begin(), model.fields.end(),
-                           [&](const FieldSource& f) { return f.name == name; });
+    auto it =
+        std::find_if(model.fields.begin(), model.fields.end(), [&](const FieldSource& f) { return f.name == name; });
     if (it == model.fields.end()) {
       std::string known;
       for (const FieldSource& f : model.fields) known += (known.empty() ? "" : ", ") + f.name;

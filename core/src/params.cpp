@@ -87,9 +87,7 @@ std::string joinList(const std::vector<std::string>& items) {
   for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
   return s + "]";
 }
-std::string withUnit(std::string text, const std::string& unit) {
-  return unit.empty() ? text : text + " " + unit;
-}
+std::string withUnit(std::string text, const std::string& unit) { return unit.empty() ? text : text + " " + unit; }
 }  // namespace
 
 std::string ParamDecl::defaultText() const {

@@ -14,10 +14,8 @@ nlohmann::json defaultJson(const ParamDecl& d) {
   if (d.type == ParamType::Block || d.type == ParamType::BlockList) return nullptr;
   return std::visit(
       [](const auto& v) -> nlohmann::json {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
-          return nullptr;
-        else
-          return v;
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>) return nullptr;
+        else return v;
       },
       d.default_value);
 }
@@ -137,9 +135,11 @@ std::string toMarkdown(const ParamSpec& spec) {
   collectRows(spec, 0, "", true, rows);
   std::string out = "| name | type | unit | default | range | description |\n|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
-    const auto code = [](const std::string& s) { return s.empty() ? s : std::string(1, '`').append(escapeCell(s)) + '`'; };
-    for (const std::string& cell : {code(r.name), r.type, escapeCell(r.unit), code(r.def), escapeCell(r.range),
-                                    escapeCell(r.doc)})
+    const auto code = [](const std::string& s) {
+      return s.empty() ? s : std::string(1, '`').append(escapeCell(s)) + '`';
+    };
+    for (const std::string& cell :
+         {code(r.name), r.type, escapeCell(r.unit), code(r.def), escapeCell(r.range), escapeCell(r.doc)})
       out.append("| ").append(cell).append(" ");
     out += "|\n";
   }

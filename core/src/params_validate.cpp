@@ -81,8 +81,7 @@ Params::Value Validator::defaultValue(const ParamDecl& d, const std::string& qua
   switch (d.type) {
     case ParamType::Real:
       if (const double* x = std::get_if<double>(&d.default_value)) {
-        if (outOfRange(d, *x))
-          throw std::logic_error("the default of '" + qualified + "' is out of its own range");
+        if (outOfRange(d, *x)) throw std::logic_error("the default of '" + qualified + "' is out of its own range");
         v.v = detail::convert(*x, d.unit, d.unit).value;
       }
       break;
@@ -94,8 +93,7 @@ Params::Value Validator::defaultValue(const ParamDecl& d, const std::string& qua
       }
       break;
     case ParamType::Block:
-      if (detail::blockAlwaysPresent(d))
-        v.v = std::make_shared<Params>(block(*d.sub, YAML::Node(), qualified, where));
+      if (detail::blockAlwaysPresent(d)) v.v = std::make_shared<Params>(block(*d.sub, YAML::Node(), qualified, where));
       break;
     case ParamType::BlockList: v.v = std::vector<Params>{}; break;
     default:  // the other types are stored as declared; none when there is no default
@@ -112,10 +110,8 @@ bool Validator::inRange(const ParamDecl& d, const Number& n, const std::string& 
   const std::string unit_suffix = d.unit.empty() ? "" : " " + d.unit;
   if (text != detail::formatNumber(x) && text != detail::formatNumber(x) + unit_suffix)
     written += " (" + detail::formatNumber(x) + unit_suffix + ")";
-  if (d.min && d.max)
-    error(place, written + " is out of range " + d.rangeText() + unit_suffix);
-  else
-    error(place, written + " is out of range: must be " + d.rangeText() + unit_suffix);
+  if (d.min && d.max) error(place, written + " is out of range " + d.rangeText() + unit_suffix);
+  else error(place, written + " is out of range: must be " + d.rangeText() + unit_suffix);
   return false;
 }
 
@@ -185,8 +181,8 @@ bool Validator::readRealList(const ParamDecl& d, const YAML::Node& node, const s
       const YAML::Node item = node[i];
       const Place item_place = at(item, place);
       if (!item.IsScalar()) {
-        error(item_place, quoted(qualified + "[" + std::to_string(i) + "]") + " expects a number, got " +
-                              describeNode(item));
+        error(item_place,
+              quoted(qualified + "[" + std::to_string(i) + "]") + " expects a number, got " + describeNode(item));
         return false;
       }
       items.emplace_back(item.Scalar(), item_place);
@@ -288,8 +284,8 @@ bool Validator::read(const ParamDecl& d, const YAML::Node& node, const std::stri
       std::vector<std::string> words;
       for (std::size_t i = 0; i < node.size(); ++i) {
         if (!node[i].IsScalar()) {
-          error(at(node[i], place), quoted(qualified + "[" + std::to_string(i) + "]") + " expects a word, got " +
-                                        describeNode(node[i]));
+          error(at(node[i], place),
+                quoted(qualified + "[" + std::to_string(i) + "]") + " expects a word, got " + describeNode(node[i]));
           return false;
         }
         words.push_back(node[i].Scalar());
@@ -392,7 +388,8 @@ Params Validator::block(const ParamSpec& spec, const YAML::Node& node, const std
     if (!d.required || seen.count(d.name)) continue;
     std::string message = "missing required key " + quoted(d.name) + (path.empty() ? "" : " in " + path);
     if (!d.doc.empty() || !d.unit.empty())
-      message += " (" + d.doc + (d.doc.empty() || d.unit.empty() ? "" : ", ") + (d.unit.empty() ? "" : "in " + d.unit) + ")";
+      message +=
+          " (" + d.doc + (d.doc.empty() || d.unit.empty() ? "" : ", ") + (d.unit.empty() ? "" : "in " + d.unit) + ")";
     error(where, message);
   }
   return p;

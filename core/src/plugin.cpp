@@ -1,13 +1,13 @@
 // Registry (run-time selection table) and the Boost.DLL plugin loader.
 #include "crackle/plugin.hpp"
 
+#include <elf.h>
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <elf.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -48,8 +48,8 @@ void Registry::add(TypeEntry e) {
   e.library = current_library_;
   e.library_handle = current_handle_;
   if (const TypeEntry* old = find(e.kind, e.name)) {
-    throw InputError("two " + e.kind + " types named '" + e.name + "': one in " + old->library +
-                     ", one in " + e.library);
+    throw InputError("two " + e.kind + " types named '" + e.name + "': one in " + old->library + ", one in " +
+                     e.library);
   }
   entries_.push_back(std::move(e));
 }
@@ -82,8 +82,8 @@ std::vector<const TypeEntry*> Registry::ofKind(const std::string& kind) const {
   return out;
 }
 
-std::shared_ptr<Object> Registry::create(const std::string& kind, const std::string& name,
-                                         const Params& p, const std::string& instance_name) const {
+std::shared_ptr<Object> Registry::create(const std::string& kind, const std::string& name, const Params& p,
+                                         const std::string& instance_name) const {
   const TypeEntry* e = find(kind, name);
   if (!e) throw InputError(p.where(), unknownTypeMessage(kind, name));
   // The deleter is made here, in the core, and holds the library: the object's code stays
@@ -100,8 +100,8 @@ std::shared_ptr<Object> Registry::create(const std::string& kind, const std::str
 void Registry::setDefaultType(const std::string& kind, const std::string& type) {
   for (const DefaultType& d : default_types_)
     if (d.kind == kind)
-      throw InputError("two default " + kind + " types: '" + d.type + "' from " + d.library + ", '" + type +
-                       "' from " + current_library_);
+      throw InputError("two default " + kind + " types: '" + d.type + "' from " + d.library + ", '" + type + "' from " +
+                       current_library_);
   default_types_.push_back({kind, type, current_library_});
 }
 
@@ -182,7 +182,9 @@ void checkElfFile(const std::string& file) {
     return static_cast<bool>(in.read(static_cast<char*>(out), static_cast<std::streamsize>(bytes)));
   };
   // Parts named by offset and length, checked without overflow.
-  const auto inside = [&](std::uint64_t offset, std::uint64_t bytes) { return offset <= size && bytes <= size - offset; };
+  const auto inside = [&](std::uint64_t offset, std::uint64_t bytes) {
+    return offset <= size && bytes <= size - offset;
+  };
   Elf64_Ehdr eh{};
   if (size < sizeof eh || !read(0, &eh, sizeof eh) || std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0)
     refuse("no ELF header (" + std::to_string(size) + " bytes)");
@@ -191,12 +193,13 @@ void checkElfFile(const std::string& file) {
   const std::string cut = " lies past the file's end (" + std::to_string(size) + " bytes): the file is truncated";
   if (eh.e_phentsize != sizeof(Elf64_Phdr) || !inside(eh.e_phoff, std::uint64_t{eh.e_phnum} * sizeof(Elf64_Phdr)))
     refuse("its program header table" + cut);
-  if (eh.e_shnum > 0 && (eh.e_shentsize != sizeof(Elf64_Shdr) ||
-                         !inside(eh.e_shoff, std::uint64_t{eh.e_shnum} * sizeof(Elf64_Shdr))))
+  if (eh.e_shnum > 0 &&
+      (eh.e_shentsize != sizeof(Elf64_Shdr) || !inside(eh.e_shoff, std::uint64_t{eh.e_shnum} * sizeof(Elf64_Shdr))))
     refuse("its section header table" + cut);
   for (unsigned k = 0; k < eh.e_phnum; ++k) {
     Elf64_Phdr ph{};
-    if (!read(eh.e_phoff + std::uint64_t{k} * sizeof ph, &ph, sizeof ph)) refuse("cannot read program header " + std::to_string(k));
+    if (!read(eh.e_phoff + std::uint64_t{k} * sizeof ph, &ph, sizeof ph))
+      refuse("cannot read program header " + std::to_string(k));
     if (ph.p_type != PT_NULL && !inside(ph.p_offset, ph.p_filesz))
       refuse("segment " + std::to_string(k) + " (bytes " + std::to_string(ph.p_offset) + " to " +
              std::to_string(ph.p_offset + ph.p_filesz) + ")" + cut);
@@ -233,13 +236,13 @@ void PluginLoader::loadLibrary(const std::string& file) {
   if (info->abi != kAbiVersion) {
     std::ostringstream msg;
     msg << "plugin '" << info->name << "' was built for plugin ABI " << info->abi << " (crackle "
-        << info->crackle_version << "), but this crackle " << version() << " has ABI "
-        << kAbiVersion << ": rebuild the plugin against this crackle";
+        << info->crackle_version << "), but this crackle " << version() << " has ABI " << kAbiVersion
+        << ": rebuild the plugin against this crackle";
     throw InputError(Place{canonical}, msg.str());
   }
   if (std::string(info->compiler) != compilerId()) {
-    throw InputError(Place{canonical}, std::string("plugin '") + info->name + "' was built with " +
-                                           info->compiler + ", crackle with " + compilerId() +
+    throw InputError(Place{canonical}, std::string("plugin '") + info->name + "' was built with " + info->compiler +
+                                           ", crackle with " + compilerId() +
                                            ": C++ plugins must use the same compiler");
   }
   auto fn = lib->get_alias<RegisterFn>("crackle_plugin_register");

@@ -8,8 +8,8 @@
 
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -52,8 +52,8 @@ std::size_t modelBytes(const Model& m) {
   b += cap(T.nodes) + cap(T.inv_ref) + cap(T.area0) + cap(T.h) + cap(T.material) + cap(T.region) + cap(T.s0xx) +
        cap(T.s0yy) + cap(T.s0xy);
   b += cap(C.nodes) + cap(C.tri_a) + cap(C.tri_b) + cap(C.vertex) + cap(C.length0) + cap(C.h) + cap(C.law) +
-       cap(C.interface) + cap(C.group) + cap(C.aperture0) + cap(C.damage_I) + cap(C.damage_II) +
-       cap(C.damage) + cap(C.broken) + cap(C.mode) + cap(C.t_break);
+       cap(C.interface) + cap(C.group) + cap(C.aperture0) + cap(C.damage_I) + cap(C.damage_II) + cap(C.damage) +
+       cap(C.broken) + cap(C.mode) + cap(C.t_break);
   b += cap(m.boundary.nodes) + cap(m.boundary.tri) + cap(m.boundary.group);
   return b;
 }
@@ -65,7 +65,8 @@ using Clock = std::chrono::steady_clock;
 // A progress bar on a terminal, plain periodic lines otherwise, nothing when quiet.
 class Progress {
  public:
-  Progress(bool quiet, long total) : quiet_(quiet), tty_(isatty(STDOUT_FILENO) == 1), total_(total), start_(Clock::now()) {}
+  Progress(bool quiet, long total)
+      : quiet_(quiet), tty_(isatty(STDOUT_FILENO) == 1), total_(total), start_(Clock::now()) {}
   void update(long step, double t, bool force = false) {
     if (quiet_) return;
     const auto now = Clock::now();
@@ -78,8 +79,8 @@ class Progress {
     if (tty_) {
       const int width = 30, filled = static_cast<int>(frac * width);
       std::printf("\r[%.*s%.*s] %5.1f%%  step %ld/%ld  t = %.4g s  wall %.1f s  left %.1f s ", filled,
-                  "##############################", width - filled, "..............................", 100 * frac,
-                  step, total_, t, wall, eta);
+                  "##############################", width - filled, "..............................", 100 * frac, step,
+                  total_, t, wall, eta);
       if (force) std::printf("\n");
     } else {
       std::printf("step %ld/%ld (%.1f%%) t = %.6g s wall %.1f s left %.1f s\n", step, total_, 100 * frac, t, wall, eta);
@@ -137,7 +138,8 @@ class StopSignals {
   static int received() { return g_stop_signal; }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 }  // namespace
@@ -232,7 +234,8 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
                        {"crack_elements", m.cracks.size()},
                        {"broken_crack_elements", 0}};
   long broken = 0;
-  for (Index c = 0; c < m.cracks.size(); ++c) broken += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
+  for (Index c = 0; c < m.cracks.size(); ++c)
+    broken += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
   summary["counts"]["broken_crack_elements"] = broken;
   summary["energy_J_per_m"] = {{"kinetic", sim.kineticEnergy()}, {"strain", sim.strainEnergy()}};
   summary["energy_balance"] = energy.summary();
@@ -243,7 +246,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     has_detector |= p->stage() == Stage::Events;
   }
   if (writer) writer->writeSeries(m);  // rows the processes added in finish()
-  writer.reset();  // closes results.h5
+  writer.reset();                      // closes results.h5
 
   // The detector appends events.csv as the run goes; a row it could not write (a full disk)
   // would otherwise pass for fewer events, or for a bad catalogue in the post-processing.
@@ -274,7 +277,8 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     }
     summary["events"]["clustered"] = clustered;
   }
-  sim.stageSeconds()[static_cast<size_t>(Stage::Events)] += std::chrono::duration<double>(Clock::now() - t_post).count();
+  sim.stageSeconds()[static_cast<size_t>(Stage::Events)] +=
+      std::chrono::duration<double>(Clock::now() - t_post).count();
   summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
   nlohmann::json stages;
   for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
@@ -286,7 +290,8 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
                               {"step", m.step},
                               {"time_s", m.time},
                               {"checkpoint", kCheckpointName}};
-    if (options.stop_after_steps > 0 && !StopSignals::received()) summary["interrupted"]["signal"] = "--stop-after-steps";
+    if (options.stop_after_steps > 0 && !StopSignals::received())
+      summary["interrupted"]["signal"] = "--stop-after-steps";
   }
   writeFileChecked(energy_csv.string(), energy.csv());
   writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
@@ -381,9 +386,10 @@ void checkReplaceable(const fs::path& target, const std::string& shown) {
   if (!fs::is_directory(st))
     throw InputError(Place{shown}, "the output folder exists and is not a folder; choose another --out");
   if (!isEmptyFolder(target) && !writtenByCrackle(target))
-    throw InputError(Place{shown}, "the output folder is not empty and no crackle command wrote it (it holds no "
-                                   "summary.json or sweep.csv); crackle replaces only a folder of its own results: "
-                                   "choose another --out, or remove the folder first");
+    throw InputError(Place{shown},
+                     "the output folder is not empty and no crackle command wrote it (it holds no "
+                     "summary.json or sweep.csv); crackle replaces only a folder of its own results: "
+                     "choose another --out, or remove the folder first");
 }
 
 std::string reason(const std::error_code& ec) { return ec.message(); }
@@ -395,9 +401,10 @@ OutputFolder::OutputFolder(const std::string& out, const std::vector<std::string
   if (!p.empty() && !p.has_filename()) p = p.parent_path();  // "out/x/" -> "out/x"
   const std::string shown = p.string();
   if (p.empty() || p == "." || p == ".." || p.filename() == "." || p.filename() == ".." || p == p.root_path())
-    throw InputError(Place{out.empty() ? std::string("--out") : out}, "not a folder crackle can write its results into "
-                                                                      "(it would replace the folder itself); name a "
-                                                                      "folder, e.g. --out out/run1");
+    throw InputError(Place{out.empty() ? std::string("--out") : out},
+                     "not a folder crackle can write its results into "
+                     "(it would replace the folder itself); name a "
+                     "folder, e.g. --out out/run1");
   std::error_code ec;
   // A link to a folder: its target is replaced, and the link stays.
   if (fs::is_symlink(p, ec)) p = resolved(p);

@@ -99,10 +99,10 @@ std::shared_ptr<Base> makePlugin(const YAML::Node& node, const std::string& file
   } else if (!default_type.empty()) {
     type = default_type;
   } else {
-    diags.error(placeOf(node, file), "'" + path + "' needs a 'type'" +
-                                         (use_default_type ? " (no plugin loaded declares a default " +
-                                                                 std::string(Base::kKind) + ")"
-                                                           : std::string()));
+    diags.error(placeOf(node, file),
+                "'" + path + "' needs a 'type'" +
+                    (use_default_type ? " (no plugin loaded declares a default " + std::string(Base::kKind) + ")"
+                                      : std::string()));
     return nullptr;
   }
   const TypeEntry* entry = reg.find(Base::kKind, type);
@@ -138,7 +138,8 @@ std::string joined(const std::vector<std::string>& v) {
 // "'rok' (did you mean 'rock'?); regions: rock, steel": a name the mesh lacks, and what it has.
 std::string andKnown(const std::string& name, const std::vector<std::string>& known, const std::string& what) {
   const std::string near = didYouMean(name, known);
-  return "'" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; " + what + ": " + joined(known);
+  return "'" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; " + what + ": " +
+         joined(known);
 }
 
 }  // namespace
@@ -295,15 +296,18 @@ std::vector<Diagnostic> loadScenePlugins(const YAML::Node& R, const std::string&
   for (std::size_t k = 0; k < paths.size(); ++k) {
     const std::string key = "plugins.paths[" + std::to_string(k) + "]";
     const Place place = list.IsSequence() && k < list.size() ? placeOf(list[k], file) : pp.place("paths");
-    const fs::path p = (fs::path(paths[k]).is_absolute() ? fs::path(paths[k]) : fs::path(dir) / paths[k]).lexically_normal();
+    const fs::path p =
+        (fs::path(paths[k]).is_absolute() ? fs::path(paths[k]) : fs::path(dir) / paths[k]).lexically_normal();
     std::error_code ec;
     if (!fs::exists(p, ec)) {
-      std::string msg = key + ": no folder or library file '" + paths[k] + "' (" + p.string() +
-                        "): no plugin was loaded from it";
+      std::string msg =
+          key + ": no folder or library file '" + paths[k] + "' (" + p.string() + "): no plugin was loaded from it";
       if (fs::exists(fs::path(dir) / "CMakeLists.txt", ec))
-        msg += "; the scene's folder has a CMakeLists.txt: build its plugin first, against an installed crackle: cmake -S " +
-               dir + " -B " + p.string() + " -DCMAKE_PREFIX_PATH=<crackle's install prefix> && cmake --build " + p.string() +
-               " (sdk/README.md)";
+        msg +=
+            "; the scene's folder has a CMakeLists.txt: build its plugin first, against an installed crackle: cmake "
+            "-S " +
+            dir + " -B " + p.string() + " -DCMAKE_PREFIX_PATH=<crackle's install prefix> && cmake --build " +
+            p.string() + " (sdk/README.md)";
       missing.push_back({place, msg});
       continue;
     }
@@ -369,7 +373,8 @@ void readCracks(const YAML::Node& R, const std::string& file, SceneBlocks& B, Di
       B.crack_law_names.push_back(name);
       B.crack_laws.push_back(makePlugin<CrackLaw>(i["law"], file, path + ".law", name, diags, true));
     } else if (i["law"]) {
-      diags.error(placeOf(i["law"], file), path + ": a pre_existing fracture has no cohesive law (contact and friction only)");
+      diags.error(placeOf(i["law"], file),
+                  path + ": a pre_existing fracture has no cohesive law (contact and friction only)");
     }
   }
 }
@@ -416,8 +421,10 @@ void validatePost(const YAML::Node& R, const std::string& file, Diagnostics& dia
   }
   std::string folders;
   for (const std::string& d : Registry::instance().searched()) folders += (folders.empty() ? "" : ", ") + d;
-  diags.error(placeOf(R["post"], file), "'post' is given but no plugin library loaded provides post-processing"
-                                        " (plugin folders searched: " + (folders.empty() ? "none" : folders) + ")");
+  diags.error(placeOf(R["post"], file),
+              "'post' is given but no plugin library loaded provides post-processing"
+              " (plugin folders searched: " +
+                  (folders.empty() ? "none" : folders) + ")");
 }
 
 // Regions -> materials and crack laws, edge groups -> interfaces; every region needs a material,
@@ -431,7 +438,8 @@ DiscretiseOptions mapMeshToLaws(const YAML::Node& R, const std::string& file, co
   for (size_t r = 0; r < mesh.region_names.size(); ++r) {
     opt.region_material[r] = indexIn(B.material_names, mesh.region_names[r]);
     if (opt.region_material[r] == kNone)
-      diags.error(mat_place, "no material for the mesh region " + andKnown(mesh.region_names[r], B.material_names, "materials"));
+      diags.error(mat_place,
+                  "no material for the mesh region " + andKnown(mesh.region_names[r], B.material_names, "materials"));
   }
   for (const auto& name : B.material_names)
     if (indexIn(mesh.region_names, name) == kNone)
@@ -466,8 +474,9 @@ DiscretiseOptions mapMeshToLaws(const YAML::Node& R, const std::string& file, co
       if (!bedding) opt.group_aperture[g] = i.real("aperture");
     }
     if (bedding && i.real("aperture") > 0.0)
-      diags.error(i.place("aperture"), "cracks.interfaces: 'aperture' is for pre_existing fractures; a bedding "
-                                       "interface opens through its law");
+      diags.error(i.place("aperture"),
+                  "cracks.interfaces: 'aperture' is for pre_existing fractures; a bedding "
+                  "interface opens through its law");
     if (bedding) ++law;
   }
   return opt;

@@ -2,7 +2,8 @@
 
 namespace crackle {
 
-MeshData structuredRectangle(Index nx, Index ny, double x0, double y0, double x1, double y1, const std::string& region) {
+MeshData structuredRectangle(Index nx, Index ny, double x0, double y0, double x1, double y1,
+                             const std::string& region) {
   MeshData m;
   m.region_names = {region};
   m.edge_group_names = {"outer", "left", "right", "bottom", "top"};

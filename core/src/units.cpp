@@ -24,14 +24,13 @@ Dimension Dimension::operator/(const Dimension& o) const {
 }
 
 Dimension Dimension::pow(int n) const {
-  return {static_cast<std::int8_t>(length * n), static_cast<std::int8_t>(mass * n),
-          static_cast<std::int8_t>(time * n), static_cast<std::int8_t>(angle * n)};
+  return {static_cast<std::int8_t>(length * n), static_cast<std::int8_t>(mass * n), static_cast<std::int8_t>(time * n),
+          static_cast<std::int8_t>(angle * n)};
 }
 
 std::string Dimension::str() const {
   // SI's customary order: mass, length, time (as in "kg m^-1 s^-2"), then angle.
-  const std::array<std::pair<const char*, int>, 4> parts{
-      {{"kg", mass}, {"m", length}, {"s", time}, {"rad", angle}}};
+  const std::array<std::pair<const char*, int>, 4> parts{{{"kg", mass}, {"m", length}, {"s", time}, {"rad", angle}}};
   std::string s;
   for (const auto& [symbol, exponent] : parts) {
     if (exponent == 0) continue;
@@ -119,17 +118,14 @@ constexpr std::array<Prefix, 10> kPrefixes{{
 }};
 
 double pow10(int n) {
-  static constexpr std::array<double, 23> exact{1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  static constexpr std::array<double, 23> exact{1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                                1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   if (n >= 0 && n < static_cast<int>(exact.size())) return exact[static_cast<std::size_t>(n)];
   return std::pow(10.0, n);
 }
 
 // x * 10^decade with one rounding where 10^|decade| is exact (dividing keeps 1e-3 exact too).
-double applyDecade(double x, int decade) {
-  return decade >= 0 ? x * pow10(decade) : x / pow10(-decade);
-}
+double applyDecade(double x, int decade) { return decade >= 0 ? x * pow10(decade) : x / pow10(-decade); }
 
 std::vector<std::string> knownSymbols() {
   std::vector<std::string> all;
@@ -297,7 +293,8 @@ std::string_view trimmed(std::string_view s) {
 namespace detail {
 bool equalIgnoringCase(std::string_view a, std::string_view b) {
   const auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [&](char x, char y) { return lower(x) == lower(y); });
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [&](char x, char y) { return lower(x) == lower(y); });
 }
 }  // namespace detail
 

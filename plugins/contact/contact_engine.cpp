@@ -103,7 +103,8 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   std::sort(edges.begin(), edges.end());
   surface_edges_.clear();
   for (std::size_t k = 0; k < edges.size(); ++k)
-    if (k == 0 || edges[k][0] != edges[k - 1][0] || edges[k][1] != edges[k - 1][1]) surface_edges_.push_back(edges[k][2]);
+    if (k == 0 || edges[k][0] != edges[k - 1][0] || edges[k][1] != edges[k - 1][1])
+      surface_edges_.push_back(edges[k][2]);
   std::sort(surface_edges_.begin(), surface_edges_.end());
 
   Index potential = 0;
@@ -119,8 +120,7 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   surface_.reset(m, s_.max_depth, potential, std::min(m.nodes.size(), 2 * potential));
   grid_.reserve(potential);
   for (Index c = 0; c < m.cracks.size(); ++c)
-    if (m.cracks.interface[c] == Interface::PreExisting || m.cracks.broken[c])
-      surface_.addCrackFaces(m, c);
+    if (m.cracks.interface[c] == Interface::PreExisting || m.cracks.broken[c]) surface_.addCrackFaces(m, c);
   for (Index e : surface_edges_) surface_.addFace(m, m.boundary.nodes[e][0], m.boundary.nodes[e][1], m.boundary.tri[e]);
 
   const std::size_t guess = 8 * static_cast<std::size_t>(surface_.slaves().count()) + 64;
@@ -138,9 +138,7 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   forces_done_ = false;
 }
 
-bool Engine::canTouch(const Model& m) const {
-  return surface_.faces().size() > 0 || m.cracks.size() > 0;
-}
+bool Engine::canTouch(const Model& m) const { return surface_.faces().size() > 0 || m.cracks.size() > 0; }
 
 void Engine::addBroken(const Model& m, const std::vector<Index>& cracks) {
   for (Index c : cracks) dirty_ = surface_.addCrackFaces(m, c) || dirty_;
@@ -198,8 +196,7 @@ void Engine::search(const Model& m) {
         if (inTriangle(m, node, f.tri[e])) return;  // no contact with its own triangle
         const Index a = f.n0[e], b = f.n1[e];
         const double reach = buffer_dist_ + f.depth[e] + f.gap[e] + end_ramp_;
-        if (segmentDistance2(px, py, nd.x(a), nd.y(a), nd.x(b), nd.y(b)) <= reach * reach)
-          near_.push_back(e);
+        if (segmentDistance2(px, py, nd.x(a), nd.y(a), nd.x(b), nd.y(b)) <= reach * reach) near_.push_back(e);
       });
       std::sort(near_.begin(), near_.end());
       for (Index e : near_) next_.push(k, e);
@@ -208,8 +205,8 @@ void Engine::search(const Model& m) {
   // Carry the friction history of pairs found again (both lists are sorted by slave, face).
   Index j = 0;
   for (Index i = 0; i < next_.size(); ++i) {
-    while (j < pairs_.size() && (pairs_.slave[j] < next_.slave[i] ||
-                                 (pairs_.slave[j] == next_.slave[i] && pairs_.face[j] < next_.face[i])))
+    while (j < pairs_.size() &&
+           (pairs_.slave[j] < next_.slave[i] || (pairs_.slave[j] == next_.slave[i] && pairs_.face[j] < next_.face[i])))
       ++j;
     if (j < pairs_.size() && pairs_.slave[j] == next_.slave[i] && pairs_.face[j] == next_.face[i]) {
       next_.active[i] = pairs_.active[j];
@@ -318,23 +315,25 @@ void Engine::computePairForces(const Model& m) {
       const double kn = pn * sl.stiffness[s];
       const bool shallow = pen < 0.5 * depth;
       const double fade = shallow ? 1.0 : 2.0 * (1.0 - pen / depth);
-      const double potential = shallow ? 0.5 * pen * pen : pen * pen * (1.0 - 2.0 * pen / (3.0 * depth)) - depth * depth / 24.0;
+      const double potential =
+          shallow ? 0.5 * pen * pen : pen * pen * (1.0 - 2.0 * pen / (3.0 * depth)) - depth * depth / 24.0;
       const double fn = kn * P.weight[k] * fade * pen;  // > 0, pushes the slave out
       // The conservative part is the gradient of k w(a, L) G(pen) with respect to all three
       // nodes. Normal: the face's nodes share -f_n by the (unclamped) coordinate xi, exactly.
       // End weights w = c1(a) c2(L - a): dw/da on the slave and, with the turn of the face
       // (da/dx_1 = -t - d_perp / L, da/dx_2 = d_perp / L, d_perp = -pen_0 n) and its length
       // (dL/dx_1 = -t, dL/dx_2 = t), on the face's nodes.
-      const double along = xi * len, in_start = (along + ramp) / (2.0 * ramp), in_end = (len - along + ramp) / (2.0 * ramp);
+      const double along = xi * len, in_start = (along + ramp) / (2.0 * ramp),
+                   in_end = (len - along + ramp) / (2.0 * ramp);
       const double c1 = std::clamp(in_start, 0.0, 1.0), c2 = std::clamp(in_end, 0.0, 1.0);
       const double dc1 = in_start > 0.0 && in_start < 1.0 ? 0.5 / ramp : 0.0;
       const double dc2 = in_end > 0.0 && in_end < 1.0 ? 0.5 / ramp : 0.0;
       const double dw_da = dc1 * c2 - c1 * dc2, dw_dl = c1 * dc2;
       const double kg = kn * potential;
       const double pen0 = pen + f.gap[e] + P.offset[k];  // the geometric depth behind the line
-      const double nx = ey, ny = -ex;  // outward normal
+      const double nx = ey, ny = -ex;                    // outward normal
       // Forces from the weight's gradient: -kG dw/dx on each node.
-      const double ws = -kg * dw_da;  // on the slave, along t
+      const double ws = -kg * dw_da;                 // on the slave, along t
       const double turn = -kg * dw_da * pen0 / len;  // the d_perp / L terms, along n: n0 +, n1 -
       const double f0wx = kg * (dw_da + dw_dl) * ex + turn * nx, f0wy = kg * (dw_da + dw_dl) * ey + turn * ny;
       const double f1wx = -kg * dw_dl * ex - turn * nx, f1wy = -kg * dw_dl * ey - turn * ny;

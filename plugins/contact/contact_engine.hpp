@@ -28,12 +28,12 @@ struct Settings {
 // Candidate (slave, face) pairs, sorted by (slave, face), with the friction history of each.
 struct Pairs {
   std::vector<Index> slave, face;
-  std::vector<std::uint8_t> active;  // in contact in the last step
-  std::vector<double> anchor;        // face coordinate at which the slave sticks
-  std::vector<double> fx, fy;        // force on the slave in the last step
+  std::vector<std::uint8_t> active;        // in contact in the last step
+  std::vector<double> anchor;              // face coordinate at which the slave sticks
+  std::vector<double> fx, fy;              // force on the slave in the last step
   std::vector<double> f0x, f0y, f1x, f1y;  // and on the face's nodes n0, n1 (the three sum to 0)
-  std::vector<double> xi;            // slave's coordinate on the face, this step (unclamped)
-  std::vector<double> pen, weight;  // penetration and end weight, last step
+  std::vector<double> xi;                  // slave's coordinate on the face, this step (unclamped)
+  std::vector<double> pen, weight;         // penetration and end weight, last step
   // Overlap a pair started with when a crack element's breakage created it (its faces, or the
   // slave, new): contact counts from there, so that the overlap the crack element's penalty
   // allowed does not appear as stored contact energy. It only shrinks, as the pair opens.

@@ -14,8 +14,8 @@ double referenceAltitude(const Model& m, Index t) {
   const double x1 = m.nodes.X[v[1]], y1 = m.nodes.Y[v[1]];
   const double x2 = m.nodes.X[v[2]], y2 = m.nodes.Y[v[2]];
   const double twice_area = std::abs((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0));
-  const double longest = std::max({std::hypot(x1 - x0, y1 - y0), std::hypot(x2 - x1, y2 - y1),
-                                   std::hypot(x0 - x2, y0 - y2)});
+  const double longest =
+      std::max({std::hypot(x1 - x0, y1 - y0), std::hypot(x2 - x1, y2 - y1), std::hypot(x0 - x2, y0 - y2)});
   return twice_area / longest;
 }
 
@@ -67,8 +67,7 @@ void Surface::addFace(const Model& m, Index p, Index q, Index t, double gap) {
   if ((ip + 1) % 3 != iq) std::swap(p, q);
 
   const double h = referenceAltitude(m, t);
-  const double half_length =
-      0.5 * std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
+  const double half_length = 0.5 * std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
   faces_.n0.push_back(p);
   faces_.n1.push_back(q);
   faces_.tri.push_back(t);

@@ -56,7 +56,7 @@ class Surface {
   double max_depth_ = 0.25;
   Faces faces_;
   Slaves slaves_;
-  std::vector<Index> slave_of_node_;      // kNone when the node is on no face
+  std::vector<Index> slave_of_node_;       // kNone when the node is on no face
   std::vector<std::uint8_t> crack_added_;  // per crack element
 };
 

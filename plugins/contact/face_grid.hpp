@@ -38,15 +38,15 @@ class FaceGrid {
  private:
   std::int64_t cellOf(double x) const { return static_cast<std::int64_t>(std::floor(x * inv_cell_)); }
   std::uint32_t bucket(std::int64_t ix, std::int64_t iy) const {
-    std::uint64_t h = static_cast<std::uint64_t>(ix) * 0x9E3779B97F4A7C15ull ^
-                      static_cast<std::uint64_t>(iy) * 0xC2B2AE3D27D4EB4Full;
+    std::uint64_t h =
+        static_cast<std::uint64_t>(ix) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(iy) * 0xC2B2AE3D27D4EB4Full;
     h ^= h >> 29;
     return static_cast<std::uint32_t>(h & mask_);
   }
   double inv_cell_ = 1.0;
   std::uint64_t mask_ = 0;
-  std::vector<Index> start_;      // per bucket, into items_ (size buckets + 1)
-  std::vector<Index> items_;      // faces, grouped by bucket
+  std::vector<Index> start_;              // per bucket, into items_ (size buckets + 1)
+  std::vector<Index> items_;              // faces, grouped by bucket
   std::vector<std::uint32_t> bucket_of_;  // per face
   std::vector<Index> cursor_;
 };

@@ -24,14 +24,12 @@ ParamSpec PenaltyContact::validParams() {
   s.realOptional("tangential_penalty", "Pa",
                  "same form, for the elastic part of friction before slip; default normal_penalty")
       .atLeast(0.0);
-  s.real("friction", 0.6, "", "Coulomb friction coefficient mu_c (tan of the friction angle)")
-      .atLeast(0.0);
+  s.real("friction", 0.6, "", "Coulomb friction coefficient mu_c (tan of the friction angle)").atLeast(0.0);
   s.real("buffer", 0.5, "",
          "search margin, as a fraction of the mean face length; candidates are searched again "
          "when a node has moved half of it")
       .atLeast(0.0);
-  s.real("max_depth", 0.25, "",
-         "deepest penetration treated as contact, as a fraction of the element size")
+  s.real("max_depth", 0.25, "", "deepest penetration treated as contact, as a fraction of the element size")
       .above(0.0)
       .atMost(1.0);
   s.stringList("surfaces", {},
@@ -60,8 +58,7 @@ bool PenaltyContact::setup(Model& m, RunContext&) {
     if (it == m.boundary_names.end()) {
       std::string known;
       for (const auto& b : m.boundary_names) known += (known.empty() ? "" : ", ") + b;
-      throw InputError(surfaces_place_, "contact surface '" + name +
-                                            "' is not a boundary group of the mesh (groups: " +
+      throw InputError(surfaces_place_, "contact surface '" + name + "' is not a boundary group of the mesh (groups: " +
                                             (known.empty() ? "none" : known) + ")");
     }
     groups.push_back(static_cast<Index>(it - m.boundary_names.begin()));
@@ -71,8 +68,7 @@ bool PenaltyContact::setup(Model& m, RunContext&) {
     for (const auto& g : m.materials)
       if (g.law) e_max = std::max(e_max, g.law->youngsModulus());
     if (e_max <= 0.0)
-      throw InputError(block_place_,
-                       "contact: normal_penalty is not given and no material has a Young's modulus");
+      throw InputError(block_place_, "contact: normal_penalty is not given and no material has a Young's modulus");
     // 1 x E, not the 10 x E of the crack elements: see docs/contact.md ("Choosing the penalty").
     settings_.normal_penalty = e_max;
   }
@@ -95,12 +91,9 @@ void PenaltyContact::afterStep(Model& m, RunContext& ctx) {
 }
 
 void PenaltyContact::finish(Model&, RunContext&, nlohmann::json& summary) {
-  summary["contact"] = {{"faces", engine_.surface().faces().size()},
-                        {"candidate_pairs", engine_.pairs().size()},
-                        {"active_pairs", engine_.activeCount()},
-                        {"searches", engine_.searches()},
-                        {"normal_penalty_Pa", settings_.normal_penalty},
-                        {"work_J_per_m", engine_.work()}};
+  summary["contact"] = {{"faces", engine_.surface().faces().size()},     {"candidate_pairs", engine_.pairs().size()},
+                        {"active_pairs", engine_.activeCount()},         {"searches", engine_.searches()},
+                        {"normal_penalty_Pa", settings_.normal_penalty}, {"work_J_per_m", engine_.work()}};
 }
 
 }  // namespace crackle::contact

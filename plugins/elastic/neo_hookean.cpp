@@ -220,8 +220,8 @@ Index NeoHookean::addForces(Model& m, Range r) const {
 }
 
 void NeoHookean::stress(const Model& m, Range r, double* out) const {
-  auto store = [out](Index t, const std::array<Index, 3>&, const Stress& e, const Stress& v, double szz, double,
-                     double, double, double) {
+  auto store = [out](Index t, const std::array<Index, 3>&, const Stress& e, const Stress& v, double szz, double, double,
+                     double, double) {
     double* s = out + 4 * static_cast<std::size_t>(t);
     s[0] = e.xx + v.xx;
     s[1] = e.yy + v.yy;

@@ -32,11 +32,14 @@ ParamSpec FractureFlow::validParams() {
   s.real("min_aperture", 1e-6, "m",
          "least hydraulic aperture: a closed or barely open element conducts and stores as if this open")
       .above(0.0);
-  s.choice("wet", "broken", {"broken", "opened"},
-           "which crack elements join the network: broken ones, or also those opened past their peak (damaged in Mode I)");
-  s.real("system_volume", 0.0, "m^2", "fluid volume outside the mesh per metre of thickness (wellbore, pipes): adds to the well")
+  s.choice(
+      "wet", "broken", {"broken", "opened"},
+      "which crack elements join the network: broken ones, or also those opened past their peak (damaged in Mode I)");
+  s.real("system_volume", 0.0, "m^2",
+         "fluid volume outside the mesh per metre of thickness (wellbore, pipes): adds to the well")
       .atLeast(0.0);
-  ParamSpec leak("Carter leak-off from both faces of each wet element: velocity C_L / sqrt(t - t_0), t_0 when fluid reached it");
+  ParamSpec leak(
+      "Carter leak-off from both faces of each wet element: velocity C_L / sqrt(t - t_0), t_0 when fluid reached it");
   leak.realRequired("coefficient", "",
                     "Carter's coefficient C_L in m s^-1/2 (written as a plain number: units take integer powers)")
       .atLeast(0.0);
@@ -46,14 +49,20 @@ ParamSpec FractureFlow::validParams() {
                  "`crackle check` prints (rate control)")
       .above(0.0);
   s.string("material", "", "material whose E' enters K_m (default: the scene's first)");
-  s.realOptional("every", "s", "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200)")
+  s.realOptional("every", "s",
+                 "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200)")
       .above(0.0);
   return s;
 }
 
 FractureFlow::FractureFlow(const Params& p)
-    : params_(p), rate_control_(p.has("rate")), value_(0.0), bulk_modulus_(p.real("fluid_bulk_modulus")),
-      viscosity_(p.real("viscosity")), min_aperture_(p.real("min_aperture")), system_volume_(p.real("system_volume")),
+    : params_(p),
+      rate_control_(p.has("rate")),
+      value_(0.0),
+      bulk_modulus_(p.real("fluid_bulk_modulus")),
+      viscosity_(p.real("viscosity")),
+      min_aperture_(p.real("min_aperture")),
+      system_volume_(p.real("system_volume")),
       history_(p.block("history")) {
   if (p.has("rate") == p.has("pressure"))
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
@@ -69,7 +78,9 @@ FractureFlow::~FractureFlow() {
 
 // The part of each crack element's volume the fluid may hold: the area between its faces plus
 // what its initial aperture holds (WetCavity's measure).
-static double elementVolume(const Model& m, Index c) { return crackArea(m, c) + m.cracks.aperture0[c] * m.cracks.length0[c]; }
+static double elementVolume(const Model& m, Index c) {
+  return crackArea(m, c) + m.cracks.aperture0[c] * m.cracks.length0[c];
+}
 
 // p (L/2) (-dy, dx) on both ends of face i -> j (the solid on its left).
 static void pushFace(Nodes& N, Index i, Index j, double p) {
@@ -122,7 +133,8 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
     std::fill(N.fx.begin(), N.fx.end(), 0.0);
     std::fill(N.fy.begin(), N.fy.end(), 0.0);
     cavity_.addSourceForces(m, 1.0);
-    for (Index k = 0; k < cavity_.sourceCracks(); ++k) pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], 1.0);
+    for (Index k = 0; k < cavity_.sourceCracks(); ++k)
+      pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], 1.0);
     double sum = 0.0, sx = 0.0, sy = 0.0, count = 0.0;
     for (std::size_t n = 0; n < N.fx.size(); ++n) {
       const double g2 = N.fx[n] * N.fx[n] + N.fy[n] * N.fy[n];
@@ -155,13 +167,14 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
       const double Kp = 4 * std::sqrt(2 / std::numbers::pi) * std::sqrt(Ep * params_.real("G_I"));
       const double Km = Kp / std::pow(Ep * Ep * Ep * 12 * viscosity_ * value_, 0.25);
       char text[320];
-      std::snprintf(text, sizeof text,
-                    "fluid regime: K_m = K' / (E'^3 mu' Q)^(1/4) = %.3g (E' %.3g Pa, K' %.3g Pa m^0.5, mu' %.3g Pa s, Q %.3g "
-                    "m^2/s): %s",
-                    Km, Ep, Kp, 12 * viscosity_, value_,
-                    Km < 1 ? "viscosity dominated, fracture_flow is the driver it needs"
-                           : (Km > 4 ? "toughness dominated, the lumped `injection` gives the same fracture"
-                                     : "transitional: viscosity matters, fracture_flow"));
+      std::snprintf(
+          text, sizeof text,
+          "fluid regime: K_m = K' / (E'^3 mu' Q)^(1/4) = %.3g (E' %.3g Pa, K' %.3g Pa m^0.5, mu' %.3g Pa s, Q %.3g "
+          "m^2/s): %s",
+          Km, Ep, Kp, 12 * viscosity_, value_,
+          Km < 1 ? "viscosity dominated, fracture_flow is the driver it needs"
+                 : (Km > 4 ? "toughness dominated, the lumped `injection` gives the same fracture"
+                           : "transitional: viscosity matters, fracture_flow"));
       m.notes.push_back(text);
       km_ = Km;
     } else {
@@ -214,7 +227,8 @@ void FractureFlow::rebuildNetwork(const Model& m) {
     crack_of_.push_back(c);
     wet_since_.push_back(-1.0);
   }
-  for (Index k = 0; k < cavity_.sourceCracks(); ++k) cell_of_crack_[static_cast<std::size_t>(wet[static_cast<std::size_t>(k)])] = 0;
+  for (Index k = 0; k < cavity_.sourceCracks(); ++k)
+    cell_of_crack_[static_cast<std::size_t>(wet[static_cast<std::size_t>(k)])] = 0;
   net_.resize(crack_of_.size());
   geometric_.resize(crack_of_.size(), 0.0);
   last_geometric_.resize(crack_of_.size(), std::numeric_limits<double>::quiet_NaN());
@@ -232,7 +246,8 @@ void FractureFlow::rebuildNetwork(const Model& m) {
   std::vector<int>& start = net_.junction_start;
   start.assign(vertices.size() + 1, 0);
   for (std::size_t k = 1; k < crack_of_.size(); ++k)
-    for (Index v : m.cracks.vertex[crack_of_[k]]) ++start[static_cast<std::size_t>(junction_of_vertex_[static_cast<std::size_t>(v)]) + 1];
+    for (Index v : m.cracks.vertex[crack_of_[k]])
+      ++start[static_cast<std::size_t>(junction_of_vertex_[static_cast<std::size_t>(v)]) + 1];
   for (std::size_t j = 0; j < vertices.size(); ++j)
     if (cavity_.isSourceVertex(vertices[j])) ++start[j + 1];
   for (std::size_t j = 0; j < vertices.size(); ++j) start[j + 1] += start[j];
@@ -250,7 +265,8 @@ void FractureFlow::rebuildNetwork(const Model& m) {
 
 void FractureFlow::measure(const Model& m) {
   double well = cavity_.sourceArea(m) + system_volume_;
-  for (Index k = 0; k < cavity_.sourceCracks(); ++k) well += elementVolume(m, cavity_.wetList()[static_cast<std::size_t>(k)]);
+  for (Index k = 0; k < cavity_.sourceCracks(); ++k)
+    well += elementVolume(m, cavity_.wetList()[static_cast<std::size_t>(k)]);
   net_.volume[0] = std::max(well, 0.0);
   geometric_[0] = well;
   net_.half_conductance[0] = FlowNetwork::kInfinite;
@@ -358,8 +374,8 @@ void FractureFlow::advanceFlow(Model& m) {
     if (leak_coefficient_ <= 0.0) continue;
     const double L = m.cracks.length0[crack_of_[k]];
     const double t0 = wet_since_[k];
-    const double loss = std::min(net_.stored[k], 4.0 * leak_coefficient_ * L *
-                                                     (std::sqrt(m.time + m.dt - t0) - std::sqrt(m.time - t0)));
+    const double loss = std::min(
+        net_.stored[k], 4.0 * leak_coefficient_ * L * (std::sqrt(m.time + m.dt - t0) - std::sqrt(m.time - t0)));
     net_.stored[k] -= loss;
     leaked_ += loss;
   }
@@ -419,27 +435,28 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
   profile_ = nullptr;
   double v = 0.0;
   for (double x : net_.volume) v += x;
-  nlohmann::json f = {{"type", kType},
-                      {"control", rate_control_ ? "rate" : "pressure"},
-                      {"source", params_.string("source")},
-                      {"breakdown_pressure_Pa", grown_ ? nlohmann::json(breakdown_p_) : nlohmann::json()},
-                      {"breakdown_time_s", grown_ ? nlohmann::json(breakdown_t_) : nlohmann::json()},
-                      {"max_pressure_Pa", max_p_},
-                      {"final_pressure_Pa", wellPressure()},
-                      {"injected_m2", injected_},
-                      {"stored_m2", storedTotal() - stored0_},
-                      {"leaked_m2", leaked_},
-                      {"cavity_m2", v},
-                      {"wet_elements", cavity_.wetElements()},
-                      {"flow_cells", static_cast<long>(crack_of_.size())},
-                      {"volume_balance_error", balance_error_},
-                      {"flow_substeps", substeps_},
-                      {"flow_substeps_max_per_step", max_substeps_},
-                      {"flow_substeps_per_step", steps_ > 0 ? static_cast<double>(substeps_) / static_cast<double>(steps_) : 0.0},
-                      {"K_m", km_ > 0.0 ? nlohmann::json(km_) : nlohmann::json()},
-                      {"work_J_per_m", work_},
-                      {"records", record_.records()},
-                      {"profiles", profiles_}};
+  nlohmann::json f = {
+      {"type", kType},
+      {"control", rate_control_ ? "rate" : "pressure"},
+      {"source", params_.string("source")},
+      {"breakdown_pressure_Pa", grown_ ? nlohmann::json(breakdown_p_) : nlohmann::json()},
+      {"breakdown_time_s", grown_ ? nlohmann::json(breakdown_t_) : nlohmann::json()},
+      {"max_pressure_Pa", max_p_},
+      {"final_pressure_Pa", wellPressure()},
+      {"injected_m2", injected_},
+      {"stored_m2", storedTotal() - stored0_},
+      {"leaked_m2", leaked_},
+      {"cavity_m2", v},
+      {"wet_elements", cavity_.wetElements()},
+      {"flow_cells", static_cast<long>(crack_of_.size())},
+      {"volume_balance_error", balance_error_},
+      {"flow_substeps", substeps_},
+      {"flow_substeps_max_per_step", max_substeps_},
+      {"flow_substeps_per_step", steps_ > 0 ? static_cast<double>(substeps_) / static_cast<double>(steps_) : 0.0},
+      {"K_m", km_ > 0.0 ? nlohmann::json(km_) : nlohmann::json()},
+      {"work_J_per_m", work_},
+      {"records", record_.records()},
+      {"profiles", profiles_}};
   if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
   if (profiles_ > 0) f["profile_file"] = "fluid_profile.csv";
   summary["fluid"] = f;
@@ -452,8 +469,17 @@ void FractureFlow::saveState(StateWriter& w) const {
   w.array("wet_since", wet_since_);
   w.array("last_geometric", last_geometric_);
   w.array("last_pressure", last_pressure_);
-  const std::vector<double> values = {injected_, leaked_, stored0_, rate_, work_, breakdown_p_, breakdown_t_, max_p_,
-                                      balance_error_, next_profile_, net_.boundaryInflow()};
+  const std::vector<double> values = {injected_,
+                                      leaked_,
+                                      stored0_,
+                                      rate_,
+                                      work_,
+                                      breakdown_p_,
+                                      breakdown_t_,
+                                      max_p_,
+                                      balance_error_,
+                                      next_profile_,
+                                      net_.boundaryInflow()};
   w.array("fluid", values);
   w.array("counts", std::vector<long>{substeps_, max_substeps_, steps_, profiles_, grown_ ? 1L : 0L,
                                       profile_scheduled_ ? 1L : 0L});
@@ -479,8 +505,8 @@ void FractureFlow::loadState(StateReader& r) {
   r.array("last_pressure", last_pressure_, cells);
   std::vector<double> v;
   r.array("fluid", v, 11);
-  double* const members[] = {&injected_, &leaked_, &stored0_, &rate_, &work_, &breakdown_p_, &breakdown_t_,
-                             &max_p_, &balance_error_, &next_profile_};
+  double* const members[] = {&injected_,    &leaked_,      &stored0_, &rate_,          &work_,
+                             &breakdown_p_, &breakdown_t_, &max_p_,   &balance_error_, &next_profile_};
   for (std::size_t i = 0; i < 10; ++i) *members[i] = v[i];
   net_.setBoundaryInflow(v[10]);
   std::vector<long> counts;

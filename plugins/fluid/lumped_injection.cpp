@@ -23,8 +23,9 @@ ParamSpec LumpedInjection::validParams() {
   s.realOptional("pressure", "Pa", "cavity pressure (pressure control); times `history`").atLeast(0.0);
   s.block("history", loads::TimeHistory::spec(), "factor on `rate` or `pressure` against time (stages, shut-in)", true);
   s.real("fluid_bulk_modulus", 2.2e9, "Pa", "bulk modulus K_f of the fluid (water: 2.2 GPa)").above(0.0);
-  s.choice("wet", "broken", {"broken", "opened"},
-           "which crack elements the fluid enters: broken ones, or also those opened past their peak (damaged in Mode I)");
+  s.choice(
+      "wet", "broken", {"broken", "opened"},
+      "which crack elements the fluid enters: broken ones, or also those opened past their peak (damaged in Mode I)");
   s.real("system_volume", 0.0, "m^2",
          "fluid volume outside the mesh per metre of thickness (wellbore, pipes and pump): adds storage to the cavity")
       .atLeast(0.0);
@@ -32,15 +33,20 @@ ParamSpec LumpedInjection::validParams() {
            "at_start: the cavity holds the fluid, closed, from t = 0 (a cavity that shrinks meanwhile, e.g. a "
            "well being excavated, raises its pressure); at_pumping: the well stays open at zero pressure until "
            "`history` first turns the pump on, and the fluid's mass counts from then");
-  s.realOptional("every", "s", "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200); "
-                               "a row is also written at every change of the wet set")
+  s.realOptional("every", "s",
+                 "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200); "
+                 "a row is also written at every change of the wet set")
       .above(0.0);
   return s;
 }
 
 LumpedInjection::LumpedInjection(const Params& p)
-    : params_(p), rate_control_(p.has("rate")), value_(0.0), bulk_modulus_(p.real("fluid_bulk_modulus")),
-      system_volume_(p.real("system_volume")), open_until_pumping_(p.string("fill") == "at_pumping"),
+    : params_(p),
+      rate_control_(p.has("rate")),
+      value_(0.0),
+      bulk_modulus_(p.real("fluid_bulk_modulus")),
+      system_volume_(p.real("system_volume")),
+      open_until_pumping_(p.string("fill") == "at_pumping"),
       history_(p.block("history")) {
   if (p.has("rate") == p.has("pressure"))
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
@@ -204,8 +210,8 @@ void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
 void LumpedInjection::saveState(StateWriter& w) const {
   cavity_.save(w);
   w.value("open_until_pumping", open_until_pumping_);
-  const double values[] = {p_, stored_, stored0_, volume0_, injected_, rate_, work_, last_volume_, last_p_,
-                           joined_volume_, breakdown_p_, breakdown_t_, max_p_, balance_error_};
+  const double values[] = {p_,           stored_, stored0_,       volume0_,     injected_,    rate_,  work_,
+                           last_volume_, last_p_, joined_volume_, breakdown_p_, breakdown_t_, max_p_, balance_error_};
   w.array("fluid", std::vector<double>(std::begin(values), std::end(values)));
   w.value("grown", grown_);
   w.value("have_last", have_last_);
@@ -217,8 +223,9 @@ void LumpedInjection::loadState(StateReader& r) {
   r.value("open_until_pumping", open_until_pumping_);
   std::vector<double> v;
   r.array("fluid", v, 14);
-  double* const members[] = {&p_, &stored_, &stored0_, &volume0_, &injected_, &rate_, &work_, &last_volume_, &last_p_,
-                             &joined_volume_, &breakdown_p_, &breakdown_t_, &max_p_, &balance_error_};
+  double* const members[] = {&p_,           &stored_,      &stored0_,     &volume0_,      &injected_,
+                             &rate_,        &work_,        &last_volume_, &last_p_,       &joined_volume_,
+                             &breakdown_p_, &breakdown_t_, &max_p_,       &balance_error_};
   for (std::size_t i = 0; i < v.size(); ++i) *members[i] = v[i];
   r.value("grown", grown_);
   r.value("have_last", have_last_);

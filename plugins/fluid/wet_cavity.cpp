@@ -79,8 +79,9 @@ void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, c
     double area = 0.0;  // the solid is on the left of each edge: a cavity's area comes out negative
     for (const auto& [a, b] : source_edges_) area += m.nodes.x(a) * m.nodes.y(b) - m.nodes.x(b) * m.nodes.y(a);
     if (!(-0.5 * area > 0.0))
-      throw InputError(where, "the free edges of '" + source +
-                                  "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
+      throw InputError(where,
+                       "the free edges of '" + source +
+                           "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
   }
   double unused = 0.0;
   Index joined = 0;
@@ -115,7 +116,8 @@ void WetCavity::visit(const Model& m, std::vector<Index>& vertices, Index& joine
     // A vertex seen before has each of its elements wet or on the frontier already.
     if (wet_vertex_[static_cast<std::size_t>(v)]) continue;
     wet_vertex_[static_cast<std::size_t>(v)] = 1;
-    for (Index k = vertex_start_[static_cast<std::size_t>(v)]; k < vertex_start_[static_cast<std::size_t>(v) + 1]; ++k) {
+    for (Index k = vertex_start_[static_cast<std::size_t>(v)]; k < vertex_start_[static_cast<std::size_t>(v) + 1];
+         ++k) {
       const Index c = vertex_cracks_[static_cast<std::size_t>(k)];
       std::uint8_t& state = wet_[static_cast<std::size_t>(c)];
       if (state == 1) continue;

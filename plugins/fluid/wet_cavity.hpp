@@ -44,8 +44,8 @@ class WetCavity {
   // list starts with the source's crack elements (sourceCracks() of them); the source's mesh
   // vertices are where the network meets the well.
   Index sourceCracks() const { return source_cracks_; }
-  double sourceArea(const Model& m) const;             // the area the source's free edges enclose
-  void addSourceForces(Model& m, double p) const;      // p on the source's free edges (and mouths)
+  double sourceArea(const Model& m) const;         // the area the source's free edges enclose
+  void addSourceForces(Model& m, double p) const;  // p on the source's free edges (and mouths)
   bool isSourceVertex(Index v) const { return source_vertex_[static_cast<std::size_t>(v)] != 0; }
 
   Index wetElements() const { return static_cast<Index>(wet_list_.size()); }
@@ -63,17 +63,17 @@ class WetCavity {
   double elementVolume(const Model& m, Index c) const;
 
   WetWhen when_ = WetWhen::Broken;
-  std::vector<std::array<Index, 2>> source_edges_;  // boundary node pairs, solid on the left
-  std::vector<std::array<Index, 2>> mouths_;        // from one wall edge's end to the next one's start
-  std::vector<Index> wet_list_;                     // wet crack elements, in joining order
-  std::vector<std::uint8_t> wet_, wet_vertex_;      // per crack element, per mesh vertex
-  std::vector<Index> vertex_start_, vertex_cracks_; // mesh vertex -> crack elements (CSR)
-  std::vector<Index> frontier_;                     // dry crack elements on a wet vertex
-  std::vector<Index> cavity_nodes_, slot_;          // nodes the fluid presses; node -> slot or kNone
-  std::vector<double> gx_, gy_;                     // dV/dx per slot
-  Index joined_broken_ = 0;                         // within the current grow()
+  std::vector<std::array<Index, 2>> source_edges_;   // boundary node pairs, solid on the left
+  std::vector<std::array<Index, 2>> mouths_;         // from one wall edge's end to the next one's start
+  std::vector<Index> wet_list_;                      // wet crack elements, in joining order
+  std::vector<std::uint8_t> wet_, wet_vertex_;       // per crack element, per mesh vertex
+  std::vector<Index> vertex_start_, vertex_cracks_;  // mesh vertex -> crack elements (CSR)
+  std::vector<Index> frontier_;                      // dry crack elements on a wet vertex
+  std::vector<Index> cavity_nodes_, slot_;           // nodes the fluid presses; node -> slot or kNone
+  std::vector<double> gx_, gy_;                      // dV/dx per slot
+  Index joined_broken_ = 0;                          // within the current grow()
   Index source_cracks_ = 0;
-  std::vector<std::uint8_t> source_vertex_;         // per mesh vertex
+  std::vector<std::uint8_t> source_vertex_;  // per mesh vertex
 };
 
 }  // namespace crackle::fluid

@@ -44,9 +44,11 @@ ParamSpec Geophones::validParams() {
   return s;
 }
 
-Geophones::Geophones(const Params& p) : p_(p), acceleration_(p.string("quantity") == "acceleration"), every_(p.real("every")) {
+Geophones::Geophones(const Params& p)
+    : p_(p), acceleration_(p.string("quantity") == "acceleration"), every_(p.real("every")) {
   if (p.has("receivers"))
-    for (const Params& r : p.blocks("receivers")) receivers_.push_back({r.realList("at")[0], r.realList("at")[1], r.string("station")});
+    for (const Params& r : p.blocks("receivers"))
+      receivers_.push_back({r.realList("at")[0], r.realList("at")[1], r.string("station")});
   if (p.has("line")) {
     const Params& l = p.block("line");
     const auto &a = l.realList("from"), &b = l.realList("to");
@@ -73,10 +75,13 @@ Geophones::Geophones(const Params& p) : p_(p), acceleration_(p.string("quantity"
       throw InputError(p.place(p.has("receivers") ? "receivers" : "station_prefix"),
                        "geophones: station code '" + s + "' is longer than 5 characters");
   }
-  if (p.string("network").size() > 2) throw InputError(p.place("network"), "geophones: network code longer than 2 characters");
-  if (p.string("location").size() > 2) throw InputError(p.place("location"), "geophones: location code longer than 2 characters");
+  if (p.string("network").size() > 2)
+    throw InputError(p.place("network"), "geophones: network code longer than 2 characters");
+  if (p.string("location").size() > 2)
+    throw InputError(p.place("location"), "geophones: location code longer than 2 characters");
   if (ms_timestr2hptime(const_cast<char*>(p.string("start_time").c_str())) == HPTERROR)
-    throw InputError(p.place("start_time"), "geophones: start_time '" + p.string("start_time") + "' is not YYYY-MM-DDTHH:MM:SS[.ffffff]");
+    throw InputError(p.place("start_time"),
+                     "geophones: start_time '" + p.string("start_time") + "' is not YYYY-MM-DDTHH:MM:SS[.ffffff]");
 }
 
 bool Geophones::setup(Model& m, RunContext& ctx) {
@@ -100,7 +105,8 @@ bool Geophones::setup(Model& m, RunContext& ctx) {
     }
     if (!found) {
       std::ostringstream s;
-      s << "geophones: receiver " << r.station << " at (" << r.x << ", " << r.y << ") m lies in no triangle of the mesh";
+      s << "geophones: receiver " << r.station << " at (" << r.x << ", " << r.y
+        << ") m lies in no triangle of the mesh";
       throw InputError(p_.where(), s.str());
     }
   }
@@ -114,7 +120,8 @@ bool Geophones::setup(Model& m, RunContext& ctx) {
   // The whole record's memory up front (up to 256 MiB), so that the time loop does not grow it.
   if (ctx.end_time > m.time) {
     const double samples = std::ceil((ctx.end_time - m.time) / every_) + 2.0;
-    m.series.back().rows.reserve(static_cast<std::size_t>(std::min(samples * static_cast<double>(columns.size()), 32.0 * 1024 * 1024)));
+    m.series.back().rows.reserve(
+        static_cast<std::size_t>(std::min(samples * static_cast<double>(columns.size()), 32.0 * 1024 * 1024)));
   }
   // Where the receivers are and the P-wave speed of the rock around each, for locating sources
   // from the traces (waveform_location).
@@ -191,7 +198,8 @@ void Geophones::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
     tr.network = p_.string("network");
     tr.location = p_.string("location");
     tr.sample_rate = 1.0 / every_;
-    tr.start_time = static_cast<double>(ms_timestr2hptime(const_cast<char*>(p_.string("start_time").c_str()))) / HPTMODULUS;
+    tr.start_time =
+        static_cast<double>(ms_timestr2hptime(const_cast<char*>(p_.string("start_time").c_str()))) / HPTMODULUS;
     const char instrument = acceleration_ ? 'N' : 'H';
     for (std::size_t i = 0; i < receivers_.size(); ++i)
       for (int c = 0; c < 2; ++c) {
@@ -199,7 +207,8 @@ void Geophones::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
         tr.channel = {bandCode(tr.sample_rate), instrument, c == 0 ? '1' : '2'};  // 1: x, 2: y
         tr.samples.resize(samples);
         for (std::size_t j = 0; j < samples; ++j) tr.samples[j] = s.rows[j * width + 1 + 2 * i + c];
-        writeMiniSeed((dir / (tr.network + "." + tr.station + "." + tr.location + "." + tr.channel + ".mseed")).string(), tr);
+        writeMiniSeed(
+            (dir / (tr.network + "." + tr.station + "." + tr.location + "." + tr.channel + ".mseed")).string(), tr);
       }
     d["miniseed"] = "geophones/";
   }

@@ -11,10 +11,14 @@
 namespace crackle::geophones {
 
 namespace {
-void toFile(char* record, int length, void* file) { std::fwrite(record, 1, static_cast<std::size_t>(length), static_cast<std::FILE*>(file)); }
+void toFile(char* record, int length, void* file) {
+  std::fwrite(record, 1, static_cast<std::size_t>(length), static_cast<std::FILE*>(file));
+}
 
 void copyCode(char* to, const std::string& code, std::size_t most, const char* what) {
-  if (code.size() > most) throw std::runtime_error(std::string("miniSEED ") + what + " code '" + code + "' is longer than " + std::to_string(most) + " characters");
+  if (code.size() > most)
+    throw std::runtime_error(std::string("miniSEED ") + what + " code '" + code + "' is longer than " +
+                             std::to_string(most) + " characters");
   std::strncpy(to, code.c_str(), 10);
 }
 }  // namespace
@@ -51,8 +55,9 @@ void writeMiniSeed(const std::string& path, const Trace& t) {
   mst->datasamples = std::malloc(bytes > 0 ? bytes : 1);
   if (bytes > 0) std::memcpy(mst->datasamples, t.samples.data(), bytes);
   if (!t.samples.empty())
-    mst->endtime = mst->starttime +
-                   static_cast<hptime_t>(std::llround((static_cast<double>(t.samples.size()) - 1.0) / t.sample_rate * HPTMODULUS));
+    mst->endtime =
+        mst->starttime +
+        static_cast<hptime_t>(std::llround((static_cast<double>(t.samples.size()) - 1.0) / t.sample_rate * HPTMODULUS));
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) {
     mst_free(&mst);

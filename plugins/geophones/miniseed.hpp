@@ -7,9 +7,9 @@ namespace crackle::geophones {
 
 struct Trace {
   std::string network, station, location, channel;  // SEED codes (2, 5, 2, 3 characters at most)
-  double start_time = 0.0;                           // seconds since 1970-01-01 UTC
-  double sample_rate = 0.0;                          // Hz
-  std::vector<double> samples;                       // float64 (encoding 5), big-endian
+  double start_time = 0.0;                          // seconds since 1970-01-01 UTC
+  double sample_rate = 0.0;                         // Hz
+  std::vector<double> samples;                      // float64 (encoding 5), big-endian
 };
 
 // Writes `trace` into `path` (replaced) as 4096-byte records; throws std::runtime_error naming

@@ -21,7 +21,8 @@ std::vector<double> staLtaPicks(const std::vector<double>& e, double t0, double 
   for (std::size_t i = ns; i < e.size(); ++i) {
     const double sta = (sum[i + 1] - sum[i + 1 - ns]) / static_cast<double>(ns);
     const std::size_t lta_end = i + 1 - ns, lta_begin = lta_end > nl ? lta_end - nl : 0;
-    const double lta = lta_end > lta_begin ? (sum[lta_end] - sum[lta_begin]) / static_cast<double>(lta_end - lta_begin) : 0.0;
+    const double lta =
+        lta_end > lta_begin ? (sum[lta_end] - sum[lta_begin]) / static_cast<double>(lta_end - lta_begin) : 0.0;
     const double ratio = sta / std::max(lta, water);
     if (armed && ratio >= o.on) {
       // The onset: the first sample of the STA window above the water level.
@@ -38,8 +39,8 @@ std::vector<double> staLtaPicks(const std::vector<double>& e, double t0, double 
 
 namespace {
 // Squared residuals and origin time of the picks for a source at (x, y).
-double misfit(const std::vector<Pick>& p, const std::vector<double>& rx, const std::vector<double>& ry, double c, double x,
-              double y, double& t0) {
+double misfit(const std::vector<Pick>& p, const std::vector<double>& rx, const std::vector<double>& ry, double c,
+              double x, double y, double& t0) {
   double mean = 0.0;
   for (const Pick& k : p) mean += k.time - std::hypot(rx[k.receiver] - x, ry[k.receiver] - y) / c;
   mean /= static_cast<double>(p.size());

@@ -33,7 +33,8 @@ struct Location {
 // least `min_stations` receivers is located by a grid search over [x0, x1] x [y0, y1] with spacing
 // `h`, refined once around the best node at h / 10: the origin time at a node is the mean of
 // t_i - d_i / c, and the node with the least squared residuals wins.
-std::vector<Location> locate(const std::vector<Pick>& picks, const std::vector<double>& rx, const std::vector<double>& ry,
-                             double c, double span, std::size_t min_stations, const double box[4], double h);
+std::vector<Location> locate(const std::vector<Pick>& picks, const std::vector<double>& rx,
+                             const std::vector<double>& ry, double c, double span, std::size_t min_stations,
+                             const double box[4], double h);
 
 }  // namespace crackle::geophones

@@ -14,14 +14,16 @@ std::string SeismogramFigure::doc() {
 ParamSpec SeismogramFigure::validParams() {
   ParamSpec s(doc());
   s.choice("component", "y", {"x", "y", "magnitude"}, "velocity component drawn, or |v|");
-  s.real("start", 0.0, "s", "draw from this time on (after a loading transient), each trace normalised over it").atLeast(0.0);
+  s.real("start", 0.0, "s", "draw from this time on (after a loading transient), each trace normalised over it")
+      .atLeast(0.0);
   s.string("file", "", "PNG file name (default: <name>.png)");
   s.string("title", "", "figure title");
   return s;
 }
 
 nlohmann::json SeismogramFigure::run(PostContext& ctx) {
-  if (ctx.state.run_dir.empty()) throw InputError(ctx.place, "seismogram_figure needs a run folder with geophone traces");
+  if (ctx.state.run_dir.empty())
+    throw InputError(ctx.place, "seismogram_figure needs a run folder with geophone traces");
   const std::string h5 = (std::filesystem::path(ctx.state.run_dir) / "results.h5").string();
   if (!std::filesystem::exists(h5)) throw InputError(Place{h5}, "no results.h5 in the run folder");
   const std::string png = p_.string("file").empty() ? ctx.name + ".png" : p_.string("file");

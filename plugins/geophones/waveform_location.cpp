@@ -57,13 +57,17 @@ ParamSpec WaveformLocation::validParams() {
   s.real("lta", d.lta, "s", "long-term window").above(0.0);
   s.real("on", d.on, "", "STA/LTA ratio that triggers a pick").above(1.0);
   s.real("off", d.off, "", "ratio below which a triggered trace re-arms").above(0.0);
-  s.real("water_level", d.floor, "", "least LTA, relative to the trace's largest energy (noise-free traces)").above(0.0);
+  s.real("water_level", d.floor, "", "least LTA, relative to the trace's largest energy (noise-free traces)")
+      .above(0.0);
   s.integer("min_stations", 3, "receivers that must pick an event for it to be located").atLeast(3);
   s.real("grid", 0.01, "m", "grid-search spacing (refined once to a tenth around the best node)").above(0.0);
-  s.realList("region", {}, "m", "search box [x_min, y_min, x_max, y_max]; default the receivers' and the catalogue's "
-                                "bounding box");
-  s.realOptional("p_wave_speed", "m/s", "default: the mean of the rock's at the receivers (recorded by the monitor)").above(0.0);
-  s.realOptional("match_time", "s", "largest origin-time error of a match; default the largest travel time across the array")
+  s.realList("region", {}, "m",
+             "search box [x_min, y_min, x_max, y_max]; default the receivers' and the catalogue's "
+             "bounding box");
+  s.realOptional("p_wave_speed", "m/s", "default: the mean of the rock's at the receivers (recorded by the monitor)")
+      .above(0.0);
+  s.realOptional("match_time", "s",
+                 "largest origin-time error of a match; default the largest travel time across the array")
       .above(0.0);
   s.real("magnitude_bin", 0.5, "", "bin width of the detected fraction against magnitude").above(0.0);
   s.string("file", "located_events.csv", "output file in the output folder");
@@ -91,7 +95,8 @@ nlohmann::json WaveformLocation::run(PostContext& ctx) {
     throw InputError(Place{path}, "cannot read the geophone series: " + e.getDetailMsg());
   }
   const std::size_t nr = where.count;
-  if (traces.width != 1 + 2 * nr || traces.count < 2) throw InputError(Place{path}, "/series/geophones does not match its receivers");
+  if (traces.width != 1 + 2 * nr || traces.count < 2)
+    throw InputError(Place{path}, "/series/geophones does not match its receivers");
   std::vector<double> rx(nr), ry(nr);
   double c = 0.0;
   for (std::size_t i = 0; i < nr; ++i) {
@@ -200,8 +205,12 @@ nlohmann::json WaveformLocation::run(PostContext& ctx) {
           ++n;
           found += taken[k];
         }
-      if (n > 0) curve.push_back({{"magnitude_min", lo}, {"magnitude_max", lo + bin}, {"events", n}, {"detected", found},
-                                  {"fraction", static_cast<double>(found) / static_cast<double>(n)}});
+      if (n > 0)
+        curve.push_back({{"magnitude_min", lo},
+                         {"magnitude_max", lo + bin},
+                         {"events", n},
+                         {"detected", found},
+                         {"fraction", static_cast<double>(found) / static_cast<double>(n)}});
     }
   auto absMax = [](const std::vector<double>& v) {
     double m = 0.0;

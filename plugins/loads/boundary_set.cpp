@@ -22,7 +22,8 @@ BoundarySet boundarySet(const Model& m, const Params& p, const std::string& key)
       if (m.boundary.group[e] == g) out.edges.push_back(e);
   }
   // An edge listed through two groups acts once.
-  std::sort(out.edges.begin(), out.edges.end(), [&](Index a, Index b) { return m.boundary.nodes[a] < m.boundary.nodes[b]; });
+  std::sort(out.edges.begin(), out.edges.end(),
+            [&](Index a, Index b) { return m.boundary.nodes[a] < m.boundary.nodes[b]; });
   out.edges.erase(std::unique(out.edges.begin(), out.edges.end(),
                               [&](Index a, Index b) { return m.boundary.nodes[a] == m.boundary.nodes[b]; }),
                   out.edges.end());
@@ -42,7 +43,8 @@ std::vector<char> materialSet(const Model& m, const Params& p, const std::string
     const auto it = std::find(known.begin(), known.end(), name);
     if (it == known.end()) {
       const std::string near = didYouMean(name, known);
-      throw InputError(p.place(key), "no material '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      throw InputError(p.place(key),
+                       "no material '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
     }
     use[static_cast<size_t>(it - known.begin())] = 1;
   }

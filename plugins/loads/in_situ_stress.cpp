@@ -34,7 +34,8 @@ InSituStress::InSituStress(const Params& p)
 namespace {
 // sigma_0 n on each edge, half to each end node (reference configuration), into per-node sums.
 void edgeTractions(const Model& m, const std::vector<Index>& edges, const std::vector<char>& use, double sxx,
-                   double syy, double sxy, std::vector<Index>& nodes, std::vector<double>& fx, std::vector<double>& fy) {
+                   double syy, double sxy, std::vector<Index>& nodes, std::vector<double>& fx,
+                   std::vector<double>& fy) {
   for (Index e : edges)
     for (Index n : m.boundary.nodes[e]) nodes.push_back(n);
   std::sort(nodes.begin(), nodes.end());

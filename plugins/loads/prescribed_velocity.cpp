@@ -16,8 +16,12 @@ ParamSpec PrescribedVelocity::validParams() {
 }
 
 PrescribedVelocity::PrescribedVelocity(const Params& p)
-    : p_(p), has_x_(p.has("vx")), has_y_(p.has("vy")), vx_(has_x_ ? p.real("vx") : 0.0),
-      vy_(has_y_ ? p.real("vy") : 0.0), history_(p.block("history")) {
+    : p_(p),
+      has_x_(p.has("vx")),
+      has_y_(p.has("vy")),
+      vx_(has_x_ ? p.real("vx") : 0.0),
+      vy_(has_y_ ? p.real("vy") : 0.0),
+      history_(p.block("history")) {
   if (p.stringList("boundary").empty())
     throw InputError(p.where(), "'prescribed_velocity' needs at least one 'boundary' group");
   if (!has_x_ && !has_y_) throw InputError(p.where(), "'prescribed_velocity' needs 'vx', 'vy' or both");

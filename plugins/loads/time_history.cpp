@@ -22,11 +22,18 @@ ParamSpec TimeHistory::spec() {
 }
 
 TimeHistory::TimeHistory(const Params& p)
-    : start_(p.real("start")), rise_(p.real("rise")), duration_(p.real("duration")),
-      frequency_(p.real("frequency")), times_(p.realList("times")), values_(p.realList("values")) {
+    : start_(p.real("start")),
+      rise_(p.real("rise")),
+      duration_(p.real("duration")),
+      frequency_(p.real("frequency")),
+      times_(p.realList("times")),
+      values_(p.realList("values")) {
   const std::string& s = p.string("shape");
-  shape_ = s == "ramp" ? Shape::Ramp : s == "half_sine" ? Shape::HalfSine : s == "ricker" ? Shape::Ricker
-         : s == "table" ? Shape::Table : Shape::Constant;
+  shape_ = s == "ramp"        ? Shape::Ramp
+           : s == "half_sine" ? Shape::HalfSine
+           : s == "ricker"    ? Shape::Ricker
+           : s == "table"     ? Shape::Table
+                              : Shape::Constant;
   if (shape_ == Shape::HalfSine && !(duration_ > 0))
     throw InputError(p.place("duration"), "a half_sine history needs a positive 'duration'");
   if (shape_ == Shape::Ricker && !(frequency_ > 0))
@@ -34,8 +41,7 @@ TimeHistory::TimeHistory(const Params& p)
   if (shape_ == Shape::Table) {
     if (times_.size() != values_.size() || times_.empty())
       throw InputError(p.place("times"), "a table history needs 'times' and 'values' of one length");
-    if (!std::is_sorted(times_.begin(), times_.end()))
-      throw InputError(p.place("times"), "'times' must increase");
+    if (!std::is_sorted(times_.begin(), times_.end())) throw InputError(p.place("times"), "'times' must increase");
   }
 }
 
@@ -44,8 +50,7 @@ double TimeHistory::operator()(double t) const {
   switch (shape_) {
     case Shape::Constant: return tau >= 0 ? 1.0 : 0.0;
     case Shape::Ramp: return tau <= 0 ? 0.0 : rise_ <= 0 || tau >= rise_ ? 1.0 : tau / rise_;
-    case Shape::HalfSine:
-      return tau <= 0 || tau >= duration_ ? 0.0 : std::sin(std::numbers::pi * tau / duration_);
+    case Shape::HalfSine: return tau <= 0 || tau >= duration_ ? 0.0 : std::sin(std::numbers::pi * tau / duration_);
     case Shape::Ricker: {
       const double a = std::numbers::pi * frequency_ * (tau - 1.0 / frequency_);
       return tau < 0 ? 0.0 : (1 - 2 * a * a) * std::exp(-a * a);

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "crackle/bulk_law.hpp"
-#include "crackle/state.hpp"
 #include "crackle/moment_tensor.hpp"
+#include "crackle/state.hpp"
 #include "seismicity.hpp"
 
 namespace crackle::seismicity {
@@ -33,8 +33,7 @@ std::string CrackBreak::doc() {
 
 ParamSpec CrackBreak::validParams() {
   ParamSpec s(doc());
-  s.real("thickness", 1.0, "m", "out-of-plane thickness for energies in J (default: the scene's thickness)")
-      .above(0.0);
+  s.real("thickness", 1.0, "m", "out-of-plane thickness for energies in J (default: the scene's thickness)").above(0.0);
   s.realOptional("source_window", "s",
                  "time after the break over which the jump settles; the source takes the jump gained by then "
                  "(its mean over the window's second half). Default: 4 L / c_s of the element")
@@ -198,7 +197,8 @@ void CrackBreak::finish(Model& model, RunContext&, nlohmann::json& summary) {
       for (int src = 1; src < 4; ++src) {
         const long k = mode_table_[law][src];
         if (k == 0) continue;
-        table[std::string(modeName(static_cast<FailureMode>(law))) + " -> " + modeName(static_cast<FailureMode>(src))] = k;
+        table[std::string(modeName(static_cast<FailureMode>(law))) + " -> " + modeName(static_cast<FailureMode>(src))] =
+            k;
         classified += k;
         if (law == src) agree += k;
       }

@@ -41,8 +41,9 @@ nlohmann::json DensityFigure::run(PostContext& ctx) {
   if (fracture >= 0) {
     const auto it = st.fracture_kde.find(fracture);
     if (it == st.fracture_kde.end())
-      throw InputError(p_.place("fracture"), "fracture " + std::to_string(fracture) + " has no density (run "
-                                             "kde_temporal_clustering with method: kde first)");
+      throw InputError(p_.place("fracture"), "fracture " + std::to_string(fracture) +
+                                                 " has no density (run "
+                                                 "kde_temporal_clustering with method: kde first)");
     kde = &it->second;
     for (std::size_t i = 0; i < st.raw.size(); ++i)
       if (st.fracture[i] == fracture) {
@@ -70,9 +71,8 @@ nlohmann::json DensityFigure::run(PostContext& ctx) {
   for (std::size_t m : kde->minima)
     if (kde->centres[m] > *t_lo && kde->centres[m] < *t_hi) minima.push_back(kde->centres[m]);
   const std::string png = p_.string("file").empty() ? ctx.name + ".png" : p_.string("file");
-  nlohmann::json data = {{"times", times},    {"segment", segment}, {"t", t_grid},
-                         {"density", d_grid}, {"minima", minima},   {"title", p_.string("title")},
-                         {"fracture", fracture}};
+  nlohmann::json data = {{"times", times},   {"segment", segment},          {"t", t_grid},         {"density", d_grid},
+                         {"minima", minima}, {"title", p_.string("title")}, {"fracture", fracture}};
   const auto pressure = std::filesystem::path(st.run_dir) / "fluid_pressure.csv";
   if (!st.run_dir.empty() && std::filesystem::exists(pressure)) data["pressure_csv"] = pressure.string();
   ctx.runScript("density.py", {writeFigureInput(ctx, ctx.name, data), ctx.outPath(png)});

@@ -38,8 +38,12 @@ nlohmann::json FractureMapFigure::run(PostContext& ctx) {
     ++drawn;
   }
   const std::string png = p_.string("file").empty() ? ctx.name + ".png" : p_.string("file");
-  nlohmann::json data = {{"x", x},         {"y", y}, {"energy", energy}, {"fracture", fracture},
-                         {"field", p_.string("field")}, {"title", p_.string("title")}};
+  nlohmann::json data = {{"x", x},
+                         {"y", y},
+                         {"energy", energy},
+                         {"fracture", fracture},
+                         {"field", p_.string("field")},
+                         {"title", p_.string("title")}};
   const auto h5 = std::filesystem::path(ctx.state.run_dir) / "results.h5";
   if (!ctx.state.run_dir.empty() && std::filesystem::exists(h5)) data["results_h5"] = h5.string();
   ctx.runScript("fracture_map.py", {writeFigureInput(ctx, ctx.name, data), ctx.outPath(png)});

@@ -45,7 +45,7 @@ class CrackBreak final : public EventDetector {
   double window_ = -1.0, width_ = -1.0;  // given source window (s), extent (m); < 0: default
   std::vector<Pending> pending_;         // in id order
   long truncated_ = 0, with_source_ = 0;
-  long mode_table_[4][4] = {};           // [law mode][source mode]
+  long mode_table_[4][4] = {};  // [law mode][source mode]
   std::string path_;
   std::FILE* file_ = nullptr;
   std::string buffer_;  // one step's rows; its capacity is kept between steps
@@ -54,17 +54,17 @@ class CrackBreak final : public EventDetector {
 };
 
 // A post-processor type with no state but its parameters.
-#define CRACKLE_POST_TYPE(Class, type_name)                   \
-  class Class final : public PostProcessor {                  \
-   public:                                                    \
-    static constexpr const char* kType = type_name;           \
-    static std::string doc();                                 \
-    static ParamSpec validParams();                           \
-    explicit Class(const Params& p) : p_(p) {}                \
-    nlohmann::json run(PostContext& ctx) override;            \
-                                                              \
-   private:                                                   \
-    Params p_;                                                \
+#define CRACKLE_POST_TYPE(Class, type_name)         \
+  class Class final : public PostProcessor {        \
+   public:                                          \
+    static constexpr const char* kType = type_name; \
+    static std::string doc();                       \
+    static ParamSpec validParams();                 \
+    explicit Class(const Params& p) : p_(p) {}      \
+    nlohmann::json run(PostContext& ctx) override;  \
+                                                    \
+   private:                                         \
+    Params p_;                                      \
   };
 
 CRACKLE_POST_TYPE(SpatialClustering, "spatial_clustering")

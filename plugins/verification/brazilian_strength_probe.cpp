@@ -6,8 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "verification_block.hpp"
 #include "crackle/state.hpp"
+#include "verification_block.hpp"
 
 namespace crackle::verification {
 
@@ -37,8 +37,8 @@ bool BrazilianStrengthProbe::setup(Model& m, RunContext&) {
     const Index g = m.boundaryGroup(name);
     if (g == kNone) {
       const std::string near = didYouMean(name, m.boundary_names);
-      throw InputError(p_.place("arcs"), "no boundary group '" + name + "'" +
-                                             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      throw InputError(p_.place("arcs"),
+                       "no boundary group '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
     }
     auto& nodes = nodes_[static_cast<size_t>(k)];
     for (Index e = 0; e < m.boundary.size(); ++e)
@@ -65,8 +65,9 @@ void BrazilianStrengthProbe::finish(Model& m, RunContext&, nlohmann::json& summa
   if (!(peak_ > 0.0))
     throw std::runtime_error("brazilian_strength_probe: the arcs carried no compressive load (are they loaded?)");
   if (last_ > 0.5 * peak_)
-    throw std::runtime_error("brazilian_strength_probe: the load is still above half its peak at the end: the disc "
-                             "has not split yet (lengthen time.end)");
+    throw std::runtime_error(
+        "brazilian_strength_probe: the load is still above half its peak at the end: the disc "
+        "has not split yet (lengthen time.end)");
   const double measured = 2.0 * peak_ / (std::numbers::pi * diameter_ * m.thickness);
   summary["verification"] = verificationBlock("brazilian_tensile_strength", measured, tensile_strength_, "Pa",
                                               {{"peak_load_N", peak_}, {"peak_time_s", t_peak_}});

@@ -33,8 +33,8 @@ bool FractureEnergyProbe::setup(Model& m, RunContext&) {
     if (names[i] == law) group_ = static_cast<Index>(i);
   if (group_ == kNone) {
     const std::string near = didYouMean(law, names);
-    throw InputError(p_.place("law"), "no crack-law group '" + law + "'" +
-                                          (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    throw InputError(p_.place("law"),
+                     "no crack-law group '" + law + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
   double probe = 0.0;
   const auto& g = m.crack_laws[static_cast<size_t>(group_)];

@@ -36,8 +36,7 @@ bool KgdProbe::setup(Model& m, RunContext&) {
   plane_modulus_ = planeStrainModulus(probedMaterial(m, p_));
   for (const std::string& name : p_.stringList("groups")) {
     const auto it = std::find(m.interface_names.begin(), m.interface_names.end(), name);
-    if (it == m.interface_names.end())
-      throw InputError(p_.place("groups"), "kgd_probe: no edge group '" + name + "'");
+    if (it == m.interface_names.end()) throw InputError(p_.place("groups"), "kgd_probe: no edge group '" + name + "'");
     const Index g = static_cast<Index>(it - m.interface_names.begin());
     for (Index c = 0; c < m.cracks.size(); ++c)
       if (m.cracks.group[c] == g) elements_.push_back(c);
@@ -58,8 +57,10 @@ bool KgdProbe::setup(Model& m, RunContext&) {
 }
 
 void KgdProbe::finish(Model& m, RunContext&, nlohmann::json& summary) {
-  const auto field = std::find_if(m.fields.begin(), m.fields.end(), [](const FieldSource& f) { return f.name == "wet"; });
-  const auto series = std::find_if(m.series.begin(), m.series.end(), [](const TimeSeries& s) { return s.name == "fluid"; });
+  const auto field =
+      std::find_if(m.fields.begin(), m.fields.end(), [](const FieldSource& f) { return f.name == "wet"; });
+  const auto series =
+      std::find_if(m.series.begin(), m.series.end(), [](const TimeSeries& s) { return s.name == "fluid"; });
   if (field == m.fields.end() || series == m.series.end() || series->rows.size() < 6)
     throw std::runtime_error("kgd_probe: the scene has no fluid driver that offers a 'wet' field and a 'fluid' series");
   std::vector<double> wet(static_cast<std::size_t>(m.cracks.size()));
@@ -79,11 +80,9 @@ void KgdProbe::finish(Model& m, RunContext&, nlohmann::json& summary) {
   const double length = 0.932388 * std::pow(Ep * Q * t / Kp, 2.0 / 3.0);
   const double pressure = 0.183074 * std::cbrt(std::pow(Kp, 4) / (Ep * Q * t));
   const double p = series->rows[series->rows.size() - 5];
-  summary["verification"] = verificationBlock("half_length", 0.5 * (hi - lo), length, "m",
-                                              {{"time_s", t},
-                                               {"pressure_Pa", p},
-                                               {"pressure_expected_Pa", pressure},
-                                               {"pressure_error", p / pressure - 1}});
+  summary["verification"] = verificationBlock(
+      "half_length", 0.5 * (hi - lo), length, "m",
+      {{"time_s", t}, {"pressure_Pa", p}, {"pressure_expected_Pa", pressure}, {"pressure_error", p / pressure - 1}});
 }
 
 }  // namespace crackle::verification

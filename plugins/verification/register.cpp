@@ -1,5 +1,5 @@
-#include "crackle/plugin_export.hpp"
 #include "brazilian_strength_probe.hpp"
+#include "crackle/plugin_export.hpp"
 #include "fracture_energy_probe.hpp"
 #include "kgd_probe.hpp"
 #include "sneddon_probe.hpp"

@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "crackle/crack_geometry.hpp"
+#include "crackle/state.hpp"
 #include "probe_material.hpp"
 #include "verification_block.hpp"
-#include "crackle/state.hpp"
 
 namespace crackle::verification {
 
@@ -77,13 +77,13 @@ void SneddonProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
   if (samples_ == 0) throw std::runtime_error("sneddon_probe: the run ended before 'from'");
   const double p = p_.real("pressure"), a = half_length_, n = static_cast<double>(samples_);
   const double w_expected = 4 * p * a / plane_modulus_, w = opening_sum_ / n;
-  summary["verification"] = verificationBlock(
-      "volume", volume_sum_ / n, 2 * std::numbers::pi * p * a * a / plane_modulus_, "m^2",
-      {{"half_length_m", a},
-       {"samples", samples_},
-       {"centre_opening_m", w},
-       {"centre_opening_expected_m", w_expected},
-       {"centre_opening_error", w / w_expected - 1}});
+  summary["verification"] =
+      verificationBlock("volume", volume_sum_ / n, 2 * std::numbers::pi * p * a * a / plane_modulus_, "m^2",
+                        {{"half_length_m", a},
+                         {"samples", samples_},
+                         {"centre_opening_m", w},
+                         {"centre_opening_expected_m", w_expected},
+                         {"centre_opening_error", w / w_expected - 1}});
 }
 
 void SneddonProbe::saveState(StateWriter& w) const {

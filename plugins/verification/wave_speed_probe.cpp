@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "crackle/bulk_law.hpp"
+#include "crackle/state.hpp"
 #include "probe_material.hpp"
 #include "verification_block.hpp"
-#include "crackle/state.hpp"
 
 namespace crackle::verification {
 
@@ -29,10 +29,13 @@ ParamSpec WaveSpeedProbe::validParams() {
 }
 
 WaveSpeedProbe::WaveSpeedProbe(const Params& p)
-    : p_(p), p_wave_(p.string("wave") == "p"), x_component_(p.string("component") == "x"),
+    : p_(p),
+      p_wave_(p.string("wave") == "p"),
+      x_component_(p.string("component") == "x"),
       tolerance_(p.real("tolerance")) {
   const auto& x = p.realList("probes");
-  if (!(x[1] > x[0])) throw InputError(p.place("probes"), "'probes' must be increasing: the pulse runs from the first to the second");
+  if (!(x[1] > x[0]))
+    throw InputError(p.place("probes"), "'probes' must be increasing: the pulse runs from the first to the second");
   probes_[0].x = x[0];
   probes_[1].x = x[1];
 }
@@ -87,10 +90,9 @@ void WaveSpeedProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
       throw std::runtime_error(s.str());
     }
   const double measured = (probes_[1].x - probes_[0].x) / (probes_[1].t_peak - probes_[0].t_peak);
-  summary["verification"] =
-      verificationBlock(p_wave_ ? "p_wave_speed" : "s_wave_speed", measured, expected_, "m/s",
-                        {{"probe_nodes", {probes_[0].nodes.size(), probes_[1].nodes.size()}},
-                         {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}});
+  summary["verification"] = verificationBlock(p_wave_ ? "p_wave_speed" : "s_wave_speed", measured, expected_, "m/s",
+                                              {{"probe_nodes", {probes_[0].nodes.size(), probes_[1].nodes.size()}},
+                                               {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}});
 }
 
 void WaveSpeedProbe::saveState(StateWriter& w) const {

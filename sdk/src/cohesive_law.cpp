@@ -74,8 +74,9 @@ double adjacentModulus(const Model& m, Index e, const std::string& law_name) {
     const Index mat = m.triangles.material[t];
     const BulkLaw* bulk = mat >= 0 && mat < static_cast<Index>(m.materials.size()) ? m.materials[mat].law : nullptr;
     if (!bulk)
-      throw InputError("crack law '" + law_name + "': penalty_factor needs the Young's modulus of the material of triangle " +
-                       std::to_string(t) + ", which has no bulk law; give normal_penalty and shear_penalty");
+      throw InputError("crack law '" + law_name +
+                       "': penalty_factor needs the Young's modulus of the material of triangle " + std::to_string(t) +
+                       ", which has no bulk law; give normal_penalty and shear_penalty");
     E = std::max(E, bulk->youngsModulus());
   }
   return E;

@@ -59,8 +59,7 @@ Index addCrack(Model& m, std::array<Index, 4> nodes, Index ta, Index tb, Interfa
   c.tri_a.push_back(ta);
   c.tri_b.push_back(tb);
   c.vertex.push_back({m.nodes.vertex[nodes[0]], m.nodes.vertex[nodes[1]]});
-  const double len = std::hypot(m.nodes.X[nodes[1]] - m.nodes.X[nodes[0]],
-                                m.nodes.Y[nodes[1]] - m.nodes.Y[nodes[0]]);
+  const double len = std::hypot(m.nodes.X[nodes[1]] - m.nodes.X[nodes[0]], m.nodes.Y[nodes[1]] - m.nodes.Y[nodes[0]]);
   c.length0.push_back(len);
   c.h.push_back(0.5 * (m.triangles.h[ta] + m.triangles.h[tb]));
   c.law.push_back(0);
@@ -91,8 +90,7 @@ void forEachGridTriangle(int nx, int ny, Tri&& tri) {
 }
 }  // namespace
 
-Block addBlock(Model& m, double x0, double y0, double width, double height, int nx, int ny,
-               const std::string& group) {
+Block addBlock(Model& m, double x0, double y0, double width, double height, int nx, int ny, const std::string& group) {
   Block blk;
   blk.first_node = m.nodes.size();
   for (int j = 0; j <= ny; ++j)
@@ -171,8 +169,8 @@ Gradients gradients(const Model& m, Index t) {
   g.gy[0] = -g.gy[1] - g.gy[2];
   return g;
 }
-void strainOf(const Model& m, Index t, const Gradients& g, const std::vector<double>& ux,
-              const std::vector<double>& uy, double& exx, double& eyy, double& gxy) {
+void strainOf(const Model& m, Index t, const Gradients& g, const std::vector<double>& ux, const std::vector<double>& uy,
+              double& exx, double& eyy, double& gxy) {
   exx = eyy = gxy = 0.0;
   for (int k = 0; k < 3; ++k) {
     const Index i = m.triangles.nodes[t][k];

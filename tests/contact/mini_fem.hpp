@@ -25,11 +25,10 @@ Index addCrack(Model& m, std::array<Index, 4> nodes, Index ta, Index tb, crackle
 struct Block {
   Index first_node = 0, last_node = 0;  // [first, last)
   Index first_tri = 0, last_tri = 0;
-  std::vector<Index> bottom, top;        // nodes along the sides, left to right
+  std::vector<Index> bottom, top;          // nodes along the sides, left to right
   std::vector<Index> bottom_tri, top_tri;  // triangle of each edge (bottom[i], bottom[i+1]), same on top
 };
-Block addBlock(Model& m, double x0, double y0, double width, double height, int nx, int ny,
-               const std::string& group);
+Block addBlock(Model& m, double x0, double y0, double width, double height, int nx, int ny, const std::string& group);
 
 // The same rectangle in FDEM form: every triangle has its own nodes, and a crack element
 // (IntactRock) sits between every two triangles that share an edge.

@@ -18,11 +18,11 @@ namespace {
 const Elastic kRock{10e9, 0.25, 2500.0, 0.0};
 
 struct Collision {
-  std::vector<double> ux, uy;  // final displacements
-  double momentum_error = 0.0;    // largest |P - P0| / sum m|v0|, either component
-  double penetration = 0.0;       // deepest, over the run (m)
-  double energy_error = 0.0;      // largest |K + U - E0 - W| / E0
-  double h = 0.0;                 // smallest element size
+  std::vector<double> ux, uy;          // final displacements
+  double momentum_error = 0.0;         // largest |P - P0| / sum m|v0|, either component
+  double penetration = 0.0;            // deepest, over the run (m)
+  double energy_error = 0.0;           // largest |K + U - E0 - W| / E0
+  double h = 0.0;                      // smallest element size
   double v_left = 0.0, v_right = 0.0;  // final mean x velocities
   long steps = 0, searches = 0;
   Index still_touching = 0;
@@ -102,8 +102,8 @@ Collision collide(double buffer) {
     for (Index k2 = 0; k2 < sl.count(); ++k2) {
       const Index node = sl.node[k2];
       const bool on_left = node < left.last_node;
-      const double d = on_left ? depthInside(m, e, node, split, e.surface().faces().size())
-                               : depthInside(m, e, node, 0, split);
+      const double d =
+          on_left ? depthInside(m, e, node, split, e.surface().faces().size()) : depthInside(m, e, node, 0, split);
       out.penetration = std::max(out.penetration, d);
     }
   }
@@ -125,9 +125,9 @@ Collision collide(double buffer) {
 TEST_CASE("blocks colliding head-on keep momentum and never interpenetrate by 1 % of h") {
   // Penalty 10 E: contact pressure rho c_p v ~ 50 MPa presses faces by about 1e-4 h.
   const Collision c = collide(0.5);
-  MESSAGE("steps " << c.steps << ", searches " << c.searches << ", momentum error "
-                   << c.momentum_error << ", penetration/h " << c.penetration / c.h
-                   << ", energy error " << c.energy_error << ", v " << c.v_left << " " << c.v_right);
+  MESSAGE("steps " << c.steps << ", searches " << c.searches << ", momentum error " << c.momentum_error
+                   << ", penetration/h " << c.penetration / c.h << ", energy error " << c.energy_error << ", v "
+                   << c.v_left << " " << c.v_right);
   CHECK(c.momentum_error < 1e-9);
   CHECK(c.penetration > 0.0);  // they did meet
   CHECK(c.penetration < 0.01 * c.h);

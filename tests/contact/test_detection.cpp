@@ -17,7 +17,7 @@ using crackle::contact::Settings;
 namespace {
 Settings penalties() {
   Settings s;
-  s.stop_on_overrun = false;  // the search's tests move nodes by jumps
+  s.stop_on_overrun = false;            // the search's tests move nodes by jumps
   s.reference_overlap_is_mesh = false;  // and start from overlapping random fragments
   s.normal_penalty = 1e11;
   s.tangential_penalty = 1e11;
@@ -152,7 +152,8 @@ double contactPotential(const Model& m, const Engine& e) {
     const double along = (dx * tx + dy * ty) / len;
     const double pen = -(dx * ty - dy * tx) / len - f.gap[P.face[k]] - P.offset[k];
     const double depth = f.depth[P.face[k]];
-    const double w = std::clamp((along + ramp) / (2 * ramp), 0.0, 1.0) * std::clamp((len - along + ramp) / (2 * ramp), 0.0, 1.0);
+    const double w =
+        std::clamp((along + ramp) / (2 * ramp), 0.0, 1.0) * std::clamp((len - along + ramp) / (2 * ramp), 0.0, 1.0);
     if (!(w > 0.0 && pen > 0.0 && pen < depth)) continue;
     const double G = pen < 0.5 * depth ? 0.5 * pen * pen : pen * pen * (1 - 2 * pen / (3 * depth)) - depth * depth / 24;
     total += e.settings().normal_penalty * sl.stiffness[P.slave[k]] * w * G;
@@ -195,7 +196,8 @@ TEST_CASE("frictionless contact forces are the gradient of the contact potential
   e.addForces(m);
   REQUIRE(e.activeCount() > 100);
   double scale = 0.0;
-  for (Index i = 0; i < m.nodes.size(); ++i) scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
+  for (Index i = 0; i < m.nodes.size(); ++i)
+    scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
   const double worst = gradientError(m, e, 1e-8);
   Index ramp_pairs = 0;
   for (Index k = 0; k < e.pairs().size(); ++k) {
@@ -302,7 +304,8 @@ TEST_CASE("a crack element that breaks pressed hands contact its overlap, not th
   // And the forces are still the gradient of the potential counted from the start overlap
   // (friction is not stretched: the press is normal to the face).
   double scale = 0.0;
-  for (Index i = 0; i < m.nodes.size(); ++i) scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
+  for (Index i = 0; i < m.nodes.size(); ++i)
+    scale = std::max({scale, std::abs(m.nodes.fx[i]), std::abs(m.nodes.fy[i])});
   REQUIRE(scale > 0.0);
   CHECK(gradientError(m, e, 1e-10) < 1e-5 * scale);
   // Let go past the start: the overlap is forgotten, and a new press counts from contact.
@@ -326,7 +329,8 @@ TEST_CASE("a scene with no crack elements and no contact surfaces cannot touch")
   CHECK(outer.surface().faces().size() == 8);
   // The kernel lists an edge once per group it is in: listed twice, it is still one face.
   const Index all = boundaryGroup(m, "boundary");
-  for (Index e = 0; e < 8; ++e) addBoundaryEdge(m, m.boundary.nodes[e][1], m.boundary.nodes[e][0], m.boundary.tri[e], all);
+  for (Index e = 0; e < 8; ++e)
+    addBoundaryEdge(m, m.boundary.nodes[e][1], m.boundary.nodes[e][0], m.boundary.tri[e], all);
   Engine both(penalties());
   both.setup(m, {0, all});
   CHECK(both.surface().faces().size() == 8);

@@ -178,6 +178,6 @@ TEST_CASE("scene: two blocks collide across an open fracture; momentum kept, no 
     CHECK(drift < 1e-9);
     CHECK(overlap < 0.01 * h);
     if (aperture > 0) CHECK(right_before < 1e-9 * p0[0]);  // nothing pushes before the gap closes
-    CHECK(right_peak > 0.5 * p0[0]);                         // then the collision hands momentum over
+    CHECK(right_peak > 0.5 * p0[0]);                       // then the collision hands momentum over
   }
 }

@@ -21,7 +21,8 @@ inline std::unique_ptr<crackle::Scene> load(const std::string& relative, std::ve
 }
 
 inline const crackle::TimeSeries& fluidSeries(const crackle::Model& m) {
-  auto it = std::find_if(m.series.begin(), m.series.end(), [](const crackle::TimeSeries& s) { return s.name == "fluid"; });
+  auto it =
+      std::find_if(m.series.begin(), m.series.end(), [](const crackle::TimeSeries& s) { return s.name == "fluid"; });
   REQUIRE(it != m.series.end());
   return *it;
 }
@@ -35,7 +36,8 @@ inline std::vector<double> lastFluidRow(const crackle::Model& m) {
 }
 
 inline std::vector<double> field(const crackle::Model& m, const std::string& name) {
-  auto it = std::find_if(m.fields.begin(), m.fields.end(), [&](const crackle::FieldSource& f) { return f.name == name; });
+  auto it =
+      std::find_if(m.fields.begin(), m.fields.end(), [&](const crackle::FieldSource& f) { return f.name == name; });
   REQUIRE(it != m.fields.end());
   std::vector<double> out(static_cast<std::size_t>(m.cracks.size()) * static_cast<std::size_t>(it->components), 0.0);
   it->fill(out);

@@ -45,8 +45,10 @@ double centreOpening(const Model& m) {
 }  // namespace
 
 // Skipped under ASan (three meshes, the finest 1.25 mm): gold_sneddon runs the scene sanitized.
-TEST_CASE("Sneddon: a pressurised crack's centre opening and volume are within 3 % of the closed form, the error "
-          "falling with the element size" * doctest::skip(crackle::test::kSanitized)) {
+TEST_CASE(
+    "Sneddon: a pressurised crack's centre opening and volume are within 3 % of the closed form, the error "
+    "falling with the element size" *
+    doctest::skip(crackle::test::kSanitized)) {
   // w(0) = 4 (1 - nu^2) p a / E, V = 2 pi (1 - nu^2) p a^2 / E; a = 0.1 m, p = 10 MPa.
   const double a = 0.1, p = 10e6;
   const double w0 = 4 * (1 - kNu * kNu) * p * a / kE, v0 = 2 * std::numbers::pi * (1 - kNu * kNu) * p * a * a / kE;
@@ -66,8 +68,8 @@ TEST_CASE("Sneddon: a pressurised crack's centre opening and volume are within 3
     w /= static_cast<double>(n);
     v /= static_cast<double>(n);
     const double ew = std::abs(w / w0 - 1), ev = std::abs(v / v0 - 1);
-    MESSAGE("crack elements " << std::string(size) << ": centre opening " << w << " m (" << 100 * (w / w0 - 1) << " %), volume " << v
-                              << " m^2 (" << 100 * (v / v0 - 1) << " %)");
+    MESSAGE("crack elements " << std::string(size) << ": centre opening " << w << " m (" << 100 * (w / w0 - 1)
+                              << " %), volume " << v << " m^2 (" << 100 * (v / v0 - 1) << " %)");
     CHECK(ew < last_w);
     CHECK(ev < last_v);
     last_w = ew;
@@ -97,8 +99,9 @@ std::pair<double, double> pumpedHoleErrors(Scene& s, double K) {
   return {worst, kinetic_max / work};
 }
 
-TEST_CASE("a stiff fluid (50 GPa) pumped into a small hole runs at the automatic step and its pressure follows the "
-          "quasi-static compliance of hole and fluid") {
+TEST_CASE(
+    "a stiff fluid (50 GPa) pumped into a small hole runs at the automatic step and its pressure follows the "
+    "quasi-static compliance of hole and fluid") {
   auto s = load("tests/fluid/scenes/stiff_fluid.yaml");
   const Model& m = s->sim->model();
   // The fluid's limit is part of the step: without it the step would be longer.
@@ -110,13 +113,15 @@ TEST_CASE("a stiff fluid (50 GPa) pumped into a small hole runs at the automatic
   CHECK(s->stable_dt < fluid_dt);
   const auto [pressure_error, kinetic_share] = pumpedHoleErrors(*s, 50e9);
   MESSAGE("largest pressure error after 0.1 ms: " << 100 * pressure_error << " %, step " << m.dt << " s (fluid alone "
-                                                   << fluid_dt << " s), largest kinetic energy / work " << kinetic_share);
+                                                  << fluid_dt << " s), largest kinetic energy / work "
+                                                  << kinetic_share);
   CHECK(pressure_error < 0.02);
   CHECK(kinetic_share < 0.05);  // quasi-static
 }
 
-TEST_CASE("a step above the fluid's stable limit is refused, naming the fluid; at 0.98 of it the run is stable and "
-          "agrees with a step half as long") {
+TEST_CASE(
+    "a step above the fluid's stable limit is refused, naming the fluid; at 0.98 of it the run is stable and "
+    "agrees with a step half as long") {
   // K_f = 5e4 GPa in the small hole: the fluid sets the step.
   const std::string stiff = "fluid.fluid_bulk_modulus=5e13 Pa";
   auto probe = load("tests/fluid/scenes/stiff_fluid.yaml", {stiff});
@@ -138,7 +143,8 @@ TEST_CASE("a step above the fluid's stable limit is refused, naming the fluid; a
   double mean[2] = {0.0, 0.0};
   int k = 0;
   for (const char* safety : {"0.98", "0.49"}) {
-    auto s = load("tests/fluid/scenes/stiff_fluid.yaml", {stiff, "time.end=0.2 ms", std::string("time.safety=") + safety});
+    auto s =
+        load("tests/fluid/scenes/stiff_fluid.yaml", {stiff, "time.end=0.2 ms", std::string("time.safety=") + safety});
     const Model& m = s->sim->model();
     double sum = 0.0, kinetic_max = 0.0;
     long n = 0;
@@ -160,8 +166,9 @@ TEST_CASE("a step above the fluid's stable limit is refused, naming the fluid; a
   CHECK(mean[0] == doctest::Approx(mean[1]).epsilon(1e-3));
 }
 
-TEST_CASE("volume balance: injected volume = cavity change + fluid compression within 0.1 % at every check, while "
-          "the cavity grows into the breaking fractures") {
+TEST_CASE(
+    "volume balance: injected volume = cavity change + fluid compression within 0.1 % at every check, while "
+    "the cavity grows into the breaking fractures") {
   auto s = load("tests/fluid/scenes/hole_breakdown.yaml");
   const Model& m = s->sim->model();
   const double K = 2.2e9, v0 = fluid_fixture::cavityVolume(m, "well");
@@ -205,8 +212,9 @@ TEST_CASE("a scene without fluid runs no fluid stage and spends nothing on it") 
   CHECK(s->sim->model().series.empty());
 }
 
-TEST_CASE("fill: at_pumping keeps a well that is being excavated open at zero pressure until the pump starts; "
-          "at_start holds its fluid from t = 0, so the well's convergence raises the pressure") {
+TEST_CASE(
+    "fill: at_pumping keeps a well that is being excavated open at zero pressure until the pump starts; "
+    "at_start holds its fluid from t = 0, so the well's convergence raises the pressure") {
   const std::vector<std::string> excavated = {
       "loads=[{type: in_situ_stress, xx: -20 MPa, yy: -20 MPa, boundary: [outer], excavated: [well], excavation_time: "
       "0.05 ms}, {type: absorbing_boundary, boundary: [outer]}]",
@@ -218,7 +226,8 @@ TEST_CASE("fill: at_pumping keeps a well that is being excavated open at zero pr
     const Model& m = s->sim->model();
     double before = 0.0, after = 0.0;
     run(*s, [&](long) {
-      (m.time < 0.1e-3 ? before : after) = std::max(m.time < 0.1e-3 ? before : after, fluid_fixture::lastFluidRow(m)[1]);
+      (m.time < 0.1e-3 ? before : after) =
+          std::max(m.time < 0.1e-3 ? before : after, fluid_fixture::lastFluidRow(m)[1]);
     });
     MESSAGE(std::string(fill) << ": largest pressure before the pump " << before << " Pa, after " << after << " Pa");
     if (std::string(fill) == "at_pumping") {

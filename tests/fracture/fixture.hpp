@@ -69,8 +69,7 @@ inline crackle::Params params(const crackle::ParamSpec& spec, const std::string&
 struct Traction {
   double sigma, tau;
 };
-inline Traction impose(Pair& p, const crackle::CrackLaw& law, double o, double s,
-                       std::vector<Index>& broke) {
+inline Traction impose(Pair& p, const crackle::CrackLaw& law, double o, double s, std::vector<Index>& broke) {
   crackle::Nodes& n = p.m.nodes;
   for (Index b : {kB1, kB2}) {
     n.ux[b] = o * p.nx() + s * p.tx();

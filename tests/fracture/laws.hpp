@@ -26,8 +26,10 @@ Law makeLaw(const std::string& penalties = "normal_penalty: 300 GPa, shear_penal
   else if constexpr (std::is_same_v<Law, ModeIISlipWeakening>)
     yaml = "{cohesion: 12 MPa, friction_angle: 30 deg, G_II: 80 J/m^2, " + penalties + "}";
   else
-    yaml = "{tensile_strength: 5 MPa, cohesion: 12 MPa, friction_angle: 30 deg, G_I: 20 J/m^2, "
-           "G_II: 80 J/m^2, " + penalties + "}";
+    yaml =
+        "{tensile_strength: 5 MPa, cohesion: 12 MPa, friction_angle: 30 deg, G_I: 20 J/m^2, "
+        "G_II: 80 J/m^2, " +
+        penalties + "}";
   return Law(fixture::params(Law::validParams(), yaml));
 }
 

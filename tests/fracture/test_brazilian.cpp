@@ -27,8 +27,8 @@ TEST_CASE("Brazilian disc: peak load gives 2P/(pi D t) = f_t within 15 %, split 
   for (long k = 0; k < scene->max_steps; ++k) {
     sim.step(scene->ctx);
     if (k % 10) continue;
-    const double P = 0.5 * (scene_fixture::internalForce(m, top, scratch)[1] -
-                            scene_fixture::internalForce(m, bottom, scratch)[1]);
+    const double P =
+        0.5 * (scene_fixture::internalForce(m, top, scratch)[1] - scene_fixture::internalForce(m, bottom, scratch)[1]);
     if (P > peak) {
       peak = P;
       peak_step = k;
@@ -88,8 +88,8 @@ TEST_CASE("brazilian_strength_probe: the peak load the kernel's forces give, as 
   double peak = 0.0;
   for (long k = 0; k < scene->max_steps; ++k) {
     sim.step(scene->ctx);
-    const double P = 0.5 * (scene_fixture::internalForce(m, top, scratch)[1] -
-                            scene_fixture::internalForce(m, bottom, scratch)[1]);
+    const double P =
+        0.5 * (scene_fixture::internalForce(m, top, scratch)[1] - scene_fixture::internalForce(m, bottom, scratch)[1]);
     peak = std::max(peak, P);
   }
   nlohmann::json summary;

@@ -105,9 +105,7 @@ TEST_CASE("mode_I_cohesive: traction-separation curve at 50 points") {
     for (double angle : {0.0, 0.7, -2.3}) normalCurve<ModeICohesive>(angle, reversed);
 }
 
-TEST_CASE("mode_I_cohesive: shear is the elastic penalty p_t s / h") {
-  linearPenalty<ModeICohesive>(false, kPt);
-}
+TEST_CASE("mode_I_cohesive: shear is the elastic penalty p_t s / h") { linearPenalty<ModeICohesive>(false, kPt); }
 
 TEST_CASE("mode_II_slip_weakening: traction-slip curve at 50 points, both signs") {
   for (bool reversed : {false, true})

@@ -17,15 +17,15 @@ struct Work {
 // by the prescribed motion to `acc` (to its softening part when `softening`). For shear, the
 // friction share f_r is taken out, so that the sum is the work above friction.
 template <class Law>
-void drive(fixture::Pair& pair, const Law& law, double o0, double o1, double s0, double s1, int steps,
-           double f_r, bool softening, Work& acc) {
+void drive(fixture::Pair& pair, const Law& law, double o0, double o1, double s0, double s1, int steps, double f_r,
+           bool softening, Work& acc) {
   std::vector<crackle::Index> broke;
   auto prev = fixture::impose(pair, law, o0, s0, broke);
   for (int k = 1; k <= steps; ++k) {
     const double o = o0 + (o1 - o0) * k / steps, s = s0 + (s1 - s0) * k / steps;
     const auto now = fixture::impose(pair, law, o, s, broke);
-    const double w = 0.5 * (prev.sigma + now.sigma) * (o1 - o0) / steps +
-                     (0.5 * (prev.tau + now.tau) - f_r) * (s1 - s0) / steps;
+    const double w =
+        0.5 * (prev.sigma + now.sigma) * (o1 - o0) / steps + (0.5 * (prev.tau + now.tau) - f_r) * (s1 - s0) / steps;
     (softening ? acc.softening : acc.pre_peak) += w;
     prev = now;
   }

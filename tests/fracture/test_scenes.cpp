@@ -10,7 +10,8 @@
 
 TEST_CASE("bedding tension: the bar breaks on the bedding plane only, in Mode I, at P/H = f_t") {
   const double height = 0.01, f_t = 3e6, x_bedding = 0.02;
-  auto scene = scene_fixture::load("configs/verification/fracture_bedding_tension.yaml", "out_fracture_bedding_tension");
+  auto scene =
+      scene_fixture::load("configs/verification/fracture_bedding_tension.yaml", "out_fracture_bedding_tension");
   crackle::Simulation& sim = *scene->sim;
   const crackle::Model& m = sim.model();
   const auto pulled = scene_fixture::groupNodes(m, "right");

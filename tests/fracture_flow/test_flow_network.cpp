@@ -41,8 +41,9 @@ FlowNetwork chain(int n, double a, double length, double mu, double K, double p_
 }
 }  // namespace
 
-TEST_CASE("Poiseuille: steady flow through an open straight fracture of fixed aperture between two pressures "
-          "carries a^3 dp / (12 mu L) within 1 %, with a linear pressure between them") {
+TEST_CASE(
+    "Poiseuille: steady flow through an open straight fracture of fixed aperture between two pressures "
+    "carries a^3 dp / (12 mu L) within 1 %, with a linear pressure between them") {
   // 0.1 m of a 0.1 mm aperture, water, 1 MPa across: q = 8.33e-4 m^2/s. The pressure diffuses
   // along it in 12 mu L^2 / (K a^2) = 5.5 us; 40 of those reach steady state to 1e-8.
   const double a = 1e-4, L = 0.1, mu = 1e-3, K = 2.2e9, p_in = 2e6, p_out = 1e6;
@@ -75,12 +76,13 @@ TEST_CASE("Poiseuille: steady flow through an open straight fracture of fixed ap
   }
 }
 
-TEST_CASE("the network's stable step is its explicit limit: at 0.9 of it the pressures stay bounded, at four times "
-          "the Gershgorin bound they grow without limit") {
+TEST_CASE(
+    "the network's stable step is its explicit limit: at 0.9 of it the pressures stay bounded, at four times "
+    "the Gershgorin bound they grow without limit") {
   // Closed chain (no fixed ends) with a pressure step in the middle: diffusion only smooths it.
   const double a = 1e-4, ds = 2e-3, mu = 1e-3, K = 2.2e9;
   FlowNetwork net = chain(20, a, 20 * ds, mu, K, 0.0, 0.0);
-  for (int end : {0, 21}) net.fixed[static_cast<std::size_t>(end)] = 0;  // ends now store too
+  for (int end : {0, 21}) net.fixed[static_cast<std::size_t>(end)] = 0;            // ends now store too
   for (int c = 1; c <= 10; ++c) net.stored[static_cast<std::size_t>(c)] *= 1.001;  // 2.2 MPa
   net.updatePressures(K);
   // An inner cell exchanges C/2 with each neighbour (two half cells in series), V / (K C) its

@@ -60,9 +60,10 @@ Content content(const Model& m, Index notch) {
 }
 }  // namespace
 
-TEST_CASE("fracture_flow mass balance: injected = stored (from the geometry and the pressures) + leaked off "
-          "(Carter's 4 C_L L sqrt(t)) within 0.1 % at every row while the pump runs, and the pressure drops along "
-          "the fracture") {
+TEST_CASE(
+    "fracture_flow mass balance: injected = stored (from the geometry and the pressures) + leaked off "
+    "(Carter's 4 C_L L sqrt(t)) within 0.1 % at every row while the pump runs, and the pressure drops along "
+    "the fracture") {
   auto s = fluid_fixture::load(kScene, {"time.end=1 ms"});
   const Model& m = s->sim->model();
   const Index notch = group(m, "notch");
@@ -97,12 +98,13 @@ TEST_CASE("fracture_flow mass balance: injected = stored (from the geometry and 
   }
   nlohmann::json summary;
   for (const auto& p : s->sim->processes()) p->finish(s->sim->model(), s->ctx, summary);
-  MESSAGE("worst balance defect " << worst << " over " << checks << " rows; leaked share " << leaked_share << "; share of the fluid from the geometry at the end " << geometry_share
+  MESSAGE("worst balance defect " << worst << " over " << checks << " rows; leaked share " << leaked_share
+                                  << "; share of the fluid from the geometry at the end " << geometry_share
                                   << "; smallest relative drop from the well to the far end " << worst_drop
                                   << "; summary " << summary["fluid"].dump());
   CHECK(checks > 50);
   CHECK(worst < 1e-3);
-  CHECK(leaked_share > 0.1);  // the leak-off is a sizeable part of the balance
+  CHECK(leaked_share > 0.1);    // the leak-off is a sizeable part of the balance
   CHECK(geometry_share > 0.5);  // and by the end most of the fluid is measured from the geometry
   CHECK(summary["fluid"]["volume_balance_error"].get<double>() < 1e-9);
   CHECK(summary["fluid"]["flow_substeps_max_per_step"].get<long>() > 1);
@@ -114,8 +116,9 @@ TEST_CASE("fracture_flow mass balance: injected = stored (from the geometry and 
   CHECK(s->sim->stageSeconds()[static_cast<size_t>(Stage::Fluid)] > 0.0);
 }
 
-TEST_CASE("shut-in: after the pump stops the well pressure falls monotonically as the fluid spreads and leaks off, "
-          "and the run stays bounded") {
+TEST_CASE(
+    "shut-in: after the pump stops the well pressure falls monotonically as the fluid spreads and leaks off, "
+    "and the run stays bounded") {
   auto s = fluid_fixture::load(kScene);
   const Model& m = s->sim->model();
   // The well pressure at every fortieth of the shut-in (from 1.02 ms, the rate zero since 1.01 ms).
@@ -136,7 +139,8 @@ TEST_CASE("shut-in: after the pump stops the well pressure falls monotonically a
   std::string trace;
   for (double x : p) trace += std::to_string(x / 1e6) + " ";
   MESSAGE("pressure at shut-in " << p_shut / 1e6 << " MPa; after (MPa): " << trace << "; leaked "
-                                 << summary["fluid"]["leaked_m2"] << " of " << summary["fluid"]["injected_m2"] << " m^2");
+                                 << summary["fluid"]["leaked_m2"] << " of " << summary["fluid"]["injected_m2"]
+                                 << " m^2");
   REQUIRE(p.size() >= 35);
   CHECK(p.front() < p_shut);
   for (std::size_t i = 1; i < p.size(); ++i) CHECK(p[i] <= p[i - 1]);

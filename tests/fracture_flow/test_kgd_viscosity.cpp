@@ -41,7 +41,8 @@ double halfLength(const Model& m, Index group, const std::vector<double>& pressu
 }
 
 // Runs a KGD scene, sampling the well pressure and the wet half-length at every hundredth of it.
-std::vector<Sample> runKgd(const std::string& scene_file, std::vector<std::string> sets, nlohmann::json* summary = nullptr) {
+std::vector<Sample> runKgd(const std::string& scene_file, std::vector<std::string> sets,
+                           nlohmann::json* summary = nullptr) {
   auto s = fluid_fixture::load(scene_file, std::move(sets));
   const Model& m = s->sim->model();
   Index path = kNone;
@@ -68,9 +69,11 @@ std::vector<Sample> runKgd(const std::string& scene_file, std::vector<std::strin
 }  // namespace
 
 // Skipped under ASan: gold_kgd_viscosity runs the same scene sanitized.
-TEST_CASE("KGD viscosity dominated (K_m = 0.24): over the last third of the injection the fluid front's half-length "
-          "is within 15 % of 0.6162 (E' Q^3 t^4 / mu')^(1/6), the well's net pressure within 25 % of 0.54 (mu' E'^2 / t)^(1/3)" *
-          doctest::skip(crackle::test::kSanitized)) {
+TEST_CASE(
+    "KGD viscosity dominated (K_m = 0.24): over the last third of the injection the fluid front's half-length "
+    "is within 15 % of 0.6162 (E' Q^3 t^4 / mu')^(1/6), the well's net pressure within 25 % of 0.54 (mu' E'^2 / "
+    "t)^(1/3)" *
+    doctest::skip(crackle::test::kSanitized)) {
   nlohmann::json summary;
   const std::vector<Sample> samples = runKgd("configs/verification/kgd_viscosity.yaml", {}, &summary);
   const double Ep = kE / (1 - kNu * kNu), mup = 12 * 1e-3, end = samples.back().t;
@@ -92,9 +95,11 @@ TEST_CASE("KGD viscosity dominated (K_m = 0.24): over the last third of the inje
   mean_p /= n;
   mean /= n;
   MESSAGE("KGD viscosity: at t = " << end << " s l = " << samples.back().l_wet * 1e3 << " mm (M-vertex "
-                                   << length(end) * 1e3 << " mm), well net pressure " << (samples.back().p - kSigma0) / 1e6
-                                   << " MPa (M-vertex " << pressure(end) / 1e6 << " MPa); last third (" << n << " samples): worst l / l_M " << worst << ", mean " << mean << "; worst p / p_M " << worst_p << ", mean " << mean_p
-                                   << "; K_m " << summary["fluid"]["K_m"] << ", sub-steps per step "
+                                   << length(end) * 1e3 << " mm), well net pressure "
+                                   << (samples.back().p - kSigma0) / 1e6 << " MPa (M-vertex " << pressure(end) / 1e6
+                                   << " MPa); last third (" << n << " samples): worst l / l_M " << worst << ", mean "
+                                   << mean << "; worst p / p_M " << worst_p << ", mean " << mean_p << "; K_m "
+                                   << summary["fluid"]["K_m"] << ", sub-steps per step "
                                    << summary["fluid"]["flow_substeps_per_step"]);
   REQUIRE(n >= 20);
   CHECK(std::abs(worst - 1) < 0.15);
@@ -103,17 +108,20 @@ TEST_CASE("KGD viscosity dominated (K_m = 0.24): over the last third of the inje
 }
 
 // Skipped under ASan: gold_kgd_toughness and gold_kgd_viscosity run both drivers' scenes sanitized.
-TEST_CASE("small viscosity: fracture_flow with mu = 1 uPa s (K_m = 4.2, toughness dominated) reproduces the lumped "
-          "injection driver's KGD-toughness half-length within 10 % over the last third" *
-          doctest::skip(crackle::test::kSanitized)) {
+TEST_CASE(
+    "small viscosity: fracture_flow with mu = 1 uPa s (K_m = 4.2, toughness dominated) reproduces the lumped "
+    "injection driver's KGD-toughness half-length within 10 % over the last third" *
+    doctest::skip(crackle::test::kSanitized)) {
   // Both drivers on configs/verification/kgd_toughness.yaml, with the same fluid compressibility
   // (a tenth of water's, so that the flow's sub-steps, 6 mu ds^2 / (K_f a^2) each, stay about a
   // thousand per step at this viscosity); to 1.2 ms.
   const std::vector<std::string> common = {"time.end=1.2 ms"};
   std::vector<std::string> lumped = common, flow = common;
-  lumped.push_back("fluid={type: injection, source: notch, rate: 2.2e-3 m^2/s, fluid_bulk_modulus: 0.22 GPa, wet: opened}");
-  flow.push_back("fluid={type: fracture_flow, source: notch, rate: 2.2e-3 m^2/s, fluid_bulk_modulus: 0.22 GPa, wet: opened, "
-                 "viscosity: 1e-6 Pa s, G_I: 50 J/m^2}");
+  lumped.push_back(
+      "fluid={type: injection, source: notch, rate: 2.2e-3 m^2/s, fluid_bulk_modulus: 0.22 GPa, wet: opened}");
+  flow.push_back(
+      "fluid={type: fracture_flow, source: notch, rate: 2.2e-3 m^2/s, fluid_bulk_modulus: 0.22 GPa, wet: opened, "
+      "viscosity: 1e-6 Pa s, G_I: 50 J/m^2}");
   lumped.push_back("monitors=[]");
   flow.push_back("monitors=[]");
   const std::vector<Sample> a = runKgd("configs/verification/kgd_toughness.yaml", lumped);
@@ -137,10 +145,10 @@ TEST_CASE("small viscosity: fracture_flow with mu = 1 uPa s (K_m = 4.2, toughnes
     ++n;
   }
   MESSAGE("small viscosity: at the end l = " << b.back().l_wet * 1e3 << " mm (injection " << a.back().l_wet * 1e3
-                                             << " mm), p = " << b.back().p / 1e6 << " MPa (injection " << a.back().p / 1e6
-                                             << " MPa); worst l ratio over the last third " << worst << " (" << n
-                                             << " samples); K_m " << summary["fluid"]["K_m"] << ", sub-steps per step "
-                                             << summary["fluid"]["flow_substeps_per_step"]);
+                                             << " mm), p = " << b.back().p / 1e6 << " MPa (injection "
+                                             << a.back().p / 1e6 << " MPa); worst l ratio over the last third " << worst
+                                             << " (" << n << " samples); K_m " << summary["fluid"]["K_m"]
+                                             << ", sub-steps per step " << summary["fluid"]["flow_substeps_per_step"]);
   REQUIRE(n >= 20);
   CHECK(std::abs(worst - 1) < 0.10);
   CHECK(summary["fluid"]["K_m"].get<double>() > 4.0);

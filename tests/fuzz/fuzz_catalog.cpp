@@ -12,8 +12,8 @@ namespace {
 void read(const std::string& path, const crackle::CatalogMapping* mapping) {
   crackle::CatalogReport report;
   try {
-    const crackle::Catalog c = mapping ? crackle::readCatalogCsv(path, *mapping, report)
-                                       : crackle::readEventsCsv(path, report);
+    const crackle::Catalog c =
+        mapping ? crackle::readCatalogCsv(path, *mapping, report) : crackle::readEventsCsv(path, report);
     // Columns stay aligned: every column holds one value per event.
     const std::size_t n = c.size();
     if (c.x.size() != n || c.y.size() != n || c.magnitude.size() != n || c.energy.size() != n) std::abort();

@@ -1,13 +1,13 @@
 #pragma once
 // The readers under test take a path, so each fuzz input is written to a file of the
 // process's own temporary folder (removed at exit) before it is read.
+#include <unistd.h>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace crackle::fuzz {
 

@@ -62,7 +62,7 @@ TEST_CASE("miniSEED written by crackle reads back through libmseed with the same
   t.station = "G001";
   t.location = "";
   t.channel = "JH1";
-  t.sample_rate = 1e6;  // 1 us
+  t.sample_rate = 1e6;               // 1 us
   t.start_time = 1574512496.123456;  // 2019-11-23T12:34:56.123456 UTC
   for (int i = 0; i < 3000; ++i) t.samples.push_back(1e-3 * std::sin(0.01 * i) * std::exp(-1e-3 * i) + 1e-9 * i);
   const std::string path = freshDir("roundtrip") + "/CK.G001..JH1.mseed";
@@ -98,11 +98,11 @@ TEST_CASE("a point source in a plate: P arrives at r / c_p within one sample, RM
   const double every = 2e-6;
   const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
   char yaml[512];
-  std::snprintf(yaml, sizeof yaml, "{line: {from: [%.17g, %.17g], to: [%.17g, %.17g], count: 4}, every: 2 us}", 0.2 * c30,
-                0.2 * s30, 0.8 * c30, 0.8 * s30);
+  std::snprintf(yaml, sizeof yaml, "{line: {from: [%.17g, %.17g], to: [%.17g, %.17g], count: 4}, every: 2 us}",
+                0.2 * c30, 0.2 * s30, 0.8 * c30, 0.8 * s30);
   auto geo = test::make<Monitor>("geophones", yaml);
-  auto sim = test::makeSimulation(mesh, test::kRock,
-                                  {std::make_shared<RadialSource>(0.0065, 1e3, 24e-6), std::make_shared<Rollers>(), geo}, 0.5);
+  auto sim = test::makeSimulation(
+      mesh, test::kRock, {std::make_shared<RadialSource>(0.0065, 1e3, 24e-6), std::make_shared<Rollers>(), geo}, 0.5);
   Model& m = sim->model();
   const double cp = std::sqrt(36e9 / 2700.0);
   RunContext ctx;
@@ -162,8 +162,8 @@ TEST_CASE("geophones interpolate in the triangle and in time: a linear field is 
     m.nodes.Y = {0, 0, 1};
     m.triangles.resize(1);
     m.triangles.nodes[0] = {0, 1, 2};
-    auto geo = test::make<Monitor>("geophones", std::string("{receivers: [{at: [0.2, 0.3]}], every: 0.7 us, quantity: ") +
-                                                     quantity + "}");
+    auto geo = test::make<Monitor>(
+        "geophones", std::string("{receivers: [{at: [0.2, 0.3]}], every: 0.7 us, quantity: ") + quantity + "}");
     RunContext ctx;
     REQUIRE(geo->setup(m, ctx));
     m.dt = 0.3e-6;

@@ -1,7 +1,7 @@
 // waveform_location on traces with known sources: STA/LTA picks, grid-search location, and the
 // one-to-one comparison with the catalogue (detected fraction against magnitude).
-#include <doctest/doctest.h>
 #include <H5Cpp.h>
+#include <doctest/doctest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -89,8 +89,8 @@ TEST_CASE("waveform_location finds two known sources within 5 mm and 2 us, and m
   writeEventsCsv((dir / "events.csv").string(), cat);
   long clustered = -1;
   const nlohmann::json post = postProcessRun(
-      dir.string(), YAML::Load("- {name: located, type: waveform_location, grid: 0.01 m, magnitude_bin: 1}"), "test.yaml",
-      dir.string(), clustered);
+      dir.string(), YAML::Load("- {name: located, type: waveform_location, grid: 0.01 m, magnitude_bin: 1}"),
+      "test.yaml", dir.string(), clustered);
   const nlohmann::json& r = post["located"];
   INFO(r.dump());
   CHECK(r["picks"] == 16);

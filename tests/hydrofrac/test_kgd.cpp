@@ -62,9 +62,10 @@ double logSlope(const std::vector<double>& x, const std::vector<double>& y) {
 }
 }  // namespace
 
-TEST_CASE("KGD toughness dominated: over the last third of the injection the half-length is within 10 % "
-          "of 0.932388 (E'Qt/K')^(2/3), the net pressure within 15 % of 0.183074 (K'^4/(E'Qt))^(1/3), "
-          "and the pressure decays as t^(-1/3) within 15 %") {
+TEST_CASE(
+    "KGD toughness dominated: over the last third of the injection the half-length is within 10 % "
+    "of 0.932388 (E'Qt/K')^(2/3), the net pressure within 15 % of 0.183074 (K'^4/(E'Qt))^(1/3), "
+    "and the pressure decays as t^(-1/3) within 15 %") {
   auto scene = hydrofrac::load("configs/verification/kgd_toughness.yaml", "out_kgd");
   crackle::Simulation& sim = *scene->sim;
   const crackle::Model& m = sim.model();
@@ -125,10 +126,10 @@ TEST_CASE("KGD toughness dominated: over the last third of the injection the hal
   const Sample& last = samples.back();
   MESSAGE("KGD: " << m.step << " steps to t = " << m.time << " s; at the end l_wet = " << last.l_wet * 1e3
                   << " mm, l_broken = " << last.l_broken * 1e3 << " mm, KGD l = " << kgdLength(last.t) * 1e3
-                  << " mm; p = " << last.p / 1e6 << " MPa, KGD " << kgdPressure(last.t) / 1e6
-                  << " MPa. Last third (" << t_last.size() << " samples): worst l_wet/l_KGD " << worst_l
-                  << ", worst p/p_KGD " << worst_p << ", mean l_wet/l_KGD " << mean_wet << ", mean l_broken/l_KGD "
-                  << mean_broken << ", log-log slope of p " << slope << " (-1/3); kinetic/strain energy "
+                  << " mm; p = " << last.p / 1e6 << " MPa, KGD " << kgdPressure(last.t) / 1e6 << " MPa. Last third ("
+                  << t_last.size() << " samples): worst l_wet/l_KGD " << worst_l << ", worst p/p_KGD " << worst_p
+                  << ", mean l_wet/l_KGD " << mean_wet << ", mean l_broken/l_KGD " << mean_broken
+                  << ", log-log slope of p " << slope << " (-1/3); kinetic/strain energy "
                   << sim.kineticEnergy() / sim.strainEnergy());
   CHECK(std::abs(worst_l - 1) < 0.10);
   CHECK(std::abs(worst_p - 1) < 0.15);

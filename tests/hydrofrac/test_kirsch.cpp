@@ -50,7 +50,7 @@ std::array<double, N> solve(std::array<std::array<double, N>, N> a, std::array<d
 }
 
 struct WallReading {
-  double extrapolated = 0.0;  // the fit's value at r = R on the axis (Pa)
+  double extrapolated = 0.0;                   // the fit's value at r = R on the axis (Pa)
   double model_mean = 0.0, kirsch_mean = 0.0;  // over the first ring's triangles near the axis
   int fitted = 0, first_ring = 0;
 };
@@ -102,8 +102,9 @@ WallReading wallHoop(const crackle::Model& m, const std::vector<double>& s, doub
 }
 }  // namespace
 
-TEST_CASE("Kirsch: at rest after excavation, the hoop stress at the borehole wall is within 5 % of "
-          "3 sigma_h - sigma_H on the x axis and 3 sigma_H - sigma_h on the y axis") {
+TEST_CASE(
+    "Kirsch: at rest after excavation, the hoop stress at the borehole wall is within 5 % of "
+    "3 sigma_h - sigma_H on the x axis and 3 sigma_H - sigma_h on the y axis") {
   auto scene = hydrofrac::load("configs/verification/kirsch.yaml", "out_kirsch");
   crackle::Simulation& sim = *scene->sim;
   const crackle::Model& m = sim.model();
@@ -125,9 +126,9 @@ TEST_CASE("Kirsch: at rest after excavation, the hoop stress at the borehole wal
   const WallReading x_axis = wallHoop(m, s, 0.0), y_axis = wallHoop(m, s, 0.5 * std::numbers::pi);
   const double expect_x = 3 * kSyy - kSxx, expect_y = 3 * kSxx - kSyy;  // -15 MPa, -75 MPa
   MESSAGE("t = " << m.time << " s (" << m.step << " steps): wall hoop stress on the x axis "
-                 << x_axis.extrapolated / 1e6 << " MPa (" << x_axis.fitted << " triangles; Kirsch "
-                 << expect_x / 1e6 << "), on the y axis " << y_axis.extrapolated / 1e6 << " MPa ("
-                 << y_axis.fitted << "; Kirsch " << expect_y / 1e6 << "); first ring against Kirsch at its centroids: x "
+                 << x_axis.extrapolated / 1e6 << " MPa (" << x_axis.fitted << " triangles; Kirsch " << expect_x / 1e6
+                 << "), on the y axis " << y_axis.extrapolated / 1e6 << " MPa (" << y_axis.fitted << "; Kirsch "
+                 << expect_y / 1e6 << "); first ring against Kirsch at its centroids: x "
                  << x_axis.model_mean / x_axis.kirsch_mean << ", y " << y_axis.model_mean / y_axis.kirsch_mean
                  << "; at 0.75 of the run: x " << before[0] / 1e6 << ", y " << before[1] / 1e6 << " MPa");
   CHECK(x_axis.extrapolated == doctest::Approx(expect_x).epsilon(0.05));
@@ -142,8 +143,9 @@ TEST_CASE("Kirsch: at rest after excavation, the hoop stress at the borehole wal
   CHECK(sim.kineticEnergy() < 0.02 * peak_kinetic);
 }
 
-TEST_CASE("Kirsch: in_situ_stress on [outer] with absorbing_boundary on [outer] holds the far field: "
-          "the stress beyond 10 R is sigma_0 within 2 % once the hole is drilled") {
+TEST_CASE(
+    "Kirsch: in_situ_stress on [outer] with absorbing_boundary on [outer] holds the far field: "
+    "the stress beyond 10 R is sigma_0 within 2 % once the hole is drilled") {
   // The dashpots act on velocity only, so at rest the outer edges carry sigma_0 n alone; the
   // Kirsch perturbation at r = 10 R is a few per cent of the deviator near the axis and falls as
   // R^2 / r^2, so the test reads the triangles beyond 1.5 m, where it is below 0.5 %.

@@ -82,22 +82,24 @@ TEST_CASE("a lone triangle is stable at the automatic step for every damping fro
       }
 }
 
-TEST_CASE("heavily damped (xi >= 10), the bulk limit is the lone triangle's own: stable at 0.98 times it, "
-          "unstable at 1.05 times it") {
+TEST_CASE(
+    "heavily damped (xi >= 10), the bulk limit is the lone triangle's own: stable at 0.98 times it, "
+    "unstable at 1.05 times it") {
   for (const Shape& s : shapes())
     for (double nu : {0.0, 0.25, 0.45})
       for (double xi : {10.0, 100.0, 1e4}) {
         auto sim = test::makeSimulation(s.mesh, rock(nu, xi));
         const double below = growth(*sim, 0.98, 2000), above = growth(*sim, 1.05, 2000);
         INFO(std::string(s.name) << ", nu " << nu << ", damping " << xi << ": growth " << below << " at 0.98, " << above
-                    << " at 1.05");
+                                 << " at 1.05");
         CHECK(below < 10.0);
         CHECK(above > 1e3);
       }
 }
 
-TEST_CASE("FDEM meshes, heavily damped bulk and penalty springs of equal limits: the combined limit "
-          "(1/dt^2 = sum 1/dt_i^2) is stable at 0.95 times it, unstable at 1.05 times it") {
+TEST_CASE(
+    "FDEM meshes, heavily damped bulk and penalty springs of equal limits: the combined limit "
+    "(1/dt^2 = sum 1/dt_i^2) is stable at 0.95 times it, unstable at 1.05 times it") {
   // Heavily damped, the bulk limit is about 2 m / c, linear in the mass, not 2 / omega: the
   // quadratic combination is then not provably safe (for one mode on which both act, it exceeds
   // the limit by up to 15.5 %). Measured where it matters most: springs as stiff as the damped
@@ -174,16 +176,19 @@ void compareWithSmallStep(const std::string& law, double tolerance, const std::s
 
 }  // namespace
 
-TEST_CASE("pulled FDEM bar, intact, damping 0 to 100: the automatic step gives the kinetic energy of a 25 "
-          "times smaller step within 1 %") {
+TEST_CASE(
+    "pulled FDEM bar, intact, damping 0 to 100: the automatic step gives the kinetic energy of a 25 "
+    "times smaller step within 1 %") {
   compareWithSmallStep(
       "{tensile_strength: 1 GPa, cohesion: 2 GPa, G_I: 1e5 J/m^2, G_II: 1e5 J/m^2, penalty_factor: 10}", 0.01,
       "intact bar");
 }
 
-TEST_CASE("pulled FDEM bar, breaking, damping 0 to 100: the automatic step gives the kinetic energy of a 25 "
-          "times smaller step within 5 % and its broken count within 2") {
-  compareWithSmallStep("{tensile_strength: 1 MPa, cohesion: 3 MPa, friction_angle: 30 deg, G_I: 1 J/m^2, "
-                       "G_II: 5 J/m^2, penalty_factor: 10}",
-                       0.05, "breaking bar");
+TEST_CASE(
+    "pulled FDEM bar, breaking, damping 0 to 100: the automatic step gives the kinetic energy of a 25 "
+    "times smaller step within 5 % and its broken count within 2") {
+  compareWithSmallStep(
+      "{tensile_strength: 1 MPa, cohesion: 3 MPa, friction_angle: 30 deg, G_I: 1 J/m^2, "
+      "G_II: 5 J/m^2, penalty_factor: 10}",
+      0.05, "breaking bar");
 }

@@ -21,10 +21,10 @@ Outcome run(int threads) {
   // A weak FDEM plate pulled apart: bulk, crack and load stages all run, and elements break.
   auto left = test::make<Load>("prescribed_velocity", "{boundary: [left], vx: -1 m/s}");
   auto right = test::make<Load>("prescribed_velocity", "{boundary: [right], vx: 1 m/s}");
-  auto sim = test::makeSimulation(structuredRectangle(96, 96, 0, 0, 1, 1), test::kRock, {left, right}, 0.5,
-                                  "mixed_mode",
-                                  "{tensile_strength: 1 MPa, cohesion: 3 MPa, friction_angle: 30 deg, G_I: 1 J/m^2, "
-                                  "G_II: 5 J/m^2, penalty_factor: 10}");
+  auto sim =
+      test::makeSimulation(structuredRectangle(96, 96, 0, 0, 1, 1), test::kRock, {left, right}, 0.5, "mixed_mode",
+                           "{tensile_strength: 1 MPa, cohesion: 3 MPa, friction_angle: 30 deg, G_I: 1 J/m^2, "
+                           "G_II: 5 J/m^2, penalty_factor: 10}");
   RunContext ctx;
   for (int k = 0; k < 200; ++k) sim->step(ctx);
   const Model& m = sim->model();

@@ -2,12 +2,12 @@
 // and crack elements broken from the start (contact and friction only).
 #include <doctest/doctest.h>
 
+#include <yaml-cpp/yaml.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <set>
-#include <yaml-cpp/yaml.h>
 
 #include "crackle/mesh_data.hpp"
 #include "crackle/scene.hpp"
@@ -15,7 +15,9 @@
 
 using namespace crackle;
 
-TEST_CASE("a fracture set is meshed conforming: every edge of its group runs at the set's angle, on traces one spacing apart") {
+TEST_CASE(
+    "a fracture set is meshed conforming: every edge of its group runs at the set's angle, on traces one spacing "
+    "apart") {
   const MeshData mesh = test::meshOf(R"({
       domain: {rectangle: {min: [0, 0], max: [1.0, 1.0]}},
       fracture_sets: [{name: joints, orientation: 30 deg, spacing: 0.2, length: 0.3, gap: 0.1, seed: 7}],

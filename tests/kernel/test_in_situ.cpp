@@ -1,8 +1,8 @@
 // The in-situ initial state, with its matching boundary tractions, is in equilibrium.
 #include <doctest/doctest.h>
 
-#include <cmath>
 #include <yaml-cpp/yaml.h>
+#include <cmath>
 
 #include "crackle/mesh_data.hpp"
 #include "crackle/structured_mesh.hpp"

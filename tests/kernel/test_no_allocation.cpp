@@ -45,16 +45,17 @@ TEST_CASE("the time loop allocates nothing: elastic plate with in-situ stress, a
   auto sim = test::makeSimulation(
       structuredRectangle(30, 30, 0, 0, 1, 1), test::kRock,
       {test::make<Load>("in_situ_stress", "{xx: -10 MPa, yy: -5 MPa}"), test::make<Load>("absorbing_boundary", "{}"),
-       test::make<Load>("boundary_traction", "{boundary: [left], pressure: 1 MPa, history: {shape: ricker, frequency: 20 kHz}}")});
+       test::make<Load>("boundary_traction",
+                        "{boundary: [left], pressure: 1 MPa, history: {shape: ricker, frequency: 20 kHz}}")});
   CHECK(allocationsOver(*sim, 200) == 0);
 }
 
 TEST_CASE("the time loop allocates nothing: an FDEM plate whose crack elements break") {
-  auto sim = test::makeSimulation(structuredRectangle(30, 30, 0, 0, 1, 1), test::kRock,
-                                  {test::make<Load>("prescribed_velocity", "{boundary: [left], vx: -1 m/s}"),
-                                   test::make<Load>("prescribed_velocity", "{boundary: [right], vx: 1 m/s}")},
-                                  0.5, "mixed_mode",
-                                  "{tensile_strength: 1 MPa, cohesion: 3 MPa, G_I: 1 J/m^2, G_II: 5 J/m^2, penalty_factor: 10}");
+  auto sim = test::makeSimulation(
+      structuredRectangle(30, 30, 0, 0, 1, 1), test::kRock,
+      {test::make<Load>("prescribed_velocity", "{boundary: [left], vx: -1 m/s}"),
+       test::make<Load>("prescribed_velocity", "{boundary: [right], vx: 1 m/s}")},
+      0.5, "mixed_mode", "{tensile_strength: 1 MPa, cohesion: 3 MPa, G_I: 1 J/m^2, G_II: 5 J/m^2, penalty_factor: 10}");
   CHECK(allocationsOver(*sim, 300) == 0);
   CHECK(sim->brokenCount() > 0);
 }

@@ -2,8 +2,8 @@
 // every triangle has the stress of that deformation, every interior node is in equilibrium.
 #include <doctest/doctest.h>
 
-#include <cmath>
 #include <yaml-cpp/yaml.h>
+#include <cmath>
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/mesh_data.hpp"
@@ -39,8 +39,8 @@ TEST_CASE("patch test: a uniform strain field is reproduced to 1e-12 on an irreg
   triangleStress(m, stress);
   double worst = 0;
   for (Index t = 0; t < m.triangles.size(); ++t)
-    worst = std::max({worst, std::abs(stress[4 * t] - sxx), std::abs(stress[4 * t + 1] - syy),
-                      std::abs(stress[4 * t + 2] - sxy)});
+    worst = std::max(
+        {worst, std::abs(stress[4 * t] - sxx), std::abs(stress[4 * t + 1] - syy), std::abs(stress[4 * t + 2] - sxy)});
   MESSAGE("largest stress error / stress: " << worst / scale);
   CHECK(worst / scale < 1e-12);
   // Interior nodes: the forces of the surrounding triangles cancel.

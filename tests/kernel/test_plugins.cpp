@@ -25,8 +25,8 @@ TEST_CASE("a plugin of another ABI is refused, naming both ABI numbers") {
 
 TEST_CASE("a library that is not a plugin, or does not load, is an error quoting the reason") {
   PluginLoader loader;
-  CHECK_THROWS_WITH_AS(loader.loadLibrary(CRACKLE_SOURCE_DIR "/LICENSE"), doctest::Contains("not a loadable plugin library"),
-                       InputError);
+  CHECK_THROWS_WITH_AS(loader.loadLibrary(CRACKLE_SOURCE_DIR "/LICENSE"),
+                       doctest::Contains("not a loadable plugin library"), InputError);
 }
 
 TEST_CASE("two types of one name are refused, naming both libraries") {
@@ -64,9 +64,9 @@ TEST_CASE("an object keeps its library loaded and carries its type and instance 
 TEST_CASE("defaults that name plugin types come from the plugins: the crack law, the detector, post") {
   test::loadPlugins();
   Registry& reg = Registry::instance();
-  CHECK(reg.defaultType("crack_law") == "mixed_mode");          // declared by crackle_fracture
-  CHECK(reg.defaultType("event_detector") == "crack_break");    // declared by crackle_seismicity
-  CHECK(reg.defaultType("bulk_law").empty());                   // none declared: a scene must name it
+  CHECK(reg.defaultType("crack_law") == "mixed_mode");        // declared by crackle_fracture
+  CHECK(reg.defaultType("event_detector") == "crack_break");  // declared by crackle_seismicity
+  CHECK(reg.defaultType("bulk_law").empty());                 // none declared: a scene must name it
   REQUIRE(reg.postRunStage() != nullptr);
   CHECK(reg.postRunStage()->library.find("libcrackle_seismicity.so") != std::string::npos);
   // A second declaration is refused, naming both libraries.

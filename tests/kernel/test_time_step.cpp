@@ -32,17 +32,18 @@ TEST_CASE("the stable step is h_min / c_p and a step above it is refused, naming
   CHECK_NOTHROW(sim->setTimeStep(limit));
 }
 
-TEST_CASE("damping: the element limit is (h / c_p)(sqrt(1 + zeta^2) - zeta) with the highest mode's ratio "
-          "zeta = (3/2) kappa xi sqrt(E / (lambda + 2 mu)), kappa = h^2 lambda_max(sum grad N grad N^T) = 1.5 for "
-          "right isosceles triangles") {
+TEST_CASE(
+    "damping: the element limit is (h / c_p)(sqrt(1 + zeta^2) - zeta) with the highest mode's ratio "
+    "zeta = (3/2) kappa xi sqrt(E / (lambda + 2 mu)), kappa = h^2 lambda_max(sum grad N grad N^T) = 1.5 for "
+    "right isosceles triangles") {
   // The derivation is in plugins/elastic/neo_hookean.cpp (stableTimeStep); tests/kernel/
   // test_damped_step.cpp checks it against the time loop over the whole range of xi.
   auto plain = test::makeSimulation(structuredRectangle(4, 4, 0, 0, 1, 1), test::kRock);
   std::string who;
   for (double xi : {0.1, 0.75, 10.0, 1e4}) {
-    auto damped = test::makeSimulation(
-        structuredRectangle(4, 4, 0, 0, 1, 1),
-        "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: " + std::to_string(xi) + "}");
+    auto damped =
+        test::makeSimulation(structuredRectangle(4, 4, 0, 0, 1, 1),
+                             "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: " + std::to_string(xi) + "}");
     const double nu = 0.25;
     const double zeta = 1.5 * 1.5 * xi * std::sqrt((1 + nu) * (1 - 2 * nu) / (1 - nu));
     CHECK(damped->stableTimeStep(who) / plain->stableTimeStep(who) ==

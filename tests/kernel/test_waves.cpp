@@ -42,9 +42,9 @@ double measureSpeed(bool p_wave) {
   const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
   const double c = p_wave ? std::sqrt((lambda + 2 * mu) / rho) : std::sqrt(mu / rho);
   const double duration = 32 * h / c;  // a pulse 32 elements long: dispersion well below 1 %
-  auto drive = test::make<Load>("prescribed_velocity",
-                                std::string("{boundary: [left], ") + (p_wave ? "vx" : "vy") +
-                                    ": 0.01 m/s, history: {shape: half_sine, duration: " + std::to_string(duration) + "}}");
+  auto drive = test::make<Load>("prescribed_velocity", std::string("{boundary: [left], ") + (p_wave ? "vx" : "vy") +
+                                                           ": 0.01 m/s, history: {shape: half_sine, duration: " +
+                                                           std::to_string(duration) + "}}");
   auto hold = std::make_shared<HoldComponent>(!p_wave);
   auto sim = test::makeSimulation(mesh, test::kRock, {drive, hold});
   Model& m = sim->model();

@@ -16,8 +16,7 @@ Params geometryParams(const std::string& yaml) {
 
 double triangleArea(const MeshData& m, std::size_t t) {
   const auto& v = m.triangles[t];
-  return 0.5 * ((m.x[v[1]] - m.x[v[0]]) * (m.y[v[2]] - m.y[v[0]]) -
-                (m.x[v[2]] - m.x[v[0]]) * (m.y[v[1]] - m.y[v[0]]));
+  return 0.5 * ((m.x[v[1]] - m.x[v[0]]) * (m.y[v[2]] - m.y[v[0]]) - (m.x[v[2]] - m.x[v[0]]) * (m.y[v[1]] - m.y[v[0]]));
 }
 
 double totalArea(const MeshData& m) {
@@ -60,8 +59,7 @@ double enclosedArea(const MeshData& m, const std::string& group) {
   // Gmsh orients the line elements of a curve along it, so the loops are consistently
   // oriented and the shoelace sum is their signed area.
   double twice = 0;
-  for (const auto& e : groupEdges(m, group))
-    twice += m.x[e[0]] * m.y[e[1]] - m.x[e[1]] * m.y[e[0]];
+  for (const auto& e : groupEdges(m, group)) twice += m.x[e[0]] * m.y[e[1]] - m.x[e[1]] * m.y[e[0]];
   return 0.5 * std::abs(twice);
 }
 

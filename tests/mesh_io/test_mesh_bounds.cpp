@@ -76,8 +76,9 @@ TEST_CASE("a hole's perforations count in its estimate: the refused 200 nm hole 
 TEST_CASE("the triangle estimate of graded holes, perforations and polylines is within 15 percent of Gmsh's count") {
   const std::string scenes[] = {
       kPlate + "holes: [{center: [0, 0], radius: 0.1, size: 2 mm}], mesh: {size: 0.1}}",
-      kPlate + "holes: [{center: [0, 0], radius: 0.1, size: 5 mm, perforations: [{length: 0.5, width: 2 cm}]}], "
-               "mesh: {size: 0.08, near_distance: 0.3}}",
+      kPlate +
+          "holes: [{center: [0, 0], radius: 0.1, size: 5 mm, perforations: [{length: 0.5, width: 2 cm}]}], "
+          "mesh: {size: 0.08, near_distance: 0.3}}",
       kPlate + "polylines: [{name: f, points: [-0.8, -0.3, 0.8, 0.3], size: 4 mm}], mesh: {size: 0.1}}",
       kPlate + "mesh: {size: 0.02}}",
   };

@@ -110,7 +110,8 @@ TEST_CASE("a rectangle with a hole: area, boundary groups, orientation and sizes
   CHECK(groupLength(m, "outer") == doctest::Approx(4.0).epsilon(1e-12));
   for (const char* side : {"left", "right", "bottom", "top"})
     CHECK(groupLength(m, side) == doctest::Approx(1.0).epsilon(1e-12));
-  for (const auto& e : groupEdges(m, "left")) CHECK((std::abs(m.x[e[0]] + 0.5) < 1e-12 && std::abs(m.x[e[1]] + 0.5) < 1e-12));
+  for (const auto& e : groupEdges(m, "left"))
+    CHECK((std::abs(m.x[e[0]] + 0.5) < 1e-12 && std::abs(m.x[e[1]] + 0.5) < 1e-12));
   CHECK(groupLength(m, "borehole") == doctest::Approx(groupLength(m, "hole")).epsilon(1e-15));
   CHECK(groupLength(m, "hole") < 2 * kPi * 0.1);
   CHECK(groupLength(m, "hole") > 0.995 * 2 * kPi * 0.1);
@@ -152,7 +153,8 @@ TEST_CASE("rings around a hole are annular regions with their own materials") {
     region: granite,
     holes: [{name: well, center: [0, 0], radius: 0.1, size: 4 mm,
              rings: [{material: steel, thickness: 10 mm}, {material: cement, thickness: 20 mm}]}],
-    mesh: {size: 0.04}})"), "");
+    mesh: {size: 0.04}})"),
+                               "");
   checkWellFormed(m);
   CHECK(m.region_names == std::vector<std::string>{"granite", "steel", "cement"});
   for (const char* g : {"hole", "well", "well_ring1", "well_ring2"}) CHECK_MESSAGE(hasGroup(m, g), g);
@@ -165,8 +167,10 @@ TEST_CASE("rings around a hole are annular regions with their own materials") {
   onCircle("well_ring1", 0.11);
   onCircle("well_ring2", 0.13);
   // Region areas are the polygonal annuli between the circles' inscribed polygons.
-  CHECK(regionArea(m, "steel") == doctest::Approx(enclosedArea(m, "well_ring1") - enclosedArea(m, "hole")).epsilon(1e-12));
-  CHECK(regionArea(m, "cement") == doctest::Approx(enclosedArea(m, "well_ring2") - enclosedArea(m, "well_ring1")).epsilon(1e-12));
+  CHECK(regionArea(m, "steel") ==
+        doctest::Approx(enclosedArea(m, "well_ring1") - enclosedArea(m, "hole")).epsilon(1e-12));
+  CHECK(regionArea(m, "cement") ==
+        doctest::Approx(enclosedArea(m, "well_ring2") - enclosedArea(m, "well_ring1")).epsilon(1e-12));
   CHECK(regionArea(m, "steel") == doctest::Approx(kPi * (0.11 * 0.11 - 0.01)).epsilon(0.01));
   CHECK(regionArea(m, "cement") == doctest::Approx(kPi * (0.13 * 0.13 - 0.11 * 0.11)).epsilon(0.01));
   CHECK(totalArea(m) == doctest::Approx(0.64 - enclosedArea(m, "hole")).epsilon(1e-12));
@@ -184,8 +188,8 @@ TEST_CASE("rings around a hole are annular regions with their own materials") {
 }
 
 TEST_CASE("a disc domain: one outer group, the inscribed polygon's area") {
-  const MeshData m = buildMesh(geometryParams(
-      "{domain: {disc: {center: [1, 2], radius: 25 mm}}, mesh: {size: 2 mm}}"), "");
+  const MeshData m =
+      buildMesh(geometryParams("{domain: {disc: {center: [1, 2], radius: 25 mm}}, mesh: {size: 2 mm}}"), "");
   checkWellFormed(m);
   CHECK(m.edge_group_names == std::vector<std::string>{"outer"});
   CHECK(boundaryEdges(m) == edgeSet(m, {"outer"}));
@@ -200,7 +204,8 @@ TEST_CASE("a disc with named arcs of its rim (loading platens)") {
     domain: {disc: {radius: 25 mm, arcs: [{name: top, from: 84 deg, to: 96 deg},
                                          {name: bottom, from: 264 deg, to: 276 deg},
                                          {name: east, from: -10 deg, to: 10 deg}]}},
-    mesh: {size: 2 mm}})"), "");
+    mesh: {size: 2 mm}})"),
+                               "");
   checkWellFormed(m);
   CHECK(m.edge_group_names == std::vector<std::string>{"outer", "top", "bottom", "east"});
   CHECK(boundaryEdges(m) == edgeSet(m, {"outer"}));
@@ -233,7 +238,8 @@ TEST_CASE("polylines are conforming, cut where they cross and clipped to the dom
     polylines: [{name: bedding, points: [-1.5, 0.2, 1.5, 0.2]},
                 {name: fault, points: [-0.5, -0.5, 0.5, 0.5]},
                 {name: vee, points: [0.3, -0.8, 0.6, -0.2, 0.9, -0.8], size: 0.02}],
-    mesh: {size: 0.1, near_distance: 0.3}})"), "");
+    mesh: {size: 0.1, near_distance: 0.3}})"),
+                               "");
   checkWellFormed(m);
   CHECK(totalArea(m) == doctest::Approx(4.0).epsilon(1e-12));
   CHECK(boundaryEdges(m) == edgeSet(m, {"outer"}));
@@ -260,8 +266,8 @@ TEST_CASE("polylines are conforming, cut where they cross and clipped to the dom
       for (Index v : e) {
         double d = 1e300;
         for (std::size_t i = 0; i + 3 < line.pts.size(); i += 2)
-          d = std::min(d, distanceToSegment(m.x[v], m.y[v], line.pts[i], line.pts[i + 1],
-                                            line.pts[i + 2], line.pts[i + 3]));
+          d = std::min(
+              d, distanceToSegment(m.x[v], m.y[v], line.pts[i], line.pts[i + 1], line.pts[i + 2], line.pts[i + 3]));
         CHECK(d < 1e-9);
       }
     }
@@ -285,7 +291,8 @@ TEST_CASE("polylines from a hole's wall and across a hole with a ring") {
     domain: {rectangle: {min: [-1, -1], max: [1, 1]}},
     holes: [{name: bh, center: [0, 0], radius: 0.1, size: 0.01, rings: [{material: steel, thickness: 0.02}]}],
     polylines: [{name: frac, points: [0.1, 0, 0.6, 0]}, {name: through, points: [-0.5, -0.5, 0.5, 0.5]}],
-    mesh: {size: 0.1}})"), "");
+    mesh: {size: 0.1}})"),
+                               "");
   checkWellFormed(m);
   CHECK(groupLength(m, "frac") == doctest::Approx(0.5).epsilon(1e-12));
   // The part inside the empty hole is dropped; the parts in the ring and the rock stay.
@@ -294,7 +301,8 @@ TEST_CASE("polylines from a hole's wall and across a hole with a ring") {
     for (Index v : e) CHECK(std::hypot(m.x[v], m.y[v]) > 0.1 - 1e-9);
   CHECK(boundaryEdges(m) == edgeSet(m, {"outer", "hole"}));
   CHECK(totalArea(m) == doctest::Approx(4.0 - enclosedArea(m, "hole")).epsilon(1e-12));
-  CHECK(regionArea(m, "steel") == doctest::Approx(enclosedArea(m, "bh_ring1") - enclosedArea(m, "hole")).epsilon(1e-12));
+  CHECK(regionArea(m, "steel") ==
+        doctest::Approx(enclosedArea(m, "bh_ring1") - enclosedArea(m, "hole")).epsilon(1e-12));
 }
 
 TEST_CASE("geometry errors are InputErrors at the block's place") {
@@ -302,10 +310,11 @@ TEST_CASE("geometry errors are InputErrors at the block's place") {
         "strictly inside");
   fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}, disc: {radius: 1}}}", "exactly one");
   fails("{domain: {rectangle: {min: [1, 0], max: [0, 1]}}}", "must exceed");
-  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, polylines: [{name: a, points: [0, 0, 1]}]}",
-        "pairs");
-  fails("{domain: {rectangle: {min: [0, 0], max: [4, 1]}}, holes: [{center: [1, 0.5], radius: 0.2},"
-        " {center: [1.3, 0.5], radius: 0.2}]}", "overlaps");
+  fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, polylines: [{name: a, points: [0, 0, 1]}]}", "pairs");
+  fails(
+      "{domain: {rectangle: {min: [0, 0], max: [4, 1]}}, holes: [{center: [1, 0.5], radius: 0.2},"
+      " {center: [1.3, 0.5], radius: 0.2}]}",
+      "overlaps");
   fails("{domain: {disc: {radius: 1}}, polylines: [{name: outer, points: [0, 0, 0.5, 0]}]}", "used twice");
   fails("{mesh: {size: 0.1}}", "domain");
   fails("{domain: {rectangle: {min: [0, 0], max: [1, 1]}}, polylines: [{name: a, points: [0, 0, 0, 0, 1, 1]}]}",
@@ -325,7 +334,8 @@ std::string perforatedScene(const std::vector<int>& directions) {
     domain: {rectangle: {min: [-0.4, -0.4], max: [0.4, 0.4]}},
     holes: [{name: borehole, center: [0, 0], radius: 0.1 m, size: 5 mm,
              rings: [{material: steel, thickness: 10 mm}, {material: cement, thickness: 20 mm}],
-             perforations: [)" + list + R"(]}],
+             perforations: [)" +
+         list + R"(]}],
     mesh: {size: 0.04}})";
 }
 
@@ -422,8 +432,8 @@ TEST_CASE("a perforation is an empty slot through the rings whose faces join the
   bool end = false, side = false;
   for (const auto& e : groupEdges(m, "borehole")) {
     end = end || (std::abs(m.x[e[0]] - 0.25) < 1e-9 && std::abs(m.x[e[1]] - 0.25) < 1e-9);
-    side = side || (std::abs(m.y[e[0]] - 0.004) < 1e-9 && std::abs(m.y[e[1]] - 0.004) < 1e-9 &&
-                    m.x[e[0]] > 0.1 && m.x[e[1]] > 0.1);
+    side = side || (std::abs(m.y[e[0]] - 0.004) < 1e-9 && std::abs(m.y[e[1]] - 0.004) < 1e-9 && m.x[e[0]] > 0.1 &&
+                    m.x[e[1]] > 0.1);
   }
   CHECK(end);
   CHECK(side);
@@ -437,8 +447,9 @@ TEST_CASE("six perforations around a borehole are six slots in one hole boundary
 }
 
 TEST_CASE("perforations that leave the domain, stop in the rings, are too wide or overlap are InputErrors") {
-  const std::string domain = "{domain: {rectangle: {min: [-0.4, -0.4], max: [0.4, 0.4]}}, holes: [{center: [0, 0], "
-                             "radius: 0.1, rings: [{material: steel, thickness: 0.03}], perforations: ";
+  const std::string domain =
+      "{domain: {rectangle: {min: [-0.4, -0.4], max: [0.4, 0.4]}}, holes: [{center: [0, 0], "
+      "radius: 0.1, rings: [{material: steel, thickness: 0.03}], perforations: ";
   fails(domain + "[{direction: 180 deg, length: 0.35, width: 8 mm}]}]}",
         "perforation of hole 'hole1' at 180 deg is longer than the domain");
   // Ending on the domain's edge is not strictly inside; the place is that of `length`.

@@ -18,9 +18,7 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-}
+void writeText(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
 // A unit square of two triangles (the second written clockwise), sparse node tags, a
 // physical surface "rock" and a physical curve "base" on y = 0.

@@ -96,8 +96,8 @@ TEST_CASE("addStandardFields: principal stresses and the crack fields") {
   addStandardFields(m);
   std::vector<std::string> names;
   for (const auto& f : m.fields) names.push_back(f.name);
-  for (const char* n : {"displacement", "velocity", "stress", "sigma_1", "sigma_3", "material",
-                        "damage", "damage_I", "damage_II", "broken", "opening", "slip", "mode"})
+  for (const char* n : {"displacement", "velocity", "stress", "sigma_1", "sigma_3", "material", "damage", "damage_I",
+                        "damage_II", "broken", "opening", "slip", "mode"})
     CHECK_MESSAGE(std::find(names.begin(), names.end(), n) != names.end(), n);
   addStandardFields(m);  // twice: no duplicates
   CHECK(m.fields.size() == names.size());
@@ -119,7 +119,8 @@ TEST_CASE("addStandardFields: principal stresses and the crack fields") {
   CHECK(s3[0] == doctest::Approx(-15e6 - std::sqrt(50.0) * 1e6).epsilon(1e-14));
   CHECK(s1[1] == doctest::Approx(2e6).epsilon(1e-14));
   CHECK(fill("mode")[0] == 3.0);
-  CHECK(fill("displacement") == std::vector<double>{0, 0, 1e-3, -2e-3, 2e-3, -4e-3, 3e-3, -6e-3, 4e-3, -8e-3, 5e-3, -1e-2});
+  CHECK(fill("displacement") ==
+        std::vector<double>{0, 0, 1e-3, -2e-3, 2e-3, -4e-3, 3e-3, -6e-3, 4e-3, -8e-3, 5e-3, -1e-2});
 
   Model plain = twoTriangles();
   plain.cracks.resize(0);
@@ -144,8 +145,9 @@ std::vector<double> timeValues(const std::string& xdmf) {
   return times;
 }
 
-TEST_CASE("ResultsWriter: HDF5 values read back, stress by named components, constant fields once as "
-          "integers, XDMF files reference existing datasets") {
+TEST_CASE(
+    "ResultsWriter: HDF5 values read back, stress by named components, constant fields once as "
+    "integers, XDMF files reference existing datasets") {
   Model m = twoTriangles();
   addStandardFields(m);
   const fs::path dir = outDir("writer");
@@ -228,7 +230,8 @@ TEST_CASE("ResultsWriter: HDF5 values read back, stress by named components, con
   CHECK(xdmf.find("TopologyType=\"Polyline\"") != std::string::npos);
   CHECK(xdmf.find("Name=\"stress_xy\"") != std::string::npos);
   CHECK(xdmf.find("NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">results.h5:/steps/1/mode<") != std::string::npos);
-  CHECK(xdmf.find("NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">results.h5:/mesh/fields/material<") != std::string::npos);
+  CHECK(xdmf.find("NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">results.h5:/mesh/fields/material<") !=
+        std::string::npos);
   CHECK(!fs::exists(dir / "results.xdmf.tmp"));
   // One collection per file, for ParaView's default reader (which merges a file's collections).
   const std::string bulk = readText(dir / "bulk.xdmf"), cracks = readText(dir / "cracks.xdmf");

@@ -148,7 +148,7 @@ TEST_CASE("refusals name what could not be read") {
 // 8-bit exponent hold was read as inf, 0 or another dimension, silently.
 TEST_CASE("a quantity out of the range of a double through its unit is refused, not inf or 0") {
   CHECK(messageOf("1e300 GPa") == "number out of range in '1e300 GPa'");
-  CHECK(messageOf("1e-320 nPa") == "number out of range in '1e-320 nPa'");  // 1e-329: 0
+  CHECK(messageOf("1e-320 nPa") == "number out of range in '1e-320 nPa'");          // 1e-329: 0
   CHECK(parseQuantity("1e290 GPa").value == doctest::Approx(1e299).epsilon(kRel));  // still in range
   CHECK(parseQuantity("0 GPa").value == 0.0);
   // Dimensionless, 1e480 and 1e-360.

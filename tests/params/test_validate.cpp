@@ -154,8 +154,7 @@ TEST_CASE("ranges are checked in the declared unit") {
   CHECK(only(check(rockSpec(), "E: 0\n")) == "scene.yaml:1:4: error: 'E' = 0 is out of range: must be > 0 Pa");
   CHECK(only(check(rockSpec(), "E: 1 GPa\nbulk_modulus: -3\n")) ==
         "scene.yaml:2:15: error: 'bulk_modulus' = -3 is out of range: must be >= 0 GPa");
-  CHECK(only(check(rockSpec(), "E: 1 GPa\nnu: 0.5\n")) ==
-        "scene.yaml:2:5: error: 'nu' = 0.5 is out of range [0, 0.5)");
+  CHECK(only(check(rockSpec(), "E: 1 GPa\nnu: 0.5\n")) == "scene.yaml:2:5: error: 'nu' = 0.5 is out of range [0, 0.5)");
   CHECK(only(check(rockSpec(), "E: 1 GPa\nnu: -0.1\n")) ==
         "scene.yaml:2:5: error: 'nu' = -0.1 is out of range [0, 0.5)");
   // The exclusive bound itself, written in the declared unit, is refused exactly.
@@ -170,15 +169,15 @@ TEST_CASE("every error of a file is collected") {
   const Checked c = check(sceneSpec(),
                           "materials:\n"
                           "  rock:\n"
-                          "    E: -30 GPa\n"           // range
-                          "    nu: 0.5\n"              // range
-                          "    densty: 2700\n"         // unknown key
-                          "    mc: maxk\n"             // choice
-                          "    seed: 1.5\n"            // not an integer
-                          "    damped: maybe\n"        // not a boolean
-                          "    origin: [1, 2, 3]\n"    // size
+                          "    E: -30 GPa\n"         // range
+                          "    nu: 0.5\n"            // range
+                          "    densty: 2700\n"       // unknown key
+                          "    mc: maxk\n"           // choice
+                          "    seed: 1.5\n"          // not an integer
+                          "    damped: maybe\n"      // not a boolean
+                          "    origin: [1, 2, 3]\n"  // size
                           "output:\n"
-                          "  interval: 2 m\n");        // dimension
+                          "  interval: 2 m\n");  // dimension
   REQUIRE(c.diags.list().size() == 8);
   const auto& l = c.diags.list();
   CHECK(l[0].place.line == 3);
@@ -188,8 +187,7 @@ TEST_CASE("every error of a file is collected") {
   CHECK(l[4].message == "'materials.rock.seed' expects an integer, got '1.5'");
   CHECK(l[5].message == "'materials.rock.damped' expects true or false, got 'maybe'");
   CHECK(l[6].message == "'materials.rock.origin' expects 2 values, got 3");
-  CHECK(l[7].str() ==
-        "scene.yaml:11:13: error: 'output.interval' expects a time (s, e.g. ms), got '2 m'");
+  CHECK(l[7].str() == "scene.yaml:11:13: error: 'output.interval' expects a time (s, e.g. ms), got '2 m'");
   try {
     c.diags.throwIfAny();
     FAIL("throwIfAny did not throw");
@@ -248,7 +246,8 @@ TEST_CASE("blocks: absent, always present, empty") {
   CHECK(no_holes.diags.empty());
   CHECK(no_holes.params.block("geometry").blocks("holes").empty());
   CHECK(no_holes.params.block("geometry").given("holes"));
-  CHECK(only(check(sceneSpec(), "fluid: [1, 2]\n")) == "scene.yaml:1:8: error: 'fluid' expects a block of keys, got a list");
+  CHECK(only(check(sceneSpec(), "fluid: [1, 2]\n")) ==
+        "scene.yaml:1:8: error: 'fluid' expects a block of keys, got a list");
   CHECK(only(check(sceneSpec(), "geometry: {holes: 5}\n")) ==
         "scene.yaml:1:19: error: 'geometry.holes' expects a list of blocks, got '5'");
 }
@@ -271,7 +270,8 @@ TEST_CASE("scalars: integers, booleans, strings, lists") {
         "scene.yaml:2:9: error: 'origin' expects a list of numbers, got a block of keys");
   CHECK(only(check(rockSpec(), "E: 1 GPa\norigin: [1 s, 2]\n")) ==
         "scene.yaml:2:10: error: 'origin[0]' expects a length (m, e.g. m), got '1 s'");
-  CHECK(only(check(rockSpec(), "E:\n")) == "scene.yaml:1:1: error: 'E' expects a number with an optional unit, got no value");
+  CHECK(only(check(rockSpec(), "E:\n")) ==
+        "scene.yaml:1:1: error: 'E' expects a number with an optional unit, got no value");
 }
 
 TEST_CASE("allowed keys are kept as extras; duplicates are refused") {
@@ -322,11 +322,11 @@ TEST_CASE("did you mean") {
   const std::vector<std::string> keys{"tensile_strength", "density", "nu", "E"};
   CHECK(didYouMean("tensile_strenght", keys) == "tensile_strength");
   CHECK(didYouMean("densty", keys) == "density");
-  CHECK(didYouMean("un", keys) == "nu");           // a transposition is one edit
-  CHECK(didYouMean("porosity", keys) == "");       // distance 7 > cutoff 2
-  CHECK(didYouMean("dxnxxty", keys) == "");        // distance 3 > cutoff 1 + 7/5 = 2
-  CHECK(didYouMean("denxxty", keys) == "density"); // distance 2
-  CHECK(didYouMean("denxity", keys) == "density"); // distance 1
+  CHECK(didYouMean("un", keys) == "nu");            // a transposition is one edit
+  CHECK(didYouMean("porosity", keys) == "");        // distance 7 > cutoff 2
+  CHECK(didYouMean("dxnxxty", keys) == "");         // distance 3 > cutoff 1 + 7/5 = 2
+  CHECK(didYouMean("denxxty", keys) == "density");  // distance 2
+  CHECK(didYouMean("denxity", keys) == "density");  // distance 1
   CHECK(didYouMean("x", {}) == "");
 }
 

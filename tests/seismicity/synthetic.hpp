@@ -11,7 +11,7 @@ class Sampler {
  public:
   explicit Sampler(std::uint64_t seed) : rng_(seed) {}
   double uniform() { return (static_cast<double>(rng_() >> 11) + 0.5) * 0x1p-53; }  // (0, 1)
-  double normal() {  // Box-Muller
+  double normal() {                                                                 // Box-Muller
     const double u = uniform(), v = uniform();
     return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
   }

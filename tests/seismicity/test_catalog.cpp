@@ -223,8 +223,7 @@ TEST_CASE("impossible dates and times are refused at their field; leap days are 
   }
   // 2016 and 2000 are leap years; 60.5 s is inside a leap second. 2016-01-01 to 2016-02-29 is
   // 59 days; 2000-02-29 is 5785 days before 2016-01-01.
-  const std::string leap =
-      writeFile("leap.csv", header + "2016,2,29,23,59,60.5,0,0,-1\n2000,2,29,0,0,0,0,0,-1\n");
+  const std::string leap = writeFile("leap.csv", header + "2016,2,29,23,59,60.5,0,0,-1\n2000,2,29,0,0,0,0,0,-1\n");
   CatalogReport rep;
   const Catalog c = readCatalogCsv(leap, m, rep);
   REQUIRE(c.size() == 3);

@@ -1,7 +1,7 @@
 // Clustering: a fracture breaking in three bursts gives three equivalent events (seed 4.1);
 // the pipeline runs it from a run folder through the plugin, with filters and validation.
-#include <doctest/doctest.h>
 #include <H5Cpp.h>
+#include <doctest/doctest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -138,7 +138,7 @@ TEST_CASE("the pipeline clusters a run folder's events.csv and filters populatio
   CHECK(post["b_dfn"]["population"]["events"] == 4);
   CHECK(post["b_dfn"]["population"]["source"] == "raw");
   CHECK(post["b_all"]["population"]["source"] == "clustered");  // auto: after equivalent_events
-  CHECK(post["b_bedding"]["population"]["events"] == 0);           // recorded, not fatal
+  CHECK(post["b_bedding"]["population"]["events"] == 0);        // recorded, not fatal
   CHECK(post["b_bedding"]["error"] == "no events in this population");
   CatalogReport rep;
   const Catalog back = readCatalogCsv(run + "/clustered_events.csv", CatalogMapping{}, rep);
@@ -172,7 +172,8 @@ TEST_CASE("the FMD figure is a PNG, and results.h5 gets /events") {
   const std::string run = freshDir("run_fmd");
   writeEventsCsv(run + "/events.csv", threeBursts());
   { H5::H5File create(run + "/results.h5", H5F_ACC_TRUNC); }
-  const YAML::Node pipeline = YAML::Load("- {name: b, type: b_value, min_events: 2}\n- {name: fmd, type: fmd_figure, b_value: b}\n");
+  const YAML::Node pipeline =
+      YAML::Load("- {name: b, type: b_value, min_events: 2}\n- {name: fmd, type: fmd_figure, b_value: b}\n");
   long clustered = 0;
   const nlohmann::json post = postProcessRun(run, pipeline, "fmd.yaml", run, clustered);
   std::ifstream png(run + "/fmd.png", std::ios::binary);

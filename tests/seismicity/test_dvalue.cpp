@@ -16,9 +16,7 @@ struct Cloud {
   std::vector<double> x, y, z;
 };
 
-DValueResult autoD(const Cloud& c) {
-  return dValue(correlationIntegral(c.x, c.y, c.z), DValueOptions{});
-}
+DValueResult autoD(const Cloud& c) { return dValue(correlationIntegral(c.x, c.y, c.z), DValueOptions{}); }
 }  // namespace
 
 TEST_CASE("D-value: random points on a line give 1 within 0.05 (2-D and 3-D)") {

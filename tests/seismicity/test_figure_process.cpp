@@ -55,7 +55,8 @@ TEST_CASE("a figure's script runs with its arguments as they are, and its failur
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(text == "a b; $(no)");
   writeScript("fail.sh", "exit 3\n");
-  CHECK_THROWS_WITH_AS(runFigure("fail.sh", {}), doctest::Contains("fail.sh failed (exit status 3"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(runFigure("fail.sh", {}), doctest::Contains("fail.sh failed (exit status 3"),
+                       std::runtime_error);
 }
 
 TEST_CASE("a plotting process does not outlive a crackle that is killed while it draws") {

@@ -11,9 +11,9 @@
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/catalog.hpp"
+#include "crackle/moment_tensor.hpp"
 #include "crackle/post_processor.hpp"
 #include "crackle/process.hpp"
-#include "crackle/moment_tensor.hpp"
 #include "plugin_fixture.hpp"
 
 using namespace crackle;

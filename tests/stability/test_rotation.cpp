@@ -13,7 +13,8 @@
 
 using namespace crackle;
 
-TEST_CASE("stability: an FDEM block turned by 90 degrees stays unstrained, keeps its energy and ends a quarter turn on") {
+TEST_CASE(
+    "stability: an FDEM block turned by 90 degrees stays unstrained, keeps its energy and ends a quarter turn on") {
   test::loadPlugins();
   const double L = 0.1, c = L / 2;
   auto sim = test::makeSimulation(structuredRectangle(6, 6, 0.0, 0.0, L, L), test::kRock, {}, 0.5, "mixed_mode",

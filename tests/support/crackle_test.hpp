@@ -1,10 +1,10 @@
 #pragma once
 // Helpers shared by the tests: plugins from the build tree, objects from YAML text, small
 // simulations built without a scene file.
+#include <yaml-cpp/yaml.h>
 #include <memory>
 #include <string>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 #include "crackle/discretise.hpp"
 #include "crackle/mesh_data.hpp"
@@ -42,9 +42,8 @@ std::shared_ptr<Base> make(const std::string& type, const std::string& yaml) {
 // A simulation over `mesh` with one material (and crack elements everywhere when `crack_law`
 // is given), initialised, with the automatic step safety * stable limit.
 std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::string& material_yaml,
-                                           std::vector<std::shared_ptr<Process>> processes = {},
-                                           double safety = 0.5, const std::string& crack_type = {},
-                                           const std::string& crack_yaml = {});
+                                           std::vector<std::shared_ptr<Process>> processes = {}, double safety = 0.5,
+                                           const std::string& crack_type = {}, const std::string& crack_yaml = {});
 
 // A scene of the source tree (`relative` to it) loaded with this build's plugins, field output
 // off, the overrides applied; its run folder is tests/<out_name> of the build tree ("": none).

@@ -2,10 +2,10 @@
 // refusals, and the P-wave scene of configs/verification against c_p.
 #include <doctest/doctest.h>
 
+#include <yaml-cpp/yaml.h>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/runner.hpp"
@@ -120,8 +120,8 @@ TEST_CASE("wave_speed_probe: a probe line without nodes and an unknown material 
   ProbeModel pm;
   RunContext ctx;
   auto off_line = make<Monitor>("wave_speed_probe", "{material: rock, probes: [0.5 m, 1 m]}");
-  CHECK_THROWS_WITH_AS(off_line->setup(pm.m, ctx), doctest::Contains("no node within 1e-06 m of the probe line x = 0.5 m"),
-                       InputError);
+  CHECK_THROWS_WITH_AS(off_line->setup(pm.m, ctx),
+                       doctest::Contains("no node within 1e-06 m of the probe line x = 0.5 m"), InputError);
   auto granite = make<Monitor>("wave_speed_probe", "{material: rok, probes: [0, 1 m]}");
   CHECK_THROWS_WITH_AS(granite->setup(pm.m, ctx), doctest::Contains("no material 'rok' (did you mean 'rock'?)"),
                        InputError);
@@ -136,8 +136,8 @@ TEST_CASE("configs/verification/p_wave.yaml at h = 10 mm measures c_p within 2 %
   REQUIRE(summary.contains("verification"));
   const auto& v = summary["verification"];
   MESSAGE("P-wave at h = 10 mm: measured " << v["measured"].get<double>() << " m/s, c_p " << kRockCp << " m/s, "
-                                           << summary["counts"]["triangles"] << " triangles, "
-                                           << summary["steps"] << " steps");
+                                           << summary["counts"]["triangles"] << " triangles, " << summary["steps"]
+                                           << " steps");
   CHECK(v["expected"].get<double>() == doctest::Approx(kRockCp).epsilon(1e-12));
   CHECK(v["measured"].get<double>() == doctest::Approx(kRockCp).epsilon(0.02));
   CHECK(std::abs(v["error"].get<double>()) < 0.02);

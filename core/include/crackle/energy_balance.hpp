@@ -62,9 +62,9 @@ class EnergyBalance {
   bool complete_ = true;  // every term is measured (crack laws keep their work)
   size_t series_ = 0;     // index of /series/energy in Model::series
   Terms last_, pending_;
-  int phase_ = 0;                 // 0: no check open; 1: begun; 2: measured
-  long begun_at_ = 0;             // the step n at which the open check began
-  std::vector<double> v0x_, v0y_;  // v(n-1/2)
+  int phase_ = 0;                                    // 0: no check open; 1: begun; 2: measured
+  long begun_at_ = 0;                                // the step n at which the open check began
+  std::vector<double> v0x_, v0y_;                    // v(n-1/2)
   double potential_n_ = 0.0, potential_next_ = 0.0;  // strain and initial-stress energy at u(n), u(n+1)
   double half_kinetic_ = 0.0;                        // (1/2) M v(n+1/2)^2
   std::vector<double> work_before_;                  // each process's work through step n - 1

@@ -12,14 +12,14 @@
 namespace crackle {
 
 struct MeshData {
-  std::vector<double> x, y;                         // vertices
-  std::vector<std::array<Index, 3>> triangles;      // counter-clockwise
-  std::vector<Index> triangle_region;               // index into region_names
-  std::vector<std::string> region_names;            // physical surfaces ("rock", "steel", ...)
+  std::vector<double> x, y;                     // vertices
+  std::vector<std::array<Index, 3>> triangles;  // counter-clockwise
+  std::vector<Index> triangle_region;           // index into region_names
+  std::vector<std::string> region_names;        // physical surfaces ("rock", "steel", ...)
   // Edges on named curves: the outer boundary ("outer", and "left"/"right"/"bottom"/"top" for a
   // rectangle), holes ("hole" and the hole's own name), interfaces (polylines, by name).
   std::vector<std::array<Index, 2>> edges;
-  std::vector<Index> edge_group;                    // index into edge_group_names
+  std::vector<Index> edge_group;  // index into edge_group_names
   std::vector<std::string> edge_group_names;
 };
 

@@ -28,8 +28,8 @@ struct Nodes {
   // Viscous forces of the step from bulk laws that are viscous(): added to f by the kernel,
   // which measures their work (the energy balance's damping term). Empty when no law is.
   std::vector<double> vfx, vfy;
-  std::vector<double> mass;    // lumped
-  std::vector<Index> vertex;   // the undivided mesh vertex this node comes from
+  std::vector<double> mass;   // lumped
+  std::vector<Index> vertex;  // the undivided mesh vertex this node comes from
   Index size() const { return static_cast<Index>(X.size()); }
   void resize(Index n);
   double x(Index i) const { return X[i] + ux[i]; }
@@ -37,13 +37,13 @@ struct Nodes {
 };
 
 struct Triangles {
-  std::vector<std::array<Index, 3>> nodes;  // counter-clockwise in the reference configuration
+  std::vector<std::array<Index, 3>> nodes;     // counter-clockwise in the reference configuration
   std::vector<std::array<double, 4>> inv_ref;  // inverse of [X1-X0, X2-X0] (column-major a00,a10,a01,a11)
-  std::vector<double> area0;                  // reference area
-  std::vector<double> h;                      // element size: smallest altitude
-  std::vector<Index> material;                // index into Model::materials
-  std::vector<Index> region;                  // index into Model::region_names
-  std::vector<double> s0xx, s0yy, s0xy;       // initial (in-situ) stress, compression negative
+  std::vector<double> area0;                   // reference area
+  std::vector<double> h;                       // element size: smallest altitude
+  std::vector<Index> material;                 // index into Model::materials
+  std::vector<Index> region;                   // index into Model::region_names
+  std::vector<double> s0xx, s0yy, s0xy;        // initial (in-situ) stress, compression negative
   // Whether any s0 is non-zero: Simulation::initialise() finds out after the processes' setup
   // (which fills s0), and bulk laws skip the three reads when not.
   bool has_initial_stress = true;
@@ -69,7 +69,7 @@ struct CrackElements {
   std::vector<double> length0, h;            // reference length, element size (mean of A and B)
   std::vector<Index> law;                    // index into Model::crack_laws
   std::vector<Interface> interface;
-  std::vector<Index> group;                  // interface group (index into Model::interface_names), kNone for rock
+  std::vector<Index> group;  // interface group (index into Model::interface_names), kNone for rock
   // Initial aperture (m) of a partly open pre-existing fracture: its faces, coincident in the
   // mesh, count as that far apart, so contact engages once they have closed by it. 0 elsewhere.
   std::vector<double> aperture0;
@@ -95,7 +95,7 @@ class CrackLaw;
 
 struct MaterialGroup {
   std::string name;
-  BulkLaw* law = nullptr;  // owned by the simulation
+  BulkLaw* law = nullptr;      // owned by the simulation
   std::vector<Range> batches;  // triangle ranges of this material, each inside one tile
 };
 

@@ -32,21 +32,20 @@ struct ParamDecl {
   std::string doc;
   bool required = false;
   // Default in the declared unit (Real/Integer/Boolean/String/Choice/RealList/StringList).
-  std::variant<std::monostate, double, long, bool, std::string, std::vector<double>,
-               std::vector<std::string>>
+  std::variant<std::monostate, double, long, bool, std::string, std::vector<double>, std::vector<std::string>>
       default_value;
   std::optional<double> min, max;  // in the declared unit
   bool min_exclusive = false, max_exclusive = false;
-  std::vector<std::string> choices;    // Choice
-  int list_size = -1;                  // RealList/StringList: required length, -1 any
+  std::vector<std::string> choices;      // Choice
+  int list_size = -1;                    // RealList/StringList: required length, -1 any
   std::shared_ptr<const ParamSpec> sub;  // Block/BlockList
 
   // Fluent modifiers, so that a declaration reads as one line.
-  ParamDecl& atLeast(double v);   // v <= x
-  ParamDecl& above(double v);     // v <  x
-  ParamDecl& atMost(double v);    // x <= v
-  ParamDecl& below(double v);     // x <  v
-  ParamDecl& size(int n);         // lists
+  ParamDecl& atLeast(double v);     // v <= x
+  ParamDecl& above(double v);       // v <  x
+  ParamDecl& atMost(double v);      // x <= v
+  ParamDecl& below(double v);       // x <  v
+  ParamDecl& size(int n);           // lists
   std::string defaultText() const;  // "30 deg", "[0, 0] m", "" when none
   std::string rangeText() const;    // "> 0", "[0, 0.5)", ""
 };
@@ -122,8 +121,8 @@ class Params {
 
   // Used by validate(); plugins read values only.
   struct Value {
-    std::variant<std::monostate, double, long, bool, std::string, std::vector<double>,
-                 std::vector<std::string>, std::shared_ptr<Params>, std::vector<Params>>
+    std::variant<std::monostate, double, long, bool, std::string, std::vector<double>, std::vector<std::string>,
+                 std::shared_ptr<Params>, std::vector<Params>>
         v;
     bool given = false;
     Place place;
@@ -141,8 +140,8 @@ class Params {
 // with "did you mean ...?"; a wrong type, a unit of the wrong dimension, or a value out of range
 // is an error at the key's place. Every error is added to `diags`; the returned Params holds
 // what could be read (defaults elsewhere). `path` is the dotted path for messages ("materials.rock").
-Params validate(const ParamSpec& spec, const YAML::Node& node, const std::string& file,
-                const std::string& path, Diagnostics& diags);
+Params validate(const ParamSpec& spec, const YAML::Node& node, const std::string& file, const std::string& path,
+                Diagnostics& diags);
 
 // The nearest of `candidates` to `word` within an edit distance of 1 + len/5, or "".
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);

@@ -15,9 +15,10 @@ class StateWriter;
 class StateReader;
 
 // Bumped whenever an interface in core/include/crackle changes layout or virtual order.
-inline constexpr int kAbiVersion = 6;  // 6: FluidDriver::hasFlow/advanceFlow, Stage::FluidFlow; 5: FieldSource gained constant, integer, component_names; Model notes
-const char* version();     // crackle's version, "0.1.0"
-const char* compilerId();  // compiler and standard library the core was built with
+inline constexpr int kAbiVersion = 6;  // 6: FluidDriver::hasFlow/advanceFlow, Stage::FluidFlow; 5: FieldSource gained
+                                       // constant, integer, component_names; Model notes
+const char* version();                 // crackle's version, "0.1.0"
+const char* compilerId();              // compiler and standard library the core was built with
 
 // What a plugin library tells about itself before anything else is called.
 struct PluginInfo {
@@ -50,8 +51,8 @@ class Object {
 struct TypeEntry {
   // First member, so destroyed last: `make` and `params` may hold code of the library.
   std::shared_ptr<void> library_handle;  // keeps the library loaded while objects live
-  std::string kind;     // "bulk_law", "crack_law", "load", "contact", "fluid", ...
-  std::string name;     // the `type:` a scene writes
+  std::string kind;                      // "bulk_law", "crack_law", "load", "contact", "fluid", ...
+  std::string name;                      // the `type:` a scene writes
   std::string doc;
   std::string library;  // file it came from ("<core>" for built-ins)
   ParamSpec params;
@@ -115,8 +116,7 @@ class Registry {
   std::shared_ptr<Object> create(const std::string& kind, const std::string& name, const Params& p,
                                  const std::string& instance_name = {}) const;
   template <class Base>
-  std::shared_ptr<Base> create(const std::string& name, const Params& p,
-                               const std::string& instance_name = {}) const {
+  std::shared_ptr<Base> create(const std::string& name, const Params& p, const std::string& instance_name = {}) const {
     return std::static_pointer_cast<Base>(create(Base::kKind, name, p, instance_name));
   }
 

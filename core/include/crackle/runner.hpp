@@ -47,7 +47,7 @@ class OutputFolder {
   OutputFolder& operator=(const OutputFolder&) = delete;
   // Removes OUT.partial unless committed or kept.
   ~OutputFolder();
-  const std::string& path() const { return staging_; }  // OUT.partial: where to write
+  const std::string& path() const { return staging_; }   // OUT.partial: where to write
   const std::string& target() const { return target_; }  // OUT
   // Leaves OUT.partial in place if the command fails (a run stopped after it started stepping
   // keeps what it wrote, for a look; the next command into OUT removes it).

@@ -1,10 +1,10 @@
 #pragma once
 // A scene file: validated as a whole (every error of the file reported together), then turned
 // into a Simulation with the plugins it names.
+#include <yaml-cpp/yaml.h>
 #include <memory>
 #include <string>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 #include "crackle/mesh_data.hpp"
 #include "crackle/params.hpp"

@@ -61,14 +61,17 @@ class Simulation {
   void setBrokenCount(long n) { broken_count_ = n; }  // a restart (checkpoint.hpp)
 
  private:
-  struct Task { Index law; Range range; };
+  struct Task {
+    Index law;
+    Range range;
+  };
   // The batches of one tile, run serially by one thread: its triangles, then its cracks.
   struct TileWork {
     std::vector<Task> bulk, cracks;
   };
   // The stages of step(), in order; step() clocks them.
   struct TileForces {
-    Index inverted = 0;                             // triangles with J <= 0
+    Index inverted = 0;                              // triangles with J <= 0
     double bulk_seconds = 0.0, crack_seconds = 0.0;  // thread-seconds of each part (with cracks)
   };
   TileForces addTileForces();  // bulk and crack forces tile by tile; fills broke_
@@ -79,14 +82,14 @@ class Simulation {
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
   std::vector<std::shared_ptr<CrackLaw>> crack_;
   std::vector<std::shared_ptr<Process>> processes_;
-  std::vector<FluidDriver*> flow_of_;  // per process: the fluid driver with a flow of its own, or null
+  std::vector<FluidDriver*> flow_of_;         // per process: the fluid driver with a flow of its own, or null
   std::vector<std::vector<TileWork>> tasks_;  // per colour, its tiles
   bool has_crack_tasks_ = false;
   std::vector<std::array<double, 2>> seconds_per_task_;  // bulk, cracks: thread-seconds of the last colour
   std::vector<std::vector<Index>> broke_per_task_;
   std::vector<Index> broke_;
   std::vector<Index> inverted_per_task_;
-  std::vector<double> dt_over_mass_;  // for the velocity update, at step dt_of_rates_
+  std::vector<double> dt_over_mass_;     // for the velocity update, at step dt_of_rates_
   std::vector<double> viscous_partial_;  // per node chunk: the viscous work of the step
   double viscous_work_ = 0.0, viscous_pairing_ = 0.0;
   double dt_of_rates_ = 0.0;

@@ -38,10 +38,8 @@ class StateWriter {
   }
   template <class T>
   void value(const std::string& key, const T& v) {
-    if constexpr (std::is_same_v<T, bool>)
-      array(key, std::vector<std::uint8_t>{v});
-    else
-      array(key, std::vector<T>{v});
+    if constexpr (std::is_same_v<T, bool>) array(key, std::vector<std::uint8_t>{v});
+    else array(key, std::vector<T>{v});
   }
   // A file the object appends to as the run goes (after fflush): its length now, so that a
   // restart cuts off what was appended after this checkpoint.
@@ -85,9 +83,9 @@ class StateReader {
     array(key, one, 1);
     v = static_cast<T>(one[0]);
   }
-  // The file at `path` (in the restarted run's folder: a copy of the stopped run's) cut to the length saved under `key` (what the stopped
-  // run appended after the checkpoint goes) and opened for appending. `current` (the handle
-  // setup() opened, or null) is closed first.
+  // The file at `path` (in the restarted run's folder: a copy of the stopped run's) cut to the length saved under `key`
+  // (what the stopped run appended after the checkpoint goes) and opened for appending. `current` (the handle setup()
+  // opened, or null) is closed first.
   std::FILE* file(const std::string& key, const std::string& path, std::FILE* current) const;
 
  private:

@@ -110,9 +110,9 @@ class Reader {
     if (cols.size() > 1)
       throw InputError(Place{path_, 1, header_columns_[cols[1]]},
                        "columns " + std::to_string(cols[0] + 1) + " and " + std::to_string(cols[1] + 1) +
-                           " of the header are both named '" + name + "' (at 1:" +
-                           std::to_string(header_columns_[cols[0]]) + " and 1:" +
-                           std::to_string(header_columns_[cols[1]]) + "): rename or remove one");
+                           " of the header are both named '" + name +
+                           "' (at 1:" + std::to_string(header_columns_[cols[0]]) +
+                           " and 1:" + std::to_string(header_columns_[cols[1]]) + "): rename or remove one");
     return cols[0];
   }
   std::size_t require(const std::string& name, const std::string& what) const {
@@ -130,11 +130,9 @@ class Reader {
     const Field& f = row[col];
     if (isMissing(f.text)) return std::nullopt;
     const auto v = parseNumber(f.text);
-    if (!v)
-      throw InputError(place(line, f.column), "column '" + header_[col] + "': '" + f.text + "' is not a number");
+    if (!v) throw InputError(place(line, f.column), "column '" + header_[col] + "': '" + f.text + "' is not a number");
     if (!std::isfinite(*v))
-      throw InputError(place(line, f.column),
-                       "column '" + header_[col] + "': '" + f.text + "' is not a finite number");
+      throw InputError(place(line, f.column), "column '" + header_[col] + "': '" + f.text + "' is not a finite number");
     return v;
   }
   // An optional number: `fallback` when the column is absent or the value missing.
@@ -153,7 +151,7 @@ class Reader {
 };
 
 // The source-parameter columns, in file order.
-const char* const kSourceColumns[10] = {"m0_Nm", "mw",    "iso",   "dc",    "clvd",
+const char* const kSourceColumns[10] = {"m0_Nm",          "mw",    "iso",   "dc",    "clvd",
                                         "stress_drop_Pa", "mxx_N", "myy_N", "mxy_N", "mzz_N"};
 
 bool leapYear(long y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
@@ -185,8 +183,8 @@ double checkedDateTime(const double part[6], const std::vector<std::size_t>& col
 }
 
 // A magnitude outside [kMagnitudeMin, kMagnitudeMax], read or from an energy, refused at its field.
-void checkMagnitude(double magnitude, const Field& field, const std::string& column, bool from_energy,
-                    const Reader& r, long line) {
+void checkMagnitude(double magnitude, const Field& field, const std::string& column, bool from_energy, const Reader& r,
+                    long line) {
   if (magnitude >= kMagnitudeMin && magnitude <= kMagnitudeMax) return;
   const std::string range = "[" + shortest(kMagnitudeMin) + ", " + shortest(kMagnitudeMax) + "]";
   throw InputError(r.place(line, field.column),
@@ -272,8 +270,8 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
     ++report.rows;
     const std::vector<Field> row = splitCsv(line);
     if (row.size() != header.size())
-      throw InputError(r.place(line_no, 1), "expected " + std::to_string(header.size()) + " fields, found " +
-                                                std::to_string(row.size()));
+      throw InputError(r.place(line_no, 1),
+                       "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(row.size()));
     Event e;
     bool missing = false;
     auto need = [&](std::size_t col) {
@@ -332,9 +330,9 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
   }
   if (cat.empty())
     throw InputError(Place{path, static_cast<int>(std::min<long>(line_no, 2)), 1},
-                     report.rows == 0 ? "empty catalogue: no events after the header"
-                                      : "empty catalogue: all " + std::to_string(report.rows) +
-                                            " rows miss a needed value");
+                     report.rows == 0
+                         ? "empty catalogue: no events after the header"
+                         : "empty catalogue: all " + std::to_string(report.rows) + " rows miss a needed value");
   if (!t_col) {  // date-time: seconds since the first event
     const double t0 = *std::min_element(cat.time.begin(), cat.time.end());
     for (double& t : cat.time) t -= t0;
@@ -363,7 +361,8 @@ void appendInteger(std::string& out, long v) {
 }  // namespace
 
 std::string eventsCsvHeader(bool with_z, bool with_fracture) {
-  std::string h = "id,time_s,x_m,y_m,mode,energy_J,magnitude,damage_I,damage_II,interface,element,vertex_1,vertex_2,length_m";
+  std::string h =
+      "id,time_s,x_m,y_m,mode,energy_J,magnitude,damage_I,damage_II,interface,element,vertex_1,vertex_2,length_m";
   for (const char* c : kSourceColumns) h = h + ',' + c;
   if (with_z) h += ",z_m";
   if (with_fracture) h += ",fracture_id";

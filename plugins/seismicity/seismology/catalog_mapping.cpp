@@ -11,8 +11,9 @@ ParamSpec mappingSpec() {
   const CatalogMapping d;
   ParamSpec s("How the columns of an external catalogue map to event fields.");
   s.string("time", d.time, "column of event times in seconds");
-  s.stringList("datetime", {}, "instead of time: year, month, day, hour, minute, second columns (UTC); "
-                               "times become seconds since the first event");
+  s.stringList("datetime", {},
+               "instead of time: year, month, day, hour, minute, second columns (UTC); "
+               "times become seconds since the first event");
   s.string("x", d.x, "column of x (m)");
   s.string("y", d.y, "column of y (m)");
   s.string("z", d.z, "column of z (m), read when present");

@@ -46,10 +46,8 @@ Fit fitAbove(std::span<const double> binned, long k_mc, double bin, const std::s
     f.b = f.sigma = kNaN;
     return f;
   }
-  if (method == "tinti_mulargia")
-    f.b = std::log(1.0 + bin / (f.mean - mc)) / bin / std::numbers::ln10;
-  else
-    f.b = std::numbers::log10e / (f.mean - (mc - bin / 2.0));
+  if (method == "tinti_mulargia") f.b = std::log(1.0 + bin / (f.mean - mc)) / bin / std::numbers::ln10;
+  else f.b = std::numbers::log10e / (f.mean - (mc - bin / 2.0));
   double ss = 0.0;
   for (double m : binned)
     if (binIndex(m, bin) >= k_mc) ss += (m - f.mean) * (m - f.mean);
@@ -178,8 +176,7 @@ BValueResult bValue(std::span<const double> magnitudes, const BValueOptions& o) 
                      ", need at least " + std::to_string(std::max(2L, o.min_events)) + ": b is not estimable");
   if (!std::isfinite(f.b))
     throw InputError("b-value: all " + std::to_string(f.n) + " events at or above Mc = " + number(r.mc) +
-                     " lie in one bin of width " + number(o.bin) +
-                     ": with no magnitude spread b is not estimable");
+                     " lie in one bin of width " + number(o.bin) + ": with no magnitude spread b is not estimable");
   r.b = f.b;
   r.n = f.n;
   r.mean = f.mean;

@@ -41,8 +41,8 @@ std::vector<std::size_t> sampleRows(std::size_t n, std::size_t keep) {
 
 }  // namespace
 
-CorrelationIntegral correlationIntegral(std::span<const double> x, std::span<const double> y,
-                                        std::span<const double> z, int n_radii, long max_points) {
+CorrelationIntegral correlationIntegral(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                                        int n_radii, long max_points) {
   if (x.size() != y.size() || (!z.empty() && z.size() != x.size()))
     throw std::invalid_argument("correlationIntegral: columns of different lengths");
   if (n_radii < 2) throw std::invalid_argument("correlationIntegral: n_radii < 2");
@@ -131,10 +131,11 @@ DValueResult dValue(const CorrelationIntegral& ci, const DValueOptions& o) {
   // Few events: min_pairs pairs lie below a radius only where C already exceeds c_max, so the
   // automatic rule gives r_min above r_max; say that rather than print an inverted range.
   if (r.automatic && lo > hi * (1 + tol))
-    throw InputError("D-value: the automatic fit range is empty: " + std::to_string(o.min_pairs) +
-                     " of the " + std::to_string(ci.n_pairs) + " pairs lie below r = " + std::to_string(lo) +
+    throw InputError("D-value: the automatic fit range is empty: " + std::to_string(o.min_pairs) + " of the " +
+                     std::to_string(ci.n_pairs) + " pairs lie below r = " + std::to_string(lo) +
                      " m, beyond the last radius where C <= c_max = " + std::to_string(o.c_max) + " (" +
-                     std::to_string(hi) + " m); give r_min and r_max, lower min_pairs or raise c_max, or use more "
+                     std::to_string(hi) +
+                     " m); give r_min and r_max, lower min_pairs or raise c_max, or use more "
                      "events");
   if (lx.size() < 3)
     throw InputError("D-value: fewer than 3 radii with pairs in the fit range [" + std::to_string(lo) + ", " +

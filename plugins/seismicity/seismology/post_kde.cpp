@@ -85,8 +85,7 @@ std::optional<double> fixedPointRoot(double n_data, const Spectrum& sp) {
 
 }  // namespace
 
-double kdeFixedPointResidual(double t, double n_data, std::span<const double> I,
-                             std::span<const double> A) {
+double kdeFixedPointResidual(double t, double n_data, std::span<const double> I, std::span<const double> A) {
   return residual(t, n_data, Spectrum(I, A));
 }
 
@@ -175,8 +174,10 @@ KdeResult diffusionKde(std::span<const double> data, int grid_power, double min_
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const std::size_t j = candidates[c];
     const std::size_t right_end = c + 1 < candidates.size() ? candidates[c + 1] : n - 1;
-    const double left_peak = *std::max_element(d.begin() + static_cast<long>(left_start), d.begin() + static_cast<long>(j) + 1);
-    const double right_peak = *std::max_element(d.begin() + static_cast<long>(j), d.begin() + static_cast<long>(right_end) + 1);
+    const double left_peak =
+        *std::max_element(d.begin() + static_cast<long>(left_start), d.begin() + static_cast<long>(j) + 1);
+    const double right_peak =
+        *std::max_element(d.begin() + static_cast<long>(j), d.begin() + static_cast<long>(right_end) + 1);
     if (d[j] < (1.0 - min_depth) * std::min(left_peak, right_peak)) {
       out.minima.push_back(j);
       left_start = j;

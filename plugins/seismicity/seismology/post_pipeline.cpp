@@ -62,7 +62,8 @@ Filter readFilter(const Params& entry, Diagnostics& diags) {
 std::vector<std::size_t> select(const Catalog& c, const Filter& f, const std::vector<double>& magnitude) {
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!f.interfaces.empty() && std::find(f.interfaces.begin(), f.interfaces.end(), c.interface[i]) == f.interfaces.end())
+    if (!f.interfaces.empty() &&
+        std::find(f.interfaces.begin(), f.interfaces.end(), c.interface[i]) == f.interfaces.end())
       continue;
     if (!f.modes.empty() && std::find(f.modes.begin(), f.modes.end(), c.mode[i]) == f.modes.end()) continue;
     if (c.time[i] < f.t_min || c.time[i] > f.t_max) continue;

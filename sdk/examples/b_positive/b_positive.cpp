@@ -22,8 +22,7 @@ class BPositive final : public crackle::PostProcessor {
     s.integer("min_differences", 10, "fewer differences kept: not estimable").atLeast(2);
     return s;
   }
-  explicit BPositive(const crackle::Params& p)
-      : dmc_(p.real("min_difference")), min_n_(p.integer("min_differences")) {}
+  explicit BPositive(const crackle::Params& p) : dmc_(p.real("min_difference")), min_n_(p.integer("min_differences")) {}
 
   nlohmann::json run(crackle::PostContext& ctx) override {
     const crackle::Catalog& c = ctx.events;

@@ -29,12 +29,16 @@ class FirstBreak final : public crackle::Monitor {
     if (!ctx.broke_this_step) return;
     for (crackle::Index e : *ctx.broke_this_step) {  // t_break: the time the law saw it break
       if (broken_++ == 0) first_ = m.cracks.t_break[e];
-      if (reached_ < 0 && static_cast<double>(broken_) >= fraction_ * static_cast<double>(elements_)) reached_ = m.cracks.t_break[e];
+      if (reached_ < 0 && static_cast<double>(broken_) >= fraction_ * static_cast<double>(elements_))
+        reached_ = m.cracks.t_break[e];
     }
   }
   void finish(crackle::Model&, crackle::RunContext&, nlohmann::json& summary) override {
-    summary["first_break"] = {{"broken", broken_}, {"elements", elements_}, {"fraction", fraction_},
-                              {"first_s", broken_ ? first_ : kNaN}, {"fraction_reached_s", reached_ >= 0 ? reached_ : kNaN}};
+    summary["first_break"] = {{"broken", broken_},
+                              {"elements", elements_},
+                              {"fraction", fraction_},
+                              {"first_s", broken_ ? first_ : kNaN},
+                              {"fraction_reached_s", reached_ >= 0 ? reached_ : kNaN}};
   }
 
  private:

@@ -57,8 +57,8 @@ struct Catalog {
   std::vector<double> length;
   std::vector<long> fracture_id;
   std::vector<double> m_xx, m_yy, m_xy, m_zz, m0, mw, iso, dc, clvd, stress_drop;
-  int dimensions = 2;        // 3 when z is known
-  bool has_mesh = false;     // vertex_1/vertex_2 known (simulated events)
+  int dimensions = 2;     // 3 when z is known
+  bool has_mesh = false;  // vertex_1/vertex_2 known (simulated events)
 
   std::size_t size() const { return time.size(); }
   bool empty() const { return time.empty(); }
@@ -71,8 +71,8 @@ struct Catalog {
 
 // How the columns of an external catalogue map to the event fields.
 struct CatalogMapping {
-  std::string time = "time_s";        // seconds
-  std::vector<std::string> datetime;  // or: Year, Month, Day, Hour, Minute, Second (UTC)
+  std::string time = "time_s";                  // seconds
+  std::vector<std::string> datetime;            // or: Year, Month, Day, Hour, Minute, Second (UTC)
   std::string x = "x_m", y = "y_m", z = "z_m";  // z read when the column exists
   std::string magnitude = "magnitude";          // else energy, converted by Gutenberg
   std::string energy = "energy_J";
@@ -83,9 +83,9 @@ struct CatalogMapping {
 
 struct CatalogReport {
   std::string file;
-  long rows = 0;          // data rows in the file
-  long skipped_rows = 0;  // a needed value was missing (empty, NaN)
-  long duplicates = 0;    // events found to repeat an earlier one
+  long rows = 0;                      // data rows in the file
+  long skipped_rows = 0;              // a needed value was missing (empty, NaN)
+  long duplicates = 0;                // events found to repeat an earlier one
   std::vector<long> duplicate_lines;  // file lines of the first few duplicates
 };
 

@@ -12,8 +12,7 @@ struct MomentTensor {
   double xx = 0, yy = 0, xy = 0, zz = 0;  // N m per metre of thickness (N)
 };
 
-MomentTensor momentTensor(double length, double lambda, double mu, double nx, double ny, double jump_x,
-                          double jump_y);
+MomentTensor momentTensor(double length, double lambda, double mu, double nx, double ny, double jump_x, double jump_y);
 
 // Vavrycuk (2001, 2015): M_ISO = tr M / 3; of the deviatoric eigenvalues, eps = -m_|min| / |m_|max||,
 // M_CLVD = 2 eps |m_|max||, M_DC = (1 - 2 |eps|) |m_|max||; fractions over

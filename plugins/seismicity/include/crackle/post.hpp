@@ -23,14 +23,12 @@ namespace crackle {
 // pipeline), written to `out_dir`. `file` names where the pipeline came from, for messages.
 // Returns the `post` object of summary.json, and fills `clustered_count` when clustering ran.
 // When out_dir is run_dir and the run has a results.h5, its /events group is (re)written.
-nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipeline,
-                              const std::string& file, const std::string& out_dir,
-                              long& clustered_count);
+nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipeline, const std::string& file,
+                              const std::string& out_dir, long& clustered_count);
 
 // --- Diffusion KDE (Botev, Grotowski, Kroese 2010) ---------------------------------------
 // t - xi(t), the fixed-point map of physics.md section 13, with I_k = k^2, A_k = a_k^2.
-double kdeFixedPointResidual(double t, double n_data, std::span<const double> I,
-                             std::span<const double> A);
+double kdeFixedPointResidual(double t, double n_data, std::span<const double> I, std::span<const double> A);
 
 struct KdeResult {
   double grid_min = 0, grid_max = 0;  // grid range [min - R/2, max + R/2]
@@ -51,14 +49,14 @@ std::vector<long> splitAtMinima(const KdeResult& kde, std::span<const double> da
 
 // --- b-value (physics.md section 14) -----------------------------------------------------
 struct BValueOptions {
-  double bin = 0.1;                 // > 0; magnitudes are rounded to this grid first
-  std::string method = "utsu";      // "utsu" (Aki-Utsu) or "tinti_mulargia"
-  std::string mc_method = "maxc";   // "maxc", "gft", "mbs" or "fixed"
-  double mc_correction = 0.0;       // added to the MAXC estimate (0 as the seed)
-  double mc_fixed = 0.0;            // for "fixed"
-  double gft_level = 90.0;          // percent of the FMD a GR fit must explain (then 95 fallback order)
-  double mbs_window = 0.5;          // magnitude span averaged by MBS
-  long min_events = 10;             // fewer above Mc: InputError
+  double bin = 0.1;                // > 0; magnitudes are rounded to this grid first
+  std::string method = "utsu";     // "utsu" (Aki-Utsu) or "tinti_mulargia"
+  std::string mc_method = "maxc";  // "maxc", "gft", "mbs" or "fixed"
+  double mc_correction = 0.0;      // added to the MAXC estimate (0 as the seed)
+  double mc_fixed = 0.0;           // for "fixed"
+  double gft_level = 90.0;         // percent of the FMD a GR fit must explain (then 95 fallback order)
+  double mbs_window = 0.5;         // magnitude span averaged by MBS
+  long min_events = 10;            // fewer above Mc: InputError
 };
 // The most FMD bins bValue works over ((max - min) / bin + 1); more is an InputError.
 inline constexpr long kMaxBins = 10000;
@@ -66,9 +64,9 @@ struct BValueResult {
   double b = 0, sigma_b = 0, sigma_b_aki = 0, a = 0, mc = 0, mean = 0;
   long n = 0;
   std::string method, mc_method;
-  double gft_residual = 0;                 // percent explained at the chosen Mc (gft)
-  std::vector<double> bin_magnitude;       // FMD: bin centres, ascending
-  std::vector<long> bin_count;             // non-cumulative counts
+  double gft_residual = 0;            // percent explained at the chosen Mc (gft)
+  std::vector<double> bin_magnitude;  // FMD: bin centres, ascending
+  std::vector<long> bin_count;        // non-cumulative counts
 };
 double roundToBin(double m, double bin);
 // Mc by maximum curvature: the centre of the most populated bin, plus the correction.
@@ -88,9 +86,8 @@ struct CorrelationIntegral {
 };
 // Pairs over `n_radii` log-spaced radii from the smallest positive to the largest distance.
 // Above `max_points`, a seeded Fisher-Yates sample of that many points is used.
-CorrelationIntegral correlationIntegral(std::span<const double> x, std::span<const double> y,
-                                        std::span<const double> z, int n_radii = 60,
-                                        long max_points = 20000);
+CorrelationIntegral correlationIntegral(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                                        int n_radii = 60, long max_points = 20000);
 struct DValueOptions {
   std::optional<double> r_min, r_max;  // given range; else the automatic rule
   long min_pairs = 100;                // automatic: r_min where this many pairs lie below
@@ -121,14 +118,13 @@ std::vector<long> temporalClusters(std::span<const double> times, const Temporal
                                    KdeResult* kde = nullptr);
 
 struct EquivalentEvents {
-  Catalog events;                  // time t1, first element's place, summed energy, ...
+  Catalog events;  // time t1, first element's place, summed energy, ...
   std::vector<long> n_elements;
-  std::vector<double> t_end, speed;  // speed = summed length / (t2 - t1); NaN for one element
+  std::vector<double> t_end, speed;               // speed = summed length / (t2 - t1); NaN for one element
   std::vector<std::vector<std::size_t>> members;  // rows of the raw catalogue, in time order
 };
 // One equivalent event per (fracture, segment) pair, ordered by time.
-EquivalentEvents equivalentEvents(const Catalog& raw, std::span<const long> fracture,
-                                  std::span<const long> segment);
+EquivalentEvents equivalentEvents(const Catalog& raw, std::span<const long> fracture, std::span<const long> segment);
 void writeClusteredCsv(const std::string& path, const EquivalentEvents& clustered);
 
 }  // namespace crackle

@@ -23,10 +23,10 @@ namespace crackle {
 struct PostState {
   std::string run_dir;  // "" for an external catalogue
   std::string out_dir;
-  std::string share_dir;                // plotting scripts (executableDir()/../share/crackle)
+  std::string share_dir;  // plotting scripts (executableDir()/../share/crackle)
   std::string python = "/usr/bin/python3";
-  Catalog raw;                          // every event, as read
-  std::vector<long> fracture, segment;  // per raw event, once spatial / temporal clustering ran
+  Catalog raw;                             // every event, as read
+  std::vector<long> fracture, segment;     // per raw event, once spatial / temporal clustering ran
   std::map<long, KdeResult> fracture_kde;  // fracture id -> density of its failure times
   std::optional<EquivalentEvents> clustered;
   nlohmann::json results = nlohmann::json::object();  // keyed by entry name
@@ -34,11 +34,11 @@ struct PostState {
 
 struct PostContext {
   PostState& state;
-  const Catalog& events;                  // the population this entry works on
-  const std::vector<std::size_t>& rows;   // its rows in the source catalogue
-  bool clustered = false;                 // source: the equivalent events, else raw events
-  std::string name;                       // the entry's name
-  Place place;                            // where the entry was written
+  const Catalog& events;                 // the population this entry works on
+  const std::vector<std::size_t>& rows;  // its rows in the source catalogue
+  bool clustered = false;                // source: the equivalent events, else raw events
+  std::string name;                      // the entry's name
+  Place place;                           // where the entry was written
   std::string outPath(const std::string& file_name) const;
   // Runs share_dir/<script> with state.python; throws std::runtime_error naming the
   // interpreter and the script when either is missing or the script fails.

@@ -8,7 +8,7 @@ namespace crackle::fracture {
 
 // Munjiza's fit of Evans and Marathe's softening curve, z(0) = 1, z(1) = 0, for D in [0, 1].
 inline double softening(double D) {
-  if (D <= 0.0) return 1.0;  // intact: most elements on most steps, no exp
+  if (D <= 0.0) return 1.0;                     // intact: most elements on most steps, no exp
   constexpr double a = 0.63, b = 1.8, c = 6.0;  // (1 - D)^c is multiplied out below
   constexpr double shift = (a + b - 1.0) / (a + b);
   constexpr double rate = (a + c * b) / ((a + b) * (1.0 - a - b));

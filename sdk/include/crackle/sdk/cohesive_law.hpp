@@ -1,8 +1,8 @@
 #pragma once
 // What the three crack laws share: penalties (given, or a factor times the adjacent E), the
 // orientation of each element's normal, the damage history, the penalty-spring time step.
-#include "crackle/sdk/crack_kinematics.hpp"
 #include "crackle/crack_law.hpp"
+#include "crackle/sdk/crack_kinematics.hpp"
 
 namespace crackle::fracture {
 

@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "crackle/sdk/cohesive_curves.hpp"
 #include "crackle/model.hpp"
+#include "crackle/sdk/cohesive_curves.hpp"
 
 namespace crackle::fracture {
 
@@ -22,7 +22,7 @@ struct CrackElementData {
   // Reference edge a1 -> a2 (= b1 -> b2: b1 starts on a1, b2 on a2). With it the loop reads
   // only displacements of the nodes, not their reference positions: two arrays fewer to gather.
   std::vector<std::array<double, 2>> edge0;
-  std::vector<double> reached;       // damage reached at each end (2 per element), never falls
+  std::vector<double> reached;  // damage reached at each end (2 per element), never falls
   // With track_work: the work done on each element so far (J per metre of thickness), and each
   // end's opening, slip and tractions of the last step (8 per element), for the trapezoid rule.
   bool track_work = false;
