@@ -58,6 +58,21 @@ Content content(const Model& m, Index notch) {
   }
   return out;
 }
+
+// The `fluid_pressure` of the fracture's element farthest from the well along x (the notch,
+// the well itself, left out).
+double farEndPressure(const Model& m, Index notch) {
+  const std::vector<double> p = fluid_fixture::field(m, "fluid_pressure");
+  double far = 0.0, far_x = 0.0;
+  for (Index c = 0; c < m.cracks.size(); ++c) {
+    const double x = std::abs(m.nodes.X[m.cracks.nodes[c][0]]);
+    if (m.cracks.group[c] != notch && x > far_x) {
+      far_x = x;
+      far = p[static_cast<std::size_t>(c)];
+    }
+  }
+  return far;
+}
 }  // namespace
 
 TEST_CASE(
@@ -84,16 +99,7 @@ TEST_CASE(
     ++checks;
     // The far end of the fracture against the well, once the pump has run for 0.2 ms.
     if (m.time > 0.25e-3) {
-      const std::vector<double> p = fluid_fixture::field(m, "fluid_pressure");
-      double far = 0.0, far_x = 0.0;
-      for (Index c = 0; c < m.cracks.size(); ++c) {
-        const double x = std::abs(m.nodes.X[m.cracks.nodes[c][0]]);
-        if (m.cracks.group[c] != notch && x > far_x) {
-          far_x = x;
-          far = p[static_cast<std::size_t>(c)];
-        }
-      }
-      worst_drop = std::min(worst_drop, 1.0 - far / row[1]);
+      worst_drop = std::min(worst_drop, 1.0 - farEndPressure(m, notch) / row[1]);
     }
   }
   nlohmann::json summary;
@@ -148,16 +154,7 @@ TEST_CASE(
   // The fluid has spread: the far end of the fracture (at 0.22 of the well's pressure while the
   // pump ran) is within 10 % of the well at the end; spreading and leak-off took at least 40 %
   // off the well's pressure (46 % measured).
-  const Index notch = group(m, "notch");
-  const std::vector<double> field = fluid_fixture::field(m, "fluid_pressure");
-  double far = 0.0, far_x = 0.0;
-  for (Index c = 0; c < m.cracks.size(); ++c) {
-    const double x = std::abs(m.nodes.X[m.cracks.nodes[c][0]]);
-    if (m.cracks.group[c] != notch && x > far_x) {
-      far_x = x;
-      far = field[static_cast<std::size_t>(c)];
-    }
-  }
+  const double far = farEndPressure(m, group(m, "notch"));
   MESSAGE("at the end: far end " << far / 1e6 << " MPa, well " << p.back() / 1e6 << " MPa; largest kinetic energy "
                                  << kinetic_max << " J/m against the final strain energy " << s->sim->strainEnergy());
   CHECK(far > 0.9 * p.back());
