@@ -1,4 +1,7 @@
 // crackle bench: deterministic performance cases on structured plates (issue 5).
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -46,6 +49,33 @@ struct Case {
   bool fluid = false;      // fluid injected into a central notch grows a hydraulic fracture
   bool geophones = false;  // 100 receivers sampled every 1 us (their cost: the events stage)
   bool flow = false;       // with viscous flow in the fracture (fracture_flow) instead of one pressure
+  bool loaded = false;     // intact_fdem at 1e4 on one and on two threads beside a busy process
+};
+
+// A process that keeps one core busy (a build's compiler, another user's job) while the loaded
+// case runs: a child spinning until it is killed, or at the latest after ten minutes, or when the
+// bench dies.
+class BusyProcess {
+ public:
+  BusyProcess() {
+    pid_ = fork();
+    if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      alarm(600);
+      volatile unsigned long spin = 0;
+      for (;;) spin = spin + 1;
+    }
+  }
+  ~BusyProcess() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  BusyProcess(const BusyProcess&) = delete;
+  BusyProcess& operator=(const BusyProcess&) = delete;
+
+ private:
+  pid_t pid_ = -1;
 };
 
 // A notch of four cells along the plate's middle line y = size / 2 (a grid line for even n):
@@ -317,7 +347,8 @@ int cmdBench(int argc, char** argv) {
                                                         "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(),
         "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
-        "elastic_geophones); hydrofrac and hydrofrac_flow run their blocks in turn")(
+        "elastic_geophones, loaded_machine); hydrofrac and hydrofrac_flow run their blocks in turn; "
+        "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
     po::variables_map vm;
     try {
@@ -346,7 +377,8 @@ int cmdBench(int argc, char** argv) {
         {{"intact_fdem", true, false}},
         {{"fragmenting_contact", true, true}},
         {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
-        {{"elastic_geophones", false, false, false, true}}};
+        {{"elastic_geophones", false, false, false, true}},
+        {{"loaded_machine", true, false, false, false, false, true}}};
     nlohmann::json out = nlohmann::json::array();
     for (const auto& group : groups) {
       // Every size and thread count of the group's cases is set up first, then they run their
@@ -356,22 +388,33 @@ int cmdBench(int argc, char** argv) {
       for (const Case& c : group)
         if (only.empty() || std::find(only.begin(), only.end(), c.name) != only.end()) chosen.push_back(&c);
       if (chosen.empty()) continue;
+      // The loaded case: one and two threads at 1e4 triangles, whatever was asked.
+      const bool loaded = chosen.front()->loaded;
+      const std::vector<int> group_threads = loaded ? std::vector<int>{1, 2} : thread_counts;
+      const std::vector<Index> group_sizes = loaded ? std::vector<Index>{10000} : sizes;
       std::vector<std::unique_ptr<Run>> runs;  // case by case, then thread count, then size
       for (const Case* c : chosen)
-        for (int requested : thread_counts)
-          for (Index n : sizes) {
+        for (int requested : group_threads)
+          for (Index n : group_sizes) {
             const int threads = setThreads(requested);
             runs.push_back(setUp(*c, n, guards));
             runs.back()->threads = threads;
           }
-      for (long b = 0; b < kBlocks; ++b)
-        for (auto& r : runs) runBlock(*r, b);
-      const std::size_t per_case = thread_counts.size() * sizes.size();
+      {
+        std::unique_ptr<BusyProcess> busy;
+        if (loaded) busy = std::make_unique<BusyProcess>();
+        for (long b = 0; b < kBlocks; ++b)
+          for (auto& r : runs) runBlock(*r, b);
+      }
+      const std::size_t per_case = group_threads.size() * group_sizes.size();
       for (std::size_t i = 0; i < runs.size(); ++i) {
         const Case& c = *chosen[i / per_case];
         const std::size_t first = i - i % per_case, j = i % per_case;
-        const Run& smallest = *runs[first + j - j % sizes.size()];
-        auto r = report(c, *runs[i], smallest, *runs[first + j % sizes.size()], runs[i]->threads);
+        const Run& smallest = *runs[first + j - j % group_sizes.size()];
+        auto r = report(c, *runs[i], smallest, *runs[first + j % group_sizes.size()], runs[i]->threads);
+        if (loaded)
+          // Whole loops (what a user waits for), two threads against one, beside the same busy process.
+          r["whole_loop_vs_one_thread"] = wholeCost(*runs[i]) / wholeCost(*runs[first]);
         if (c.flow && chosen.front()->fluid && !chosen.front()->flow)
           // Against the lumped driver on the same scene, size and thread count, fastest blocks.
           r["cost_vs_injection"] = bestCost(*runs[i]) / bestCost(*runs[j]);

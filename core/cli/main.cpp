@@ -1,4 +1,6 @@
 // crackle: FDEM simulation of hydraulic fracturing and its microseismicity.
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -7,6 +9,7 @@
 
 #include "commands.hpp"
 #include "crackle/plugin.hpp"
+#include "crackle/runner.hpp"
 
 namespace {
 
@@ -56,7 +59,24 @@ int dispatch(int argc, char** argv) {
 
 }  // namespace
 
+namespace {
+
+// OpenMP threads that reach a barrier first spin before they sleep. libgomp's default, 300 000
+// spins (0.1 to 1 ms), makes every barrier of a step wait out the time slice of a thread whose core
+// another process has taken: a two-thread run beside one busy process ran 6 times slower than on one
+// thread (docs/performance.md, "A loaded machine"). libgomp reads its spin count from the
+// environment only, when it is loaded, so crackle sets a short one and starts itself again, unless
+// the user has chosen (OMP_WAIT_POLICY or GOMP_SPINCOUNT set). If exec fails it runs on unchanged.
+void preferShortSpinning(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  if (setenv("GOMP_SPINCOUNT", crackle::kDefaultSpinCount, 1) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  preferShortSpinning(argv);
   const int status = dispatch(argc, argv);
   if (status == 1) {
     // A failed command (a write error) leaves without the libraries' exit handlers: HDF5 1.10

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "crackle/checkpoint.hpp"
 #include "crackle/energy_balance.hpp"
@@ -28,14 +29,70 @@
 namespace crackle {
 namespace fs = std::filesystem;
 
+namespace {
+
+// Runnable threads of other processes, from /proc/stat's procs_running (which counts this
+// process's own thread): the least of a few samples 10 ms apart, so that a build's short jobs
+// between two commands are not taken for a busy core. -1 when it cannot be read.
+int otherRunnable() {
+  int least = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream f("/proc/stat");
+    std::string key;
+    int running = -1;
+    while (f >> key)
+      if (key == "procs_running") {
+        f >> running;
+        break;
+      }
+    if (running < 1) return -1;
+    least = least < 0 ? running - 1 : std::min(least, running - 1);
+  }
+  return least;
+}
+
+}  // namespace
+
+ThreadChoice chooseThreads(int requested) {
+  const int cores = std::max(1, omp_get_num_procs());
+  ThreadChoice c;
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  const long from_env = env ? std::strtol(env, nullptr, 10) : 0;
+  const long asked = requested > 0 ? requested : from_env;
+  std::ostringstream note;
+  if (asked > 0) {
+    c.threads = static_cast<int>(std::min<long>(asked, cores));
+    if (asked > cores)
+      note << asked << " threads asked for (" << (requested > 0 ? "--threads" : "OMP_NUM_THREADS") << "), " << cores
+           << " cores: " << c.threads << " threads";
+  } else {
+    c.threads = cores;
+    const int others = otherRunnable();
+    if (others > 0 && cores > 1) {
+      c.threads = std::max(1, cores - others);
+      note << others << " of " << cores << " cores busy with other processes: " << c.threads
+           << (c.threads == 1 ? " thread" : " threads") << " (--threads N to choose)";
+    }
+  }
+  c.note = note.str();
+  return c;
+}
+
 int setThreads(int n) {
   // Always set it: Gmsh sets OpenMP's thread count to 1 when it initialises.
-  if (n <= 0) {
-    const char* env = std::getenv("OMP_NUM_THREADS");
-    n = env && std::atoi(env) > 0 ? std::atoi(env) : omp_get_num_procs();
-  }
-  omp_set_num_threads(n);
+  omp_set_num_threads(n > 0 ? std::min(n, std::max(1, omp_get_num_procs())) : chooseThreads(0).threads);
   return omp_get_max_threads();
+}
+
+std::string openmpWaitPolicy() {
+  std::string out;
+  for (const char* name : {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"})
+    if (const char* v = std::getenv(name)) {
+      if (!out.empty()) out += ' ';
+      out.append(name).append("=").append(v);
+    }
+  return out.empty() ? "libgomp's default" : out;
 }
 
 template <class V>
@@ -146,7 +203,9 @@ class StopSignals {
 
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
   fs::create_directories(options.out_dir);
-  const int threads = setThreads(options.threads);
+  const ThreadChoice choice = chooseThreads(options.threads);
+  const int threads = setThreads(choice.threads);
+  if (!choice.note.empty() && !options.quiet) std::cout << "crackle: " << choice.note << "\n";
   Simulation& sim = *S.sim;
   Model& m = sim.model();
   const auto start = Clock::now();
@@ -229,6 +288,8 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   summary["dt_origin"] = S.user_dt ? "scene" : "automatic";
   summary["simulated_time_s"] = m.time;
   summary["threads"] = threads;
+  if (!choice.note.empty()) summary["threads_note"] = choice.note;
+  summary["openmp_wait"] = openmpWaitPolicy();
   summary["counts"] = {{"nodes", m.nodes.size()},
                        {"triangles", m.triangles.size()},
                        {"crack_elements", m.cracks.size()},

@@ -118,12 +118,20 @@ void Simulation::initialise(RunContext& ctx) {
     }
     most_tiles = std::max(most_tiles, tasks_[c].size());
   }
-  // A tile's breakages fit in its own list: no allocation in the loop.
-  broke_per_task_.assign(most_tiles, {});
+  // Each tile of the step has its own slots (per colour, from colour_first_), so that one parallel
+  // region runs every colour; a tile's breakages fit in its own list: no allocation in the loop.
+  colour_first_.assign(tasks_.size(), 0);
+  Index all_tiles = 0;
+  for (size_t c = 0; c < tasks_.size(); ++c) {
+    colour_first_[c] = all_tiles;
+    all_tiles += static_cast<Index>(tasks_[c].size());
+  }
+  parallel_tiles_ = static_cast<Index>(most_tiles) >= kMinParallelTasks;
+  broke_per_task_.assign(static_cast<size_t>(all_tiles), {});
   for (auto& b : broke_per_task_) b.reserve(static_cast<size_t>(largest_crack_run));
   broke_.reserve(static_cast<size_t>(m.cracks.size()));
-  inverted_per_task_.assign(most_tiles, 0);
-  seconds_per_task_.assign(most_tiles, {0.0, 0.0});
+  inverted_per_task_.assign(static_cast<size_t>(all_tiles), 0);
+  seconds_per_task_.assign(static_cast<size_t>(all_tiles), {0.0, 0.0});
 
   for (size_t l = 0; l < m.crack_laws.size(); ++l)
     for (const Range& r : m.crack_laws[l].batches) crack_[l]->setup(m, r);
@@ -285,29 +293,34 @@ Simulation::TileForces Simulation::addTileForces() {
   TileForces out;
   broke_.clear();
   const bool clock_tiles = has_crack_tasks_;
-  for (const auto& tasks : tasks_) {
-    const Index nt = static_cast<Index>(tasks.size());
-#pragma omp parallel for schedule(static) if (nt >= kMinParallelTasks)
+  // One parallel region for all colours, a barrier between them (the end of each `omp for`):
+  // a region per colour woke the threads four times a step.
+#pragma omp parallel if (parallel_tiles_)
+  for (size_t c = 0; c < tasks_.size(); ++c) {
+    const std::vector<TileWork>& tasks = tasks_[c];
+    const Index nt = static_cast<Index>(tasks.size()), first = colour_first_[c];
+#pragma omp for schedule(static)
     for (Index k = 0; k < nt; ++k) {
       const TileWork& w = tasks[k];
+      const Index slot = first + k;
       const auto c0 = clock_tiles ? Clock::now() : Clock::time_point{};
       Index n = 0;
       for (const Task& t : w.bulk) n += bulk_[t.law]->addForces(m, t.range);
-      inverted_per_task_[k] = n;
-      broke_per_task_[k].clear();
+      inverted_per_task_[slot] = n;
+      broke_per_task_[slot].clear();
       if (clock_tiles) {
         const auto c1 = Clock::now();
-        for (const Task& t : w.cracks) crack_[t.law]->addForces(m, t.range, broke_per_task_[k]);
-        seconds_per_task_[k] = {std::chrono::duration<double>(c1 - c0).count(),
-                                std::chrono::duration<double>(Clock::now() - c1).count()};
+        for (const Task& t : w.cracks) crack_[t.law]->addForces(m, t.range, broke_per_task_[slot]);
+        seconds_per_task_[slot] = {std::chrono::duration<double>(c1 - c0).count(),
+                                   std::chrono::duration<double>(Clock::now() - c1).count()};
       }
     }
-    for (Index k = 0; k < nt; ++k) {
-      out.inverted += inverted_per_task_[k];
-      broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
-      out.bulk_seconds += seconds_per_task_[k][0];
-      out.crack_seconds += seconds_per_task_[k][1];
-    }
+  }
+  for (size_t k = 0; k < inverted_per_task_.size(); ++k) {
+    out.inverted += inverted_per_task_[k];
+    broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
+    out.bulk_seconds += seconds_per_task_[k][0];
+    out.crack_seconds += seconds_per_task_[k][1];
   }
   if (!broke_.empty()) {
     std::sort(broke_.begin(), broke_.end());

@@ -165,3 +165,8 @@ foreach(case truncated unreadable)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/damaged_plugin.cmake)
   set_tests_properties(cli_${case}_plugin_is_an_error PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endforeach()
+
+# Threads capped at the cores before the first step; OpenMP waits that do not stall on a busy core.
+add_test(NAME cli_threads_capped_and_short_spin COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+  -DSCENE=${PROJECT_SOURCE_DIR}/configs/verification/pull_apart.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/thread_choice
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/thread_choice.cmake)

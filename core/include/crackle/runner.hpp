@@ -68,7 +68,22 @@ void writeFileChecked(const std::string& path, const std::string& text);
 // Bytes held by the model's registries (capacity), for `check` and the benchmark.
 std::size_t modelBytes(const Model& m);
 
-// Sets the number of OpenMP threads (0: leave the default). Returns the number in use.
+// The spin count (GOMP_SPINCOUNT) crackle runs with unless the environment sets a wait policy.
+inline constexpr const char* kDefaultSpinCount = "1000";
+
+// The OpenMP thread count for a run, and why, when it is not what was asked for.
+struct ThreadChoice {
+  int threads = 1;
+  std::string note;  // empty: as asked (or every core, none busy)
+};
+// `requested` > 0: that many (at most the cores). 0: OMP_NUM_THREADS if set (at most the cores),
+// otherwise the cores that other runnable processes leave free (at least one).
+ThreadChoice chooseThreads(int requested);
+
+// Sets the number of OpenMP threads (0: as chooseThreads(0)). Returns the number in use.
 int setThreads(int n);
+
+// The OpenMP wait policy in force, for the summary: "GOMP_SPINCOUNT=1000" and the like.
+std::string openmpWaitPolicy();
 
 }  // namespace crackle

@@ -84,8 +84,10 @@ class Simulation {
   std::vector<std::shared_ptr<Process>> processes_;
   std::vector<FluidDriver*> flow_of_;         // per process: the fluid driver with a flow of its own, or null
   std::vector<std::vector<TileWork>> tasks_;  // per colour, its tiles
+  std::vector<Index> colour_first_;           // per colour, the index of its first tile in the lists below
+  bool parallel_tiles_ = false;               // some colour has enough tiles to share
   bool has_crack_tasks_ = false;
-  std::vector<std::array<double, 2>> seconds_per_task_;  // bulk, cracks: thread-seconds of the last colour
+  std::vector<std::array<double, 2>> seconds_per_task_;  // per tile: bulk, cracks thread-seconds of the step
   std::vector<std::vector<Index>> broke_per_task_;
   std::vector<Index> broke_;
   std::vector<Index> inverted_per_task_;
