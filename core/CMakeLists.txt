@@ -9,6 +9,8 @@ target_include_directories(crackle_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# src/ too: Highway's foreach_target includes vector_loops.cpp again by name, once per target.
+target_include_directories(crackle_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(crackle_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_compile_options(crackle_core PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
 # The fuzzers' coverage hooks (CRACKLE_FUZZ) on what reads their inputs, not on the per-step loops
@@ -24,7 +26,7 @@ endif()
 target_link_libraries(crackle_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp Boost::boost Boost::filesystem ${CMAKE_DL_LIBS}
-          HDF5::HDF5 crackle_gmsh)
+          HDF5::HDF5 crackle_gmsh hwy::hwy)
 set_target_properties(crackle_core PROPERTIES OUTPUT_NAME crackle_core)
 # yaml-cpp is part of the core's interface (validate() takes a YAML::Node).
 target_link_libraries(crackle_core PUBLIC yaml-cpp)

@@ -26,6 +26,7 @@
 #include "crackle/runner.hpp"
 #include "crackle/simulation.hpp"
 #include "crackle/structured_mesh.hpp"
+#include "crackle/vector_loops.hpp"
 #include "errors.hpp"
 #include "parse.hpp"
 
@@ -50,6 +51,7 @@ struct Case {
   bool geophones = false;  // 100 receivers sampled every 1 us (their cost: the events stage)
   bool flow = false;       // with viscous flow in the fracture (fracture_flow) instead of one pressure
   bool loaded = false;     // intact_fdem at 1e4 on one and on two threads beside a busy process
+  bool scalar = false;     // the plugins' scalar loops, not their vectorised ones
 };
 
 // A process that keeps one core busy (a build's compiler, another user's job) while the loaded
@@ -111,6 +113,7 @@ struct Run {
   RunContext ctx;
   std::unique_ptr<BareElasticLoop> bare;
   int threads = 1;
+  bool scalar = false;  // the plugins' scalar loops
   Index triangles = 0;
   double h = 0.0;
   long steps = 0;
@@ -243,6 +246,7 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   if (with_guard) run->guard = std::make_unique<EnergyBalance>(sim, EnergyGuardSettings{});
   const std::size_t rss1 = residentBytes();
   run->triangles = nt;
+  run->scalar = c.scalar;
   run->h = h;
   run->steps = steps;
   run->bytes_per_triangle = static_cast<double>(rss1 - rss0 - bare_bytes) / nt;
@@ -252,6 +256,7 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
 // Block b of kBlocks: its share of the steps, then as many of the bare loop.
 void runBlock(Run& r, long b) {
   setThreads(r.threads);
+  setVectorLoops(!r.scalar);
   auto seconds = [](auto t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const long n_b = r.steps * (b + 1) / kBlocks - r.steps * b / kBlocks;
   auto t0 = std::chrono::steady_clock::now();
@@ -347,7 +352,8 @@ int cmdBench(int argc, char** argv) {
                                                         "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(),
         "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
-        "elastic_geophones, loaded_machine); hydrofrac and hydrofrac_flow run their blocks in turn; "
+        "elastic_geophones, loaded_machine, intact_fdem_scalar); intact_fdem and intact_fdem_scalar (the "
+        "plugins' scalar loops) run their blocks in turn, as do hydrofrac and hydrofrac_flow run their blocks in turn; "
         "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
     po::variables_map vm;
@@ -374,7 +380,7 @@ int cmdBench(int argc, char** argv) {
     // of the machine: the two fluid drivers on the same scene.
     const std::vector<std::vector<Case>> groups = {
         {{"elastic", false, false}},
-        {{"intact_fdem", true, false}},
+        {{"intact_fdem", true, false}, {"intact_fdem_scalar", true, false, false, false, false, false, true}},
         {{"fragmenting_contact", true, true}},
         {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
         {{"elastic_geophones", false, false, false, true}},
@@ -412,6 +418,9 @@ int cmdBench(int argc, char** argv) {
         const std::size_t first = i - i % per_case, j = i % per_case;
         const Run& smallest = *runs[first + j - j % group_sizes.size()];
         auto r = report(c, *runs[i], smallest, *runs[first + j % group_sizes.size()], runs[i]->threads);
+        if (c.scalar)
+          // The vectorised loops' speed-up over these, on the same plate, size and thread count, fastest blocks.
+          r["vector_speed_up"] = bestCost(*runs[i]) / bestCost(*runs[j]);
         if (loaded)
           // Whole loops (what a user waits for), two threads against one, beside the same busy process.
           r["whole_loop_vs_one_thread"] = wholeCost(*runs[i]) / wholeCost(*runs[first]);
@@ -427,7 +436,10 @@ int cmdBench(int argc, char** argv) {
         out.push_back(r);
       }
     }
-    if (vm.count("json")) std::cout << nlohmann::json{{"cases", out}}.dump(2) << "\n";
+    setVectorLoops(true);
+    if (vm.count("json"))
+      std::cout << nlohmann::json{{"cases", out}, {"vector_target", vectorTarget()}}.dump(2) << "\n";
+    else std::cout << "vectorised loops: " << vectorTarget() << "\n";
     return 0;
   });
 }

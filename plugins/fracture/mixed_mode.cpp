@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "crackle/vector_loops.hpp"
+#include "mixed_mode_vector.hpp"
+
 namespace crackle::fracture {
 
 std::string MixedMode::doc() {
@@ -34,7 +37,13 @@ MixedMode::MixedMode(const Params& p) : CohesiveLaw(p) {
 }
 
 void MixedMode::addForces(Model& m, Range r, std::vector<Index>& broke) const {
-  addCrackForces(m, r, data_, point_, broke);
+  if (!data_.track_work && vectorLoops()) mixedModeForcesVector(m, r, data_, point_, broke);
+  else addCrackForces(m, r, data_, point_, broke);
+}
+
+void mixedModeForcesScalar(Model& m, Range r, CrackElementData& data, const MixedMode::Point& law,
+                           std::vector<Index>& broke) {
+  crackForces<false>(m, r, data, law, broke);
 }
 
 }  // namespace crackle::fracture
