@@ -70,7 +70,12 @@ namespace {
 void preferShortSpinning(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (setenv("GOMP_SPINCOUNT", crackle::kDefaultSpinCount, 1) != 0) return;
-  execv("/proc/self/exe", argv);
+  // By its own path, not /proc/self/exe, so that the process keeps its name (ps, pkill crackle).
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return;
+  self[n] = '\0';
+  execv(self, argv);
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "crackle/vector_loops.hpp"
+#include "neo_hookean_vector.hpp"
+
 namespace crackle::elastic {
 
 namespace {
@@ -215,6 +218,8 @@ Index NeoHookean::forces(Model& m, Range r) const {
 
 Index NeoHookean::addForces(Model& m, Range r) const {
   const bool damped = xi_ > 0, prestressed = m.triangles.has_initial_stress;
+  if (vectorLoops())
+    return neoHookeanForcesVector(m, r, {lambda_, mu_, xi_ * std::sqrt(E_ * rho_)}, damped, prestressed);
   if (damped) return prestressed ? forces<true, true>(m, r) : forces<true, false>(m, r);
   return prestressed ? forces<false, true>(m, r) : forces<false, false>(m, r);
 }

@@ -6,6 +6,9 @@
 // The include above compiles this file once per target.
 #include <hwy/highway.h>
 
+#include <array>
+#include <cstdint>
+
 #include "mixed_mode_vector.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -29,14 +32,15 @@ struct Group {
 
 template <class D, class V = hn::Vec<D>>
 struct Traction {
-  V sigma, tau, damage;
+  V sigma, tau;
+  hn::Mask<D> damaged;  // d_I > 0 or d_II > 0: the damage grows (not computed here)
 };
 
-// MixedMode::Point at one end for every lane, for lanes whose damage stays zero (z = 1): the
-// scalar operations one for one. std::max(a, b) is (a < b ? b : a) and std::min(a, b) is
-// (b < a ? b : a), written as such so that signed zeros come out as in the scalar loop.
+// MixedMode::Point at one end for every lane, for lanes whose damage stays zero (z = 1, and no
+// square root: D = sqrt(0 + 0) = 0): the scalar operations one for one. std::max(a, b) is
+// (a < b ? b : a), written as such so that signed zeros and NaN come out as in the scalar loop.
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE Traction<D> intactPoint(D d, const MixedMode::Point& law, V o, V s, V k_n, V c_n, V c_t, V reached) {
+HWY_INLINE Traction<D> intactPoint(D d, const MixedMode::Point& law, V o, V s, V k_n, V c_n, V c_t) {
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), two = hn::Set(d, 2.0);
   const V f_t = hn::Set(d, law.f_t), cohesion = hn::Set(d, law.cohesion);
   const V o_p = hn::Mul(hn::Mul(two, f_t), c_n);
@@ -45,20 +49,15 @@ HWY_INLINE Traction<D> intactPoint(D d, const MixedMode::Point& law, V o, V s, V
   const V f_r = hn::Mul(compression, hn::Set(d, law.tan_phi));
   const V s_p = hn::Mul(hn::Mul(two, hn::Add(cohesion, f_r)), c_t);
   const V abs_s = hn::Abs(s);
-  V d_I = hn::Mul(hn::Sub(o, o_p), hn::Set(d, law.inv_opening_length));
-  d_I = hn::IfThenElse(hn::Lt(zero, d_I), d_I, zero);
-  V d_II = hn::Mul(hn::Sub(abs_s, s_p), hn::Set(d, law.inv_slip_length));
-  d_II = hn::IfThenElse(hn::Lt(zero, d_II), d_II, zero);
-  const V combined = hn::Sqrt(hn::Add(hn::Mul(d_I, d_I), hn::Mul(d_II, d_II)));
-  const V capped = hn::IfThenElse(hn::Lt(combined, one), combined, one);
-  const V damage = hn::IfThenElse(hn::Lt(reached, capped), capped, reached);
+  const V d_I = hn::Mul(hn::Sub(o, o_p), hn::Set(d, law.inv_opening_length));
+  const V d_II = hn::Mul(hn::Sub(abs_s, s_p), hn::Set(d, law.inv_slip_length));
   // prePeak(x) = x < 1 ? x (2 - x) : 1; z = 1, and f_t * 1 and cohesion * 1 are exact.
   auto prePeak = [&](V x) { return hn::IfThenElse(hn::Lt(x, one), hn::Mul(x, hn::Sub(two, x)), one); };
   const V o_rel = hn::Mul(hn::Mul(o, k_n), hn::Set(d, 0.5 / law.f_t));
   const V sigma = hn::IfThenElse(compressed, hn::Mul(k_n, o), hn::Mul(f_t, prePeak(o_rel)));
   const V magnitude = hn::Mul(hn::Add(f_r, cohesion), prePeak(hn::Div(abs_s, s_p)));
   const V tau = hn::IfThenElse(hn::Lt(s, zero), hn::Neg(magnitude), magnitude);
-  return {sigma, tau, damage};
+  return {sigma, tau, hn::Or(hn::Lt(zero, d_I), hn::Lt(zero, d_II))};
 }
 
 }  // namespace
@@ -74,6 +73,12 @@ void MixedModeForces(Model& m, Range r, CrackElementData& data, const MixedMode:
   double* __restrict fy = nd.fy.data();
   const double* __restrict ux = nd.ux.data();
   const double* __restrict uy = nd.uy.data();
+  const std::array<Index, 4>* __restrict nodes = ce.nodes.data();
+  const std::uint8_t* __restrict broken = ce.broken.data();
+  const std::array<double, 2>* __restrict edge0 = data.edge0.data();
+  const std::int8_t* __restrict sides = data.side.data();
+  const Stiffness* __restrict stiffness = data.stiffness.data();
+  const double* __restrict reached = data.reached.data();
   const V zero = hn::Zero(d), half = hn::Set(d, 0.5);
   Group g;
   Index e = r.begin;
@@ -83,30 +88,30 @@ void MixedModeForces(Model& m, Range r, CrackElementData& data, const MixedMode:
     bool any_live = false;
     for (Index j = 0; j < W; ++j) {
       const Index c = e + j;
-      g.live[j] = !ce.broken[c];
+      g.live[j] = !broken[c];
       if (!g.live[j]) {
         g.d1x[j] = g.d1y[j] = g.d2x[j] = g.d2y[j] = g.ey[j] = g.reached1[j] = g.reached2[j] = 0.0;
         g.ex[j] = g.side[j] = g.k_n[j] = g.k_t[j] = g.c_n[j] = g.c_t[j] = 1.0;
         continue;
       }
       any_live = true;
-      const auto [a1, a2, b1, b2] = ce.nodes[c];
+      const auto [a1, a2, b1, b2] = nodes[c];
       g.d1x[j] = ux[b1] - ux[a1];
       g.d1y[j] = uy[b1] - uy[a1];
       g.d2x[j] = ux[b2] - ux[a2];
       g.d2y[j] = uy[b2] - uy[a2];
       const double eax = ux[a2] - ux[a1], eay = uy[a2] - uy[a1], ebx = ux[b2] - ux[b1], eby = uy[b2] - uy[b1];
-      const auto& e0 = data.edge0[c];
+      const auto& e0 = edge0[c];
       g.ex[j] = e0[0] + 0.5 * (eax + ebx);
       g.ey[j] = e0[1] + 0.5 * (eay + eby);
-      g.side[j] = data.side[c];
-      const Stiffness& k = data.stiffness[c];
+      g.side[j] = sides[c];
+      const Stiffness& k = stiffness[c];
       g.k_n[j] = k.k_n;
       g.k_t[j] = k.k_t;
       g.c_n[j] = k.c_n;
       g.c_t[j] = k.c_t;
-      g.reached1[j] = data.reached[2 * static_cast<size_t>(c)];
-      g.reached2[j] = data.reached[2 * static_cast<size_t>(c) + 1];
+      g.reached1[j] = reached[2 * static_cast<size_t>(c)];
+      g.reached2[j] = reached[2 * static_cast<size_t>(c) + 1];
     }
     if (!any_live) continue;
     const V ex = hn::Load(d, g.ex), ey = hn::Load(d, g.ey);
@@ -119,11 +124,12 @@ void MixedModeForces(Model& m, Range r, CrackElementData& data, const MixedMode:
     const V o1 = hn::Add(hn::Mul(d1x, nx), hn::Mul(d1y, ny)), s1 = hn::Add(hn::Mul(d1x, tx), hn::Mul(d1y, ty));
     const V o2 = hn::Add(hn::Mul(d2x, nx), hn::Mul(d2y, ny)), s2 = hn::Add(hn::Mul(d2x, tx), hn::Mul(d2y, ty));
     const V k_n = hn::Load(d, g.k_n), c_n = hn::Load(d, g.c_n), c_t = hn::Load(d, g.c_t);
-    const auto q1 = intactPoint(d, law, o1, s1, k_n, c_n, c_t, hn::Load(d, g.reached1));
-    const auto q2 = intactPoint(d, law, o2, s2, k_n, c_n, c_t, hn::Load(d, g.reached2));
-    // Damage anywhere in the group (or a non-finite one): the scalar loop, which softens, records
-    // damage and breaks elements.
-    if (!hn::AllTrue(d, hn::And(hn::Le(q1.damage, zero), hn::Le(q2.damage, zero)))) {
+    const auto q1 = intactPoint(d, law, o1, s1, k_n, c_n, c_t);
+    const auto q2 = intactPoint(d, law, o2, s2, k_n, c_n, c_t);
+    // Damage anywhere in the group, reached before or growing now: the scalar loop, which
+    // softens, records damage and breaks elements.
+    const auto intact = hn::And(hn::Le(hn::Load(d, g.reached1), zero), hn::Le(hn::Load(d, g.reached2), zero));
+    if (!hn::AllFalse(d, hn::Or(hn::Or(q1.damaged, q2.damaged), hn::Not(intact)))) {
       mixedModeForcesScalar(m, {e, e + W}, data, law, broke);
       continue;
     }
@@ -135,7 +141,7 @@ void MixedModeForces(Model& m, Range r, CrackElementData& data, const MixedMode:
     // Scattered in element order, as the scalar loop adds them (elements of a group share nodes).
     for (Index j = 0; j < W; ++j) {
       if (!g.live[j]) continue;
-      const auto [a1, a2, b1, b2] = ce.nodes[e + j];
+      const auto [a1, a2, b1, b2] = nodes[e + j];
       fx[a1] += g.f1x[j];
       fy[a1] += g.f1y[j];
       fx[b1] -= g.f1x[j];
