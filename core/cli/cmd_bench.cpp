@@ -353,7 +353,8 @@ int cmdBench(int argc, char** argv) {
         "case", po::value(&only)->composing(),
         "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
         "elastic_geophones, loaded_machine, intact_fdem_scalar); intact_fdem and intact_fdem_scalar (the "
-        "plugins' scalar loops) run their blocks in turn, as do hydrofrac and hydrofrac_flow run their blocks in turn; "
+        "plugins' scalar loops) run their blocks in turn, as do hydrofrac and hydrofrac_flow, and elastic and "
+        "elastic_geophones; "
         "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
     po::variables_map vm;
@@ -379,11 +380,10 @@ int cmdBench(int argc, char** argv) {
     // Cases of one group run their blocks in turn, so that their ratio comes from the same phases
     // of the machine: the two fluid drivers on the same scene.
     const std::vector<std::vector<Case>> groups = {
-        {{"elastic", false, false}},
+        {{"elastic", false, false}, {"elastic_geophones", false, false, false, true}},
         {{"intact_fdem", true, false}, {"intact_fdem_scalar", true, false, false, false, false, false, true}},
         {{"fragmenting_contact", true, true}},
         {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
-        {{"elastic_geophones", false, false, false, true}},
         {{"loaded_machine", true, false, false, false, false, true}}};
     nlohmann::json out = nlohmann::json::array();
     for (const auto& group : groups) {
@@ -418,6 +418,9 @@ int cmdBench(int argc, char** argv) {
         const std::size_t first = i - i % per_case, j = i % per_case;
         const Run& smallest = *runs[first + j - j % group_sizes.size()];
         auto r = report(c, *runs[i], smallest, *runs[first + j % group_sizes.size()], runs[i]->threads);
+        if (c.geophones && !chosen.front()->geophones)
+          // Recording against the same plate without it, same size and thread count, fastest blocks.
+          r["cost_vs_elastic"] = bestCost(*runs[i]) / bestCost(*runs[j]);
         if (c.scalar)
           // The vectorised loops' speed-up over these, on the same plate, size and thread count, fastest blocks.
           r["vector_speed_up"] = bestCost(*runs[i]) / bestCost(*runs[j]);

@@ -172,11 +172,16 @@ void Geophones::afterStep(Model& m, RunContext&) {
   }
   // Every sample time in (t_last, t], linear in time between the two values.
   TimeSeries& s = m.series[series_];
+  const std::size_t width = 1 + now_.size();
   for (double ts = static_cast<double>(next_sample_) * every_; ts <= t;
        ts = static_cast<double>(++next_sample_) * every_) {
     const double f = t > t_last_ ? (ts - t_last_) / (t - t_last_) : 1.0;
-    s.rows.push_back(ts);
-    for (std::size_t k = 0; k < now_.size(); ++k) s.rows.push_back(last_[k] + f * (now_[k] - last_[k]));
+    // One row at a time, written in place: one size check a sample, not one a value.
+    const std::size_t at = s.rows.size();
+    s.rows.resize(at + width);
+    double* __restrict row = s.rows.data() + at;
+    row[0] = ts;
+    for (std::size_t k = 0; k < now_.size(); ++k) row[1 + k] = last_[k] + f * (now_[k] - last_[k]);
   }
   std::swap(last_, now_);
   t_last_ = t;
