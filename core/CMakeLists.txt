@@ -35,7 +35,9 @@ file(GLOB CRACKLE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 add_executable(crackle ${CRACKLE_CLI_SOURCES})
 # `crackle post` reads catalogues and runs the pipeline itself: it links the seismology library
 # of plugins/seismicity (the kernel library does not).
-target_link_libraries(crackle PRIVATE crackle_core crackle_seismology Boost::program_options yaml-cpp)
+target_link_libraries(crackle PRIVATE crackle_core crackle_seismology Boost::program_options yaml-cpp hwy::hwy)
+# Highway's foreach_target includes peak_probe.cpp again by name, once per instruction set.
+target_include_directories(crackle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_options(crackle PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
 target_compile_definitions(crackle PRIVATE CRACKLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

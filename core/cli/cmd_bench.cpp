@@ -29,6 +29,7 @@
 #include "crackle/vector_loops.hpp"
 #include "errors.hpp"
 #include "parse.hpp"
+#include "peak_probe.hpp"
 
 namespace po = boost::program_options;
 
@@ -291,7 +292,25 @@ double wetElements(const Model& m) {
   return 0.0;
 }
 
-nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Run& first_threads, int threads) {
+// Floating-point operations and bytes per triangle-step of the loops every case runs, counted from
+// the code (docs/performance.md, "Roofline"): a damped neo-Hookean triangle, an intact mixed-mode
+// crack element, a node's two passes (velocity update with the viscous work, position update).
+// Bytes: what each loop streams from its arrays once a step (the tiles' node data cached between
+// the bulk and crack loops), not counting the contact, fluid and recording stages.
+struct LoopCounts {
+  double flops, bytes;
+};
+constexpr LoopCounts kDampedTriangle{160, 60}, kCrackElement{98, 82}, kNode{23, 216};
+
+LoopCounts perTriangleStep(const Model& m) {
+  const double nt = static_cast<double>(m.triangles.size());
+  const double cracks = static_cast<double>(m.cracks.size()) / nt, nodes = static_cast<double>(m.nodes.size()) / nt;
+  return {kDampedTriangle.flops + cracks * kCrackElement.flops + nodes * kNode.flops,
+          kDampedTriangle.bytes + cracks * kCrackElement.bytes + nodes * kNode.bytes};
+}
+
+nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Run& first_threads, int threads,
+                      const Ceilings& ceilings) {
   const Simulation& sim = r.sim;
   const Model& m = sim.model();
   const Index nt = r.triangles;
@@ -322,6 +341,16 @@ nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Ru
                            {"whole_loop_cost_vs_smallest_size", wholeCost(r) / wholeCost(smallest)},
                            // Against the same size on the first --threads count, likewise.
                            {"speed_up", bestCost(first_threads) / bestCost(r)}};
+  // The roofline: the fastest block's rate of the counted operations against one core's peak and
+  // against the memory roof (the counted bytes at the measured bandwidth), per thread.
+  const LoopCounts counts = perTriangleStep(m);
+  const double gflops = counts.flops / bestCost(r) / 1e9 / threads;
+  const double roof = std::min(ceilings.gflops, counts.flops / counts.bytes * ceilings.stream_gbps);
+  result["roofline"] = {{"flops_per_triangle_step", counts.flops},
+                        {"bytes_per_triangle_step", counts.bytes},
+                        {"gflops_per_thread", gflops},
+                        {"fraction_of_peak", gflops / ceilings.gflops},
+                        {"fraction_of_roof", gflops / roof}};
   if (r.bare) {
     // Per triangle-step, fastest blocks against fastest blocks, measured in the same run.
     result["bare_loop_element_steps_per_s"] = static_cast<double>(nt) / r.bare_best;
@@ -377,6 +406,7 @@ int cmdBench(int argc, char** argv) {
     PluginLoader loader;
     loader.loadDefault();
     if (thread_counts.empty()) thread_counts = {1};
+    const Ceilings ceilings = measureCeilings();
     // Cases of one group run their blocks in turn, so that their ratio comes from the same phases
     // of the machine: the two fluid drivers on the same scene.
     const std::vector<std::vector<Case>> groups = {
@@ -417,7 +447,7 @@ int cmdBench(int argc, char** argv) {
         const Case& c = *chosen[i / per_case];
         const std::size_t first = i - i % per_case, j = i % per_case;
         const Run& smallest = *runs[first + j - j % group_sizes.size()];
-        auto r = report(c, *runs[i], smallest, *runs[first + j % group_sizes.size()], runs[i]->threads);
+        auto r = report(c, *runs[i], smallest, *runs[first + j % group_sizes.size()], runs[i]->threads, ceilings);
         if (c.geophones && !chosen.front()->geophones)
           // Recording against the same plate without it, same size and thread count, fastest blocks.
           r["cost_vs_elastic"] = bestCost(*runs[i]) / bestCost(*runs[j]);
@@ -440,9 +470,15 @@ int cmdBench(int argc, char** argv) {
       }
     }
     setVectorLoops(true);
+    const nlohmann::json machine = {{"peak_gflops_per_core", ceilings.gflops},
+                                    {"stream_GB_per_s_per_core", ceilings.stream_gbps},
+                                    {"probe_target", ceilings.target}};
     if (vm.count("json"))
-      std::cout << nlohmann::json{{"cases", out}, {"vector_target", vectorTarget()}}.dump(2) << "\n";
-    else std::cout << "vectorised loops: " << vectorTarget() << "\n";
+      std::cout << nlohmann::json{{"cases", out}, {"vector_target", vectorTarget()}, {"machine", machine}}.dump(2)
+                << "\n";
+    else
+      std::cout << "vectorised loops: " << vectorTarget() << "; one core's peak " << ceilings.gflops
+                << " GFlop/s, STREAM triad " << ceilings.stream_gbps << " GB/s\n";
     return 0;
   });
 }
