@@ -12,6 +12,7 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -24,6 +25,7 @@
 #include "crackle/energy_balance.hpp"
 #include "crackle/process.hpp"
 #include "crackle/runner.hpp"
+#include "crackle/scene.hpp"
 #include "crackle/simulation.hpp"
 #include "crackle/structured_mesh.hpp"
 #include "crackle/vector_loops.hpp"
@@ -365,6 +367,53 @@ nlohmann::json report(const Case& c, const Run& r, const Run& smallest, const Ru
   return result;
 }
 
+// A committed scene, run from its start to `until` seconds of simulated time in kBlocks blocks
+// of steps, into a scratch folder (the guards of crackle run aside: the steps alone).
+nlohmann::json benchScene(const std::string& name, const std::string& file, double until, int requested,
+                          PluginLoader& loader) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("crackle-bench-" + std::to_string(getpid()) + "-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  nlohmann::json result;
+  {
+    auto scene = loadScene(file, {}, dir.string(), loader);
+    const int threads = setThreads(requested);
+    Simulation& sim = *scene->sim;
+    Model& m = sim.model();
+    const long steps = std::min(scene->max_steps, static_cast<long>(std::ceil(until / m.dt)));
+    double wall = 0.0, best = std::numeric_limits<double>::infinity();
+    for (long b = 0; b < kBlocks; ++b) {
+      const long n_b = steps * (b + 1) / kBlocks - steps * b / kBlocks;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long k = 0; k < n_b; ++k) sim.step(scene->ctx);
+      const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      wall += w;
+      best = std::min(best, w / static_cast<double>(n_b));
+    }
+    const double nt = static_cast<double>(m.triangles.size());
+    nlohmann::json stages;
+    for (size_t k = 0; k < static_cast<size_t>(Stage::Count); ++k)
+      stages[toString(static_cast<Stage>(k))] = sim.stageSeconds()[k];
+    result = {{"name", name},
+              {"scene", file},
+              {"triangles", m.triangles.size()},
+              {"crack_elements", m.cracks.size()},
+              {"threads", threads},
+              {"dt_s", m.dt},
+              {"steps", steps},
+              {"simulated_time_s", m.time},
+              {"scene_steps", scene->max_steps},
+              {"wall_s", wall},
+              {"ns_per_triangle_step", 1e9 * wall / (nt * static_cast<double>(steps))},
+              {"best_block_ns_per_triangle_step", 1e9 * best / nt},
+              {"broken_crack_elements", sim.brokenCount()},
+              {"stage_seconds", stages}};
+  }
+  fs::remove_all(dir);
+  return result;
+}
+
 }  // namespace
 
 int cmdBench(int argc, char** argv) {
@@ -384,7 +433,8 @@ int cmdBench(int argc, char** argv) {
         "elastic_geophones, loaded_machine, intact_fdem_scalar); intact_fdem and intact_fdem_scalar (the "
         "plugins' scalar loops) run their blocks in turn, as do hydrofrac and hydrofrac_flow, and elastic and "
         "elastic_geophones; "
-        "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy")(
+        "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy; example1 "
+        "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
     po::variables_map vm;
     try {
@@ -469,6 +519,18 @@ int cmdBench(int argc, char** argv) {
         out.push_back(r);
       }
     }
+    // The seed's example 1 as committed, past its breakdown (2.33 ms), only when asked for.
+    if (std::find(only.begin(), only.end(), "example1") != only.end())
+      for (int requested : thread_counts) {
+        auto r = benchScene("example1", std::string(CRACKLE_SOURCE_DIR) + "/configs/hydrofrac/example1_clustering.yaml",
+                            2.5e-3, requested, loader);
+        if (!vm.count("json"))
+          std::cout << "example1  triangles " << r["triangles"] << "  threads " << r["threads"] << "  steps "
+                    << r["steps"] << " of " << r["scene_steps"] << "  wall " << r["wall_s"].get<double>() << " s  "
+                    << r["ns_per_triangle_step"].get<double>() << " ns per triangle-step\n"
+                    << std::flush;
+        out.push_back(r);
+      }
     setVectorLoops(true);
     const nlohmann::json machine = {{"peak_gflops_per_core", ceilings.gflops},
                                     {"stream_GB_per_s_per_core", ceilings.stream_gbps},
