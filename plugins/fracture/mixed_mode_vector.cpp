@@ -28,6 +28,7 @@ struct Group {
   HWY_ALIGN double reached1[kMaxLanes], reached2[kMaxLanes];
   HWY_ALIGN double f1x[kMaxLanes], f1y[kMaxLanes], f2x[kMaxLanes], f2y[kMaxLanes];
   bool live[kMaxLanes];
+  uint8_t scalar_bits[8];  // lanes that run the scalar loop, one bit each
 };
 
 template <class D, class V = hn::Vec<D>>
@@ -126,13 +127,13 @@ void MixedModeForces(Model& m, Range r, CrackElementData& data, const MixedMode:
     const V k_n = hn::Load(d, g.k_n), c_n = hn::Load(d, g.c_n), c_t = hn::Load(d, g.c_t);
     const auto q1 = intactPoint(d, law, o1, s1, k_n, c_n, c_t);
     const auto q2 = intactPoint(d, law, o2, s2, k_n, c_n, c_t);
-    // Damage anywhere in the group, reached before or growing now: the scalar loop, which
-    // softens, records damage and breaks elements.
+    // An element with damage, reached before or growing now, runs the scalar loop, which softens,
+    // records damage and breaks elements; in its place in element order, so that the forces add
+    // up in the scalar loop's order.
     const auto intact = hn::And(hn::Le(hn::Load(d, g.reached1), zero), hn::Le(hn::Load(d, g.reached2), zero));
-    if (!hn::AllFalse(d, hn::Or(hn::Or(q1.damaged, q2.damaged), hn::Not(intact)))) {
-      mixedModeForcesScalar(m, {e, e + W}, data, law, broke);
-      continue;
-    }
+    const auto scalar = hn::Or(hn::Or(q1.damaged, q2.damaged), hn::Not(intact));
+    const bool any_scalar = !hn::AllFalse(d, scalar);
+    if (any_scalar) hn::StoreMaskBits(d, scalar, g.scalar_bits);
     const V w = hn::Mul(half, length);
     hn::Store(hn::Mul(w, hn::Add(hn::Mul(q1.sigma, nx), hn::Mul(q1.tau, tx))), d, g.f1x);
     hn::Store(hn::Mul(w, hn::Add(hn::Mul(q1.sigma, ny), hn::Mul(q1.tau, ty))), d, g.f1y);
@@ -141,6 +142,10 @@ void MixedModeForces(Model& m, Range r, CrackElementData& data, const MixedMode:
     // Scattered in element order, as the scalar loop adds them (elements of a group share nodes).
     for (Index j = 0; j < W; ++j) {
       if (!g.live[j]) continue;
+      if (any_scalar && (g.scalar_bits[j / 8] >> (j % 8) & 1)) {
+        mixedModeForcesScalar(m, {e + j, e + j + 1}, data, law, broke);
+        continue;
+      }
       const auto [a1, a2, b1, b2] = nodes[e + j];
       fx[a1] += g.f1x[j];
       fy[a1] += g.f1y[j];

@@ -2,9 +2,9 @@
 // The mixed-mode law's element loop, vectorised: elements in groups of the vector width, their
 // tractions computed lane by lane with the same operations in the same order as the scalar
 // loop (no fused multiply-add), so that forces, damage and events are bit for bit the scalar
-// loop's. Pre-peak, compression and broken elements are masks; a group with an element in
-// softening (damage above zero: the few in a process zone) or at the range's end runs the
-// scalar loop.
+// loop's. Pre-peak, compression and broken elements are masks; an element with damage (the
+// few in a process zone, which soften and may break) and the range's last elements run the
+// scalar loop, in their place in element order.
 #include <vector>
 
 #include "mixed_mode.hpp"
