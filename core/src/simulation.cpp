@@ -365,7 +365,11 @@ void Simulation::updateVelocities() {
 #pragma omp parallel for schedule(static) if (parallel_nodes)
     for (Index c = 0; c < nchunks; ++c) {
       double w = 0.0, d = 0.0;
-      for (Index i = c * kChunk; i < std::min<Index>(nn, (c + 1) * kChunk); ++i) {
+      // The work's sums in vector lanes (a fixed order for a given build, whatever the thread
+      // count): one chain of additions per chunk made this pass wait on the adder's latency.
+      const Index end = std::min<Index>(nn, (c + 1) * kChunk);
+#pragma omp simd reduction(+ : w, d)
+      for (Index i = c * kChunk; i < end; ++i) {
         const double a = dt_over_mass[i];
         const double gx = fx[i] + vfx[i], gy = fy[i] + vfy[i];
         const double v0x = vx[i], v0y = vy[i];
