@@ -1,6 +1,6 @@
 # `crackle bench --json` at the small size: every case has the fields issue 5 asks for, the
 # elastic case its bare-loop comparison, every case its energy guard's cost (issue 11), and stages
-# a case does not have read zero seconds.
+# a case does not have read zero seconds; the roofline's counts and the machine's ceilings are there.
 execute_process(COMMAND ${CRACKLE} bench --json --size small --case elastic --case intact_fdem
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -47,5 +47,23 @@ foreach(i RANGE ${last})
   elseif(cracks LESS 10000 OR NOT crack_s GREATER 0)
     message(FATAL_ERROR "${name}: ${cracks} crack elements, crack stage ${crack_s} s")
   endif()
+  # The roofline's counts: 160 flops per damped triangle, 98 per crack element, 23 per node.
+  string(JSON nodes GET "${out}" cases ${i} nodes)
+  string(JSON flops GET "${out}" cases ${i} roofline flops_per_triangle_step)
+  string(JSON fraction GET "${out}" cases ${i} roofline fraction_of_peak)
+  math(EXPR lo "(160 * ${triangles} + 98 * ${cracks} + 23 * ${nodes}) / ${triangles}")
+  math(EXPR hi "${lo} + 1")
+  if(NOT flops GREATER_EQUAL lo OR NOT flops LESS hi)
+    message(FATAL_ERROR "${name}: ${flops} flops per triangle-step, counted ${lo} to ${hi}")
+  endif()
+  if(NOT fraction GREATER 0 OR NOT fraction LESS 1)
+    message(FATAL_ERROR "${name}: fraction of peak ${fraction}, not in (0, 1)")
+  endif()
 endforeach()
+string(JSON peak GET "${out}" machine peak_gflops_per_core)
+string(JSON stream GET "${out}" machine stream_GB_per_s_per_core)
+string(JSON target GET "${out}" vector_target)
+if(NOT peak GREATER 1 OR NOT stream GREATER 0.5 OR target STREQUAL "")
+  message(FATAL_ERROR "machine ceilings: ${peak} GFlop/s, ${stream} GB/s, vector target '${target}'")
+endif()
 message(STATUS "ok: bench fields of ${n} cases")
