@@ -294,12 +294,14 @@ Simulation::TileForces Simulation::addTileForces() {
   broke_.clear();
   const bool clock_tiles = has_crack_tasks_;
   // One parallel region for all colours, a barrier between them (the end of each `omp for`):
-  // a region per colour woke the threads four times a step.
+  // a region per colour woke the threads four times a step. Tiles are handed out one by one
+  // (which thread runs a tile changes no sum), so that a thread whose core is taken by another
+  // process leaves its tiles to the others.
 #pragma omp parallel if (parallel_tiles_)
   for (size_t c = 0; c < tasks_.size(); ++c) {
     const std::vector<TileWork>& tasks = tasks_[c];
     const Index nt = static_cast<Index>(tasks.size()), first = colour_first_[c];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (Index k = 0; k < nt; ++k) {
       const TileWork& w = tasks[k];
       const Index slot = first + k;
