@@ -44,8 +44,12 @@ double FlowNetwork::stableStep(double K) const {
     }
   }
   double dt = std::numeric_limits<double>::infinity();
+  limiting_ = 0;
   for (std::size_t i = 0; i < volume.size(); ++i)
-    if (!fixed[i] && row_sum_[i] > 0.0) dt = std::min(dt, volume[i] / (K * row_sum_[i]));
+    if (!fixed[i] && row_sum_[i] > 0.0 && volume[i] / (K * row_sum_[i]) < dt) {
+      dt = volume[i] / (K * row_sum_[i]);
+      limiting_ = i;
+    }
   return dt;
 }
 
@@ -78,9 +82,12 @@ void FlowNetwork::exchange() {
   }
 }
 
-long FlowNetwork::advance(double dt, double K, int source, double source_rate, double safety) {
+long FlowNetwork::advance(double dt, double K, int source, double source_rate, double safety, long max_substeps) {
   const double limit = safety * stableStep(K);
-  const long n = std::isfinite(limit) ? std::max(1L, static_cast<long>(std::ceil(dt / limit))) : 1L;
+  // The count as a double first: dt / limit may exceed any integer (a tiny viscosity).
+  needed_ = std::isfinite(limit) ? std::max(1.0, std::ceil(dt / limit)) : 1.0;
+  if (!(needed_ <= static_cast<double>(max_substeps)) || needed_ >= 0x1p62) return -1;
+  const long n = static_cast<long>(needed_);
   const double h = dt / static_cast<double>(n);
   for (long s = 0; s < n; ++s) {
     exchange();

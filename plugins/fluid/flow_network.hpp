@@ -8,6 +8,7 @@
 // infinite conductance (the well, whose inside has no viscous drop) sets its junction's pressure.
 // Explicit in time, sub-cycled with its own stable limit.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace crackle::fluid {
@@ -31,10 +32,15 @@ class FlowNetwork {
   void updatePressures(double bulk_modulus);
   // Largest stable explicit step: min over free cells of V / (K sum of its members'
   // conductances); Gershgorin's bound on the exchange matrix with the junctions eliminated.
+  // limitingCell() is then the cell that sets it.
   double stableStep(double bulk_modulus) const;
+  std::size_t limitingCell() const { return limiting_; }
   // Advances the exchange by `dt` in as many equal sub-steps as the stable limit needs, with
-  // `source_rate` (m^2/s) into cell `source` (if >= 0). Returns the sub-step count.
-  long advance(double dt, double bulk_modulus, int source, double source_rate, double safety = 0.9);
+  // `source_rate` (m^2/s) into cell `source` (if >= 0). Returns the sub-step count; where more
+  // than `max_substeps` would be needed, -1 without advancing (neededSubsteps() says how many).
+  long advance(double dt, double bulk_modulus, int source, double source_rate, double safety = 0.9,
+               long max_substeps = std::numeric_limits<long>::max());
+  double neededSubsteps() const { return needed_; }
   // Net volume that fixed cells have pushed into the network so far.
   double boundaryInflow() const { return boundary_inflow_; }
   void setBoundaryInflow(double v) { boundary_inflow_ = v; }
@@ -45,6 +51,8 @@ class FlowNetwork {
   void exchange();
   std::vector<double> flux_;
   mutable std::vector<double> row_sum_;  // stableStep's scratch, sized with the cells
+  mutable std::size_t limiting_ = 0;
+  double needed_ = 0.0;  // dt over the stable sub-step, as a double: it may exceed any integer
   double boundary_inflow_ = 0.0;
 };
 

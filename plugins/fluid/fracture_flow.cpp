@@ -9,6 +9,7 @@
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/crack_geometry.hpp"
+#include "fluid_input.hpp"
 
 namespace crackle::fluid {
 
@@ -24,14 +25,34 @@ std::string FractureFlow::doc() {
 ParamSpec FractureFlow::validParams() {
   ParamSpec s(doc());
   s.stringRequired("source", "edge group wetted from the start: a hole (with its perforations), or an interface group");
-  s.realOptional("rate", "m^2/s", "injected volume per metre of thickness per second (rate control); times `history`");
+  s.realOptional("rate", "m^2/s",
+                 "injected volume per metre of thickness per second (rate control); times `history`; at least 0 "
+                 "(a driver injects: it has no fluid to withdraw)")
+      .atLeast(0.0);
   s.realOptional("pressure", "Pa", "well pressure (pressure control); times `history`").atLeast(0.0);
   s.block("history", loads::TimeHistory::spec(), "factor on `rate` or `pressure` against time (stages, shut-in)", true);
-  s.real("viscosity", 1e-3, "Pa s", "dynamic viscosity mu of the fluid (water: 1 mPa s)").above(0.0);
-  s.real("fluid_bulk_modulus", 2.2e9, "Pa", "bulk modulus K_f of the fluid (water: 2.2 GPa)").above(0.0);
+  s.real("viscosity", 1e-3, "Pa s",
+         "dynamic viscosity mu of the fluid (water: 1 mPa s, air 18 uPa s); from 1e-8 Pa s (the flow's sub-steps "
+         "per step grow as 1 / mu: below that they pass any bound) to 1e6 Pa s (heavier than bitumen)")
+      .atLeast(1e-8)
+      .atMost(1e6);
+  s.real("fluid_bulk_modulus", 2.2e9, "Pa",
+         "bulk modulus K_f of the fluid (water: 2.2 GPa); at most 1e14 Pa (500 times steel's: the step falls as "
+         "1 / sqrt(K_f))")
+      .above(0.0)
+      .atMost(1e14);
   s.real("min_aperture", 1e-6, "m",
-         "least hydraulic aperture: a closed or barely open element conducts and stores as if this open")
-      .above(0.0);
+         "least hydraulic aperture: a closed or barely open element conducts and stores as if this open; from 1 nm "
+         "to 1 mm (the conductance grows as its cube: a wider one makes every closed element a channel and the "
+         "sub-steps per step pass any bound)")
+      .atLeast(1e-9)
+      .atMost(1e-3);
+  s.integer("max_substeps", 100000,
+            "most flow sub-steps in one mechanical step (each at the flow's stable limit); beyond it the run stops "
+            "(exit 3) naming the cell that needs them, rather than run on for days (the committed scenes need "
+            "at most a few hundred)")
+      .atLeast(1)
+      .atMost(1000000000);
   s.choice(
       "wet", "broken", {"broken", "opened"},
       "which crack elements join the network: broken ones, or also those opened past their peak (damaged in Mode I)");
@@ -63,11 +84,13 @@ FractureFlow::FractureFlow(const Params& p)
       viscosity_(p.real("viscosity")),
       min_aperture_(p.real("min_aperture")),
       system_volume_(p.real("system_volume")),
+      max_substeps_allowed_(p.integer("max_substeps")),
       history_(p.block("history")) {
   if (p.has("rate") == p.has("pressure"))
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
                      "fluid: give exactly one of 'rate' (rate control) or 'pressure' (pressure control)");
   value_ = rate_control_ ? p.real("rate") : p.real("pressure");
+  requireNonNegativeHistory(p);
   if (p.has("leak_off")) leak_coefficient_ = p.block("leak_off").real("coefficient");
   record_.setEvery(p.has("every") ? p.real("every") : 0.0);
 }
@@ -154,12 +177,27 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
   start_omega2_ = rate_control_ ? (bulk_modulus_ / net_.volume[0]) * well_omega2_ : 0.0;
   for (std::size_t k = 1; k < net_.volume.size(); ++k) start_omega2_ = std::max(start_omega2_, cellOmega2(m, k));
 
+  // The material whose E' enters K_m: one of the scene's, by name.
+  const MaterialGroup* mat = m.materials.empty() ? nullptr : &m.materials[0];
+  if (const std::string& name = params_.string("material"); !name.empty()) {
+    std::vector<std::string> known;
+    mat = nullptr;
+    for (const auto& g : m.materials) {
+      known.push_back(g.name);
+      if (g.name == name) mat = &g;
+    }
+    if (!mat) {
+      const std::string near = didYouMean(name, known);
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(params_.place("material"), "fluid.material: no material '" + name + "'" +
+                                                      (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                                      "; the scene's materials: " + list);
+    }
+  }
   // The regime (physics.md section 16): K_m = K' / (E'^3 mu' Q)^(1/4), K' = 4 sqrt(2/pi) sqrt(E' G_I).
   if (rate_control_) {
-    if (params_.has("G_I") && !m.materials.empty()) {
-      const MaterialGroup* mat = &m.materials[0];
-      for (const auto& g : m.materials)
-        if (g.name == params_.string("material")) mat = &g;
+    if (params_.has("G_I") && mat) {
       const BulkLaw& law = *mat->law;
       const double rho = law.density(), G = rho * law.sWaveSpeed() * law.sWaveSpeed();
       const double lambda = rho * law.pWaveSpeed() * law.pWaveSpeed() - 2 * G;
@@ -353,7 +391,8 @@ void FractureFlow::addForces(Model& m) {
 // enters the state of t_n+1. The kernel calls it right after addForces() (stage fluid_flow).
 void FractureFlow::advanceFlow(Model& m) {
   rate_ = rate_control_ ? value_ * history_(m.time) : 0.0;
-  const long n = net_.advance(m.dt, bulk_modulus_, rate_control_ ? 0 : -1, rate_);
+  const long n = net_.advance(m.dt, bulk_modulus_, rate_control_ ? 0 : -1, rate_, 0.9, max_substeps_allowed_);
+  if (n < 0) throw InstabilityError(substepMessage(m));
   substeps_ += n;
   max_substeps_ = std::max(max_substeps_, n);
   ++steps_;
@@ -379,6 +418,35 @@ void FractureFlow::advanceFlow(Model& m) {
     net_.stored[k] -= loss;
     leaked_ += loss;
   }
+}
+
+// Why the flow cannot keep up: the sub-steps it needs, and the cell (the well or a crack element)
+// whose conductance and storage set its stable limit.
+std::string FractureFlow::substepMessage(const Model& m) const {
+  const std::size_t k = net_.limitingCell();
+  char cell[256];
+  if (k == 0 || k >= crack_of_.size()) {
+    std::snprintf(cell, sizeof cell, "the well of '%s' (volume %.3g m^2)", params_.string("source").c_str(),
+                  net_.volume[0]);
+  } else {
+    const Index c = crack_of_[k];
+    const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
+    (void)b1;
+    (void)b2;
+    const double L = m.cracks.length0[c];
+    std::snprintf(cell, sizeof cell, "crack element %ld at (%.4g, %.4g) m (hydraulic aperture %.3g m, length %.3g m)",
+                  static_cast<long>(c), 0.5 * (m.nodes.X[a1] + m.nodes.X[a2]), 0.5 * (m.nodes.Y[a1] + m.nodes.Y[a2]),
+                  net_.volume[k] / L, L);
+  }
+  char text[768];
+  std::snprintf(text, sizeof text,
+                "fluid (fracture_flow from '%s'): at t = %.6g s the flow needs %.3g sub-steps in one step of %.3g s, "
+                "more than fluid.max_substeps = %ld; the fastest cell is %s, with viscosity %.3g Pa s, min_aperture "
+                "%.3g m and K_f %.3g Pa: raise the viscosity or lower min_aperture or fluid_bulk_modulus if they are "
+                "not what you meant, or raise max_substeps",
+                params_.string("source").c_str(), m.time, net_.neededSubsteps(), m.dt, max_substeps_allowed_, cell,
+                viscosity_, min_aperture_, bulk_modulus_);
+  return text;
 }
 
 void FractureFlow::afterStep(Model& m, RunContext& ctx) {
@@ -408,8 +476,10 @@ void FractureFlow::record(Model& m, bool force) {
   net_.updatePressures(bulk_modulus_);
   double v = 0.0;
   for (double x : net_.volume) v += x;
-  if (injected_ > 0.0)
-    balance_error_ = std::max(balance_error_, std::abs(injected_ - (storedTotal() - stored0_) - leaked_) / injected_);
+  // Relative to what crossed the well (under pressure control fluid may flow back out).
+  if (injected_ != 0.0)
+    balance_error_ =
+        std::max(balance_error_, std::abs(injected_ - (storedTotal() - stored0_) - leaked_) / std::abs(injected_));
   record_.write(m, {m.time, wellPressure(), rate_, injected_, v, cavity_.wetElements()});
 }
 
@@ -449,7 +519,7 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
       {"cavity_m2", v},
       {"wet_elements", cavity_.wetElements()},
       {"flow_cells", static_cast<long>(crack_of_.size())},
-      {"volume_balance_error", balance_error_},
+      {"volume_balance_error", injected_ != 0.0 ? nlohmann::json(balance_error_) : nlohmann::json()},
       {"flow_substeps", substeps_},
       {"flow_substeps_max_per_step", max_substeps_},
       {"flow_substeps_per_step", steps_ > 0 ? static_cast<double>(substeps_) / static_cast<double>(steps_) : 0.0},
@@ -459,6 +529,7 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
       {"profiles", profiles_}};
   if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
   if (profiles_ > 0) f["profile_file"] = "fluid_profile.csv";
+  if (injected_ == 0.0) f["volume_balance_note"] = "nothing was injected: no balance to measure";
   summary["fluid"] = f;
 }
 

@@ -45,10 +45,12 @@ class FractureFlow final : public FluidDriver {
   double cellOmega2(const Model& m, std::size_t cell) const;
   void record(Model& m, bool force);
   void writeProfile(const Model& m);
+  std::string substepMessage(const Model& m) const;
 
   Params params_;
   bool rate_control_;
   double value_, bulk_modulus_, viscosity_, min_aperture_, system_volume_;
+  long max_substeps_allowed_;
   double leak_coefficient_ = 0.0;
   loads::TimeHistory history_;
   WetCavity cavity_;

@@ -7,6 +7,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "fluid_input.hpp"
+
 namespace crackle::fluid {
 
 std::string LumpedInjection::doc() {
@@ -19,10 +21,17 @@ std::string LumpedInjection::doc() {
 ParamSpec LumpedInjection::validParams() {
   ParamSpec s(doc());
   s.stringRequired("source", "edge group wetted from the start: a hole (with its perforations), or an interface group");
-  s.realOptional("rate", "m^2/s", "injected volume per metre of thickness per second (rate control); times `history`");
+  s.realOptional("rate", "m^2/s",
+                 "injected volume per metre of thickness per second (rate control); times `history`; at least 0 "
+                 "(a driver injects: it has no fluid to withdraw)")
+      .atLeast(0.0);
   s.realOptional("pressure", "Pa", "cavity pressure (pressure control); times `history`").atLeast(0.0);
   s.block("history", loads::TimeHistory::spec(), "factor on `rate` or `pressure` against time (stages, shut-in)", true);
-  s.real("fluid_bulk_modulus", 2.2e9, "Pa", "bulk modulus K_f of the fluid (water: 2.2 GPa)").above(0.0);
+  s.real("fluid_bulk_modulus", 2.2e9, "Pa",
+         "bulk modulus K_f of the fluid (water: 2.2 GPa); at most 1e14 Pa (500 times steel's: the step falls as "
+         "1 / sqrt(K_f))")
+      .above(0.0)
+      .atMost(1e14);
   s.choice(
       "wet", "broken", {"broken", "opened"},
       "which crack elements the fluid enters: broken ones, or also those opened past their peak (damaged in Mode I)");
@@ -52,6 +61,7 @@ LumpedInjection::LumpedInjection(const Params& p)
     throw InputError(p.has("rate") ? p.place("pressure") : p.where(),
                      "fluid: give exactly one of 'rate' (rate control) or 'pressure' (pressure control)");
   value_ = rate_control_ ? p.real("rate") : p.real("pressure");
+  requireNonNegativeHistory(p);
   record_.setEvery(p.has("every") ? p.real("every") : 0.0);
 }
 
@@ -188,6 +198,9 @@ void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
   if (record_.lastTime(m) < m.time) record(m, true);  // the final state
   record_.close();
   const double v = cavity_.volume(m, false) + system_volume_;
+  // Under pressure control the injected volume is what the balance makes it; with nothing
+  // injected there is no balance to measure.
+  const bool balanced = rate_control_ && injected_ > 0.0;
   nlohmann::json f = {{"type", kType},
                       {"control", rate_control_ ? "rate" : "pressure"},
                       {"source", params_.string("source")},
@@ -199,11 +212,11 @@ void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
                       {"cavity_m2", v},
                       {"initial_cavity_m2", volume0_},
                       {"wet_elements", cavity_.wetElements()},
-                      // Under pressure control the injected volume is what the balance makes it.
-                      {"volume_balance_error", rate_control_ ? nlohmann::json(balance_error_) : nlohmann::json()},
+                      {"volume_balance_error", balanced ? nlohmann::json(balance_error_) : nlohmann::json()},
                       {"work_J_per_m", work_},
                       {"records", record_.records()}};
   if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
+  if (rate_control_ && !balanced) f["volume_balance_note"] = "nothing was injected: no balance to measure";
   summary["fluid"] = f;
 }
 

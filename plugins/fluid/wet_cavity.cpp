@@ -71,6 +71,15 @@ void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, c
       if (b != "boundary") known.push_back(b);
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    if (std::find(known.begin(), known.end(), source) != known.end())
+      throw InputError(
+          where,
+          "the edge group '" + source +
+              "' is in the mesh, but a fluid source needs free edges (a hole) or crack elements along it, and it "
+              "has neither: its edges lie inside the solid, and " +
+              (nc == 0 ? std::string("the scene has no crack elements at all")
+                       : "no crack element lies along them: list it under cracks.interfaces (a pre_existing "
+                         "fracture with an 'aperture', or a bedding interface), or give cracks.bulk: true"));
     const std::string near = didYouMean(source, known);
     throw InputError(where, "no edge group '" + source + "' with free edges or crack elements" +
                                 (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; the mesh has: " + list);

@@ -1,0 +1,68 @@
+# Hostile input (issue 22): each case a scene or command line a user could write by mistake, run
+# through the CLI; it asserts the exit status and the key words of the message (the place, the
+# key, the numbers), and for runs what summary.json reports. Label `hostile`; each case takes
+# about a second.
+set(driver ${CMAKE_CURRENT_SOURCE_DIR}/hostile.py)
+set(scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+set(flow ${scenes}/small_flow.yaml)
+# hostile_case(NAME [driver options] -- crackle arguments): tests/hostile_input/NAME is its folder.
+function(hostile_case name)
+  add_test(NAME hostile_${name} COMMAND /usr/bin/python3 ${driver} $<TARGET_FILE:crackle>
+    ${PROJECT_BINARY_DIR}/tests/hostile_input/${name} ${ARGN})
+  set_tests_properties(hostile_${name} PROPERTIES LABELS hostile ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1")
+endfunction()
+
+# The fluid drivers: a rate is at least 0, and so is every factor of its history.
+hostile_case(fluid_negative_rate --expect-exit 2
+  --expect "--set fluid.rate=-1e-3 m\\^2/s: error: 'fluid.rate' = -1e-3 m\\^2/s .*out of range: must be >= 0"
+  -- check ${flow} "--set=fluid.rate=-1e-3 m^2/s")
+hostile_case(injection_negative_rate --expect-exit 2 --nothing-written out
+  --expect "error: 'fluid.rate' = -1e-3 m\\^2/s .*out of range: must be >= 0" --absent "step [0-9]+/"
+  -- run ${flow} --out {work}/out "--set=fluid={type: injection, source: notch, rate: -1e-3 m^2/s}")
+hostile_case(fluid_history_below_zero --expect-exit 2
+  --expect "error: 'fluid.history.values' entry 1 = -0.5 is below 0: the factor on the rate may fall to 0"
+  -- check ${flow} "--set=fluid.history={shape: table, times: [0, 1 ms], values: [1, -0.5]}")
+hostile_case(fluid_history_ricker --expect-exit 2
+  --expect "error: 'fluid.history.shape': a ricker history swings below 0"
+  -- check ${flow} "--set=fluid.history={shape: ricker, frequency: 10 kHz}")
+# Nothing injected (rate 0): no volume balance to measure, reported as null with the reason, not 0.
+hostile_case(fluid_nothing_injected --summary fluid.volume_balance_error=null
+  "--summary=fluid.volume_balance_note=\"nothing was injected: no balance to measure\""
+  --summary fluid.injected_m2=0.0 -- run ${flow} --out {work}/out --quiet "--set=fluid.rate=0 m^2/s")
+hostile_case(injection_nothing_injected --summary fluid.volume_balance_error=null
+  "--summary=fluid.volume_balance_note=\"nothing was injected: no balance to measure\""
+  -- run ${flow} --out {work}/out --quiet "--set=fluid={type: injection, source: notch, rate: 0 m^2/s}")
+
+# fracture_flow: ranges that rule out absurd values at check, and a bound on the sub-steps.
+hostile_case(flow_min_aperture_1m --expect-exit 2
+  --expect "--set fluid.min_aperture=1 m: error: 'fluid.min_aperture' = 1 m is out of range \\[1e-9, 0.001\\] m"
+  -- check ${flow} "--set=fluid.min_aperture=1 m")
+hostile_case(flow_viscosity_1e-30 --expect-exit 2
+  --expect "error: 'fluid.viscosity' = 1e-30 Pa s is out of range \\[1e-8, 1e6\\] Pa s"
+  -- check ${flow} "--set=fluid.viscosity=1e-30 Pa s")
+hostile_case(flow_bulk_modulus_1e30 --expect-exit 2
+  --expect "error: 'fluid.fluid_bulk_modulus' = 1e30 Pa is out of range \\(0, 1e14. Pa"
+  -- check ${flow} "--set=fluid.fluid_bulk_modulus=1e30 Pa")
+# An open fracture ahead of the notch (17 flow cells, 77 sub-steps a step at 1 mPa s): at the
+# lowest viscosity allowed it needs 7e6 sub-steps in the first step, past the default bound.
+set(open_path "--set=cracks.interfaces.1={group: path, kind: pre_existing, aperture: 0.1 mm}")
+hostile_case(flow_substeps_past_default_bound --expect-exit 3
+  --expect "numerically unstable: fluid \\(fracture_flow from 'notch'\\): at t = 0 s the flow needs [0-9.e+]+ sub-steps"
+  --expect "more than fluid.max_substeps = 100000. the fastest cell is crack element [0-9]+ at \\("
+  -- run ${flow} --out {work}/out --quiet ${open_path} "--set=fluid.viscosity=1e-8 Pa s")
+hostile_case(flow_substeps_past_given_bound --expect-exit 3
+  --expect "the flow needs 7[0-9] sub-steps in one step .* more than fluid.max_substeps = 10. the fastest cell is crack"
+  -- run ${flow} --out {work}/out --quiet ${open_path} --set fluid.max_substeps=10)
+hostile_case(flow_substeps_within_bound --summary fluid.flow_substeps_max_per_step=77
+  -- run ${flow} --out {work}/out --quiet ${open_path} --set fluid.max_substeps=77)
+
+# Unclear or late errors of the fluid block.
+hostile_case(fluid_unknown_material --expect-exit 2
+  --expect "--set fluid.material=rok: error: fluid.material: no material 'rok' \\(did you mean 'rock'\\?\\). the scene's materials: rock"
+  -- check ${flow} --set fluid.material=rok)
+hostile_case(fluid_source_without_crack_elements --expect-exit 2
+  --expect "small_flow.yaml:19:[0-9]+: error: the edge group 'notch' is in the mesh, but a fluid source needs free edges"
+  --expect "its edges lie inside the solid, and no crack element lies along them: list it under cracks.interfaces"
+  --absent "did you mean 'notch'"
+  -- check ${flow} "--set=cracks.interfaces=[{group: path, kind: bedding, law: {type: mode_I_cohesive, tensile_strength: 14 MPa, G_I: 50 J/m^2}}]")
+
