@@ -15,12 +15,14 @@ int cmdCheck(int argc, char** argv) {
     std::string scene_file;
     std::vector<std::string> sets;
     po::options_description opts("crackle check SCENE.yaml [--set KEY=VALUE]...");
-    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key");
+    SceneLimits limits;
+    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key")(
+        "max-steps", po::value(&limits.max_steps), "refuse a run of more steps than this (default 1e7)");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle check", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle check"}, "no scene file given");
     PluginLoader loader;
-    auto scene = loadScene(scene_file, sets, "", loader);
+    auto scene = loadScene(scene_file, sets, "", loader, limits);
     const Model& m = scene->sim->model();
     std::cout << "scene " << scene_file << ": ok\n";
     std::cout << "pipeline:";

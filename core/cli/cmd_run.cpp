@@ -18,6 +18,7 @@ int cmdRun(int argc, char** argv) {
     std::vector<std::string> sets;
     int threads = 0;
     RunOptions ro;
+    SceneLimits limits;
     ro.checkpoint_minutes = 30.0;
     po::options_description opts("crackle run SCENE.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<scene stem>)")(
@@ -30,7 +31,8 @@ int cmdRun(int argc, char** argv) {
         "checkpoint-minutes", po::value(&ro.checkpoint_minutes),
         "write checkpoint.h5 every this many minutes of wall time (default 30; 0: never)")(
         "stop-after-steps", po::value(&ro.stop_after_steps),
-        "stop as on SIGTERM at this step (rounded up to the energy check's interval), for tests");
+        "stop as on SIGTERM at this step (rounded up to the energy check's interval), for tests")(
+        "max-steps", po::value(&limits.max_steps), "refuse a run of more steps than this (default 1e7)");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle run", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle run"}, "no scene file given (crackle run SCENE.yaml)");
@@ -53,7 +55,7 @@ int cmdRun(int argc, char** argv) {
     OutputFolder folder(out, inputs, in_place);
     if (!restart.empty()) stageRestart(restart, folder.path());
     PluginLoader loader;
-    auto scene = loadScene(scene_file, sets, folder.path(), loader);  // every check, before the first step
+    auto scene = loadScene(scene_file, sets, folder.path(), loader, limits);  // every check, before the first step
     ro.out_dir = folder.path();
     ro.quiet = vm.count("quiet") > 0;
     ro.threads = threads;

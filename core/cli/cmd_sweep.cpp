@@ -293,10 +293,12 @@ int cmdSweep(int argc, char** argv) {
   return guarded([&] {
     std::string sweep_file, out;
     int threads = 0;
+    SceneLimits limits;
     po::options_description opts("crackle sweep SWEEP.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
-        "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")("quiet,q",
-                                                                                             "no progress output");
+        "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
+        "quiet,q", "no progress output")("max-steps", po::value(&limits.max_steps),
+                                         "refuse a variant of more steps than this (default 1e7)");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, sweep_file, "crackle sweep", vm)) {
       std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
@@ -308,47 +310,61 @@ int cmdSweep(int argc, char** argv) {
     const bool quiet = vm.count("quiet") > 0;
     const SweepFile S = readSweep(sweep_file);
     if (out.empty()) out = (fs::path("out") / fs::path(sweep_file).stem()).string();
+    const auto all_values = variants(S);
+    // Each variant's --set options and its label.
+    std::vector<std::vector<std::string>> all_sets(all_values.size());
+    std::vector<std::string> labels(all_values.size());
+    for (size_t k = 0; k < all_values.size(); ++k)
+      for (size_t i = 0; i < S.parameters.size(); ++i) {
+        all_sets[k].push_back(S.parameters[i].key + "=" + all_values[k][i]);
+        labels[k] += (labels[k].empty() ? "" : ", ") + S.parameters[i].key + " = " + all_values[k][i];
+      }
+    // Bad values of the sweep: name the sweep file's place first, then the scene's messages.
+    const auto refuse = [&](size_t k, const InputError& e) {
+      std::vector<Diagnostic> diags{{S.parameters.front().place, "variant " + std::to_string(k) + " (" + labels[k] +
+                                                                     ") of the sweep is not a valid scene:"}};
+      std::string messages = e.what();
+      for (const auto& d : e.diagnostics()) {
+        diags.push_back(d);
+        messages += d.message;
+      }
+      for (auto it = S.parameters.rbegin(); it != S.parameters.rend(); ++it)
+        if (messages.find(it->key) != std::string::npos) diags.front().place = it->place;
+      if (e.diagnostics().empty()) diags.push_back({Place{S.scene}, e.what()});
+      return InputError(std::move(diags));
+    };
+    // Every variant is checked (as `crackle check` would) before the first runs, and before
+    // anything is written: a bad value of the last is not found after the others ran.
+    PluginLoader loader;
+    for (size_t k = 0; k < all_values.size(); ++k) {
+      try {
+        loadScene(S.scene, all_sets[k], "", loader, limits);
+      } catch (const InputError& e) {
+        throw refuse(k, e);
+      }
+    }
+
     // The whole sweep is written into OUT.partial and replaces OUT at the end: no variant of an
     // earlier sweep stays beside this one's (docs/geometry-and-output.md, "The output folder").
     OutputFolder folder(out, {sweep_file, S.scene});
-    const auto all_values = variants(S);
     const std::string csv = (fs::path(folder.path()) / "sweep.csv").string();
-
-    PluginLoader loader;
     std::vector<Row> rows;
     bool all_ok = true;
     for (size_t k = 0; k < all_values.size(); ++k) {
       Row row;
       row.values = all_values[k];
-      std::vector<std::string> sets;
-      std::string label;
-      for (size_t i = 0; i < S.parameters.size(); ++i) {
-        sets.push_back(S.parameters[i].key + "=" + row.values[i]);
-        label += (label.empty() ? "" : ", ") + S.parameters[i].key + " = " + row.values[i];
-      }
       const std::string dir = (fs::path(folder.path()) / ("variant_" + std::to_string(k))).string();
       if (!quiet)
-        std::cout << "variant_" << k << " (" << k + 1 << " of " << all_values.size() << "): " << label << std::endl;
+        std::cout << "variant_" << k << " (" << k + 1 << " of " << all_values.size() << "): " << labels[k] << std::endl;
       try {
-        auto scene = loadScene(S.scene, sets, dir, loader);
+        auto scene = loadScene(S.scene, all_sets[k], dir, loader, limits);
         RunOptions ro;
         ro.out_dir = dir;
         ro.quiet = true;
         ro.threads = threads;
         row.summary = runScene(*scene, ro);
       } catch (const InputError& e) {
-        // Bad values of the sweep: name the sweep file's place first, then the scene's messages.
-        std::vector<Diagnostic> diags{{S.parameters.front().place, "variant " + std::to_string(k) + " (" + label +
-                                                                       ") of the sweep is not a valid scene:"}};
-        std::string messages = e.what();
-        for (const auto& d : e.diagnostics()) {
-          diags.push_back(d);
-          messages += d.message;
-        }
-        for (auto it = S.parameters.rbegin(); it != S.parameters.rend(); ++it)
-          if (messages.find(it->key) != std::string::npos) diags.front().place = it->place;
-        if (e.diagnostics().empty()) diags.push_back({Place{S.scene}, e.what()});
-        throw InputError(std::move(diags));
+        throw refuse(k, e);
       } catch (const InstabilityError& e) {
         row.status = std::string("unstable: ") + e.what();
         all_ok = false;

@@ -498,8 +498,40 @@ void checkOutputFields(const YAML::Node& R, const std::string& file, const Model
   diags.throwIfAny();
 }
 
+// A run longer than the limit is refused before its first step, with the estimate and where it
+// comes from: the key that sets the length, the step and what sets it.
+void checkRunLength(const Scene& S, double steps, const SceneLimits& limits) {
+  if (!(steps > static_cast<double>(limits.max_steps))) return;
+  const Model& model = S.sim->model();
+  const bool by_steps = S.time.integer("steps") > 0;
+  char text[640];
+  if (by_steps) {
+    std::snprintf(text, sizeof text, "'time.steps' = %ld is more than the limit of %ld steps", S.time.integer("steps"),
+                  limits.max_steps);
+  } else {
+    // The wall time at about 25 ns per element and step on one core (docs/accuracy.md).
+    const double element_steps = steps * static_cast<double>(model.triangles.size() + model.cracks.size());
+    const double seconds = 25e-9 * element_steps;
+    char wall[64];
+    if (seconds < 2 * 3600.0) std::snprintf(wall, sizeof wall, "%.3g s", seconds);
+    else if (seconds < 2 * 86400.0) std::snprintf(wall, sizeof wall, "%.3g hours", seconds / 3600.0);
+    else if (seconds < 2 * 3.156e7) std::snprintf(wall, sizeof wall, "%.3g days", seconds / 86400.0);
+    else std::snprintf(wall, sizeof wall, "%.3g years", seconds / 3.156e7);
+    std::snprintf(text, sizeof text,
+                  "'time.end' = %.6g s at a step of %.3g s (%s) makes %.3g steps, more than the limit of %ld "
+                  "(with %ld triangles and %ld crack elements, %.3g element-steps: about %s on one core)",
+                  S.end_time, model.dt,
+                  S.user_dt ? "time.dt" : ("time.safety x the stable limit, set by " + S.stable_who).c_str(), steps,
+                  limits.max_steps, static_cast<long>(model.triangles.size()), static_cast<long>(model.cracks.size()),
+                  element_steps, wall);
+  }
+  throw InputError(
+      S.time.place(by_steps ? "steps" : "end"),
+      std::string(text) + ": shorten the run, or coarsen or soften what sets the step; --max-steps N raises the limit");
+}
+
 // The time step (the scene's or safety x the stable one), the step count and the outputs.
-void setTimeAndOutput(Scene& S) {
+void setTimeAndOutput(Scene& S, const SceneLimits& limits) {
   const Model& model = S.sim->model();
   S.stable_dt = S.sim->stableTimeStep(S.stable_who);
   if (S.time.has("dt")) {
@@ -511,7 +543,9 @@ void setTimeAndOutput(Scene& S) {
   const double dt = model.dt;
   S.max_steps = S.time.integer("steps");
   S.end_time = S.time.has("end") ? S.time.real("end") : static_cast<double>(S.max_steps) * dt;
-  if (S.max_steps == 0) S.max_steps = static_cast<long>(std::ceil(S.end_time / dt - 1e-9));
+  const double steps = S.max_steps > 0 ? static_cast<double>(S.max_steps) : std::ceil(S.end_time / dt - 1e-9);
+  checkRunLength(S, steps, limits);  // before the count is made an integer: it may exceed any
+  if (S.max_steps == 0) S.max_steps = static_cast<long>(steps);
   S.ctx.end_time = S.end_time;
   S.output_every = 0;
   if (S.output.boolean("enabled")) S.output_every = S.output.has("every") ? S.output.real("every") : S.end_time / 20;
@@ -522,7 +556,8 @@ void setTimeAndOutput(Scene& S) {
 }  // namespace
 
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
-                                 const std::string& out_dir, PluginLoader& loader) {
+                                 const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits) {
+  if (limits.max_steps < 1) throw InputError(Place{"--max-steps"}, "the step limit must be at least 1");
   auto scene = std::make_unique<Scene>();
   Scene& S = *scene;
   S.file = file;
@@ -568,7 +603,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   if (!out_dir.empty()) fs::create_directories(out_dir);  // detectors open their files in setup
   S.sim->initialise(S.ctx);
   checkOutputFields(R, file, model, diags);
-  setTimeAndOutput(S);
+  setTimeAndOutput(S, limits);
   return scene;
 }
 

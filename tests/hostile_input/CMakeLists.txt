@@ -66,3 +66,27 @@ hostile_case(fluid_source_without_crack_elements --expect-exit 2
   --absent "did you mean 'notch'"
   -- check ${flow} "--set=cracks.interfaces=[{group: path, kind: bedding, law: {type: mode_I_cohesive, tensile_strength: 14 MPa, G_I: 50 J/m^2}}]")
 
+# A run whose step count passes the limit is refused at check and at run, before the first
+# step, with the estimate; --max-steps raises the limit (the longest committed scene has 1.3e5).
+hostile_case(check_end_1e6_s --expect-exit 2
+  --expect "--set time.end=1e6 s: error: 'time.end' = 1e\\+06 s at a step of 1.45e-07 s \\(time.safety x the stable limit, set by crack element"
+  --expect "makes 6.9[0-9]e\\+12 steps, more than the limit of 10000000 \\(with 330 triangles and 20 crack elements, 2.4[0-9]e\\+15 element-steps: about [0-9]+ days on one core"
+  --expect "--max-steps N raises the limit"
+  -- check ${flow} "--set=time.end=1e6 s")
+hostile_case(run_steps_past_limit --expect-exit 2 --nothing-written out --absent "step [0-9]+/"
+  --expect "--set time.steps=20000000: error: 'time.steps' = 20000000 is more than the limit of 10000000 steps"
+  -- run ${flow} --out {work}/out --set time.steps=20000000)
+hostile_case(check_max_steps_raises_limit --expect "6905578808907 steps to t = 1e\\+06 s"
+  -- check ${flow} "--set=time.end=1e6 s" --max-steps 10000000000000)
+hostile_case(run_max_steps_lowers_limit --expect-exit 2 --nothing-written out
+  --expect "'time.end' = 0.0001 s at a step of .* makes 691 steps, more than the limit of 100 "
+  -- run ${flow} --out {work}/out --max-steps 100)
+hostile_case(max_steps_zero --expect-exit 2 --expect "--max-steps: error: the step limit must be at least 1"
+  -- check ${flow} --max-steps 0)
+
+# A sweep checks every variant before the first runs: variant 1's bad value is refused with
+# nothing run and nothing written.
+hostile_case(sweep_second_variant_bad --expect-exit 2 --nothing-written out
+  --expect "second_variant_bad.yaml:5:3: error: variant 1 \\(time.safety = 2\\) of the sweep is not a valid scene"
+  --expect "'time.safety' = 2 is out of range" --absent "variant_0 \\("
+  -- sweep ${scenes}/second_variant_bad.yaml --out {work}/out)

@@ -36,11 +36,18 @@ struct Scene {
 // index past a list's end, is an InputError at the option.
 void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file);
 
+// What a scene may ask of the machine before it is refused (exit 2, with the estimate): the
+// steps to its end (`--max-steps` raises the limit).
+struct SceneLimits {
+  static constexpr long kDefaultMaxSteps = 10'000'000;  // 75 times the longest committed scene
+  long max_steps = kDefaultMaxSteps;
+};
+
 // Loads plugins (default places plus the scene's plugins.paths), validates every block,
 // meshes the geometry and builds the simulation, with `out_dir` as the run's folder.
 // Throws InputError with all of the file's diagnostics.
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
-                                 const std::string& out_dir, PluginLoader& loader);
+                                 const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits = {});
 
 // The core blocks' declarations, for validation and docs.
 ParamSpec timeSpec();
