@@ -364,8 +364,14 @@ MeshData buildMesh(const Params& geometry, const std::string& scene_dir, const s
                        "the other");
     std::filesystem::path path(file);
     if (path.is_relative() && !scene_dir.empty()) path = std::filesystem::path(scene_dir) / path;
-    MeshData mesh = readMsh(path.string());
     std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(path, ec);
+    const std::string shown =
+        "geometry.file '" + file + "'" + (path.string() == file ? "" : " (" + path.string() + ")");
+    if (std::filesystem::is_directory(status))
+      throw InputError(geometry.place("file"), shown + " is a folder, not a mesh file: name the .msh file in it");
+    if (!std::filesystem::exists(status)) throw InputError(geometry.place("file"), shown + ": no such mesh file");
+    MeshData mesh = readMsh(path.string());
     if (!save_msh.empty() && !std::filesystem::equivalent(path, save_msh, ec))
       std::filesystem::copy_file(path, save_msh, std::filesystem::copy_options::overwrite_existing);
     return mesh;

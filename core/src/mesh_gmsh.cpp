@@ -374,6 +374,7 @@ void requireConsistentAsciiMsh(const std::string& file) {
 
 MeshData readMsh(const std::string& file) {
   std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file + ": is a folder, not a mesh file");
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file + ": no such mesh file");
   requireMsh41(file);
   requireConsistentAsciiMsh(file);

@@ -530,6 +530,25 @@ void checkRunLength(const Scene& S, double steps, const SceneLimits& limits) {
       std::string(text) + ": shorten the run, or coarsen or soften what sets the step; --max-steps N raises the limit");
 }
 
+// Post-processors that read what a monitor records: a `waveform_location` entry reads the
+// geophone traces (results.h5 /series/geophones), which only a geophones monitor writes; without
+// one it would fail after the run, as a warning.
+void checkPostSources(const YAML::Node& R, const std::string& file, const Model& model, Diagnostics& diags) {
+  if (!(R["post"] && R["post"].IsSequence())) return;
+  bool traces = false;
+  for (const TimeSeries& s : model.series) traces = traces || s.name == "geophones";
+  for (const auto& entry : R["post"]) {
+    if (!(entry.IsMap() && entry["type"] && entry["type"].IsScalar())) continue;
+    if (entry["type"].Scalar() != "waveform_location" || traces) continue;
+    const std::string name = entry["name"] && entry["name"].IsScalar() ? entry["name"].Scalar() : "waveform_location";
+    diags.error(placeOf(entry["type"], file),
+                "post." + name +
+                    ": waveform_location locates events on the geophone traces, but the scene records none: add "
+                    "a geophones monitor (monitors: [{type: geophones, receivers: [...], every: ...}])");
+  }
+  diags.throwIfAny();
+}
+
 // The time step (the scene's or safety x the stable one), the step count and the outputs.
 void setTimeAndOutput(Scene& S, const SceneLimits& limits) {
   const Model& model = S.sim->model();
@@ -603,6 +622,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   if (!out_dir.empty()) fs::create_directories(out_dir);  // detectors open their files in setup
   S.sim->initialise(S.ctx);
   checkOutputFields(R, file, model, diags);
+  checkPostSources(R, file, model, diags);
   setTimeAndOutput(S, limits);
   return scene;
 }

@@ -1,6 +1,7 @@
 #include "geophones.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -59,6 +60,20 @@ Geophones::Geophones(const Params& p)
     }
   }
   if (receivers_.empty()) throw InputError(p.where(), "geophones: no receivers (give 'receivers' or 'line')");
+  // SEED codes are ASCII letters and digits: they go into the miniSEED headers and file names.
+  const auto require_seed_code = [](const std::string& code, const Place& place, const std::string& what) {
+    for (unsigned char c : code)
+      if (!std::isalnum(c) || c > 127)
+        throw InputError(place, "geophones: " + what + " '" + code +
+                                    "' is not a SEED code: ASCII letters and digits only (it goes into the miniSEED "
+                                    "headers and file names)");
+  };
+  if (p.has("receivers"))
+    for (const Params& r : p.blocks("receivers"))
+      require_seed_code(r.string("station"), r.place("station"), r.dottedPath() + ".station");
+  require_seed_code(p.string("station_prefix"), p.place("station_prefix"), "station_prefix");
+  require_seed_code(p.string("network"), p.place("network"), "network");
+  require_seed_code(p.string("location"), p.place("location"), "location");
   std::size_t unnamed = 0;
   for (std::size_t i = 0; i < receivers_.size(); ++i) {
     std::string& s = receivers_[i].station;

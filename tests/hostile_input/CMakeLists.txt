@@ -90,3 +90,34 @@ hostile_case(sweep_second_variant_bad --expect-exit 2 --nothing-written out
   --expect "second_variant_bad.yaml:5:3: error: variant 1 \\(time.safety = 2\\) of the sweep is not a valid scene"
   --expect "'time.safety' = 2 is out of range" --absent "variant_0 \\("
   -- sweep ${scenes}/second_variant_bad.yaml --out {work}/out)
+
+# Late or unclear errors made early and clear.
+set(strip ${PROJECT_SOURCE_DIR}/tests/geophones/scenes/strip_geophones.yaml)
+hostile_case(waveform_location_without_geophones --expect-exit 2
+  --expect "--set post=\\[{type: waveform_location}\\]: error: post.waveform_location: waveform_location locates events on the geophone traces, but the scene records none: add a geophones monitor"
+  -- check ${flow} "--set=post=[{type: waveform_location}]")
+hostile_case(waveform_location_without_geophones_run --expect-exit 2 --nothing-written out --absent "step [0-9]+/"
+  --expect "error: post.waveform_location: waveform_location locates events on the geophone traces, but the scene records none"
+  -- run ${flow} --out {work}/out "--set=post=[{type: waveform_location}]")
+hostile_case(waveform_location_with_geophones --expect "strip_geophones.yaml: ok"
+  -- check ${strip} "--set=post=[{type: waveform_location}]")
+hostile_case(station_not_ascii --expect-exit 2
+  --expect "error: geophones: monitors\\[0\\].receivers\\[0\\].station 'Ä1' is not a SEED code: ASCII letters and digits only"
+  -- check ${strip} "--set=monitors.0.receivers=[{at: [0.1 m, 0.04 m], station: Ä1}]"
+  "--set=monitors.0.line={from: [0.2 m, 0.04 m], to: [0.7 m, 0.04 m], count: 3}")
+hostile_case(station_prefix_punctuation --expect-exit 2
+  --expect "error: geophones: station_prefix 'G/' is not a SEED code"
+  -- check ${strip} --set monitors.0.station_prefix=G/)
+hostile_case(mesh_file_is_folder --expect-exit 2
+  --expect "--set geometry={file: .}: error: geometry.file '.' \\(.*/scenes/.\\) is a folder, not a mesh file"
+  --absent "no such mesh file"
+  -- check ${flow} "--set=geometry={file: .}")
+hostile_case(mesh_file_missing --expect-exit 2
+  --expect "error: geometry.file 'nothere.msh' \\(.*/scenes/nothere.msh\\): no such mesh file"
+  -- check ${flow} "--set=geometry={file: nothere.msh}")
+# 40 events at coordinates up to 1e308 m: the D-value says the distances overflow (not a fit
+# range of NaN); the b-value of the same catalogue is still estimated.
+hostile_case(catalog_coordinates_overflow
+  --expect "warning: post.d_value \\(d_value\\): D-value: the distances between events overflow \\(coordinates up to 9.96e\\+307 m"
+  --absent "nan" --summary post.b_value.population.events=40 --summary post.b_value.n=30
+  -- post --catalog ${scenes}/huge_coordinates.csv --out {work}/out)

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -69,6 +70,18 @@ CorrelationIntegral correlationIntegral(std::span<const double> x, std::span<con
       if (d2 > 0.0) d2_min = std::min(d2_min, d2);
       d2_max = std::max(d2_max, d2);
     }
+  if (std::isinf(d2_max)) {
+    // Coordinates near the largest double (1.8e308): their squared distances are infinite.
+    double far = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      far = std::max({far, std::abs(p.x[i]), std::abs(p.y[i]), p.z.empty() ? 0.0 : std::abs(p.z[i])});
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "D-value: the distances between events overflow (coordinates up to %.3g m: their squares pass the "
+                  "largest number, 1.8e308); are the coordinates in metres, and is each column the one meant?",
+                  far);
+    throw InputError(text);
+  }
   if (!(d2_max > 0.0)) throw InputError("D-value: all events at one place");
 
   // Radius i = r_lo (r_hi/r_lo)^(i/(n_radii-1)); a pair counts for every radius >= its distance.
