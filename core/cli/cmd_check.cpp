@@ -16,12 +16,16 @@ int cmdCheck(int argc, char** argv) {
     std::vector<std::string> sets;
     po::options_description opts("crackle check SCENE.yaml [--set KEY=VALUE]...");
     SceneLimits limits;
+    std::string max_memory;
     opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key")(
-        "max-steps", po::value(&limits.max_steps), "refuse a run of more steps than this (default 1e7)");
+        "max-steps", po::value(&limits.max_steps), "refuse a run of more steps than this (default 1e7)")(
+        "max-memory", po::value(&max_memory),
+        "refuse a run that would hold more memory than this (bytes, or with K, M, G, T; default half the machine's)");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle check", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle check"}, "no scene file given");
     PluginLoader loader;
+    if (!max_memory.empty()) limits.max_memory_bytes = parseMemorySize(max_memory);
     auto scene = loadScene(scene_file, sets, "", loader, limits);
     const Model& m = scene->sim->model();
     std::cout << "scene " << scene_file << ": ok\n";
@@ -39,8 +43,9 @@ int cmdCheck(int argc, char** argv) {
               << scene->max_steps << " steps to t = " << scene->end_time << " s\n";
     for (const std::string& note : m.notes) std::cout << note << "\n";
     std::cout << "memory estimate: " << modelBytes(m) / 1024 << " KiB ("
-              << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size())
-              << " bytes per triangle)\n";
+              << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)";
+    if (scene->record_bytes > 0.0) std::cout << ", geophone records " << formatBytes(scene->record_bytes);
+    std::cout << "\n";
     return 0;
   });
 }

@@ -58,7 +58,7 @@ bool splitQuantity(const std::string& text, double& value, std::string& unit) {
 
 // {from, to, count, scale}: evenly spaced values, in linear or logarithmic steps.
 std::vector<std::string> rangeValues(const YAML::Node& node, const std::string& file, const std::string& key,
-                                     Diagnostics& diags) {
+                                     long max_variants, Diagnostics& diags) {
   static const std::vector<std::string> keys = {"from", "to", "count", "scale"};
   for (const auto& kv : node) {
     const std::string k = kv.first.as<std::string>();
@@ -94,6 +94,12 @@ std::vector<std::string> rangeValues(const YAML::Node& node, const std::string& 
     diags.error(placeOf(node["count"], file), "'" + key + ".count' must be a whole number >= 1");
     return {};
   }
+  if (count_value > static_cast<double>(max_variants)) {  // before a value is made
+    diags.error(placeOf(node["count"], file), "'" + key + ".count' = " + node["count"].Scalar() +
+                                                  " values: more than the limit of " + std::to_string(max_variants) +
+                                                  " variants of a sweep (--max-variants raises it)");
+    return {};
+  }
   std::string scale = node["scale"] ? node["scale"].Scalar() : "linear";
   if (scale != "linear" && scale != "log") {
     diags.error(placeOf(node["scale"], file), "'" + key + ".scale' is 'linear' or 'log', not '" + scale + "'");
@@ -113,7 +119,7 @@ std::vector<std::string> rangeValues(const YAML::Node& node, const std::string& 
   return values;
 }
 
-SweepFile readSweep(const std::string& file) {
+SweepFile readSweep(const std::string& file, long max_variants) {
   if (!fs::exists(file)) throw InputError(Place{file}, "no such sweep file");
   YAML::Node root;
   try {
@@ -170,7 +176,7 @@ SweepFile readSweep(const std::string& file) {
           }
         }
       } else if (v.IsMap()) {
-        p.values = rangeValues(v, file, p.key, diags);
+        p.values = rangeValues(v, file, p.key, max_variants, diags);
       } else {
         diags.error(placeOf(v, file), "'" + p.key + "' takes a list of values or a range {from, to, count, scale}");
       }
@@ -186,6 +192,32 @@ SweepFile readSweep(const std::string& file) {
                                  std::to_string(S.parameters.front().values.size()));
   diags.throwIfAny();
   return S;
+}
+
+// A sweep of more variants than the limit is refused before any is made or checked, with the
+// estimate: the count, and variant 0's steps and wall time (as `check` makes it) times it.
+void refuseTooManyVariants(const SweepFile& S, long max_variants, const SceneLimits& limits, PluginLoader& loader) {
+  double count = S.zip ? static_cast<double>(S.parameters.front().values.size()) : 1.0;
+  if (!S.zip)
+    for (const auto& p : S.parameters) count *= static_cast<double>(p.values.size());
+  if (count <= static_cast<double>(max_variants)) return;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "the sweep makes %.6g variants, more than the limit of %ld (--max-variants raises it)", count,
+                max_variants);
+  std::string message = text;
+  std::vector<std::string> sets;
+  for (const auto& p : S.parameters) sets.push_back(p.key + "=" + p.values.front());
+  try {
+    const auto first = loadScene(S.scene, sets, "", loader, limits);
+    const double seconds = estimatedWallSeconds(static_cast<double>(first->max_steps), first->sim->model());
+    std::snprintf(text, sizeof text, "; variant 0 alone is %ld steps, about %s on one core: the sweep about %s",
+                  first->max_steps, formatDuration(seconds).c_str(), formatDuration(seconds * count).c_str());
+    message += text;
+  } catch (const InputError&) {
+    // variant 0 is not a valid scene: the count alone says enough
+  }
+  throw InputError(S.parameters.front().place, message);
 }
 
 // The values of each variant, one per parameter: the cartesian product (grid, the last
@@ -294,11 +326,17 @@ int cmdSweep(int argc, char** argv) {
     std::string sweep_file, out;
     int threads = 0;
     SceneLimits limits;
+    std::string max_memory;
+    long max_variants = 1000;
     po::options_description opts("crackle sweep SWEEP.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
         "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
         "quiet,q", "no progress output")("max-steps", po::value(&limits.max_steps),
-                                         "refuse a variant of more steps than this (default 1e7)");
+                                         "refuse a variant of more steps than this (default 1e7)")(
+        "max-memory", po::value(&max_memory),
+        "refuse a variant that would hold more memory than this (bytes, or with K, M, G, T; default half the "
+        "machine's)")("max-variants", po::value(&max_variants),
+                      "refuse a sweep of more variants than this (default 1000)");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, sweep_file, "crackle sweep", vm)) {
       std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
@@ -308,7 +346,11 @@ int cmdSweep(int argc, char** argv) {
     }
     if (sweep_file.empty()) throw InputError(Place{"crackle sweep"}, "no sweep file given (crackle sweep SWEEP.yaml)");
     const bool quiet = vm.count("quiet") > 0;
-    const SweepFile S = readSweep(sweep_file);
+    if (max_variants < 1) throw InputError(Place{"--max-variants"}, "the variant limit must be at least 1");
+    if (!max_memory.empty()) limits.max_memory_bytes = parseMemorySize(max_memory);
+    const SweepFile S = readSweep(sweep_file, max_variants);
+    PluginLoader loader;
+    refuseTooManyVariants(S, max_variants, limits, loader);
     if (out.empty()) out = (fs::path("out") / fs::path(sweep_file).stem()).string();
     const auto all_values = variants(S);
     // Each variant's --set options and its label.
@@ -335,7 +377,6 @@ int cmdSweep(int argc, char** argv) {
     };
     // Every variant is checked (as `crackle check` would) before the first runs, and before
     // anything is written: a bad value of the last is not found after the others ran.
-    PluginLoader loader;
     for (size_t k = 0; k < all_values.size(); ++k) {
       try {
         loadScene(S.scene, all_sets[k], "", loader, limits);

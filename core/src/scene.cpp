@@ -9,8 +9,11 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "crackle/discretise.hpp"
 #include "crackle/output.hpp"
+#include "crackle/runner.hpp"
 
 namespace crackle {
 namespace fs = std::filesystem;
@@ -205,6 +208,52 @@ YAML::Node withValue(const YAML::Node& node, const std::vector<std::string>& par
 }
 
 }  // namespace
+
+double defaultMemoryLimit() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 8.0 * (1u << 30);
+}
+
+double parseMemorySize(const std::string& text) {
+  const Place option{"--max-memory " + text};
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  std::string unit = text.substr(used);
+  unit.erase(0, unit.find_first_not_of(' '));
+  static const std::vector<std::pair<std::string, double>> units = {
+      {"", 1.0},          {"B", 1.0},          {"K", 1024.0},         {"KiB", 1024.0},        {"M", 1048576.0},
+      {"MiB", 1048576.0}, {"G", 1073741824.0}, {"GiB", 1073741824.0}, {"T", 1099511627776.0}, {"TiB", 1099511627776.0}};
+  for (const auto& [name, factor] : units)
+    if (used > 0 && unit == name && value > 0.0 && std::isfinite(value)) return value * factor;
+  throw InputError(option, "the memory limit is a size above 0: bytes, or a number with K, M, G or T (KiB ... TiB)");
+}
+
+double estimatedWallSeconds(double steps, const Model& m) {
+  return 25e-9 * steps * static_cast<double>(m.triangles.size() + m.cracks.size());
+}
+
+std::string formatDuration(double seconds) {
+  char text[64];
+  if (seconds < 2 * 3600.0) std::snprintf(text, sizeof text, "%.3g s", seconds);
+  else if (seconds < 2 * 86400.0) std::snprintf(text, sizeof text, "%.3g hours", seconds / 3600.0);
+  else if (seconds < 2 * 3.156e7) std::snprintf(text, sizeof text, "%.3g days", seconds / 86400.0);
+  else std::snprintf(text, sizeof text, "%.3g years", seconds / 3.156e7);
+  return text;
+}
+
+std::string formatBytes(double bytes) {
+  static const char* names[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int k = 0;
+  while (bytes >= 1024.0 && k < 6) bytes /= 1024.0, ++k;
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3g %s", bytes, names[k]);
+  return text;
+}
 
 void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file) {
   const Place option{"--set " + assignment};
@@ -509,21 +558,14 @@ void checkRunLength(const Scene& S, double steps, const SceneLimits& limits) {
     std::snprintf(text, sizeof text, "'time.steps' = %ld is more than the limit of %ld steps", S.time.integer("steps"),
                   limits.max_steps);
   } else {
-    // The wall time at about 25 ns per element and step on one core (docs/accuracy.md).
     const double element_steps = steps * static_cast<double>(model.triangles.size() + model.cracks.size());
-    const double seconds = 25e-9 * element_steps;
-    char wall[64];
-    if (seconds < 2 * 3600.0) std::snprintf(wall, sizeof wall, "%.3g s", seconds);
-    else if (seconds < 2 * 86400.0) std::snprintf(wall, sizeof wall, "%.3g hours", seconds / 3600.0);
-    else if (seconds < 2 * 3.156e7) std::snprintf(wall, sizeof wall, "%.3g days", seconds / 86400.0);
-    else std::snprintf(wall, sizeof wall, "%.3g years", seconds / 3.156e7);
     std::snprintf(text, sizeof text,
                   "'time.end' = %.6g s at a step of %.3g s (%s) makes %.3g steps, more than the limit of %ld "
                   "(with %ld triangles and %ld crack elements, %.3g element-steps: about %s on one core)",
                   S.end_time, model.dt,
                   S.user_dt ? "time.dt" : ("time.safety x the stable limit, set by " + S.stable_who).c_str(), steps,
                   limits.max_steps, static_cast<long>(model.triangles.size()), static_cast<long>(model.cracks.size()),
-                  element_steps, wall);
+                  element_steps, formatDuration(estimatedWallSeconds(steps, model)).c_str());
   }
   throw InputError(
       S.time.place(by_steps ? "steps" : "end"),
@@ -547,6 +589,52 @@ void checkPostSources(const YAML::Node& R, const std::string& file, const Model&
                     "a geophones monitor (monitors: [{type: geophones, receivers: [...], every: ...}])");
   }
   diags.throwIfAny();
+}
+
+// The memory a run will hold: the model, and the records that grow to the end. A geophones
+// monitor keeps (1 + 2 receivers) doubles per sample to the end and copies them into its
+// miniSEED traces there: twice that. Refused beyond the limit, at the key that costs the most.
+void checkRunMemory(const YAML::Node& R, const std::string& file, Scene& S, const SceneLimits& limits) {
+  const double limit = limits.max_memory_bytes > 0.0 ? limits.max_memory_bytes : defaultMemoryLimit();
+  const double model = static_cast<double>(modelBytes(S.sim->model()));
+  double records = 0.0, worst = 0.0;
+  Place worst_place{file};
+  std::string worst_text;
+  const TypeEntry* geophones = Registry::instance().find(Monitor::kKind, "geophones");
+  if (geophones && R["monitors"] && R["monitors"].IsSequence())
+    for (std::size_t k = 0; k < R["monitors"].size(); ++k) {
+      const YAML::Node node = R["monitors"][k];
+      if (!(node.IsMap() && node["type"] && node["type"].IsScalar() && node["type"].Scalar() == "geophones")) continue;
+      ParamSpec spec = geophones->params;
+      spec.allowKey("type");
+      Diagnostics ignored;  // the block was validated when its monitor was made
+      const std::string path = "monitors[" + std::to_string(k) + "]";
+      const Params p = validate(spec, node, file, path, ignored);
+      double receivers = p.has("receivers") ? static_cast<double>(p.blocks("receivers").size()) : 0.0;
+      if (p.has("line")) receivers += static_cast<double>(p.block("line").integer("count"));
+      const double samples = std::ceil(S.end_time / p.real("every")) + 2.0;
+      const double bytes = 2.0 * 8.0 * samples * (1.0 + 2.0 * receivers);
+      records += bytes;
+      if (bytes > worst) {
+        worst = bytes;
+        worst_place = p.place("every");
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "the geophone records of %s (%.3g samples at every = %.3g s to t = %.6g s, of 1 + 2 x %.0f "
+                      "receivers, doubles, kept to the end and copied into miniSEED there) %s",
+                      path.c_str(), samples, p.real("every"), S.end_time, receivers, formatBytes(bytes).c_str());
+        worst_text = text;
+      }
+    }
+  S.record_bytes = records;
+  if (model + records <= limit) return;
+  std::string message = "the run would hold about " + formatBytes(model + records) + " of memory: the model " +
+                        formatBytes(model) + (worst_text.empty() ? "" : ", " + worst_text) +
+                        "; more than the limit of " + formatBytes(limit) +
+                        (limits.max_memory_bytes > 0.0 ? " (--max-memory)"
+                                                       : " (half this machine's physical memory; --max-memory sets "
+                                                         "another)");
+  throw InputError(worst_text.empty() ? Place{file} : worst_place, message);
 }
 
 // The time step (the scene's or safety x the stable one), the step count and the outputs.
@@ -624,6 +712,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   checkOutputFields(R, file, model, diags);
   checkPostSources(R, file, model, diags);
   setTimeAndOutput(S, limits);
+  checkRunMemory(R, file, S, limits);
   return scene;
 }
 

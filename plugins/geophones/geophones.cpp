@@ -34,7 +34,11 @@ ParamSpec Geophones::validParams() {
   ParamSpec line;
   line.realListRequired("from", "m", "first receiver [x, y]").size(2);
   line.realListRequired("to", "m", "last receiver [x, y]").size(2);
-  line.integer("count", 2, "receivers evenly spaced from `from` to `to`").atLeast(2);
+  line.integer("count", 2,
+               "receivers evenly spaced from `from` to `to`; at most 10000 (each writes two miniSEED files and "
+               "two columns of the record)")
+      .atLeast(2)
+      .atMost(10000);
   s.block("line", line, "a line of receivers, numbered after the listed ones");
   s.choice("quantity", "velocity", {"velocity", "acceleration"}, "recorded nodal quantity (m/s or m/s^2)");
   s.realRequired("every", "s", "sample interval (the miniSEED sample rate is its inverse)").above(0.0);

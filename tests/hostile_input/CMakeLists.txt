@@ -121,3 +121,33 @@ hostile_case(catalog_coordinates_overflow
   --expect "warning: post.d_value \\(d_value\\): D-value: the distances between events overflow \\(coordinates up to 9.96e\\+307 m"
   --absent "nan" --summary post.b_value.population.events=40 --summary post.b_value.n=30
   -- post --catalog ${scenes}/huge_coordinates.csv --out {work}/out)
+
+# Memory bounded by input: the geophone records to the end are estimated at check and at run
+# before the first step, and refused beyond the limit (--max-memory; default half the machine's).
+hostile_case(geophones_every_1e-15_s --expect-exit 2
+  --expect "--set monitors.0.every=1e-15 s: error: the run would hold about 32.7 TiB of memory: the model [0-9.]+ KiB, the geophone records of monitors\\[0\\] \\(2.5e\\+11 samples at every = 1e-15 s to t = 0.00025 s, of 1 \\+ 2 x 4 receivers"
+  --expect "more than the limit of [0-9.]+ [GT]iB \\(half this machine's physical memory. --max-memory sets another\\)"
+  -- check ${strip} "--set=monitors.0.every=1e-15 s")
+hostile_case(geophones_every_1e-15_s_run --expect-exit 2 --nothing-written out --absent "step [0-9]+/"
+  --expect "error: the run would hold about 32.7 TiB of memory"
+  -- run ${strip} --out {work}/out "--set=monitors.0.every=1e-15 s")
+hostile_case(geophones_line_count_1e9 --expect-exit 2
+  --expect "error: 'monitors\\[0\\].line.count' = 1000000000 \\(1e9\\) is out of range \\[2, 10000\\]"
+  -- check ${strip} --set monitors.0.line.count=1000000000)
+hostile_case(check_prints_record_memory --expect "memory estimate: [0-9.]+ KiB .*, geophone records 35.6 KiB"
+  -- check ${strip})
+hostile_case(max_memory_given --expect-exit 2
+  --expect "error: the run would hold about [0-9.]+ KiB of memory: the model [0-9.]+ KiB, the geophone records of monitors\\[0\\] .* more than the limit of 100 KiB \\(--max-memory\\)"
+  -- check ${strip} --max-memory 100K)
+hostile_case(max_memory_not_a_size --expect-exit 2
+  --expect "--max-memory 1X: error: the memory limit is a size above 0"
+  -- check ${strip} --max-memory 1X)
+# A sweep of 1e6 variants is refused before any variant is made, with its estimate; a range of
+# 1e9 values at its count.
+hostile_case(sweep_million_variants --expect-exit 2 --nothing-written out
+  --expect "million_variants.yaml:4:3: error: the sweep makes 1e\\+06 variants, more than the limit of 1000 \\(--max-variants raises it\\)"
+  --expect "variant 0 alone is [0-9]+ steps, about [0-9.e-]+ s on one core: the sweep about [0-9.]+ (hours|days)"
+  -- sweep ${scenes}/million_variants.yaml --out {work}/out)
+hostile_case(sweep_billion_values --expect-exit 2 --nothing-written out
+  --expect "billion_values.yaml:4:[0-9]+: error: 'time.safety.count' = 1000000000 values: more than the limit of 1000 variants"
+  -- sweep ${scenes}/billion_values.yaml --out {work}/out)

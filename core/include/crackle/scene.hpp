@@ -24,6 +24,7 @@ struct Scene {
   long max_steps = 0;         // 0: until end_time
   double output_every = 0.0;  // 0: no field output
   std::vector<std::string> output_fields;
+  double record_bytes = 0.0;  // the geophone records' memory to the end (estimate)
   double stable_dt = 0.0;
   std::string stable_who;
   bool user_dt = false;
@@ -37,11 +38,25 @@ struct Scene {
 void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file);
 
 // What a scene may ask of the machine before it is refused (exit 2, with the estimate): the
-// steps to its end (`--max-steps` raises the limit).
+// steps to its end (`--max-steps` raises the limit) and the memory of the model and the records
+// it keeps (`--max-memory`; 0: half the machine's physical memory).
 struct SceneLimits {
   static constexpr long kDefaultMaxSteps = 10'000'000;  // 75 times the longest committed scene
   long max_steps = kDefaultMaxSteps;
+  double max_memory_bytes = 0.0;
 };
+
+// Half the machine's physical memory: the default memory limit.
+double defaultMemoryLimit();
+// A --max-memory value: a number of bytes with an optional unit (K, M, G, T or KiB ... TiB:
+// powers of 1024; B). Anything else is an InputError at the option.
+double parseMemorySize(const std::string& text);
+// "1.5 GiB", "300 MiB", ...
+std::string formatBytes(double bytes);
+// The wall time of `steps` steps of the model on one core, at about 25 ns per element and step
+// (docs/accuracy.md), and a duration as "12 s", "3.5 hours", "699 days", "2 years".
+double estimatedWallSeconds(double steps, const Model& m);
+std::string formatDuration(double seconds);
 
 // Loads plugins (default places plus the scene's plugins.paths), validates every block,
 // meshes the geometry and builds the simulation, with `out_dir` as the run's folder.
