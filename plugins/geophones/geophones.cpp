@@ -1,6 +1,7 @@
 #include "geophones.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,7 +34,11 @@ ParamSpec Geophones::validParams() {
   ParamSpec line;
   line.realListRequired("from", "m", "first receiver [x, y]").size(2);
   line.realListRequired("to", "m", "last receiver [x, y]").size(2);
-  line.integer("count", 2, "receivers evenly spaced from `from` to `to`").atLeast(2);
+  line.integer("count", 2,
+               "receivers evenly spaced from `from` to `to`; at most 10000 (each writes two miniSEED files and "
+               "two columns of the record)")
+      .atLeast(2)
+      .atMost(10000);
   s.block("line", line, "a line of receivers, numbered after the listed ones");
   s.choice("quantity", "velocity", {"velocity", "acceleration"}, "recorded nodal quantity (m/s or m/s^2)");
   s.realRequired("every", "s", "sample interval (the miniSEED sample rate is its inverse)").above(0.0);
@@ -59,6 +64,20 @@ Geophones::Geophones(const Params& p)
     }
   }
   if (receivers_.empty()) throw InputError(p.where(), "geophones: no receivers (give 'receivers' or 'line')");
+  // SEED codes are ASCII letters and digits: they go into the miniSEED headers and file names.
+  const auto require_seed_code = [](const std::string& code, const Place& place, const std::string& what) {
+    for (unsigned char c : code)
+      if (!std::isalnum(c) || c > 127)
+        throw InputError(place, "geophones: " + what + " '" + code +
+                                    "' is not a SEED code: ASCII letters and digits only (it goes into the miniSEED "
+                                    "headers and file names)");
+  };
+  if (p.has("receivers"))
+    for (const Params& r : p.blocks("receivers"))
+      require_seed_code(r.string("station"), r.place("station"), r.dottedPath() + ".station");
+  require_seed_code(p.string("station_prefix"), p.place("station_prefix"), "station_prefix");
+  require_seed_code(p.string("network"), p.place("network"), "network");
+  require_seed_code(p.string("location"), p.place("location"), "location");
   std::size_t unnamed = 0;
   for (std::size_t i = 0; i < receivers_.size(); ++i) {
     std::string& s = receivers_[i].station;
