@@ -4,9 +4,13 @@
 #include <H5Cpp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <stdexcept>
+
+#include "crackle/checkpoint.hpp"
+#include "crackle/error.hpp"
 
 namespace crackle {
 namespace {
@@ -49,6 +53,24 @@ void StateWriter::file(const std::string& key, std::FILE* f) {
     length = std::ftell(f);
   }
   value(key, length);
+  if (!f || length < 0) return;
+  // What the file holds now, so that a restart refuses a copy that lost or changed it: its name
+  // (in the run folder), its lines and their checksum (read through /proc, as `f` only writes).
+  const std::string self = "/proc/self/fd/" + std::to_string(fileno(f));
+  std::error_code ec;
+  const std::filesystem::path target = std::filesystem::read_symlink(self, ec);
+  std::uint64_t hash = 0;
+  long lines = 0;
+  if (ec || !filePrefix(self, length, hash, lines)) return;  // not Linux: the length alone is checked
+  H5::DataSet set = groupOf(group_).openDataSet(key);
+  const std::string name = target.filename().string();
+  const H5::StrType text(H5::PredType::C_S1, std::max<std::size_t>(name.size(), 1));
+  set.createAttribute("file", text, H5::DataSpace(H5S_SCALAR)).write(text, name);
+  const std::int64_t n = lines;
+  set.createAttribute("lines", H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_INT64, &n);
+  set.createAttribute("prefix_fnv1a64", H5::PredType::NATIVE_UINT64, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_UINT64, &hash);
 }
 
 StateReader::StateReader(void* handle, std::string where) : group_(handle), where_(std::move(where)) {}
@@ -109,19 +131,25 @@ std::vector<unsigned char> StateReader::bytes(const std::string& key, std::size_
 std::FILE* StateReader::file(const std::string& key, const std::string& path, std::FILE* current) const {
   long length = 0;
   value(key, length);
-  if (current) std::fclose(current);
-  if (length < 0) return nullptr;
+  if (length < 0) {
+    if (current) std::fclose(current);
+    return nullptr;
+  }
+  // `current` stays open (the caller's to close) until the file is checked and open: a refusal
+  // leaves the caller's handle as it was.
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size < static_cast<std::uintmax_t>(length))
-    throw std::runtime_error(path + ": holds " + (ec ? std::string("nothing") : std::to_string(size) + " bytes") +
-                             ", fewer than the " + std::to_string(length) +
-                             " it had at the checkpoint: the run folder is not the one the checkpoint was written in");
+    throw InputError(Place{path}, (ec ? std::string("is missing") : "holds " + std::to_string(size) + " bytes") +
+                                      ", fewer than the " + std::to_string(length) +
+                                      " it had at the checkpoint: --restart takes the stopped run's folder as it "
+                                      "was left");
   if (::truncate(path.c_str(), static_cast<off_t>(length)) != 0)
     throw std::runtime_error(path + ": cannot cut to the checkpoint's " + std::to_string(length) +
                              " bytes: " + std::strerror(errno));
   std::FILE* f = std::fopen(path.c_str(), "a");
   if (!f) throw std::runtime_error(path + ": cannot open to append: " + std::strerror(errno));
+  if (current) std::fclose(current);
   return f;
 }
 

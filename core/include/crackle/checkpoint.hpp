@@ -4,6 +4,8 @@
 // elements' state, the time series), the runner's output schedule, and each plugin object's
 // own state (Object::saveState), with what identifies the scene (its resolved YAML, the mesh,
 // the plugin objects) so that a restart with another scene is refused.
+#include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +15,15 @@
 namespace crackle {
 
 inline constexpr const char* kCheckpointName = "checkpoint.h5";
+
+// 64-bit FNV-1a (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211) of
+// `n` bytes, continuing from `h`: the checksum of a checkpoint's contents (docs/geometry-and-output.md).
+inline constexpr std::uint64_t kFnv1aBasis = 14695981039346656037ULL;
+std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = kFnv1aBasis);
+
+// The first `length` bytes of the file at `path`: their FNV-1a and how many line ends they hold.
+// False when the file cannot be opened or holds fewer bytes.
+bool filePrefix(const std::string& path, long length, std::uint64_t& hash, long& lines);
 
 // What the runner itself carries from step to step.
 struct RunnerState {
@@ -28,7 +39,8 @@ void writeCheckpoint(const std::string& dir, const Scene& scene, const RunnerSta
 
 // Refuses (InputError, exit 2) a checkpoint of another scene, naming what differs: the first
 // key of the resolved scene whose value differs, the mesh's sizes or a node's position, or a
-// plugin object. Call after loadScene() (setup has run), before anything else changes.
+// plugin object; first verifyCheckpoint (its contents, files and build). Call after loadScene()
+// (setup has run), before anything else changes.
 void checkCheckpointScene(const std::string& file, const Scene& scene);
 
 // Reads the state into the scene's model and plugin objects. Throws std::runtime_error naming
@@ -43,8 +55,17 @@ void readCheckpointBalance(const std::string& file, Scene& scene, EnergyBalance&
 // `source` is RUN_DIR itself (the OUT.partial a stopped run kept), copied from `source`
 // otherwise. An earlier restart's RUN_DIR/.restart that was itself stopped is kept as it is.
 void stageRestart(const std::string& source, const std::string& run_dir);
-// Refuses (InputError) a --restart folder that holds no checkpoint.h5, before anything is written.
+// Refuses (InputError) a --restart folder that holds no checkpoint.h5, or whose checkpoint fails
+// verifyCheckpoint, before anything is written.
 void requireCheckpoint(const std::string& source);
+// Refuses (InputError, exit 2, naming the file) what is not a checkpoint that crackle wrote as
+// it is: an empty file, one that is not HDF5 or has no crackle format, a truncated one (shorter
+// than HDF5's end of file), one of another format, one whose datasets or attributes differ from
+// the checksums crackle stored with them (naming the first that differs), and one whose files
+// appended to (events.csv, fluid_pressure.csv, ...) in `files_dir` are missing, shorter or
+// changed in what they held at the checkpoint, and one that another crackle build wrote (a run
+// continues bit for bit only on its own build). Reads every dataset once; changes nothing.
+void verifyCheckpoint(const std::string& file, const std::string& files_dir);
 // After the scene is loaded: the staged files replace what setup wrote.
 void unstageRestart(const std::string& run_dir);
 
