@@ -20,25 +20,22 @@ namespace fs = std::filesystem;
 namespace {
 
 // Raised when the layout below changes: an older checkpoint is then refused, not misread.
-// 2: the contents' checksums (/contents), the build, the appended files' lines and checksums.
+// 2: the header of checksums before the HDF5 file, the build, texts as datasets, the appended
+// files' lines and checksums.
 constexpr long kFormat = 2;
 
 // The crackle that wrote a checkpoint: a restart continues bit for bit only on the same one.
 const char* const kBuild = "crackle " CRACKLE_VERSION_STRING " (" CRACKLE_COMPILER_ID ")";
 
-// The checkpoint's own table of contents: one line per object and attribute, with its checksum.
-const char* const kContents = "contents";
-
+// A text as a dataset of bytes (so that the header's checksums name it when it changes).
 void writeText(H5::Group& g, const std::string& name, const std::string& text) {
-  H5::StrType type(H5::PredType::C_S1, std::max<std::size_t>(text.size(), 1));
-  g.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, text.empty() ? std::string(" ") : text);
+  StateWriter w(&g, name);
+  w.putBytes(name, text.data(), text.size(), 1);
 }
 
-std::string readText(const H5::Group& g, const std::string& name) {
-  H5::Attribute a = g.openAttribute(name);
-  std::string text;
-  a.read(a.getStrType(), text);
-  return text == " " ? std::string() : text;
+std::string readText(H5::Group& g, const std::string& name) {
+  const std::vector<unsigned char> b = StateReader(&g, name).bytes(name, 1);
+  return {b.begin(), b.end()};
 }
 
 // The energy balance's carried state as one table, which both the writer and the reader walk:
@@ -148,7 +145,19 @@ std::string firstDifference(const YAML::Node& a, const YAML::Node& b, const std:
   return "";
 }
 
-// --- The contents' checksums --------------------------------------------------------------
+// --- The header: checksums that a restart checks before HDF5 reads the file -----------------
+//
+// The HDF5 file begins after a user block (which HDF5 skips); in it crackle writes, once the file
+// is closed, a text header: the format, the user block's size, the file's length, the FNV-1a of
+// each dataset's stored bytes (by where they lie in the file) and of all the other bytes after
+// the user block (HDF5's structure: superblock, object headers with the attributes, heaps and
+// B-trees). HDF5 1.10 is not safe on a damaged file (fuzz_checkpoint found huge allocations and
+// leaks in it), so it only ever reads a file whose bytes are those crackle wrote.
+
+const char* const kMagic = "crackle checkpoint\n";
+// HDF5's signature, at the start of a file without a user block.
+constexpr unsigned char kHdf5Signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+constexpr std::uint64_t kFirstUserBlock = 8192, kMaxUserBlock = std::uint64_t(1) << 24;
 
 // An HDF5 identifier of any kind, released when it goes.
 class Id {
@@ -166,128 +175,148 @@ class Id {
   hid_t id_;
 };
 
-// One object (attribute empty) or one attribute of an object, with its checksum.
-struct Entry {
-  std::string path, attribute;
-  std::uint64_t hash = 0;
-};
-
-std::string shownEntry(const std::string& path, const std::string& attribute) {
-  return attribute.empty() ? "'" + path + "'" : "attribute '" + attribute + "' of '" + path + "'";
-}
-
 std::string hex(std::uint64_t h) {
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
   return text;
 }
 
-struct Walk {
-  std::uintmax_t limit = 0;  // the file's size: no array of a checkpoint holds more bytes
-  std::vector<Entry> entries;
-  std::vector<std::string> appended;  // datasets with a "file" attribute: files appended to
+// One dataset's stored bytes, [offset, offset + bytes) of the file, and their checksum.
+struct Stored {
+  std::string path;
+  std::uint64_t offset = 0, bytes = 0, hash = 0;
 };
 
-// The checksum of a dataset or attribute: FNV-1a over its kind ("dataset", "attribute"), its
-// type's HDF5 encoding (H5Tencode), its rank (int64) and dimensions (uint64 each), and its
-// stored bytes read in its own type (no conversion), all little-endian (docs/geometry-and-output.md). What HDF5 keeps
-// elsewhere (variable-length data, references) and arrays larger than the file are not read: the checksum then differs
-// from any that crackle wrote.
-template <class Read>
-std::uint64_t hashValue(const char* kind, hid_t type, hid_t space, std::uintmax_t limit, Read&& read) {
-  std::uint64_t h = fnv1a64(kind, std::strlen(kind));
-  std::size_t encoded = 0;
-  if (H5Tencode(type, nullptr, &encoded) >= 0 && encoded > 0 && encoded < (1u << 16)) {
-    std::vector<unsigned char> code(encoded);
-    if (H5Tencode(type, code.data(), &encoded) >= 0) h = fnv1a64(code.data(), code.size(), h);
-  }
-  const int ndims = H5Sget_simple_extent_ndims(space);
-  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(ndims, 0)));
-  if (ndims > 0 && H5Sget_simple_extent_dims(space, dims.data(), nullptr) < 0) return ~h;
-  const std::int64_t rank = ndims;
-  h = fnv1a64(&rank, sizeof rank, h);
-  if (!dims.empty()) h = fnv1a64(dims.data(), dims.size() * sizeof(hsize_t), h);
-  const H5T_class_t cls = H5Tget_class(type);
-  if (cls == H5T_REFERENCE || H5Tdetect_class(type, H5T_VLEN) != 0 || H5Tis_variable_str(type) != 0) return ~h;
-  const hssize_t points = H5Sget_simple_extent_npoints(space);
-  const std::size_t size = H5Tget_size(type);
-  if (points < 0 || size == 0 || static_cast<std::uintmax_t>(points) > limit / size) return ~h;
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(points) * size);
-  if (!bytes.empty() && read(type, bytes.data()) < 0) return ~h;
-  return fnv1a64(bytes.data(), bytes.size(), h);
+struct Header {
+  long format = 0;
+  std::uint64_t userblock = 0, length = 0, structure = 0;
+  std::vector<Stored> datasets;  // by path
+};
+
+std::string headerText(const Header& h) {
+  std::string t = kMagic;
+  t += "format " + std::to_string(h.format) + "\n";
+  t += "userblock " + std::to_string(h.userblock) + "\n";
+  t += "length " + std::to_string(h.length) + "\n";
+  t += "structure " + hex(h.structure) + "\n";
+  t += "datasets " + std::to_string(h.datasets.size()) + "\n";
+  for (const Stored& d : h.datasets)
+    t += hex(d.hash) + " " + std::to_string(d.offset) + " " + std::to_string(d.bytes) + " " + d.path + "\n";
+  return t;
 }
 
-herr_t visitAttribute(hid_t object, const char* name, const H5A_info_t*, void* data) {
-  auto& [walk, path] = *static_cast<std::pair<Walk*, std::string>*>(data);
-  const Id attribute(H5Aopen(object, name, H5P_DEFAULT));
-  if (!attribute.ok()) return -1;
-  const Id type(H5Aget_type(attribute.get())), space(H5Aget_space(attribute.get()));
-  if (!type.ok() || !space.ok()) return -1;
-  try {
-    const std::uint64_t h = hashValue("attribute", type.get(), space.get(), walk->limit,
-                                      [&](hid_t t, void* buffer) { return H5Aread(attribute.get(), t, buffer); });
-    walk->entries.push_back({path, name, h});
-  } catch (const std::exception&) {
-    return -1;
+// Reads headerText's lines back; false with the reason when they are not that. The format is
+// read first, so that another format is named as such.
+bool parseHeader(const std::string& text, Header& h, std::string& why) {
+  std::istringstream in(text.substr(std::strlen(kMagic)));
+  std::string line;
+  auto field = [&](const char* key, auto& value) {
+    std::string word;
+    if (!std::getline(in, line) || !(std::istringstream(line) >> word >> value) || word != key) {
+      why = std::string("no '") + key + "' line where it belongs";
+      return false;
+    }
+    return true;
+  };
+  std::string structure;
+  std::size_t count = 0;
+  if (!field("format", h.format)) return false;
+  if (h.format != kFormat) return true;
+  if (!field("userblock", h.userblock) || !field("length", h.length) || !field("structure", structure) ||
+      !field("datasets", count))
+    return false;
+  auto isHex = [](const std::string& w) {
+    return w.size() == 16 && w.find_first_not_of("0123456789abcdef") == std::string::npos;
+  };
+  if (!isHex(structure)) return why = "its 'structure' is not a checksum", false;
+  h.structure = std::stoull(structure, nullptr, 16);
+  if (count > h.length / 8 + 1) return why = "more datasets than the file can hold", false;
+  for (std::size_t i = 0; i < count; ++i) {
+    Stored d;
+    std::string hash;
+    std::istringstream fields;
+    if (!std::getline(in, line)) return why = "fewer datasets than it counts", false;
+    fields.str(line);
+    if (!(fields >> hash >> d.offset >> d.bytes) || !isHex(hash) || fields.get() != ' ' ||
+        !std::getline(fields, d.path) || d.path.empty())
+      return why = "dataset line " + std::to_string(i + 1) + " is not 'checksum offset bytes path'", false;
+    d.hash = std::stoull(hash, nullptr, 16);
+    h.datasets.push_back(d);
   }
+  return true;
+}
+
+// Reads `n` bytes of `in` into the checksum `h`; false when the file ends first.
+bool hashBytes(std::istream& in, std::uint64_t n, std::uint64_t& h) {
+  std::vector<char> buffer(static_cast<std::size_t>(std::min<std::uint64_t>(n, 1 << 16)));
+  for (std::uint64_t left = n; left > 0;) {
+    const auto k = static_cast<std::streamsize>(std::min<std::uint64_t>(left, buffer.size()));
+    if (!in.read(buffer.data(), k)) return false;
+    h = fnv1a64(buffer.data(), static_cast<std::size_t>(k), h);
+    left -= static_cast<std::uint64_t>(k);
+  }
+  return true;
+}
+
+// The checksums of the file at `path` as `h` places them: each dataset's into `datasets` (in
+// h.datasets' order), all other bytes from the user block's end to h.length into `structure`.
+// The datasets' ranges lie in [userblock, length) and do not overlap; false when they do not,
+// or when the file is shorter.
+bool hashFile(const std::string& path, const Header& h, std::vector<std::uint64_t>& datasets,
+              std::uint64_t& structure) {
+  std::vector<std::size_t> order(h.datasets.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return h.datasets[a].offset < h.datasets[b].offset; });
+  std::ifstream in(path, std::ios::binary);
+  if (!in.seekg(static_cast<std::streamoff>(h.userblock))) return false;
+  datasets.assign(h.datasets.size(), kFnv1aBasis);
+  structure = kFnv1aBasis;
+  std::uint64_t at = h.userblock;
+  for (const std::size_t i : order) {
+    const Stored& d = h.datasets[i];
+    if (d.bytes == 0) continue;
+    if (d.offset < at || d.bytes > h.length || d.offset > h.length - d.bytes) return false;
+    if (!hashBytes(in, d.offset - at, structure) || !hashBytes(in, d.bytes, datasets[i])) return false;
+    at = d.offset + d.bytes;
+  }
+  return hashBytes(in, h.length - at, structure);
+}
+
+// H5Lvisit's visitor: each dataset with where its bytes lie, into a std::vector<Stored>.
+herr_t listDataset(hid_t group, const char* name, const H5L_info_t* info, void* data) {
+  if (info->type != H5L_TYPE_HARD) return 0;
+  const Id object(H5Oopen(group, name, H5P_DEFAULT));
+  if (!object.ok()) return -1;
+  if (H5Iget_type(object.get()) != H5I_DATASET) return 0;
+  Stored d;
+  d.path = "/";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "/" + std::string(...)
+  d.path += name;
+  const haddr_t offset = H5Dget_offset(object.get());
+  if (offset != HADDR_UNDEF) {  // else no bytes, or kept in its object header: the structure
+    d.offset = offset;
+    d.bytes = H5Dget_storage_size(object.get());
+  }
+  static_cast<std::vector<Stored>*>(data)->push_back(d);
   return 0;
 }
 
-// The object at `path` (opened as `object`) and its attributes.
-herr_t visitObject(hid_t object, const std::string& path, Walk& walk) {
-  const H5I_type_t kind = H5Iget_type(object);
-  const char* word = kind == H5I_GROUP ? "group" : "other";
-  std::uint64_t h = fnv1a64(word, std::strlen(word));
-  if (kind == H5I_DATASET) {
-    const Id type(H5Dget_type(object)), space(H5Dget_space(object));
-    if (!type.ok() || !space.ok()) return -1;
-    h = hashValue("dataset", type.get(), space.get(), walk.limit,
-                  [&](hid_t t, void* buffer) { return H5Dread(object, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer); });
-    if (H5Aexists(object, "file") > 0) walk.appended.push_back(path);
+// The header of the closed HDF5 file at `path`, written after a user block of `userblock` bytes.
+Header headerOf(const std::string& path, std::uint64_t userblock) {
+  Header h;
+  h.format = kFormat;
+  h.userblock = userblock;
+  h.length = fs::file_size(path);
+  {
+    const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    if (!file.ok() || H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, listDataset, &h.datasets) < 0)
+      throw std::runtime_error("cannot list its datasets");
   }
-  walk.entries.push_back({path, "", h});
-  std::pair<Walk*, std::string> data{&walk, path};
-  hsize_t index = 0;
-  return H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, visitAttribute, &data);
-}
-
-herr_t visitLink(hid_t group, const char* name, const H5L_info_t* info, void* data) {
-  Walk& walk = *static_cast<Walk*>(data);
-  if (std::strcmp(name, kContents) == 0) return 0;
-  std::string path = "/";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "/" + std::string(...)
-  path += name;
-  if (info->type != H5L_TYPE_HARD) {  // never followed: an external link would open another file
-    walk.entries.push_back({path, "", ~kFnv1aBasis});
-    return 0;
-  }
-  const Id object(H5Oopen(group, name, H5P_DEFAULT));
-  if (!object.ok()) return -1;
-  try {
-    return visitObject(object.get(), path, walk);
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
-// Every object and attribute of the open file but the table of contents, by path.
-Walk contentsOf(hid_t file, std::uintmax_t limit) {
-  Walk walk;
-  walk.limit = limit;
-  const Id root(H5Gopen2(file, "/", H5P_DEFAULT));
-  if (!root.ok() || visitObject(root.get(), "/", walk) < 0 ||
-      H5Lvisit(root.get(), H5_INDEX_NAME, H5_ITER_INC, visitLink, &walk) < 0)
-    throw std::runtime_error("HDF5 cannot read its objects");
-  std::sort(walk.entries.begin(), walk.entries.end(), [](const Entry& a, const Entry& b) {
-    return a.path != b.path ? a.path < b.path : a.attribute < b.attribute;
-  });
-  return walk;
-}
-
-// The table of contents: one line per entry, "checksum TAB path TAB attribute".
-std::string contentsText(const std::vector<Entry>& entries) {
-  std::string text;
-  for (const Entry& e : entries) text += hex(e.hash) + "\t" + e.path + "\t" + e.attribute + "\n";
-  return text;
+  std::sort(h.datasets.begin(), h.datasets.end(), [](const Stored& a, const Stored& b) { return a.path < b.path; });
+  std::vector<std::uint64_t> hashes;
+  if (!hashFile(path, h, hashes, h.structure)) throw std::runtime_error("cannot read it back");
+  for (std::size_t i = 0; i < hashes.size(); ++i) h.datasets[i].hash = hashes[i];
+  return h;
 }
 
 }  // namespace
@@ -297,10 +326,11 @@ void writeCheckpoint(const std::string& dir, const Scene& S, const RunnerState& 
   const fs::path temp = fs::path(dir) / (std::string(kCheckpointName) + ".tmp");
   const Model& m = S.sim->model();
   std::string where = temp.string();
-  try {
-    H5::Exception::dontPrint();
-    errno = 0;
-    H5::H5File file(temp.string(), H5F_ACC_TRUNC);
+  // The HDF5 file after a user block of `userblock` bytes.
+  auto write = [&](hsize_t userblock) {
+    H5::FileCreatPropList properties;
+    properties.setUserblock(userblock);
+    H5::H5File file(temp.string(), H5F_ACC_TRUNC, properties);
     H5::Group root = file.openGroup("/");
     {
       StateWriter w(&root, where);
@@ -354,24 +384,37 @@ void writeCheckpoint(const std::string& dir, const Scene& S, const RunnerState& 
       StateWriter w(&g, where + " /plugins/" + mb.group + " (" + describe(*mb.object) + ")");
       mb.object->saveState(w);
     }
-    // Last, the checksums of all the above (read back from the file as a restart reads them).
-    {
-      const std::string text = contentsText(contentsOf(file.getId(), ~std::uintmax_t(0)).entries);
-      StateWriter w(&root, where);
-      w.putBytes(kContents, text.data(), text.size(), 1);
-    }
     file.flush(H5F_SCOPE_GLOBAL);
     file.close();
-  } catch (const H5::Exception& e) {
+  };
+  auto failed = [&](const std::string& why) {
     std::error_code ec;
     fs::remove(temp, ec);
     const int err = errno;
-    throw std::runtime_error(where + ": cannot write the checkpoint: " + e.getDetailMsg() +
-                             (err ? std::string(" (") + std::strerror(err) + ")" : ""));
-  } catch (const std::runtime_error& e) {  // its contents could not be read back
-    std::error_code ec;
-    fs::remove(temp, ec);
-    throw std::runtime_error(where + ": cannot write the checkpoint: " + e.what());
+    return std::runtime_error(where + ": cannot write the checkpoint: " + why +
+                              (err ? std::string(" (") + std::strerror(err) + ")" : ""));
+  };
+  try {
+    H5::Exception::dontPrint();
+    errno = 0;
+    // Then the header into the user block, written again with a larger one if it does not fit.
+    for (std::uint64_t userblock = kFirstUserBlock;; userblock *= 8) {
+      write(userblock);
+      const std::string text = headerText(headerOf(temp.string(), userblock));
+      if (text.size() < userblock) {
+        std::fstream out(temp, std::ios::in | std::ios::out | std::ios::binary);
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        out.close();
+        if (!out) throw std::runtime_error("cannot write its header");
+        break;
+      }
+      if (userblock >= kMaxUserBlock)
+        throw std::runtime_error("its header needs more than " + std::to_string(userblock) + " bytes");
+    }
+  } catch (const H5::Exception& e) {
+    throw failed(e.getDetailMsg());
+  } catch (const std::exception& e) {  // reading it back for the header
+    throw failed(e.what());
   }
   std::error_code ec;
   fs::rename(temp, target, ec);
@@ -503,46 +546,12 @@ bool filePrefix(const std::string& path, long length, std::uint64_t& hash, long&
 
 namespace {
 
-// HDF5's signature, at the start of every file crackle writes (no user block).
-constexpr unsigned char kHdf5Signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-
-// The file's length that HDF5's superblock records (base address plus end-of-file address, both
-// versions of the superblock's layout); 0 when it records none, -1 when the header is cut short.
-long long superblockEnd(const unsigned char* b, std::size_t n) {
-  if (n < 9) return -1;
-  std::size_t at = 0, offsets = 0;
-  if (b[8] <= 1) {
-    if (n < 16) return -1;
-    offsets = b[13];
-    at = b[8] == 0 ? 24 : 28;
-  } else if (b[8] <= 3) {
-    if (n < 10) return -1;
-    offsets = b[9];
-    at = 12;
-  } else {
-    return 0;
-  }
-  if (offsets != 2 && offsets != 4 && offsets != 8) return 0;
-  if (n < at + 3 * offsets) return -1;
-  auto address = [&](std::size_t k) {
-    std::uint64_t v = 0;
-    for (std::size_t i = 0; i < offsets; ++i) v |= static_cast<std::uint64_t>(b[k + i]) << (8 * i);
-    return v;
-  };
-  const std::uint64_t undefined = offsets == 8 ? ~std::uint64_t(0) : (std::uint64_t(1) << (8 * offsets)) - 1;
-  const std::uint64_t base = address(at), eof = address(at + 2 * offsets);
-  if (base == undefined || eof == undefined || base > (1ULL << 62) || eof > (1ULL << 62)) return 0;
-  return static_cast<long long>(base + eof);
-}
-
 // A file the stopped run appended to, as the checkpoint's dataset `key` recorded it.
 void checkAppended(const std::string& checkpoint, H5::H5File& file, const std::string& key, const fs::path& dir) {
   H5::DataSet set = file.openDataSet(key);
   std::int64_t length = -1, lines = 0;
   std::uint64_t hash = 0;
   std::string name;
-  if (set.getSpace().getSimpleExtentNpoints() != 1 || set.getDataType().getSize() != 8)
-    throw InputError(Place{checkpoint}, "not a crackle checkpoint: '" + key + "' is not a file's length");
   set.read(&length, H5::PredType::NATIVE_INT64);
   H5::Attribute a = set.openAttribute("file");
   a.read(a.getStrType(), name);
@@ -581,94 +590,69 @@ void checkAppended(const std::string& checkpoint, H5::H5File& file, const std::s
 void verifyCheckpoint(const std::string& path, const std::string& files_dir) {
   auto refuse = [&](const std::string& why) { throw InputError(Place{path}, why); };
   const std::string foreign = "not a crackle checkpoint: ";
+  const std::string changed =
+      " (the file was changed after crackle wrote it, or is damaged): a restart from it would not continue the run "
+      "that wrote it";
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) refuse("cannot be read: " + ec.message());
   if (size == 0) refuse(foreign + "the file is empty");
-  unsigned char header[64] = {};
+  // The header, read before HDF5 reads anything.
+  Header h;
   {
+    std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxUserBlock)), '\0');
     std::ifstream in(path, std::ios::binary);
-    in.read(reinterpret_cast<char*>(header), sizeof header);
-    const auto got = static_cast<std::size_t>(in.gcount());
-    if (got < sizeof kHdf5Signature || std::memcmp(header, kHdf5Signature, sizeof kHdf5Signature) != 0)
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    if (text.compare(0, std::strlen(kMagic), kMagic) != 0) {
+      if (text.compare(0, sizeof kHdf5Signature, reinterpret_cast<const char*>(kHdf5Signature),
+                       sizeof kHdf5Signature) == 0)
+        refuse(foreign +
+               "an HDF5 file without the header crackle writes before it (another program's file, or a "
+               "checkpoint of a crackle before format " +
+               std::to_string(kFormat) + ")");
       refuse(foreign + "not an HDF5 file");
-    const long long end = superblockEnd(header, got);
-    if (end < 0 || static_cast<unsigned long long>(end) > size)
-      refuse("truncated: the file holds " + std::to_string(size) + " bytes, " +
-             (end < 0 ? std::string("less than its HDF5 header") : "where HDF5 wrote " + std::to_string(end)) +
-             " (a copy or a disk that was cut short)");
+    }
+    text.resize(std::min(text.find('\0'), text.size()));
+    std::string why;
+    if (!parseHeader(text, h, why)) {
+      if (text.size() + 1 >= size)
+        refuse("truncated: the file holds only " + std::to_string(size) + " bytes of its header");
+      refuse(foreign + "its header is damaged (" + why + ")" + changed);
+    }
+    if (h.format != kFormat)
+      refuse("checkpoint format " + std::to_string(h.format) + ", this crackle reads format " +
+             std::to_string(kFormat) + " (a checkpoint of another crackle version)");
   }
+  if (h.length > size)
+    refuse("truncated: the file holds " + std::to_string(size) + " bytes, crackle wrote " + std::to_string(h.length) +
+           " (a copy or a disk that was cut short)");
+  if (h.userblock < 512 || h.userblock > kMaxUserBlock || (h.userblock & (h.userblock - 1)) != 0 ||
+      h.length < h.userblock)
+    refuse(foreign + "its header is damaged (a user block of " + std::to_string(h.userblock) + " bytes)" + changed);
+  std::vector<std::uint64_t> hashes;
+  std::uint64_t structure = 0;
+  if (!hashFile(path, h, hashes, structure))
+    refuse(foreign + "its header is damaged (datasets that overlap or lie outside the file)" + changed);
+  for (std::size_t i = 0; i < hashes.size(); ++i)
+    if (hashes[i] != h.datasets[i].hash)
+      refuse("'" + h.datasets[i].path + "' differs from what crackle wrote: its checksum (FNV-1a) is " +
+             hex(hashes[i]) + ", the checkpoint's header says " + hex(h.datasets[i].hash) + changed);
+  if (structure != h.structure)
+    refuse(
+        "its HDF5 structure differs from what crackle wrote (a dataset or attribute added, removed, renamed or "
+        "retyped, or an attribute changed): its checksum (FNV-1a) is " +
+        hex(structure) + ", the checkpoint's header says " + hex(h.structure) + changed);
+  // The bytes are those crackle wrote: HDF5 reads them.
   try {
     H5::Exception::dontPrint();
-    H5::H5File file;
-    try {
-      file.openFile(path, H5F_ACC_RDONLY);
-    } catch (const H5::Exception& e) {
-      refuse(foreign + "HDF5 cannot open it (" + e.getDetailMsg() + ")");
-    }
+    H5::H5File file(path, H5F_ACC_RDONLY);
     H5::Group root = file.openGroup("/");
-    if (!root.nameExists("format") || root.childObjType("format") != H5O_TYPE_DATASET)
-      refuse(foreign + "it has no 'format'");
-    H5::DataSet format_set = root.openDataSet("format");
-    if (format_set.getSpace().getSimpleExtentNpoints() != 1 || format_set.getDataType().getClass() != H5T_INTEGER)
-      refuse(foreign + "its 'format' is not a number");
-    std::int64_t format = 0;
-    format_set.read(&format, H5::PredType::NATIVE_INT64);
-    if (format != kFormat)
-      refuse("checkpoint format " + std::to_string(format) + ", this crackle reads format " + std::to_string(kFormat) +
-             " (a checkpoint of another crackle version)");
-    if (!root.nameExists(kContents) || root.childObjType(kContents) != H5O_TYPE_DATASET)
-      refuse(foreign + "it has no table of contents ('" + kContents + "')");
-    std::string stored;
-    {
-      H5::DataSet set = root.openDataSet(kContents);
-      const hssize_t n = set.getSpace().getSimpleExtentNpoints();
-      if (set.getDataType().getSize() != 1 || n < 0 || static_cast<std::uintmax_t>(n) > size)
-        refuse(foreign + "its table of contents is not text");
-      stored.resize(static_cast<std::size_t>(n));
-      if (n > 0) set.read(stored.data(), H5::PredType::NATIVE_UINT8);
-    }
-    Walk walk;
-    try {
-      walk = contentsOf(file.getId(), size);
-    } catch (const std::runtime_error& e) {
-      refuse(foreign + e.what());
-    }
-    // The stored table against the file's contents, line by line: the first entry that differs.
-    std::vector<Entry> expected;
-    for (std::size_t begin = 0; begin < stored.size();) {
-      std::size_t end = stored.find('\n', begin);
-      if (end == std::string::npos) end = stored.size();
-      const std::string line = stored.substr(begin, end - begin);
-      const std::size_t tab1 = line.find('\t'), tab2 = tab1 == std::string::npos ? tab1 : line.find('\t', tab1 + 1);
-      if (tab1 != 16 || tab2 == std::string::npos || line.find_first_not_of("0123456789abcdef") < 16)
-        refuse("its table of contents is damaged at line " + std::to_string(expected.size() + 1) +
-               " (the file was changed after crackle wrote it)");
-      expected.push_back({line.substr(tab1 + 1, tab2 - tab1 - 1), line.substr(tab2 + 1),
-                          std::stoull(line.substr(0, 16), nullptr, 16)});
-      begin = end + 1;
-    }
-    const std::string changed =
-        " (the file was changed after crackle wrote it, or is damaged): a restart from it "
-        "would not continue the run that wrote it";
-    std::size_t i = 0, j = 0;
-    const std::vector<Entry>& found = walk.entries;
-    auto before = [](const Entry& a, const Entry& b) {
-      return a.path != b.path ? a.path < b.path : a.attribute < b.attribute;
-    };
-    while (i < expected.size() || j < found.size()) {
-      if (j == found.size() || (i < expected.size() && before(expected[i], found[j])))
-        refuse(shownEntry(expected[i].path, expected[i].attribute) + " is missing" + changed);
-      if (i == expected.size() || before(found[j], expected[i]))
-        refuse(shownEntry(found[j].path, found[j].attribute) + " was not written by crackle" + changed);
-      if (expected[i].hash != found[j].hash)
-        refuse(shownEntry(found[j].path, found[j].attribute) + " differs from what crackle wrote: its checksum " +
-               "(FNV-1a) is " + hex(found[j].hash) + ", the checkpoint's table of contents says " +
-               hex(expected[i].hash) + changed);
-      ++i;
-      ++j;
-    }
-    for (const std::string& key : walk.appended) checkAppended(path, file, key, files_dir);
+    long format = 0;
+    StateReader(&root, path).value("format", format);
+    if (format != kFormat) refuse(foreign + "its header and its 'format' disagree");
+    for (const Stored& d : h.datasets)
+      if (file.openDataSet(d.path).attrExists("file")) checkAppended(path, file, d.path, files_dir);
     H5::Group scene = file.openGroup("/scene");
     const std::string build = readText(scene, "build");
     if (build != kBuild)
@@ -676,6 +660,10 @@ void verifyCheckpoint(const std::string& path, const std::string& files_dir) {
              ": a run continues bit for bit only on the build that began it; restart with that crackle");
   } catch (const H5::Exception& e) {
     refuse(foreign + "HDF5 cannot read it (" + e.getDetailMsg() + ")");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // a StateReader's: a missing or retyped dataset
+    refuse(foreign + e.what());
   }
 }
 

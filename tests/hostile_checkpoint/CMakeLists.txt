@@ -15,7 +15,7 @@ endfunction()
 hostile_checkpoint_test(hostile_checkpoint_stopped_run_after_first_events stopped)
 set_tests_properties(hostile_checkpoint_stopped_run_after_first_events PROPERTIES FIXTURES_SETUP hostile_stopped)
 set(cases
-  edited_displacement flipped_broken_flag removed_dataset checksums_are_documented_fnv1a
+  edited_displacement flipped_broken_flag removed_dataset documented_checksums_then_other_build
   events_csv_missing events_csv_cut_to_header events_csv_row_changed fluid_pressure_csv_missing
   checkpoint_empty checkpoint_random checkpoint_truncated checkpoint_of_another_program checkpoint_garbled_inside)
 foreach(case ${cases})

@@ -59,22 +59,18 @@ def fnv1a64(data, h=14695981039346656037):
     return h
 
 
-def value_checksum(kind, type_id, shape, raw):
-    """A dataset's or attribute's checksum, by the documented recipe."""
-    h = fnv1a64(kind.encode())
-    h = fnv1a64(type_id.encode(), h)
-    h = fnv1a64(np.int64(len(shape)).tobytes(), h)
-    h = fnv1a64(np.array(shape, dtype="<u8").tobytes(), h)
-    return fnv1a64(raw, h)
-
-
-def contents(f):
-    """The checkpoint's table of contents: {(path, attribute): checksum}."""
-    table = {}
-    for line in bytes(f["contents"][()]).decode().splitlines():
-        h, path, attribute = line.split("\t")
-        table[(path, attribute)] = int(h, 16)
-    return table
+def header(path):
+    """The checkpoint's header (the text in its HDF5 user block): {key: value}, and the
+    datasets {path: (checksum, offset, bytes)}."""
+    with open(path, "rb") as f:
+        text = f.read(65536).split(b"\0")[0].decode()
+    lines = text.splitlines()
+    fields = dict(line.split(" ", 1) for line in lines[1:6])
+    datasets = {}
+    for line in lines[6:]:
+        h, offset, size, name = line.split(" ", 3)
+        datasets[name] = (int(h, 16), int(offset), int(size))
+    return lines[0], fields, datasets
 
 
 if case == "stopped":
@@ -138,39 +134,50 @@ elif case == "flipped_broken_flag":
         broken[i] = 1
     refused(["checkpoint.h5: error:", "'/kernel/broken' differs from what crackle wrote"])
 elif case == "removed_dataset":
+    # HDF5's structure changes (the data stay where they were): refused as such.
     with h5py.File(ckpt, "r+") as f:
         del f["plugins/process/1/pending"]
-    refused(["checkpoint.h5: error:", "'/plugins/process/1/pending' is missing"], elsewhere=False)
-elif case == "checksums_are_documented_fnv1a":
-    # The table of contents holds the documented FNV-1a of each dataset and attribute.
+    refused(["checkpoint.h5: error: its HDF5 structure differs from what crackle wrote"], elsewhere=False)
+elif case == "documented_checksums_then_other_build":
+    # The header holds the documented FNV-1a of each dataset's stored bytes, where HDF5 says they lie.
+    magic, fields, datasets = header(ckpt)
+    check(magic == "crackle checkpoint" and fields["format"] == "2", f"the header begins {magic!r}, format {fields['format']}")
+    with open(ckpt, "rb") as f:
+        data = f.read()
+    check(int(fields["length"]) == len(data), f"its length is the file's ({fields['length']})")
+    block = int(fields["userblock"])
     with h5py.File(ckpt, "r") as f:
-        table = contents(f)
-        for path in ["kernel/ux", "kernel/broken", "plugins/process/1/events_csv"]:
-            d = f[path]
-            raw = np.ascontiguousarray(d[()]).tobytes()
-            got = value_checksum("dataset", d.id.get_type(), d.shape, raw)
-            check(table.get(("/" + path, "")) == got, f"/{path}: {table.get(('/' + path, '')):016x} is FNV-1a {got:016x}")
-        a = f["scene"].attrs.get_id("build")
-        got = value_checksum("attribute", a.get_type(), (), f["scene"].attrs["build"].tobytes())
-        check(table.get(("/scene", "build")) == got, "/scene's attribute 'build' has the documented checksum")
-        check(len(table) > 60, f"the table lists every dataset and attribute ({len(table)})")
+        check(f.userblock_size == block, f"HDF5's user block is the header's ({f.userblock_size} bytes)")
+        check(len(datasets) > 50, f"the header lists every dataset ({len(datasets)})")
+        for path in ["/kernel/ux", "/kernel/broken", "/scene/build", "/plugins/process/1/events_csv"]:
+            h, offset, size = datasets[path]
+            check(f[path].id.get_offset() == offset and f[path].id.get_storage_size() == size,
+                  f"{path}: at {offset}, {size} bytes, as HDF5 says")
+            check(fnv1a64(data[offset:offset + size]) == h, f"{path}: checksum {h:016x} is the FNV-1a of those bytes")
+        build_offset, build_size = datasets["/scene/build"][1:]
+    # The rest: every byte after the user block that is no dataset's.
+    rest, at = b"", block
+    for h, offset, size in sorted(datasets.values(), key=lambda d: d[1]):
+        if size:
+            rest += data[at:offset]
+            at = offset + size
+    rest += data[at:]
+    check(fnv1a64(rest) == int(fields["structure"], 16), "the structure's checksum is the FNV-1a of all the other bytes")
     # A restart of the untouched copy continues (the refusals of the other cases are theirs).
     other = os.path.join(work, "untouched")
     p = run(other, "--restart", partial)
     check(p.returncode == 0, f"the untouched copy restarts with exit 0 (got {p.returncode}): {p.stderr[-300:]}")
-    # Another build, with its checksum made to match: refused as the build, not as damage.
-    with h5py.File(ckpt, "r+") as f:
-        f["scene"].attrs["build"] = np.bytes_("crackle 0.0 (other-1)")
-        a = f["scene"].attrs.get_id("build")
-        table = contents(f)
-        table[("/scene", "build")] = value_checksum("attribute", a.get_type(), (), f["scene"].attrs["build"].tobytes())
-        text = "".join(f"{h:016x}\t{p}\t{at}\n" for (p, at), h in sorted(table.items()))
-        attrs = dict(f["contents"].attrs)
-        del f["contents"]
-        f["contents"] = np.frombuffer(text.encode(), dtype=np.uint8)
-        for k, v in attrs.items():
-            f["contents"].attrs[k] = v
-    refused(["this checkpoint was written by crackle 0.0 (other-1)", "restart with that crackle"], elsewhere=False)
+    # Another build, its checksum in the header made to match: refused as the build, not as damage.
+    build = data[build_offset:build_offset + build_size]
+    other_build = ("crackle 9.9.9 (other)".ljust(build_size, " ")[:build_size]).encode()
+    old_line = f"{fnv1a64(build):016x} {build_offset} {build_size} /scene/build".encode()
+    new_line = f"{fnv1a64(other_build):016x} {build_offset} {build_size} /scene/build".encode()
+    check(data.count(old_line) == 1, "the header has /scene/build's line once")
+    data = data.replace(old_line, new_line)
+    data = data[:build_offset] + other_build + data[build_offset + build_size:]
+    with open(ckpt, "wb") as f:
+        f.write(data)
+    refused(["this checkpoint was written by crackle 9.9.9 (other)", "restart with that crackle"], elsewhere=False)
 elif case == "events_csv_missing":
     os.remove(os.path.join(partial, "events.csv"))
     refused(["events.csv: error: is missing", "rows"])
@@ -204,25 +211,20 @@ elif case == "checkpoint_truncated":
     size = os.path.getsize(ckpt)
     with open(ckpt, "rb+") as f:
         f.truncate(size // 2)
-    refused(["checkpoint.h5: error: truncated", f"holds {size // 2} bytes", f"HDF5 wrote {size}"])
+    refused(["checkpoint.h5: error: truncated", f"holds {size // 2} bytes, crackle wrote {size}"])
 elif case == "checkpoint_of_another_program":
     os.remove(ckpt)
     with h5py.File(ckpt, "w") as f:
         f["ux"] = np.zeros(10)
-    refused(["checkpoint.h5: error: not a crackle checkpoint", "no 'format'"])
+    refused(["checkpoint.h5: error: not a crackle checkpoint", "an HDF5 file without the header crackle writes"])
 elif case == "checkpoint_garbled_inside":
-    # HDF5's header as written, everything after the first 4 KiB random: what HDF5 itself makes of it.
+    # The header and the first bytes as written, everything after the first 100 kB random.
     with open(ckpt, "rb") as f:
         data = bytearray(f.read())
-    data[4096:] = np.random.default_rng(22).integers(0, 256, len(data) - 4096, dtype=np.uint8).tobytes()
+    data[100000:] = np.random.default_rng(22).integers(0, 256, len(data) - 100000, dtype=np.uint8).tobytes()
     with open(ckpt, "wb") as f:
         f.write(data)
-    # HDF5 cannot read what it finds there (or, had it read it, the checksums would differ).
-    p = run(out, "--restart", partial)
-    check(p.returncode == 2, f"--restart exits 2 (got {p.returncode}): {p.stderr.strip()[-300:]}")
-    check("checkpoint.h5: error: not a crackle checkpoint" in p.stderr or "differs from what crackle wrote" in p.stderr,
-          f"the message says it is not a crackle checkpoint, or what differs: {p.stderr.strip()[-300:]}")
-    check(not os.path.exists(out), "no --out folder was made")
+    refused(["checkpoint.h5: error: '/", "differs from what crackle wrote"], elsewhere=False)
 else:
     sys.exit(f"unknown case {case}")
 

@@ -17,7 +17,8 @@ namespace crackle {
 inline constexpr const char* kCheckpointName = "checkpoint.h5";
 
 // 64-bit FNV-1a (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211) of
-// `n` bytes, continuing from `h`: the checksum of a checkpoint's contents (docs/geometry-and-output.md).
+// `n` bytes, continuing from `h`: the checksum of a checkpoint's datasets and structure, and of
+// the files a run appends to (docs/geometry-and-output.md, "The checkpoint's header").
 inline constexpr std::uint64_t kFnv1aBasis = 14695981039346656037ULL;
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = kFnv1aBasis);
 
@@ -33,7 +34,8 @@ struct RunnerState {
 };
 
 // Writes DIR/checkpoint.h5 (through DIR/checkpoint.h5.tmp, renamed over the old one: a
-// checkpoint is never half written). Throws std::runtime_error naming the file (exit 1).
+// checkpoint is never half written), its header of checksums last. Throws std::runtime_error
+// naming the file (exit 1).
 void writeCheckpoint(const std::string& dir, const Scene& scene, const RunnerState& runner,
                      const EnergyBalance& energy);
 
@@ -59,12 +61,13 @@ void stageRestart(const std::string& source, const std::string& run_dir);
 // verifyCheckpoint, before anything is written.
 void requireCheckpoint(const std::string& source);
 // Refuses (InputError, exit 2, naming the file) what is not a checkpoint that crackle wrote as
-// it is: an empty file, one that is not HDF5 or has no crackle format, a truncated one (shorter
-// than HDF5's end of file), one of another format, one whose datasets or attributes differ from
-// the checksums crackle stored with them (naming the first that differs), and one whose files
+// it is, checking the header in its HDF5 user block before HDF5 reads anything: an empty file,
+// one that is not HDF5 or has no crackle header, a truncated one (shorter than the header's
+// length), one of another format, one whose datasets' bytes or HDF5 structure differ from the
+// header's checksums (naming the first dataset that differs); then, with HDF5, one whose files
 // appended to (events.csv, fluid_pressure.csv, ...) in `files_dir` are missing, shorter or
 // changed in what they held at the checkpoint, and one that another crackle build wrote (a run
-// continues bit for bit only on its own build). Reads every dataset once; changes nothing.
+// continues bit for bit only on its own build). Changes nothing.
 void verifyCheckpoint(const std::string& file, const std::string& files_dir);
 // After the scene is loaded: the staged files replace what setup wrote.
 void unstageRestart(const std::string& run_dir);
