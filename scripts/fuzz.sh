@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build-asan}
 seconds=${2:-60}
 # FUZZ_TARGETS="msh units" runs a subset.
-read -r -a targets <<< "${FUZZ_TARGETS:-scene units msh catalog}"
+read -r -a targets <<< "${FUZZ_TARGETS:-scene units msh catalog checkpoint}"
 
 # A fixed seed and a fixed number of inputs per target, about a minute each here: the same inputs
 # on every run, so that a CI run passes or fails by the code, not by the luck of a random seed
@@ -18,7 +18,8 @@ read -r -a targets <<< "${FUZZ_TARGETS:-scene units msh catalog}"
 seed=${FUZZ_SEED:-1}
 [ "$seed" = random ] && seed=0
 scale=${FUZZ_RUNS_SCALE:-1}
-declare -A runs=([scene]=$((400 * scale)) [units]=$((50000 * scale)) [msh]=$((15000 * scale)) [catalog]=$((30000 * scale)))
+declare -A runs=([scene]=$((400 * scale)) [units]=$((50000 * scale)) [msh]=$((15000 * scale)) [catalog]=$((30000 * scale))
+  [checkpoint]=$((120000 * scale)))
 src=$PWD/tests/fuzz
 
 # llvm-symbolizer-14 (package llvm-14) turns the stacks of reports into file:line.

@@ -1,5 +1,5 @@
-# libFuzzer targets (issue 11): the scene loader, the unit parser, the .msh reader and the
-# catalogue readers. Built only with -DCRACKLE_FUZZ=ON (clang, ASan + UBSan; see
+# libFuzzer targets (issue 11): the scene loader, the unit parser, the .msh reader, the
+# catalogue readers and the checkpoint reader of --restart. Built only with -DCRACKLE_FUZZ=ON (clang, ASan + UBSan; see
 # cmake/CrackleSanitize.cmake); scripts/fuzz.sh runs them, docs/testing.md tells how.
 if(NOT CRACKLE_FUZZ)
   return()
@@ -55,6 +55,7 @@ crackle_add_fuzzer(units fuzz_units.cpp)
 crackle_add_fuzzer(msh fuzz_msh.cpp)
 crackle_add_fuzzer(catalog fuzz_catalog.cpp)
 target_link_libraries(fuzz_catalog PRIVATE crackle_seismology)
+crackle_add_fuzzer(checkpoint fuzz_checkpoint.cpp)
 # The scene fuzzer loads every plugin, as `crackle check` does.
 get_property(crackle_plugins GLOBAL PROPERTY CRACKLE_PLUGINS)
 add_dependencies(fuzz_scene ${crackle_plugins})
