@@ -651,13 +651,13 @@ void verifyCheckpoint(const std::string& path, const std::string& files_dir) {
     long format = 0;
     StateReader(&root, path).value("format", format);
     if (format != kFormat) refuse(foreign + "its header and its 'format' disagree");
-    for (const Stored& d : h.datasets)
-      if (file.openDataSet(d.path).attrExists("file")) checkAppended(path, file, d.path, files_dir);
     H5::Group scene = file.openGroup("/scene");
     const std::string build = readText(scene, "build");
     if (build != kBuild)
       refuse("this checkpoint was written by " + build + ", this is " + kBuild +
              ": a run continues bit for bit only on the build that began it; restart with that crackle");
+    for (const Stored& d : h.datasets)
+      if (file.openDataSet(d.path).attrExists("file")) checkAppended(path, file, d.path, files_dir);
   } catch (const H5::Exception& e) {
     refuse(foreign + "HDF5 cannot read it (" + e.getDetailMsg() + ")");
   } catch (const InputError&) {
