@@ -140,10 +140,10 @@ std::FILE* StateReader::file(const std::string& key, const std::string& path, st
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size < static_cast<std::uintmax_t>(length))
-    throw InputError(Place{path}, (ec ? std::string("is missing") : "holds " + std::to_string(size) + " bytes") +
-                                      ", fewer than the " + std::to_string(length) +
-                                      " it had at the checkpoint: --restart takes the stopped run's folder as it "
-                                      "was left");
+    throw InputError(Place{path}, (ec ? "is missing; it had " + std::to_string(length) + " bytes"
+                                      : "holds " + std::to_string(size) + " bytes, fewer than the " +
+                                            std::to_string(length) + " it had") +
+                                      " at the checkpoint: --restart takes the stopped run's folder as it was left");
   if (::truncate(path.c_str(), static_cast<off_t>(length)) != 0)
     throw std::runtime_error(path + ": cannot cut to the checkpoint's " + std::to_string(length) +
                              " bytes: " + std::strerror(errno));
