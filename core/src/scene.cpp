@@ -708,6 +708,9 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   S.ctx.out_dir = out_dir;
   S.ctx.scene_file = file;
   if (!out_dir.empty()) fs::create_directories(out_dir);  // detectors open their files in setup
+  // The run's end where the scene gives it, for processes that reserve their records in setup
+  // (the geophones); with `time.steps` it is known only once the step is (setTimeAndOutput).
+  S.ctx.end_time = S.time.has("end") ? S.time.real("end") : 0.0;
   S.sim->initialise(S.ctx);
   checkOutputFields(R, file, model, diags);
   checkPostSources(R, file, model, diags);
