@@ -7,6 +7,7 @@
 
 #include <boost/program_options.hpp>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -114,15 +115,19 @@ int cmdView(int argc, char** argv) {
                                   std::to_string(height),
                                   "--fps",
                                   std::to_string(fps)};
+    if (vm.count("time") && !(std::isfinite(time) && time >= 0.0))
+      throw InputError(Place{"--time"}, "'" + exact(time) + "' is not a time of the run (seconds, at least 0)");
     if (vm.count("time")) args.insert(args.end(), {"--time", exact(time)});
     if (vm.count("every")) args.push_back("--every");
     if (vm.count("strip")) args.insert(args.end(), {"--strip", std::to_string(strip)});
     if (vm.count("movie")) args.insert(args.end(), {"--movie", field + (vm.count("gif") ? ".gif" : ".mp4")});
     const int status = runPython(python, args);
     if (status == 2) throw InputError(where, "view.py refused the run or the field (its message is above)");
+    if (status == 3)
+      throw std::runtime_error("crackle view: matplotlib, numpy, h5py or ffmpeg is missing (its message is above)");
     if (status != 0)
       throw std::runtime_error("crackle view: view.py failed (exit status " + std::to_string(status) +
-                               "; 3: matplotlib, numpy, h5py or ffmpeg is missing); its message is above");
+                               "); its message is above");
     return 0;
   });
 }

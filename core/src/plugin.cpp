@@ -200,9 +200,15 @@ void checkElfFile(const std::string& file) {
     Elf64_Phdr ph{};
     if (!read(eh.e_phoff + std::uint64_t{k} * sizeof ph, &ph, sizeof ph))
       refuse("cannot read program header " + std::to_string(k));
-    if (ph.p_type != PT_NULL && !inside(ph.p_offset, ph.p_filesz))
-      refuse("segment " + std::to_string(k) + " (bytes " + std::to_string(ph.p_offset) + " to " +
-             std::to_string(ph.p_offset + ph.p_filesz) + ")" + cut);
+    if (ph.p_type == PT_NULL || inside(ph.p_offset, ph.p_filesz)) continue;
+    // A segment no file could hold (beyond 2^47 bytes, or an end past 2^64) is a damaged header,
+    // not a copy cut short.
+    constexpr std::uint64_t kLargest = std::uint64_t{1} << 47;
+    if (ph.p_offset > kLargest || ph.p_filesz > kLargest)
+      refuse("program header " + std::to_string(k) + " is corrupt (a segment of " + std::to_string(ph.p_filesz) +
+             " bytes at byte " + std::to_string(ph.p_offset) + ", larger than any file): the file is damaged");
+    refuse("segment " + std::to_string(k) + " (bytes " + std::to_string(ph.p_offset) + " to " +
+           std::to_string(ph.p_offset + ph.p_filesz) + ")" + cut);
   }
 }
 

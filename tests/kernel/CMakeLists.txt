@@ -159,12 +159,13 @@ crackle_cli_test(cli_names_not_in_the_mesh_at_their_key 2
   ${crackle_exe} check ${scenes}/bad_mesh_names.yaml)
 crackle_cli_test(cli_scene_is_a_directory 2 "scenes: error: is a directory, not a scene file"
   ${crackle_exe} check ${scenes})
-foreach(case truncated unreadable)
+foreach(case truncated corrupt unreadable)
   add_test(NAME cli_${case}_plugin_is_an_error COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DCASE=${case}
     -DLIBRARY=$<TARGET_FILE:crackle_elastic> -DWORK=${PROJECT_BINARY_DIR}/tests/damaged_plugin_${case}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/damaged_plugin.cmake)
   set_tests_properties(cli_${case}_plugin_is_an_error PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endforeach()
+set_tests_properties(cli_corrupt_plugin_is_an_error PROPERTIES LABELS hostile)
 
 # Threads capped at the cores before the first step; OpenMP waits that do not stall on a busy core.
 add_test(NAME cli_threads_capped_and_short_spin COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}

@@ -1,6 +1,6 @@
 # A damaged plugin in a plugin folder: CASE truncated (a library cut to half its size, which
-# dlopen maps past the file's end: SIGBUS before the check) or unreadable (a folder that cannot
-# be listed). Either is an input error (exit 2) naming it, never a crash or a silent skip.
+# dlopen maps past the file's end: SIGBUS before the check), corrupt (its first program header's
+# segment size set to 2^64 - 1) or unreadable (a folder that cannot be listed). Either is an input error (exit 2) naming it, never a crash or a silent skip.
 # CRACKLE: the executable; LIBRARY: a plugin library to damage a copy of; WORK: a scratch folder.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/plugins)
@@ -13,6 +13,16 @@ if(CASE STREQUAL "truncated")
     message(FATAL_ERROR "could not write the truncated copy")
   endif()
   set(regex "libcut.so: error: not a loadable plugin library: .* past the file's end .*truncated")
+elseif(CASE STREQUAL "corrupt")
+  file(COPY_FILE ${LIBRARY} ${WORK}/plugins/libbad.so)
+  execute_process(COMMAND /usr/bin/python3 -c "
+import struct, sys
+f = open(sys.argv[1], 'r+b'); f.seek(32); phoff = struct.unpack('<Q', f.read(8))[0]
+f.seek(phoff + 32); f.write(struct.pack('<Q', 2**64 - 1))" ${WORK}/plugins/libbad.so RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "could not write the corrupt copy")
+  endif()
+  set(regex "libbad.so: error: not a loadable plugin library: program header 0 is corrupt \\(a segment of 18446744073709551615 bytes at byte [0-9]+, larger than any file\\): the file is damaged")
 elseif(CASE STREQUAL "unreadable")
   file(CHMOD ${WORK}/plugins PERMISSIONS OWNER_WRITE)
   # root reads any folder: run as nobody then, if the system lets us.
@@ -27,7 +37,7 @@ elseif(CASE STREQUAL "unreadable")
   endif()
   set(regex "plugins: error: cannot read the plugin folder: Permission denied")
 else()
-  message(FATAL_ERROR "CASE is truncated or unreadable, not '${CASE}'")
+  message(FATAL_ERROR "CASE is truncated, corrupt or unreadable, not '${CASE}'")
 endif()
 set(ENV{CRACKLE_PLUGIN_PATH} ${WORK}/plugins)
 execute_process(COMMAND ${run} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -11,3 +11,8 @@ add_test(NAME view_snapshot_draws_broken_elements_where_the_crack_is
           ${bar_split} ${PROJECT_BINARY_DIR}/tests/view/snapshot)
 set_tests_properties(view_snapshot_draws_broken_elements_where_the_crack_is PROPERTIES
   ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME view_refuses_what_it_cannot_draw
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_view_refusals.py $<TARGET_FILE:crackle>
+          ${bar_split} ${PROJECT_BINARY_DIR}/tests/view/refusals)
+set_tests_properties(view_refuses_what_it_cannot_draw PROPERTIES
+  ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300 LABELS hostile)

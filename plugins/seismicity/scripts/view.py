@@ -34,7 +34,14 @@ except ImportError as err:
     sys.stderr.write("error: crackle view needs matplotlib and numpy (%s)\n" % err)
     sys.exit(3)
 
-results = Results(os.path.join(a.run, "results.h5"))
+results_file = os.path.join(a.run, "results.h5")
+try:
+    results = Results(results_file)
+except (OSError, KeyError) as err:
+    # h5py's OSError for a file cut short or not HDF5; KeyError for an HDF5 file without a mesh.
+    sys.stderr.write("error: %s cannot be read as a run's results (truncated, or not crackle's): %s\n"
+                     % (results_file, err))
+    sys.exit(2)
 if not results.steps:
     sys.stderr.write("error: %s has no outputs\n" % os.path.join(a.run, "results.h5"))
     sys.exit(2)
@@ -75,7 +82,14 @@ def pixels(fig, ax):
             "xlim": list(ax.get_xlim()), "ylim": list(ax.get_ylim())}
 
 
-os.makedirs(a.out, exist_ok=True)
+try:
+    os.makedirs(a.out, exist_ok=True)
+    probe = os.path.join(a.out, ".crackle-view-probe")
+    open(probe, "w").close()
+    os.remove(probe)
+except OSError as err:
+    sys.stderr.write("error: cannot write the pictures in %s: %s\n" % (a.out, err.strerror or err))
+    sys.exit(1)
 size = (2 * (a.width // 2) / DPI, 2 * (a.height // 2) / DPI)  # even: H.264 needs it
 record = {"run": a.run, "field": a.field, "frames": []}
 if a.movie:
@@ -125,6 +139,9 @@ else:
         frames = list(range(len(results.steps)))
     elif a.time is not None:
         frames = [int(np.argmin(np.abs(times - a.time)))]
+        if a.time > times[-1] or a.time < times[0]:
+            sys.stderr.write("note: --time %g s lies outside the run's outputs (%g to %g s): drawing the %s one\n"
+                             % (a.time, times[0], times[-1], "last" if a.time > times[-1] else "first"))
     else:
         frames = [last]
     limits = field_limits(results, frames, a.field)
