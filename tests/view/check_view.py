@@ -10,15 +10,14 @@ import shutil
 import subprocess
 import sys
 
+from view_run import fresh_run
+
 import h5py
 import matplotlib.image as mpimg
 import numpy as np
 
 crackle, scene, work = sys.argv[1:4]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-run = os.path.join(work, "run")
-subprocess.run([crackle, "run", scene, "--out", run, "--quiet"], check=True)
+run = fresh_run(crackle, scene, work)
 failures = []
 
 

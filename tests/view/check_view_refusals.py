@@ -10,11 +10,10 @@ import shutil
 import subprocess
 import sys
 
+from view_run import fresh_run
+
 crackle, scene, work = sys.argv[1:4]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-run = os.path.join(work, "run")
-subprocess.run([crackle, "run", scene, "--out", run, "--quiet"], check=True)
+run = fresh_run(crackle, scene, work)
 failures = []
 
 
