@@ -6,7 +6,6 @@ none, the movie has one frame per output and a strip of three outputs ends at th
     python3 check_view.py CRACKLE SCENE WORK_DIR"""
 import json
 import os
-import shutil
 import subprocess
 import sys
 
