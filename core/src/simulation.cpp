@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 
@@ -264,13 +265,46 @@ void Simulation::step(RunContext& ctx) {
       lap(Stage::FluidFlow);
     }
   }
-  updateVelocities();
-  lap(Stage::Other);
-  for (const auto& p : processes_) {
-    p->constrain(m);
-    lap(p->stage());
+  // The velocity update, the constraints and the position update in one parallel region (the
+  // constraints, plugin code, on one thread between two barriers): a region each woke the
+  // threads twice more a step.
+  prepareRates();
+  std::exception_ptr failed;
+  int bad = 0;
+#pragma omp parallel if (m.nodes.size() >= kMinParallelTasks * kChunk)
+  {
+    updateVelocities();
+#pragma omp single
+    {
+      sumViscousWork();
+      lap(Stage::Other);
+      try {
+        for (const auto& p : processes_) {
+          p->constrain(m);
+          lap(p->stage());
+        }
+      } catch (...) {
+        failed = std::current_exception();
+      }
+    }
+    if (!failed) {
+      const double dt = m.dt;
+      const double* vx = m.nodes.vx.data();
+      const double* vy = m.nodes.vy.data();
+      double* ux = m.nodes.ux.data();
+      double* uy = m.nodes.uy.data();
+#pragma omp for schedule(static) reduction(| : bad)
+      for (Index i = 0; i < m.nodes.size(); ++i) {
+        ux[i] += dt * vx[i];
+        uy[i] += dt * vy[i];
+        bad |= !std::isfinite(vx[i] + vy[i]);
+      }
+    }
   }
-  const bool finite = movePositions();
+  if (failed) std::rethrow_exception(failed);
+  m.time += m.dt;
+  ++m.step;
+  const bool finite = !bad;
   lap(Stage::Other);
   if (!finite) {
     std::ostringstream s;
@@ -331,25 +365,29 @@ Simulation::TileForces Simulation::addTileForces() {
   return out;
 }
 
+void Simulation::prepareRates() {
+  // dt / m per node, once per time step size: a multiplication in the loop, not a division.
+  const Nodes& N = model_.nodes;
+  const Index nn = N.size();
+  const double dt = model_.dt;
+  if (dt == dt_of_rates_ && dt_over_mass_.size() == static_cast<size_t>(nn)) return;
+  dt_over_mass_.resize(static_cast<size_t>(nn));
+  for (Index i = 0; i < nn; ++i) dt_over_mass_[i] = dt / N.mass[i];
+  dt_of_rates_ = dt;
+}
+
 void Simulation::updateVelocities() {
+  // Orphaned worksharing: called by every thread of step()'s region (or by one, outside any).
   Nodes& N = model_.nodes;
   const Index nn = N.size();
   double* fx = N.fx.data();
   double* fy = N.fy.data();
-  const bool parallel_nodes = nn >= kMinParallelTasks * kChunk;
   // Central differences: v(n+1/2) = v(n-1/2) + dt f/m.
-  const double dt = model_.dt;
-  if (dt != dt_of_rates_ || dt_over_mass_.size() != static_cast<size_t>(nn)) {
-    // dt / m per node, once per time step size: a multiplication in the loop, not a division.
-    dt_over_mass_.resize(static_cast<size_t>(nn));
-    for (Index i = 0; i < nn; ++i) dt_over_mass_[i] = dt / N.mass[i];
-    dt_of_rates_ = dt;
-  }
   double* vx = N.vx.data();
   double* vy = N.vy.data();
   const double* dt_over_mass = dt_over_mass_.data();
   if (N.vfx.empty()) {
-#pragma omp parallel for schedule(static) if (parallel_nodes)
+#pragma omp for schedule(static)
     for (Index i = 0; i < nn; ++i) {
       const double a = dt_over_mass[i];
       vx[i] += a * fx[i];
@@ -364,7 +402,7 @@ void Simulation::updateVelocities() {
     // Also f . (v(n+1/2) - v(n-1/2)), for the energy balance's measure of step n (viscousPairing).
     double* partial = viscous_partial_.data();
     const Index nchunks = static_cast<Index>(viscous_partial_.size()) / 2;
-#pragma omp parallel for schedule(static) if (parallel_nodes)
+#pragma omp for schedule(static)
     for (Index c = 0; c < nchunks; ++c) {
       double w = 0.0, d = 0.0;
       // The work's sums in vector lanes (a fixed order for a given build, whatever the thread
@@ -384,36 +422,19 @@ void Simulation::updateVelocities() {
       partial[2 * c] = w;
       partial[2 * c + 1] = d;
     }
-    double w = 0.0, d = 0.0;
-    for (Index c = 0; c < nchunks; ++c) {
-      w += partial[2 * c];
-      d += partial[2 * c + 1];
-    }
-    viscous_work_ += 0.5 * dt * w;
-    viscous_pairing_ = 0.25 * dt * d;
   }
 }
 
-bool Simulation::movePositions() {
-  Model& m = model_;
-  Nodes& N = m.nodes;
-  const Index nn = N.size();
-  const double dt = m.dt;
-  const double* vx = N.vx.data();
-  const double* vy = N.vy.data();
-  const bool parallel_nodes = nn >= kMinParallelTasks * kChunk;
-  double* ux = N.ux.data();
-  double* uy = N.uy.data();
-  int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad) if (parallel_nodes)
-  for (Index i = 0; i < nn; ++i) {
-    ux[i] += dt * vx[i];
-    uy[i] += dt * vy[i];
-    bad |= !std::isfinite(vx[i] + vy[i]);
+void Simulation::sumViscousWork() {
+  if (model_.nodes.vfx.empty()) return;
+  const Index nchunks = static_cast<Index>(viscous_partial_.size()) / 2;
+  double w = 0.0, d = 0.0;
+  for (Index c = 0; c < nchunks; ++c) {
+    w += viscous_partial_[2 * c];
+    d += viscous_partial_[2 * c + 1];
   }
-  m.time += dt;
-  ++m.step;
-  return !bad;
+  viscous_work_ += 0.5 * model_.dt * w;
+  viscous_pairing_ = 0.25 * model_.dt * d;
 }
 
 double Simulation::kineticEnergy() const {

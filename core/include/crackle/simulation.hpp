@@ -75,8 +75,9 @@ class Simulation {
     double bulk_seconds = 0.0, crack_seconds = 0.0;  // thread-seconds of each part (with cracks)
   };
   TileForces addTileForces();  // bulk and crack forces tile by tile; fills broke_
-  void updateVelocities();     // v += dt f / m (and the viscous work); clears the forces
-  bool movePositions();        // u += dt v, time and step advance; false on a non-finite velocity
+  void prepareRates();         // dt / m per node, when the step has changed
+  void updateVelocities();     // v += dt f / m (and the viscous work's partial sums); clears the forces
+  void sumViscousWork();       // the partial sums into the viscous work, once a step
 
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
