@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/compiler_id.hpp"
@@ -210,6 +211,34 @@ void checkElfFile(const std::string& file) {
     refuse("segment " + std::to_string(k) + " (bytes " + std::to_string(ph.p_offset) + " to " +
            std::to_string(ph.p_offset + ph.p_filesz) + ")" + cut);
   }
+  // A library that is no crackle plugin is refused before dlopen runs its constructors: its
+  // dynamic symbol table (from the section headers) must define both entry points. A library
+  // without section headers is left to the check after loading.
+  if (eh.e_shnum == 0) return;
+  std::vector<Elf64_Shdr> sections(eh.e_shnum);
+  if (!read(eh.e_shoff, sections.data(), sections.size() * sizeof(Elf64_Shdr)))
+    refuse("cannot read its section headers");
+  bool info = false, reg = false;
+  for (const Elf64_Shdr& sh : sections) {
+    if (sh.sh_type != SHT_DYNSYM || sh.sh_entsize != sizeof(Elf64_Sym) || sh.sh_link >= sections.size()) continue;
+    const Elf64_Shdr& strings = sections[sh.sh_link];
+    if (!inside(sh.sh_offset, sh.sh_size) || !inside(strings.sh_offset, strings.sh_size))
+      refuse("its dynamic symbol table" + cut);
+    std::string names(strings.sh_size, '\0');
+    if (!read(strings.sh_offset, names.data(), names.size())) refuse("cannot read its symbol names");
+    for (std::uint64_t k = 0; k < sh.sh_size / sizeof(Elf64_Sym); ++k) {
+      Elf64_Sym sym{};
+      if (!read(sh.sh_offset + k * sizeof sym, &sym, sizeof sym)) refuse("cannot read its symbol table");
+      if (sym.st_shndx == SHN_UNDEF || sym.st_name >= names.size()) continue;
+      const char* name = names.c_str() + sym.st_name;
+      info |= std::strcmp(name, "crackle_plugin_info") == 0;
+      reg |= std::strcmp(name, "crackle_plugin_register") == 0;
+    }
+  }
+  if (!info || !reg)
+    throw InputError(Place{file},
+                     "not a crackle plugin: it exports no crackle_plugin_info/crackle_plugin_register (build it "
+                     "with crackle_add_plugin and CRACKLE_PLUGIN); it was not loaded, so none of its code ran");
 }
 
 }  // namespace

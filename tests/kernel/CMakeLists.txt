@@ -171,3 +171,15 @@ set_tests_properties(cli_corrupt_plugin_is_an_error PROPERTIES LABELS hostile)
 add_test(NAME cli_threads_capped_and_short_spin COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
   -DSCENE=${PROJECT_SOURCE_DIR}/configs/verification/pull_apart.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/thread_choice
   -P ${CMAKE_CURRENT_SOURCE_DIR}/thread_choice.cmake)
+
+# A library in a plugin folder that is no crackle plugin is refused from its symbol table,
+# before dlopen would run its constructors.
+enable_language(C)
+add_library(not_a_plugin MODULE not_a_plugin.c)
+set_target_properties(not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/not_a_plugin)
+add_test(NAME cli_non_plugin_library_refused_unloaded COMMAND ${CMAKE_COMMAND} -E env
+  CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/not_a_plugin ${crackle_exe} plugins)
+set_tests_properties(cli_non_plugin_library_refused_unloaded PROPERTIES LABELS hostile WILL_FAIL FALSE
+  PASS_REGULAR_EXPRESSION "libnot_a_plugin.so: error: not a crackle plugin: .*it was not loaded, so none of its code ran"
+  FAIL_REGULAR_EXPRESSION "constructor ran")
+add_dependencies(test_kernel not_a_plugin)
