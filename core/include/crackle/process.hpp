@@ -39,8 +39,10 @@ class Process : public Object {
   virtual double stableTimeStep(const Model&, std::string& /*who*/) const {
     return std::numeric_limits<double>::infinity();
   }
-  virtual void addForces(Model&) {}               // in its stage, after the bulk and crack forces
-  virtual void constrain(Model&) {}               // after the velocity update, before positions move
+  virtual void addForces(Model&) {}  // in its stage, after the bulk and crack forces
+  // After the velocity update, before positions move; on one thread inside the kernel's parallel
+  // region of the node passes (an `omp parallel` in it runs on that thread alone).
+  virtual void constrain(Model&) {}
   virtual void afterStep(Model&, RunContext&) {}  // state changes of the step are final here
   virtual void finish(Model&, RunContext&, nlohmann::json& /*summary*/) {}
   // Work done on the model by this process so far (J per metre), for the energy balance.
