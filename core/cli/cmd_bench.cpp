@@ -49,12 +49,13 @@ std::size_t residentBytes() {
 struct Case {
   std::string name;
   bool cracks;
-  bool fragmenting;        // weak rock stretched and squeezed: breakage and contact active
-  bool fluid = false;      // fluid injected into a central notch grows a hydraulic fracture
-  bool geophones = false;  // 100 receivers sampled every 1 us (their cost: the events stage)
-  bool flow = false;       // with viscous flow in the fracture (fracture_flow) instead of one pressure
-  bool loaded = false;     // intact_fdem at 1e4 on one and on two threads beside a busy process
-  bool scalar = false;     // the plugins' scalar loops, not their vectorised ones
+  bool fragmenting;         // weak rock stretched and squeezed: breakage and contact active
+  bool fluid = false;       // fluid injected into a central notch grows a hydraulic fracture
+  bool geophones = false;   // 100 receivers sampled every 1 us (their cost: the events stage)
+  bool flow = false;        // with viscous flow in the fracture (fracture_flow) instead of one pressure
+  bool loaded = false;      // intact_fdem at 1e4 on one and on two threads beside a busy process
+  bool scalar = false;      // the plugins' scalar loops, not their vectorised ones
+  bool track_work = false;  // the crack laws keep their work (track_work: true)
 };
 
 // A process that keeps one core busy (a build's compiler, another user's job) while the loaded
@@ -180,12 +181,13 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   // element size (0.5 and 2.5 J/m^2 at h = 1/71 m), so that the softening opening spans the same
   // share of an element at every size: the same problem in element units, which breaks as far
   // in as many steps.
+  const std::string work = c.track_work ? ", track_work: true" : "";
   auto weakRock = [&] {
     const double scale = h * 71.0;
     return make<CrackLaw>(
         "mixed_mode",
         "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " + std::to_string(0.5 * scale) +
-            " J/m^2, G_II: " + std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10}");
+            " J/m^2, G_II: " + std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10" + work + "}");
   };
   if (c.fluid) {
     // The intact case's plate of weak rock under in-situ stress (sigma_yy = -2 MPa across the
@@ -218,7 +220,8 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
     sim.setCrackLaws(
         {make<CrackLaw>("mixed_mode",
                         "{tensile_strength: 1 GPa, cohesion: 2 GPa, friction_angle: 30 deg, G_I: 1e5 J/m^2, "
-                        "G_II: 1e5 J/m^2, penalty_factor: 10}")});
+                        "G_II: 1e5 J/m^2, penalty_factor: 10" +
+                            work + "}")});
   }
   if (c.geophones)
     sim.addProcess(
@@ -430,9 +433,10 @@ int cmdBench(int argc, char** argv) {
                                                         "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(),
         "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
-        "elastic_geophones, loaded_machine, intact_fdem_scalar); intact_fdem and intact_fdem_scalar (the "
-        "plugins' scalar loops) run their blocks in turn, as do hydrofrac and hydrofrac_flow, and elastic and "
-        "elastic_geophones; "
+        "elastic_geophones, loaded_machine, intact_fdem_scalar, *_track_work); intact_fdem and intact_fdem_scalar (the "
+        "plugins' scalar loops) and intact_fdem_track_work run their blocks in turn, as do hydrofrac, "
+        "hydrofrac_flow and hydrofrac_track_work, fragmenting_contact and fragmenting_contact_track_work, and "
+        "elastic and elastic_geophones; "
         "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy; example1 "
         "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
@@ -461,9 +465,14 @@ int cmdBench(int argc, char** argv) {
     // of the machine: the two fluid drivers on the same scene.
     const std::vector<std::vector<Case>> groups = {
         {{"elastic", false, false}, {"elastic_geophones", false, false, false, true}},
-        {{"intact_fdem", true, false}, {"intact_fdem_scalar", true, false, false, false, false, false, true}},
-        {{"fragmenting_contact", true, true}},
-        {{"hydrofrac", true, false, true}, {"hydrofrac_flow", true, false, true, false, true}},
+        {{"intact_fdem", true, false},
+         {"intact_fdem_scalar", true, false, false, false, false, false, true},
+         {"intact_fdem_track_work", true, false, false, false, false, false, false, true}},
+        {{"fragmenting_contact", true, true},
+         {"fragmenting_contact_track_work", true, true, false, false, false, false, false, true}},
+        {{"hydrofrac", true, false, true},
+         {"hydrofrac_flow", true, false, true, false, true},
+         {"hydrofrac_track_work", true, false, true, false, false, false, false, true}},
         {{"loaded_machine", true, false, false, false, false, true}}};
     nlohmann::json out = nlohmann::json::array();
     for (const auto& group : groups) {
@@ -501,6 +510,9 @@ int cmdBench(int argc, char** argv) {
         if (c.geophones && !chosen.front()->geophones)
           // Recording against the same plate without it, same size and thread count, fastest blocks.
           r["cost_vs_elastic"] = bestCost(*runs[i]) / bestCost(*runs[j]);
+        if (c.track_work)
+          // Keeping the crack laws' work (the energy balance complete) against not, fastest blocks.
+          r["cost_vs_without_track_work"] = bestCost(*runs[i]) / bestCost(*runs[j]);
         if (c.scalar)
           // The vectorised loops' speed-up over these, on the same plate, size and thread count, fastest blocks.
           r["vector_speed_up"] = bestCost(*runs[i]) / bestCost(*runs[j]);

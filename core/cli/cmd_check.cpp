@@ -42,6 +42,13 @@ int cmdCheck(int argc, char** argv) {
     std::cout << "time step: " << m.dt << " s (" << (scene->user_dt ? "scene" : "automatic") << "), "
               << scene->max_steps << " steps to t = " << scene->end_time << " s\n";
     for (const std::string& note : m.notes) std::cout << note << "\n";
+    // The energy balance stops a run whose residual exceeds its tolerance only when every term is
+    // measured: a crack law without track_work leaves out what its elements dissipate.
+    bool complete = true;
+    scene->sim->crackWork(complete);
+    if (!complete)
+      std::cout << "energy balance: reported, not checked: a crack law keeps no work (track_work: false; "
+                   "its cost in docs/stability.md)\n";
     std::cout << "memory estimate: " << modelBytes(m) / 1024 << " KiB ("
               << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)";
     if (scene->record_bytes > 0.0) std::cout << ", geophone records " << formatBytes(scene->record_bytes);
