@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bare_elastic_loop.hpp"
+#include "bench_catalog.hpp"
 #include "commands.hpp"
 #include "crackle/discretise.hpp"
 #include "crackle/energy_balance.hpp"
@@ -433,12 +434,14 @@ int cmdBench(int argc, char** argv) {
                                                         "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
         "case", po::value(&only)->composing(),
         "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
-        "elastic_geophones, loaded_machine, intact_fdem_scalar, *_track_work); intact_fdem and intact_fdem_scalar (the "
+        "elastic_geophones, loaded_machine, intact_fdem_scalar, *_track_work, catalogue_read); intact_fdem and "
+        "intact_fdem_scalar (the "
         "plugins' scalar loops) and intact_fdem_track_work run their blocks in turn, as do hydrofrac, "
         "hydrofrac_flow and hydrofrac_track_work, fragmenting_contact and fragmenting_contact_track_work, and "
         "elastic and elastic_geophones; "
         "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy; example1 "
-        "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown")(
+        "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown; catalogue_read "
+        "reads a catalogue of 1e5, 1e6 or 1e7 events (small, default, large) and reports its peak memory")(
         "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
     po::variables_map vm;
     try {
@@ -530,6 +533,18 @@ int cmdBench(int argc, char** argv) {
                     << std::flush;
         out.push_back(r);
       }
+    }
+    // Reading a field catalogue: its peak memory beyond the events, and its speed.
+    if (only.empty() || std::find(only.begin(), only.end(), "catalogue_read") != only.end()) {
+      auto r = benchCatalogRead(size == "small" ? 100000 : size == "large" ? 10000000 : 1000000);
+      if (!vm.count("json"))
+        std::cout << "catalogue_read  events " << r["events"] << "  wall " << r["wall_s"].get<double>() << " s  "
+                  << r["events_per_s"].get<double>() / 1e6 << " M events/s  peak "
+                  << r["peak_bytes_per_event"].get<double>() << " B/event, "
+                  << r["peak_bytes_per_event_beyond_catalogue"].get<double>() << " beyond the catalogue's "
+                  << r["catalogue_bytes_per_event"].get<double>() << "\n"
+                  << std::flush;
+      out.push_back(r);
     }
     // The seed's example 1 as committed, past its breakdown (2.33 ms), only when asked for.
     if (std::find(only.begin(), only.end(), "example1") != only.end())

@@ -122,6 +122,11 @@ hostile_case(catalog_coordinates_overflow
   --absent "nan" --summary post.b_value.population.events=40 --summary post.b_value.n=30
   -- post --catalog ${scenes}/huge_coordinates.csv --out {work}/out)
 
+# A catalogue that is no text (a device, a binary file): reading stops after 1 MiB without a line end.
+hostile_case(catalog_dev_zero --expect-exit 2
+  --expect "/dev/zero:1:1: error: no line end in 1 MiB of line 1: not a CSV text file .*reading stopped there"
+  -- post --catalog /dev/zero --out {work}/out)
+
 # Memory bounded by input: the geophone records to the end are estimated at check and at run
 # before the first step, and refused beyond the limit (--max-memory; default half the machine's).
 hostile_case(geophones_every_1e-15_s --expect-exit 2

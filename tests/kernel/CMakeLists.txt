@@ -121,7 +121,13 @@ add_test(NAME cli_events_same_on_1_and_2_threads COMMAND ${CMAKE_COMMAND} -DCRAC
   -P ${CMAKE_CURRENT_SOURCE_DIR}/same_events.cmake)
 
 # The bench's JSON carries the fields of issue 5, and absent stages cost zero.
-add_test(NAME cli_bench_fields COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+# The catalogue's memory bound is measured without sanitizers (ASan's quarantine keeps freed rows).
+if(CRACKLE_SANITIZE)
+  set(bench_memory OFF)
+else()
+  set(bench_memory ON)
+endif()
+add_test(NAME cli_bench_fields COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DMEMORY_BOUND=${bench_memory}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_fields.cmake)
 
 # Smaller input defects (issue 11, item 7): each is an input error (exit 2) at its place.

@@ -43,24 +43,33 @@ Interface parseInterface(const std::string& text) {
   throw std::invalid_argument("interface '" + text + "' is not one of intact_rock, bedding, pre_existing");
 }
 
+namespace {
+// Every column of a catalogue, for what is done to all of them alike.
+template <class C, class F>
+void eachColumn(C& c, F&& f) {
+  f(c.id), f(c.time), f(c.x), f(c.y), f(c.z), f(c.energy), f(c.magnitude), f(c.mode), f(c.damage_I);
+  f(c.damage_II), f(c.interface), f(c.element), f(c.vertex_1), f(c.vertex_2), f(c.length), f(c.fracture_id);
+  f(c.m_xx), f(c.m_yy), f(c.m_xy), f(c.m_zz), f(c.m0), f(c.mw), f(c.iso), f(c.dc), f(c.clvd), f(c.stress_drop);
+}
+}  // namespace
+
 void Catalog::reserve(std::size_t n) {
-  id.reserve(n);
-  time.reserve(n);
-  x.reserve(n);
-  y.reserve(n);
-  z.reserve(n);
-  energy.reserve(n);
-  magnitude.reserve(n);
-  mode.reserve(n);
-  damage_I.reserve(n);
-  damage_II.reserve(n);
-  interface.reserve(n);
-  element.reserve(n);
-  vertex_1.reserve(n);
-  vertex_2.reserve(n);
-  length.reserve(n);
-  fracture_id.reserve(n);
-  for (auto* c : {&m_xx, &m_yy, &m_xy, &m_zz, &m0, &mw, &iso, &dc, &clvd, &stress_drop}) c->reserve(n);
+  eachColumn(*this, [n](auto& col) { col.reserve(n); });
+}
+
+void Catalog::keepRows(const std::vector<char>& keep) {
+  eachColumn(*this, [&keep](auto& col) {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < col.size(); ++i)
+      if (keep[i]) col[w++] = col[i];
+    col.resize(w);
+  });
+}
+
+std::size_t Catalog::bytes() const {
+  std::size_t b = 0;
+  eachColumn(*this, [&b](const auto& col) { b += col.capacity() * sizeof(col[0]); });
+  return b;
 }
 
 void Catalog::push(const Event& e) {

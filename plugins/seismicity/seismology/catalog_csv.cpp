@@ -209,15 +209,49 @@ void markDuplicates(Catalog& cat, std::vector<long>& lines, const CatalogMapping
       if (!dup[j] && d <= m.duplicate_distance) dup[j] = 1;
     }
   }
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < cat.size(); ++i) {
+  for (std::size_t i = 0; i < cat.size(); ++i)
     if (dup[i]) {
       ++report.duplicates;
       if (report.duplicate_lines.size() < 20) report.duplicate_lines.push_back(lines[i]);
     }
-    if (!dup[i] || !m.drop_duplicates) keep.push_back(i);
+  if (report.duplicates > 0 && m.drop_duplicates) {
+    for (char& d : dup) d = static_cast<char>(!d);
+    cat.keepRows(dup);
   }
-  if (keep.size() != cat.size()) cat = cat.subset(keep);
+}
+
+// A line longer than this is no catalogue row: the reader stops there rather than read a
+// binary file or a device (/dev/zero) into memory looking for a line end.
+constexpr std::size_t kMaxLine = std::size_t{1} << 20;
+
+// Reads one line into `line` (without its end); false at the end of the file.
+bool readLine(std::istream& in, std::vector<char>& buf, std::string& line, const std::string& path, long line_no) {
+  in.getline(buf.data(), static_cast<std::streamsize>(buf.size()));
+  const auto got = static_cast<std::size_t>(in.gcount());
+  if (in.bad()) throw InputError(Place{path, static_cast<int>(line_no), 1}, "read error");
+  if (in.fail()) {
+    if (got == 0) return false;
+    throw InputError(Place{path, static_cast<int>(line_no), 1},
+                     "no line end in " + std::to_string(kMaxLine >> 20) + " MiB of line " + std::to_string(line_no) +
+                         ": not a CSV text file (a binary file or a device?); reading stopped there");
+  }
+  line.assign(buf.data(), in.eof() ? got : got - 1);
+  return true;
+}
+
+// The lines of a regular file (an upper bound on its rows), to size the columns once: growing
+// them by doubling would hold up to twice the catalogue. 0 for a pipe or a device.
+std::size_t countLines(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return 0;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return 0;
+  std::vector<char> block(std::size_t{1} << 20);
+  std::size_t n = 0, got = 0;
+  while ((got = std::fread(block.data(), 1, block.size(), f)) > 0)
+    n += std::count(block.data(), block.data() + got, '\n');
+  std::fclose(f);
+  return n + 1;
 }
 
 }  // namespace
@@ -231,7 +265,8 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
   std::ifstream in(path);
   if (!in) throw InputError(Place{path, 0, 0}, "cannot open the catalogue");
   std::string line;
-  if (!std::getline(in, line) || trim(line).empty())
+  std::vector<char> buf(kMaxLine + 1);
+  if (!readLine(in, buf, line, path, 1) || trim(line).empty())
     throw InputError(Place{path, 1, 1}, "empty catalogue: no header row");
   // Spreadsheet programs start a UTF-8 file with a byte-order mark; it is no part of a name.
   if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
@@ -263,8 +298,11 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
   cat.dimensions = z_col ? 3 : 2;
   cat.has_mesh = v1_col && v2_col;
   std::vector<long> lines;
+  const std::size_t expected_rows = countLines(path);
+  cat.reserve(expected_rows);
+  lines.reserve(expected_rows);
   long line_no = 1;
-  while (std::getline(in, line)) {
+  while (readLine(in, buf, line, path, line_no + 1)) {
     ++line_no;
     if (trim(line).empty()) continue;
     ++report.rows;

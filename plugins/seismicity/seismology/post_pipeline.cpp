@@ -191,8 +191,14 @@ nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std:
     std::vector<std::size_t> rows = clustered && !st.clustered ? std::vector<std::size_t>{}
                                                                : select(src, e.filter, moment ? src.mw : src.magnitude);
     if (moment) std::erase_if(rows, [&](std::size_t r) { return !std::isfinite(src.mw[r]); });
-    Catalog population = src.subset(rows);
-    if (moment) population.magnitude = population.mw;
+    // Every event, in order, and the magnitudes as read: the entry works on the catalogue itself
+    // (a copy would double the memory of a large catalogue).
+    bool whole = !moment && rows.size() == src.size();
+    for (std::size_t k = 0; whole && k < rows.size(); ++k) whole = rows[k] == k;
+    Catalog selected;
+    if (!whole) selected = src.subset(rows);
+    if (moment) selected.magnitude = selected.mw;
+    const Catalog& population = whole ? src : selected;
     PostContext ctx{st, population, rows, clustered, e.name, e.place};
     nlohmann::json result;
     try {

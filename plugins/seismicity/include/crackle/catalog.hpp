@@ -67,6 +67,10 @@ struct Catalog {
   Event row(std::size_t i) const;
   // The rows `rows` of this catalogue, in that order.
   Catalog subset(const std::vector<std::size_t>& rows) const;
+  // Keeps the rows whose `keep` is nonzero, in order, in place (no second catalogue in memory).
+  void keepRows(const std::vector<char>& keep);
+  // The heap bytes its columns hold.
+  std::size_t bytes() const;
 };
 
 // How the columns of an external catalogue map to the event fields.
