@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
+#include "limit_options.hpp"
 #include "parse.hpp"
 
 namespace po = boost::program_options;
@@ -15,18 +16,14 @@ int cmdCheck(int argc, char** argv) {
     std::string scene_file;
     std::vector<std::string> sets;
     po::options_description opts("crackle check SCENE.yaml [--set KEY=VALUE]...");
-    SceneLimits limits;
-    std::string max_memory;
-    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key")(
-        "max-steps", po::value(&limits.max_steps), "refuse a run of more steps than this (default 1e7)")(
-        "max-memory", po::value(&max_memory),
-        "refuse a run that would hold more memory than this (bytes, or with K, M, G, T; default half the machine's)");
+    LimitOptions limit_options;
+    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key");
+    limit_options.addTo(opts, "a run");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle check", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle check"}, "no scene file given");
     PluginLoader loader;
-    if (!max_memory.empty()) limits.max_memory_bytes = parseMemorySize(max_memory);
-    auto scene = loadScene(scene_file, sets, "", loader, limits);
+    auto scene = loadScene(scene_file, sets, "", loader, limit_options.parsed());
     const Model& m = scene->sim->model();
     std::cout << "scene " << scene_file << ": ok\n";
     std::cout << "pipeline:";
@@ -53,6 +50,12 @@ int cmdCheck(int argc, char** argv) {
               << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)";
     if (scene->record_bytes > 0.0) std::cout << ", geophone records " << formatBytes(scene->record_bytes);
     std::cout << "\n";
+    const DiskEstimate disk = estimateDisk(*scene);
+    std::cout << "disk estimate: " << formatBytes(disk.total()) << " (field outputs " << formatBytes(disk.fields);
+    if (disk.outputs > 0) std::cout << ", " << disk.outputs << " of " << formatBytes(disk.per_output);
+    std::cout << "; events up to " << formatBytes(disk.events);
+    if (disk.records > 0.0) std::cout << "; geophone records " << formatBytes(disk.records);
+    std::cout << "); " << formatBytes(freeDiskBytes("")) << " free here\n";
     return 0;
   });
 }

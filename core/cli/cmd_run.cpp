@@ -6,6 +6,7 @@
 #include "crackle/checkpoint.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
+#include "limit_options.hpp"
 #include "parse.hpp"
 
 namespace po = boost::program_options;
@@ -18,8 +19,7 @@ int cmdRun(int argc, char** argv) {
     std::vector<std::string> sets;
     int threads = 0;
     RunOptions ro;
-    SceneLimits limits;
-    std::string max_memory;
+    LimitOptions limit_options;
     ro.checkpoint_minutes = 30.0;
     po::options_description opts("crackle run SCENE.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<scene stem>)")(
@@ -32,10 +32,8 @@ int cmdRun(int argc, char** argv) {
         "checkpoint-minutes", po::value(&ro.checkpoint_minutes),
         "write checkpoint.h5 every this many minutes of wall time (default 30; 0: never)")(
         "stop-after-steps", po::value(&ro.stop_after_steps),
-        "stop as on SIGTERM at this step (rounded up to the energy check's interval), for tests")(
-        "max-steps", po::value(&limits.max_steps), "refuse a run of more steps than this (default 1e7)")(
-        "max-memory", po::value(&max_memory),
-        "refuse a run that would hold more memory than this (bytes, or with K, M, G, T; default half the machine's)");
+        "stop as on SIGTERM at this step (rounded up to the energy check's interval), for tests");
+    limit_options.addTo(opts, "a run");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle run", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle run"}, "no scene file given (crackle run SCENE.yaml)");
@@ -43,7 +41,7 @@ int cmdRun(int argc, char** argv) {
       throw InputError(Place{"crackle run"},
                        "--checkpoint-steps, --checkpoint-minutes and --stop-after-steps take "
                        "a number >= 0");
-    if (!max_memory.empty()) limits.max_memory_bytes = parseMemorySize(max_memory);
+    const SceneLimits& limits = limit_options.parsed();
     if (out.empty()) out = (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string();
     if (!restart.empty() && !std::filesystem::is_directory(restart))
       throw InputError(Place{restart},

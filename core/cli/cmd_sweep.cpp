@@ -18,6 +18,7 @@
 #include "crackle/plugin.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
+#include "limit_options.hpp"
 #include "parse.hpp"
 
 namespace po = boost::program_options;
@@ -325,18 +326,14 @@ int cmdSweep(int argc, char** argv) {
   return guarded([&] {
     std::string sweep_file, out;
     int threads = 0;
-    SceneLimits limits;
-    std::string max_memory;
+    LimitOptions limit_options;
     long max_variants = 1000;
     po::options_description opts("crackle sweep SWEEP.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
         "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
-        "quiet,q", "no progress output")("max-steps", po::value(&limits.max_steps),
-                                         "refuse a variant of more steps than this (default 1e7)")(
-        "max-memory", po::value(&max_memory),
-        "refuse a variant that would hold more memory than this (bytes, or with K, M, G, T; default half the "
-        "machine's)")("max-variants", po::value(&max_variants),
-                      "refuse a sweep of more variants than this (default 1000)");
+        "quiet,q", "no progress output")("max-variants", po::value(&max_variants),
+                                         "refuse a sweep of more variants than this (default 1000)");
+    limit_options.addTo(opts, "a variant");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, sweep_file, "crackle sweep", vm)) {
       std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
@@ -347,7 +344,7 @@ int cmdSweep(int argc, char** argv) {
     if (sweep_file.empty()) throw InputError(Place{"crackle sweep"}, "no sweep file given (crackle sweep SWEEP.yaml)");
     const bool quiet = vm.count("quiet") > 0;
     if (max_variants < 1) throw InputError(Place{"--max-variants"}, "the variant limit must be at least 1");
-    if (!max_memory.empty()) limits.max_memory_bytes = parseMemorySize(max_memory);
+    const SceneLimits& limits = limit_options.parsed();
     const SweepFile S = readSweep(sweep_file, max_variants);
     PluginLoader loader;
     refuseTooManyVariants(S, max_variants, limits, loader);
@@ -377,13 +374,20 @@ int cmdSweep(int argc, char** argv) {
     };
     // Every variant is checked (as `crackle check` would) before the first runs, and before
     // anything is written: a bad value of the last is not found after the others ran.
+    double disk = 0.0;  // what all the variants will write together
     for (size_t k = 0; k < all_values.size(); ++k) {
       try {
-        loadScene(S.scene, all_sets[k], "", loader, limits);
+        disk += estimateDisk(*loadScene(S.scene, all_sets[k], "", loader, limits)).total();
       } catch (const InputError& e) {
         throw refuse(k, e);
       }
     }
+    if (const double free = freeDiskBytes(out); disk > free)
+      throw InputError(Place{sweep_file}, "the " + std::to_string(all_values.size()) + " variants would write about " +
+                                              formatBytes(disk) +
+                                              " (crackle check gives each one's estimate), more "
+                                              "than the " +
+                                              formatBytes(free) + " free where the sweep writes (" + out + ")");
 
     // The whole sweep is written into OUT.partial and replaces OUT at the end: no variant of an
     // earlier sweep stays beside this one's (docs/geometry-and-output.md, "The output folder").

@@ -214,8 +214,8 @@ double defaultMemoryLimit() {
   return pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 8.0 * (1u << 30);
 }
 
-double parseMemorySize(const std::string& text) {
-  const Place option{"--max-memory " + text};
+double parseMemorySize(const std::string& text, const std::string& option_name) {
+  const Place option{option_name + " " + text};
   std::size_t used = 0;
   double value = 0.0;
   try {
@@ -230,7 +230,7 @@ double parseMemorySize(const std::string& text) {
       {"MiB", 1048576.0}, {"G", 1073741824.0}, {"GiB", 1073741824.0}, {"T", 1099511627776.0}, {"TiB", 1099511627776.0}};
   for (const auto& [name, factor] : units)
     if (used > 0 && unit == name && value > 0.0 && std::isfinite(value)) return value * factor;
-  throw InputError(option, "the memory limit is a size above 0: bytes, or a number with K, M, G or T (KiB ... TiB)");
+  throw InputError(option, "the limit is a size above 0: bytes, or a number with K, M, G or T (KiB ... TiB)");
 }
 
 double estimatedWallSeconds(double steps, const Model& m) {
@@ -624,6 +624,7 @@ void checkRunMemory(const YAML::Node& R, const std::string& file, Scene& S, cons
                       "receivers, doubles, kept to the end and copied into miniSEED there) %s",
                       path.c_str(), samples, p.real("every"), S.end_time, receivers, formatBytes(bytes).c_str());
         worst_text = text;
+        S.record_place = worst_place;
       }
     }
   S.record_bytes = records;
@@ -716,6 +717,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   checkPostSources(R, file, model, diags);
   setTimeAndOutput(S, limits);
   checkRunMemory(R, file, S, limits);
+  checkRunDisk(S, limits, out_dir);
   return scene;
 }
 

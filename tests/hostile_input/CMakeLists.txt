@@ -145,8 +145,27 @@ hostile_case(max_memory_given --expect-exit 2
   --expect "error: the run would hold about [0-9.]+ KiB of memory: the model [0-9.]+ KiB, the geophone records of monitors\\[0\\] .* more than the limit of 100 KiB \\(--max-memory\\)"
   -- check ${strip} --max-memory 100K)
 hostile_case(max_memory_not_a_size --expect-exit 2
-  --expect "--max-memory 1X: error: the memory limit is a size above 0"
+  --expect "--max-memory 1X: error: the limit is a size above 0"
   -- check ${strip} --max-memory 1X)
+# The disk a run will write, estimated at check and before the first step: the field outputs
+# (at most one a step), the events if every crack element broke once, the geophone records;
+# refused beyond --max-disk or the space free where the run writes.
+hostile_case(check_prints_disk_estimate
+  --expect "disk estimate: 513 KiB \\(field outputs 500 KiB, 21 of 23.3 KiB. events up to 13.4 KiB\\). [0-9.]+ [KMGT]iB free here"
+  -- check ${flow} --set output.enabled=true)
+hostile_case(disk_outputs_one_a_step
+  --expect "disk estimate: [0-9.]+ MiB \\(field outputs [0-9.]+ MiB, 692 of 23.3 KiB"
+  -- check ${flow} --set output.enabled=true "--set=output.every=1e-12 s")
+hostile_case(max_disk_given --expect-exit 2
+  --expect "small_flow.yaml:20:13: error: the run would write about 500 KiB: the field outputs \\(21 outputs of 23.3 KiB, every 5e-06 s to t = 0.0001 s\\) 500 KiB \\(and the events up to 13.4 KiB, if every crack element broke once\\). more than the limit of 100 KiB \\(--max-disk\\)"
+  -- check ${flow} --set output.enabled=true --max-disk 100K)
+hostile_case(max_disk_run_refused --expect-exit 2 --nothing-written out --absent "step [0-9]+/"
+  --expect "error: the run would write about 500 KiB"
+  -- run ${flow} --out {work}/out --set output.enabled=true --max-disk 100K)
+hostile_case(max_disk_not_a_size --expect-exit 2
+  --expect "--max-disk 5 apples: error: the limit is a size above 0"
+  -- check ${flow} "--max-disk=5 apples")
+
 # A sweep of 1e6 variants is refused before any variant is made, with its estimate; a range of
 # 1e9 values at its count.
 hostile_case(sweep_million_variants --expect-exit 2 --nothing-written out

@@ -43,8 +43,17 @@ function(full_case size regex)
   set(failures "${failures}${f}" PARENT_SCOPE)
 endfunction()
 
-# results.h5 does not fit (HDF5 1.10 used to crash at exit after "H5Fflush failed").
-full_case(256k "run.partial/results.h5: cannot write: .*No space left on device")
+# The field outputs (451 KiB estimated) do not fit: refused before the first step, exit 2.
+unmount()
+mount_tmpfs(256k rc)
+execute_process(COMMAND ${CRACKLE} run ${SCENES}/small_break.yaml --out ${disk}/run --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+if(NOT rc EQUAL 2 OR NOT e MATCHES "error: the run would write about 451 KiB: the field outputs .* more than 2[0-9.]+ KiB free where it writes")
+  set(failures "${failures}\n256k: exit status ${rc}, expected 2 with the disk estimate:\n${e}")
+endif()
+# Written anyway (--max-disk): results.h5 does not fit (HDF5 1.10 used to crash at exit after
+# "H5Fflush failed").
+full_case(256k "run.partial/results.h5: cannot write: .*No space left on device" --max-disk 1T)
 # No field output; events.csv does not fit (was taken for a bad catalogue: "expected 14 fields").
 full_case(8k "run.partial/events.csv: cannot write: it holds [0-9]+ of the [0-9]+ events" --set output.enabled=false)
 unmount()

@@ -25,6 +25,7 @@ struct Scene {
   double output_every = 0.0;  // 0: no field output
   std::vector<std::string> output_fields;
   double record_bytes = 0.0;  // the geophone records' memory to the end (estimate)
+  Place record_place;         // the key of the costliest record (a monitor's `every`)
   double stable_dt = 0.0;
   std::string stable_who;
   bool user_dt = false;
@@ -44,13 +45,30 @@ struct SceneLimits {
   static constexpr long kDefaultMaxSteps = 10'000'000;  // 75 times the longest committed scene
   long max_steps = kDefaultMaxSteps;
   double max_memory_bytes = 0.0;
+  double max_disk_bytes = 0.0;  // 0: the space free where the run writes
 };
+
+// What a run will write, in bytes (upper bounds where the run decides): results.h5's field
+// outputs and mesh, events.csv and /events if every crack element broke once, the geophone
+// records (results.h5 and miniSEED).
+struct DiskEstimate {
+  double fields = 0.0, outputs = 0.0, per_output = 0.0;
+  double events = 0.0, records = 0.0;
+  double total() const { return fields + events + records; }
+};
+DiskEstimate estimateDisk(const Scene& scene);
+// The bytes free to this user on the file system that holds `dir` (or its nearest existing
+// parent; "" is the working folder); infinity when it cannot be asked.
+double freeDiskBytes(const std::string& dir);
+// Refuses (InputError at the key that costs the most) a run whose field outputs and records
+// exceed the limit: --max-disk, or the space free in `out_dir`. The events' bound is reported.
+void checkRunDisk(const Scene& scene, const SceneLimits& limits, const std::string& out_dir);
 
 // Half the machine's physical memory: the default memory limit.
 double defaultMemoryLimit();
 // A --max-memory value: a number of bytes with an optional unit (K, M, G, T or KiB ... TiB:
 // powers of 1024; B). Anything else is an InputError at the option.
-double parseMemorySize(const std::string& text);
+double parseMemorySize(const std::string& text, const std::string& option = "--max-memory");
 // "1.5 GiB", "300 MiB", ...
 std::string formatBytes(double bytes);
 // The wall time of `steps` steps of the model on one core, at about 25 ns per element and step
