@@ -153,3 +153,99 @@ TEST_CASE(
   CHECK(std::abs(worst - 1) < 0.10);
   CHECK(summary["fluid"]["K_m"].get<double>() > 4.0);
 }
+
+namespace {
+// The crack of `group`: its half-length (mean of the two wings' largest |X| of the broken
+// elements' vertices), the fluid front's (the same of the elements under pressure) and the crack
+// tip's stress intensity from the fluid's pressure, LEFM for a crack (-l, l) loaded on its faces:
+// K = 1 / sqrt(pi l) sum p L sqrt((l + x) / (l - x)) over the elements under pressure (x their
+// midpoints), the mean of the two tips.
+struct LagSample {
+  double t, l, l_f, K;
+};
+LagSample lagSample(const Model& m, Index group, const std::vector<double>& pressure) {
+  double wing[2] = {0, 0}, wet[2] = {0, 0};
+  const auto& broken = m.cracks.broken;
+  for (Index c = 0; c < m.cracks.size(); ++c) {
+    if (m.cracks.group[c] != group) continue;
+    for (int k = 0; k < 2; ++k) {
+      const double x = m.nodes.X[m.cracks.nodes[c][k]];
+      double &b = wing[x > 0], &w = wet[x > 0];
+      if (broken[c]) b = std::max(b, std::abs(x));
+      if (pressure[static_cast<std::size_t>(c)] > 0.0) w = std::max(w, std::abs(x));
+    }
+  }
+  LagSample s{m.time, 0.5 * (wing[0] + wing[1]), 0.5 * (wet[0] + wet[1]), 0.0};
+  for (Index c = 0; c < m.cracks.size(); ++c) {
+    const double p = pressure[static_cast<std::size_t>(c)];
+    if (!(p > 0.0)) continue;
+    const double xa = m.nodes.X[m.cracks.nodes[c][0]], xb = m.nodes.X[m.cracks.nodes[c][1]], x = 0.5 * (xa + xb);
+    if (std::abs(x) >= s.l) continue;
+    // Both tips: sqrt((l + x) / (l - x)) at the right one, sqrt((l - x) / (l + x)) at the left.
+    const double weight = 0.5 * (std::sqrt((s.l + x) / (s.l - x)) + std::sqrt((s.l - x) / (s.l + x)));
+    s.K += p * std::abs(xb - xa) * weight;
+  }
+  s.K /= std::sqrt(std::numbers::pi * s.l);
+  return s;
+}
+}  // namespace
+
+// Skipped under ASan: the scene runs 27 000 steps (7 s in Release).
+TEST_CASE(
+    "KGD without confinement (K_m = 0.056): over the second half the crack runs ahead of its fluid as the "
+    "small-toughness asymptote says: on average within 15 % (each sample within 30 %), the fluid fraction of "
+    "0.711 Lambda^(3/2) K_m^2 (0.026), the fluid front of 0.539 (E' Q^3 t^4 / mu')^(1/6), and the crack tip where "
+    "LEFM puts it for the fluid's pressure (K of K_Ic)" *
+    doctest::skip(crackle::test::kSanitized)) {
+  constexpr double E = 20e9, nu = 0.25, G_I = 5.0, Q = 0.01, mu = 0.1;  // kgd_unconfined_lag.yaml's
+  const double Ep = E / (1 - nu * nu), mup = 12 * mu, K_Ic = std::sqrt(Ep * G_I);
+  const double Kp = 4 * std::sqrt(2 / std::numbers::pi) * K_Ic, K_m = Kp / std::pow(Ep * Ep * Ep * mup * Q, 0.25);
+  // The asymptote (docs/fluid.md): xi_f = 0.711 Lambda^(3/2) K_m^2 with Lambda = ln(1 / xi_f) + 3/2,
+  // and l_f = (9 pi / (224 Lambda))^(1/6) (E' Q^3 t^4 / mu')^(1/6).
+  double Lambda = 5.0, xi = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    xi = 2 * std::sqrt(9 * std::numbers::pi / 224) * std::pow(Lambda, 1.5) * K_m * K_m;
+    Lambda = std::log(1 / xi) + 1.5;
+  }
+  const double front = std::pow(9 * std::numbers::pi / (224 * Lambda), 1.0 / 6.0);
+  auto s = fluid_fixture::load("configs/verification/kgd_unconfined_lag.yaml", {"output.enabled=false"});
+  const Model& m = s->sim->model();
+  Index path = kNone;
+  for (std::size_t g = 0; g < m.interface_names.size(); ++g)
+    if (m.interface_names[g] == "path") path = static_cast<Index>(g);
+  REQUIRE(path != kNone);
+  std::vector<LagSample> samples;
+  const long every = s->max_steps / 20;
+  for (long k = 1; k <= s->max_steps; ++k) {
+    s->sim->step(s->ctx);
+    if (k % every == 0 && m.time >= 0.5 * s->end_time)
+      samples.push_back(lagSample(m, path, fluid_fixture::field(m, "fluid_pressure")));
+  }
+  REQUIRE(samples.size() >= 10);
+  // Ratios to the asymptote, their mean and worst: the fluid front moves in steps of an element
+  // (10 mm on 60 to 80 mm), so one sample's fraction is 15 % off by itself.
+  struct Ratio {
+    double mean = 0, worst = 1;
+    void add(double r, std::size_t n) {
+      mean += r / static_cast<double>(n);
+      if (std::abs(r - 1) > std::abs(worst - 1)) worst = r;
+    }
+  } r_xi, r_front, r_K;
+  for (const LagSample& q : samples) {
+    r_xi.add(q.l_f / q.l / xi, samples.size());
+    r_front.add(q.l_f / (front * std::pow(Ep * Q * Q * Q * std::pow(q.t, 4) / mup, 1.0 / 6.0)), samples.size());
+    r_K.add(q.K / K_Ic, samples.size());
+  }
+  const LagSample& last = samples.back();
+  MESSAGE("KGD unconfined: K_m " << K_m << ", at t = " << last.t << " s crack " << last.l << " m, fluid front "
+                                 << last.l_f << " m (fraction " << last.l_f / last.l << ", asymptote " << xi
+                                 << "), K / K_Ic " << last.K / K_Ic << "; second half (" << samples.size()
+                                 << " samples), mean and worst: xi_f ratio " << r_xi.mean << ", " << r_xi.worst
+                                 << "; front ratio " << r_front.mean << ", " << r_front.worst << "; K / K_Ic "
+                                 << r_K.mean << ", " << r_K.worst);
+  CHECK(K_m == doctest::Approx(0.0564).epsilon(0.01));
+  for (const Ratio& r : {r_xi, r_front, r_K}) {
+    CHECK(std::abs(r.mean - 1) < 0.15);
+    CHECK(std::abs(r.worst - 1) < 0.30);
+  }
+}
