@@ -25,6 +25,15 @@ function(crackle_add_plugin name)
     endif()
   else()  # against an installed crackle
     target_link_libraries(${name} PRIVATE crackle::sdk)
+    # No build type would mean no optimisation (a crack law's loop ran 5.5 times slower): Release's
+    # flags then, as crackle's own plugins have. A build type given is the user's choice.
+    get_property(multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+    if(NOT multi_config AND NOT CMAKE_BUILD_TYPE)
+      separate_arguments(release_flags NATIVE_COMMAND "${CMAKE_CXX_FLAGS_RELEASE}")
+      target_compile_options(${name} PRIVATE ${release_flags})
+      message(STATUS "crackle_add_plugin(${name}): no CMAKE_BUILD_TYPE given, built with Release's flags "
+                     "(${CMAKE_CXX_FLAGS_RELEASE})")
+    endif()
     install(TARGETS ${name} LIBRARY DESTINATION lib/crackle)
   endif()
 endfunction()

@@ -12,6 +12,8 @@ target_include_directories(crackle_core PUBLIC
 # src/ too: Highway's foreach_target includes vector_loops.cpp again by name, once per target.
 target_include_directories(crackle_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(crackle_core PUBLIC BOOST_DLL_USE_STD_FS)
+# Named in the message that refuses a plugin built with another compiler.
+target_compile_definitions(crackle_core PRIVATE CRACKLE_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_compile_options(crackle_core PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
 # The fuzzers' coverage hooks (CRACKLE_FUZZ) on what reads their inputs, not on the per-step loops
 # that no fuzzer runs and the sanitized suite spends its time in.

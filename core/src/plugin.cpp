@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -24,6 +25,25 @@ namespace crackle {
 
 const char* version() { return CRACKLE_VERSION_STRING; }
 const char* compilerId() { return CRACKLE_COMPILER_ID; }
+
+std::string compilerMismatchMessage(const std::string& plugin, const std::string& plugin_compiler) {
+  const std::string core = compilerId();
+  std::string msg = "plugin '" + plugin + "' was built with " + plugin_compiler + ", crackle with " + core + ": ";
+  const auto family = [](const std::string& id) { return id.substr(0, id.find(' ')); };
+  const bool debug = plugin_compiler.find(" debug-mode") != std::string::npos;
+  if (debug != (core.find(" debug-mode") != std::string::npos))
+    return msg +
+           (debug ? "the plugin was built with -D_GLIBCXX_DEBUG, " : "crackle was built with -D_GLIBCXX_DEBUG, ") +
+           "the standard library's debug mode, which changes the layout of the containers crackle and its plugins "
+           "share: rebuild the plugin without it (-D_GLIBCXX_ASSERTIONS keeps the checks, not the layout change)";
+  if (family(plugin_compiler) != family(core))
+    return msg +
+           "C++ plugins must use the compiler crackle was built with: configure the plugin with "
+           "-DCMAKE_CXX_COMPILER=" CRACKLE_CXX_COMPILER " (a fresh build folder)";
+  return msg +
+         "the standard library or its ABI differs (-D_GLIBCXX_USE_CXX11_ABI, libc++ against libstdc++): "
+         "rebuild the plugin with crackle's compiler and its default standard library";
+}
 
 Object::~Object() = default;
 void Object::setNames(std::string type, std::string instance) {
@@ -73,6 +93,8 @@ std::string Registry::unknownTypeMessage(const std::string& kind, const std::str
   msg << "; plugin folders searched: ";
   if (searched_.empty()) msg << "none";
   for (size_t i = 0; i < searched_.size(); ++i) msg << (i ? ", " : "") << searched_[i];
+  for (const std::string& lib : empty_libraries_)
+    msg << "; " << lib << " loaded but registered no type: is its crackle_register empty?";
   return msg.str();
 }
 
@@ -138,8 +160,13 @@ bool registered(const Registry& r, const std::string& file) {
 }  // namespace
 
 void Registry::endLibrary() {
-  if (current_library_ != "<core>" && !registered(*this, current_library_))
+  if (current_library_ != "<core>" && !registered(*this, current_library_)) {
     registeredLibraries()[this].push_back(current_library_);
+    const auto from = [&](const auto& x) { return x.library == current_library_; };
+    if (std::none_of(entries_.begin(), entries_.end(), from) &&
+        std::none_of(default_types_.begin(), default_types_.end(), from) && post_run_.library != current_library_)
+      empty_libraries_.push_back(current_library_);
+  }
   current_library_ = "<core>";
   current_handle_.reset();
 }
@@ -275,11 +302,13 @@ void PluginLoader::loadLibrary(const std::string& file) {
         << ": rebuild the plugin against this crackle";
     throw InputError(Place{canonical}, msg.str());
   }
-  if (std::string(info->compiler) != compilerId()) {
-    throw InputError(Place{canonical}, std::string("plugin '") + info->name + "' was built with " + info->compiler +
-                                           ", crackle with " + compilerId() +
-                                           ": C++ plugins must use the same compiler");
-  }
+  if (std::string(info->compiler) != compilerId())
+    throw InputError(Place{canonical}, compilerMismatchMessage(info->name, info->compiler));
+  if (!info->optimised)
+    std::cerr << canonical << ": warning: plugin '" << info->name
+              << "' was built without optimisation: its element loops run several times slower (5.5 times "
+                 "measured on a crack law); build it with -DCMAKE_BUILD_TYPE=Release (crackle_add_plugin's "
+                 "default when none is given)\n";
   auto fn = lib->get_alias<RegisterFn>("crackle_plugin_register");
   registry_.beginLibrary(canonical, lib);
   try {

@@ -269,9 +269,26 @@ void applyOverride(YAML::Node& root, const std::string& assignment, const std::s
   }
   std::vector<YAML::Node> noted;
   noteOverride(value, option, noted);
+  // Dotted names; a list index as `.0` or as `[0]`, the spelling every message prints.
   std::vector<std::string> parts;
   std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  for (std::string part; std::getline(ss, part, '.');) {
+    const auto open = part.find('[');
+    if (open == std::string::npos) {
+      parts.push_back(part);
+      continue;
+    }
+    if (open > 0) parts.push_back(part.substr(0, open));
+    for (std::size_t at = open; at < part.size();) {
+      const auto close = part.find(']', at);
+      const std::string index = close == std::string::npos ? "" : part.substr(at + 1, close - at - 1);
+      if (part[at] != '[' || index.empty() || index.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(option, "'" + key + "': '" + part.substr(at) +
+                                     "' is not a list index: write [N] or .N with N a whole number");
+      parts.push_back(index);
+      at = close + 1;
+    }
+  }
   if (key.back() == '.') parts.emplace_back();
   for (const auto& part : parts)
     if (part.empty()) throw InputError(option, "'" + key + "' has an empty name between its dots");

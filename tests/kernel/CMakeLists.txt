@@ -11,6 +11,19 @@ target_compile_definitions(crackle_test_bad_abi PRIVATE CRACKLE_PLUGIN_ABI=999)
 set_target_properties(crackle_test_bad_abi PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bad_abi_plugins)
 add_dependencies(test_kernel crackle_test_bad_abi)
+# A plugin that registers nothing, built without optimisation; one built with the standard
+# library's debug mode (another container layout).
+add_library(crackle_test_empty MODULE empty_plugin.cpp)
+target_link_libraries(crackle_test_empty PRIVATE crackle::core)
+target_compile_options(crackle_test_empty PRIVATE -O0)
+add_library(crackle_test_debug_stl MODULE empty_plugin.cpp)
+target_link_libraries(crackle_test_debug_stl PRIVATE crackle::core)
+target_compile_definitions(crackle_test_debug_stl PRIVATE _GLIBCXX_DEBUG)
+foreach(lib crackle_test_empty crackle_test_debug_stl)
+  set_target_properties(${lib} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/${lib})
+  add_dependencies(test_kernel ${lib})
+endforeach()
 
 # Command-line refusals: exit status 2 and a message that names the place.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
@@ -18,6 +31,11 @@ set(crackle_exe $<TARGET_FILE:crackle>)
 set(scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 function(crackle_cli_test name code regex)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCODE=${code} "-DREGEX=${regex}"
+    "-DCOMMAND=${ARGN}" -P ${expect})
+endfunction()
+# The same with one environment variable (VAR=VALUE) for the command.
+function(crackle_cli_test_env name code regex env)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCODE=${code} "-DREGEX=${regex}" -DENV=${env}
     "-DCOMMAND=${ARGN}" -P ${expect})
 endfunction()
 crackle_cli_test(cli_misspelt_key 2 "bad_misspelt_key.yaml:[0-9]+:[0-9]+: error: .*did you mean 'density'"
@@ -37,9 +55,29 @@ crackle_cli_test(cli_bad_set 2 "did you mean 'density'"
 crackle_cli_test(cli_missing_scene 2 "no_such_scene.yaml: error: no such scene file"
   ${crackle_exe} check ${scenes}/no_such_scene.yaml)
 add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
-  "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI 6"
+  "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI 7"
   "-DCOMMAND=${crackle_exe};plugins" -DENV=CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/bad_abi_plugins -P ${expect})
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
+# The SDK's rough edges (issue 24): an empty registration is named, an unoptimised build warned
+# about, a debug-mode standard library refused with the fix.
+set(empty_dir ${PROJECT_BINARY_DIR}/tests/crackle_test_empty)
+crackle_cli_test_env(cli_plugin_empty_registration_named 0
+  "libcrackle_test_empty.so: warning: plugin 'empty' was built without optimisation.*CMAKE_BUILD_TYPE=Release.*libcrackle_test_empty.so: warning: loaded but registered no type: is its crackle_register empty"
+  CRACKLE_PLUGIN_PATH=${empty_dir} ${crackle_exe} plugins)
+crackle_cli_test_env(cli_unknown_type_names_empty_library 2
+  "unknown bulk_law type 'neo_hooken' .*libcrackle_test_empty.so loaded but registered no type: is its crackle_register empty"
+  CRACKLE_PLUGIN_PATH=${empty_dir} ${crackle_exe} check ${scenes}/bad_unknown_type.yaml)
+crackle_cli_test_env(cli_plugin_debug_stl_refused 2
+  "libcrackle_test_debug_stl.so: error: plugin 'empty' was built with (gcc|clang)-[0-9]+ libstdc[+][+]-cxx11abi1 debug-mode.*the plugin was built with -D_GLIBCXX_DEBUG.*rebuild the plugin without it"
+  CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/crackle_test_debug_stl ${crackle_exe} plugins)
+
+# crackle plugins KIND lists that kind's types; an unknown name says the kinds and the folders searched.
+add_test(NAME cli_plugins_by_kind COMMAND ${CMAKE_COMMAND} -DCODE=0
+  "-DREGEX=mode_I_cohesive  \\[crack_law\\].*mixed_mode  \\[crack_law\\]" "-DABSENT=\\[bulk_law\\]|\\[load\\]"
+  "-DCOMMAND=${crackle_exe};plugins;crack_law" -P ${expect})
+crackle_cli_test(cli_plugins_unknown_names_folders 2
+  "no plugin type or kind 'crak_law' \\(did you mean 'crack_law'\\?\\). kinds: .*bulk_law.*. plugin folders searched: [^ ]*lib/crackle"
+  ${crackle_exe} plugins crak_law)
 
 # Every committed scene checks, as a user runs it from the tree: configs/ and sdk/examples (whose
 # plugins the tree builds too, CRACKLE_BUILD_SDK_EXAMPLES, into lib/crackle). A scene is a YAML

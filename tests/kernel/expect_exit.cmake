@@ -1,4 +1,5 @@
-# Runs COMMAND (a ;-list), checks its exit status is CODE and its output matches REGEX.
+# Runs COMMAND (a ;-list), checks its exit status is CODE and its output matches REGEX (and, when
+# given, does not match ABSENT).
 if(DEFINED ENV)
   string(REPLACE "=" ";" kv "${ENV}")
   list(GET kv 0 k)
@@ -11,5 +12,8 @@ if(NOT rc STREQUAL "${CODE}")
 endif()
 if(NOT "${out}${err}" MATCHES "${REGEX}")
   message(FATAL_ERROR "output does not match '${REGEX}'\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(DEFINED ABSENT AND "${out}${err}" MATCHES "${ABSENT}")
+  message(FATAL_ERROR "output matches '${ABSENT}', which it must not\nstdout:\n${out}\nstderr:\n${err}")
 endif()
 message(STATUS "ok: exit ${rc}; ${err}")

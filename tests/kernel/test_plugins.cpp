@@ -88,3 +88,17 @@ TEST_CASE("defaults that name plugin types come from the plugins: the crack law,
   reg.endLibrary();
   CHECK(reg.defaultType("crack_law") == "mixed_mode");
 }
+
+TEST_CASE("a plugin of another compiler, standard library or debug mode is refused with the fix") {
+  const std::string core = compilerId();
+  const std::string other_family =
+      core.rfind("gcc", 0) == 0 ? "clang-14" + core.substr(core.find(' ')) : "gcc-12" + core.substr(core.find(' '));
+  const std::string compiler = compilerMismatchMessage("law", other_family);
+  CHECK(compiler.find("plugin 'law' was built with " + other_family + ", crackle with " + core) == 0);
+  CHECK(compiler.find("configure the plugin with -DCMAKE_CXX_COMPILER=/") != std::string::npos);
+  const std::string debug = compilerMismatchMessage("law", core + " debug-mode");
+  CHECK(debug.find("the plugin was built with -D_GLIBCXX_DEBUG") != std::string::npos);
+  CHECK(debug.find("-D_GLIBCXX_ASSERTIONS keeps the checks") != std::string::npos);
+  const std::string abi = compilerMismatchMessage("law", core.substr(0, core.find(' ')) + " libstdc++-cxx11abi0");
+  CHECK(abi.find("the standard library or its ABI differs") != std::string::npos);
+}

@@ -135,3 +135,25 @@ TEST_CASE("--set changes only the path named, not every alias of an anchor") {
   // Untouched nodes keep their marks.
   CHECK(placeOf(root["materials"]["soft"]["nu"], "s.yaml").str() == "s.yaml:2:31");
 }
+
+TEST_CASE("--set takes a list index as .N or as [N], the spelling error messages print") {
+  const NotedPlaces scope;
+  YAML::Node root = YAML::Load(
+      "cracks:\n  interfaces:\n    - {group: a, law: {G_I: 5}}\n    - {group: b, law: {G_I: 5}}\n"
+      "grid: [[1, 2], [3, 4]]\n");
+  applyOverride(root, "cracks.interfaces[1].law.G_I=7", "s.yaml");
+  applyOverride(root, "cracks.interfaces.0.law.G_I=6", "s.yaml");
+  applyOverride(root, "grid[1][0]=9", "s.yaml");
+  CHECK(root["cracks"]["interfaces"][0]["law"]["G_I"].Scalar() == "6");
+  CHECK(root["cracks"]["interfaces"][1]["law"]["G_I"].Scalar() == "7");
+  CHECK(root["grid"][1][0].Scalar() == "9");
+  CHECK(root["grid"][0][0].Scalar() == "1");
+  CHECK(inputError([&] { applyOverride(root, "cracks.interfaces[2].group=c", "s.yaml"); }) ==
+        "--set cracks.interfaces[2].group=c: error: 'cracks.interfaces[2].group': index 2 is past the end of "
+        "'cracks.interfaces' (length 2)");
+  CHECK(inputError([&] { applyOverride(root, "cracks.interfaces[x].group=c", "s.yaml"); }) ==
+        "--set cracks.interfaces[x].group=c: error: 'cracks.interfaces[x].group': '[x]' is not a list index: "
+        "write [N] or .N with N a whole number");
+  CHECK(inputError([&] { applyOverride(root, "cracks.interfaces[0.group=c", "s.yaml"); }).find("is not a list index") !=
+        std::string::npos);
+}

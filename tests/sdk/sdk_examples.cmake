@@ -18,17 +18,28 @@ foreach(path bin/crackle lib/libcrackle_core.so lib/crackle/libcrackle_fracture.
 endforeach()
 set(crackle ${prefix}/bin/crackle)
 
-# Each example copied out of the tree, as a user's folder, and built there.
+# Each example copied out of the tree, as a user's folder, and built there; the crack law as
+# sdk/README.md says, with no build type: crackle_add_plugin then builds it with Release's flags.
 foreach(example linear_softening b_positive first_break)
   file(COPY ${SOURCE_DIR}/sdk/examples/${example} DESTINATION ${WORK})
+  set(build_type -DCMAKE_BUILD_TYPE=Release)
+  if(example STREQUAL "linear_softening")
+    set(build_type "")
+  endif()
   run(${CMAKE_COMMAND} -S ${WORK}/${example} -B ${WORK}/${example}/build -G ${GENERATOR}
-      -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix})
+      ${build_type} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix})
+  if(example STREQUAL "linear_softening" AND NOT run_out MATCHES "no CMAKE_BUILD_TYPE given, built with Release's flags")
+    message(FATAL_ERROR "crackle_add_plugin did not default to Release's flags:\n${run_out}")
+  endif()
   run(${CMAKE_COMMAND} --build ${WORK}/${example}/build)
 endforeach()
 
 # The crack law, found through the scene's plugins.paths; no plugin path from the environment.
 set(ENV{CRACKLE_PLUGIN_PATH} "")
 run(${crackle} run ${WORK}/linear_softening/scene.yaml --out ${WORK}/linear_softening/out)
+if(run_out MATCHES "without optimisation")
+  message(FATAL_ERROR "the crack law built with no build type was not optimised:\n${run_out}")
+endif()
 run(${PYTHON} ${SOURCE_DIR}/tests/sdk/check_linear_softening.py ${WORK}/linear_softening/out/results.h5 3e6 5)
 message(STATUS "${run_out}")
 

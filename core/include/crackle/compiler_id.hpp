@@ -24,5 +24,12 @@
 #define CRACKLE_STDLIB "other"
 #endif
 
+// libstdc++'s debug mode changes the layout of the containers that cross the plugin interface.
+#if defined(_GLIBCXX_DEBUG)
+#define CRACKLE_STDLIB_MODE " debug-mode"
+#else
+#define CRACKLE_STDLIB_MODE ""
+#endif
+
 // e.g. "gcc-12 libstdc++-cxx11abi1"
-#define CRACKLE_COMPILER_ID CRACKLE_COMPILER_FAMILY " " CRACKLE_STDLIB
+#define CRACKLE_COMPILER_ID CRACKLE_COMPILER_FAMILY " " CRACKLE_STDLIB CRACKLE_STDLIB_MODE

@@ -14,20 +14,27 @@ namespace crackle {
 class StateWriter;
 class StateReader;
 
-// Bumped whenever an interface in core/include/crackle changes layout or virtual order.
-inline constexpr int kAbiVersion = 6;  // 6: FluidDriver::hasFlow/advanceFlow, Stage::FluidFlow; 5: FieldSource gained
-                                       // constant, integer, component_names; Model notes
-const char* version();                 // crackle's version, "0.1.0"
-const char* compilerId();              // compiler and standard library the core was built with
+// Bumped whenever an interface in core/include/crackle changes layout or virtual order (the
+// history: docs/architecture.md, "The plugin ABI").
+inline constexpr int kAbiVersion = 7;
+const char* version();     // crackle's version, "0.1.0"
+const char* compilerId();  // compiler and standard library the core was built with
 
-// What a plugin library tells about itself before anything else is called.
+// What a plugin library tells about itself before anything else is called. `abi` first, in
+// every version: the rest is read only when it matches.
 struct PluginInfo {
   int abi;
   const char* crackle_version;
   const char* compiler;
   const char* name;
   const char* version;
+  int optimised;  // built with optimisation (__OPTIMIZE__)
 };
+
+// Why a plugin built as `plugin_compiler` (a compilerId() string) cannot be mixed with this
+// crackle, and how to rebuild it: another compiler, another standard library or ABI, or the
+// standard library's debug mode (-D_GLIBCXX_DEBUG, which changes the containers' layout).
+std::string compilerMismatchMessage(const std::string& plugin, const std::string& plugin_compiler);
 
 // Base of every object a plugin makes. Its destructor is defined in the core, so type
 // information lives in one place and dynamic_cast works across libraries.
@@ -125,13 +132,16 @@ class Registry {
   void endLibrary();
   void noteSearched(const std::string& dir);
   const std::vector<std::string>& searched() const { return searched_; }
+  // Libraries that loaded and registered nothing (an empty crackle_register), named where a
+  // type is not found.
+  const std::vector<std::string>& emptyLibraries() const { return empty_libraries_; }
   void clear();  // tests
 
  private:
   std::vector<TypeEntry> entries_;
   std::string current_library_ = "<core>";
   std::shared_ptr<void> current_handle_;
-  std::vector<std::string> searched_;
+  std::vector<std::string> searched_, empty_libraries_;
   struct DefaultType {
     std::string kind, type, library;
   };

@@ -23,16 +23,22 @@
 #define CRACKLE_PLUGIN_ABI ::crackle::kAbiVersion
 #endif
 
+#ifdef __OPTIMIZE__
+#define CRACKLE_PLUGIN_OPTIMISED 1
+#else
+#define CRACKLE_PLUGIN_OPTIMISED 0
+#endif
+
 void crackle_register(crackle::Registry& registry);
 
-#define CRACKLE_PLUGIN(NAME, VERSION)                                                                           \
-  namespace crackle_plugin_entry {                                                                              \
-  const ::crackle::PluginInfo* info() {                                                                         \
-    static const ::crackle::PluginInfo i{CRACKLE_PLUGIN_ABI, CRACKLE_VERSION_STRING, CRACKLE_COMPILER_ID, NAME, \
-                                         VERSION};                                                              \
-    return &i;                                                                                                  \
-  }                                                                                                             \
-  void reg(::crackle::Registry& r) { crackle_register(r); }                                                     \
-  }                                                                                                             \
-  BOOST_DLL_ALIAS(crackle_plugin_entry::info, crackle_plugin_info)                                              \
+#define CRACKLE_PLUGIN(NAME, VERSION)                                                                              \
+  namespace crackle_plugin_entry {                                                                                 \
+  const ::crackle::PluginInfo* info() {                                                                            \
+    static const ::crackle::PluginInfo i{                                                                          \
+        CRACKLE_PLUGIN_ABI, CRACKLE_VERSION_STRING, CRACKLE_COMPILER_ID, NAME, VERSION, CRACKLE_PLUGIN_OPTIMISED}; \
+    return &i;                                                                                                     \
+  }                                                                                                                \
+  void reg(::crackle::Registry& r) { crackle_register(r); }                                                        \
+  }                                                                                                                \
+  BOOST_DLL_ALIAS(crackle_plugin_entry::info, crackle_plugin_info)                                                 \
   BOOST_DLL_ALIAS(crackle_plugin_entry::reg, crackle_plugin_register)
