@@ -17,7 +17,8 @@ function(crackle_add_plugin name)
     set_target_properties(${name} PROPERTIES
       LIBRARY_OUTPUT_DIRECTORY ${CRACKLE_PLUGIN_OUTPUT_DIR}
       INSTALL_RPATH "$ORIGIN/..")
-    if(CRACKLE_PLUGIN_EXAMPLE)  # an example of sdk/examples: built beside the plugins, not installed
+    if(CRACKLE_PLUGIN_EXAMPLE)  # an example of sdk/examples: in a folder of its own, not installed
+      set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CRACKLE_EXAMPLE_PLUGIN_DIR})
       set_property(GLOBAL APPEND PROPERTY CRACKLE_EXAMPLE_PLUGINS ${name})
     else()
       install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/crackle)

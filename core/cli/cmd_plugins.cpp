@@ -69,6 +69,10 @@ int cmdPlugins(int argc, char** argv) {
       for (const auto* e : sorted) {
         if (e->kind != kind) std::cout << "## Plugins of kind `" << (kind = e->kind) << "`\n\n";
         std::cout << "### `" << e->name << "`\n\n" << e->doc << "\n\n" << toMarkdown(e->params) << "\n";
+        const std::vector<std::string>& given = e->params.given();
+        for (std::size_t k = 0; k < given.size(); ++k)
+          std::cout << (k ? ", `" : "Its result's keys that other entries may read: `") << given[k] << "`"
+                    << (k + 1 == given.size() ? ".\n\n" : "");
       }
       return 0;
     }

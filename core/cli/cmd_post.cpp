@@ -89,6 +89,22 @@ bool sameFolder(const std::string& a, const std::string& b) {
   return fs::equivalent(a, b, ec);
 }
 
+}  // namespace
+
+int reportFailedPost(const nlohmann::json& post, const std::string& out_dir) {
+  std::string failed;
+  if (post.is_object())
+    for (const auto& [name, result] : post.items())
+      if (result.is_object() && result.value("failed", false))
+        failed += (failed.empty() ? "" : ", ") + name + " (" + result.value("type", std::string("?")) + ")";
+  if (failed.empty()) return 0;
+  std::cerr << "crackle: post-processing failed for " << failed << " (the error of each in " << out_dir
+            << "/summary.json); the other entries' results are there\n";
+  return 1;
+}
+
+namespace {
+
 int postCatalog(const std::string& csv, const std::string& pipeline_file, std::string out_dir) {
   const PostFile pf = readPostFile(pipeline_file);
   const CatalogMapping mapping = pf.has_catalog ? readCatalogMapping(pf.catalog, pipeline_file) : CatalogMapping{};
@@ -112,7 +128,7 @@ int postCatalog(const std::string& csv, const std::string& pipeline_file, std::s
   folder.commit();
   std::cout << "crackle post: " << st.raw.size() << " events from " << csv << " (" << report.skipped_rows
             << " rows skipped, " << report.duplicates << " duplicates) -> " << out_dir << "/summary.json\n";
-  return 0;
+  return reportFailedPost(summary["post"], out_dir);
 }
 
 int postRun(const std::string& run_dir, const std::string& pipeline_file, std::string out_dir) {
@@ -154,7 +170,7 @@ int postRun(const std::string& run_dir, const std::string& pipeline_file, std::s
     folder->commit();
   }
   std::cout << "crackle post: " << run_dir << " -> " << out_dir << "/summary.json\n";
-  return 0;
+  return reportFailedPost(post, out_dir);
 }
 
 }  // namespace

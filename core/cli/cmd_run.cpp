@@ -83,7 +83,7 @@ int cmdRun(int argc, char** argv) {
       std::cout << "wrote " << out << "/summary.json: " << summary["steps"] << " steps, "
                 << summary["counts"]["triangles"] << " triangles, " << summary["counts"]["broken_crack_elements"]
                 << " broken crack elements, " << summary["wall_time_s"].get<double>() << " s\n";
-    return 0;
+    return summary.contains("post") ? reportFailedPost(summary["post"], out) : 0;
   });
 }
 

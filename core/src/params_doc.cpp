@@ -55,7 +55,9 @@ struct Row {
 // Text shows nesting by indentation (`qualify` false), Markdown by dotted names.
 void collectRows(const ParamSpec& spec, int depth, const std::string& prefix, bool qualify, std::vector<Row>& rows) {
   for (const ParamDecl& d : spec.decls()) {
-    rows.push_back({depth, prefix + d.name, typeCell(d), d.unit, defaultCell(d), rangeOrChoices(d), d.doc});
+    std::string doc = d.doc;
+    for (std::size_t k = 0; k < d.reads.size(); ++k) doc += (k ? ", " : "; reads its result's ") + d.reads[k];
+    rows.push_back({depth, prefix + d.name, typeCell(d), d.unit, defaultCell(d), rangeOrChoices(d), doc});
     if (!d.sub) continue;
     const std::string inner = qualify ? prefix + d.name + (d.type == ParamType::BlockList ? "[]." : ".") : "";
     collectRows(*d.sub, depth + 1, inner, qualify, rows);

@@ -20,6 +20,7 @@ ParamSpec BValuePost::validParams() {
   s.real("gft_level", d.gft_level, "", "gft: percent of the cumulative FMD the fit must explain").above(0).atMost(100);
   s.real("mbs_window", d.mbs_window, "", "mbs: magnitude span over which b must be stable").above(0.0);
   s.integer("min_events", d.min_events, "fewer events at or above Mc: no b-value").atLeast(2);
+  s.gives(kBValueResult);
   return s;
 }
 

@@ -9,7 +9,8 @@ std::string CorrelationFigure::doc() {
 
 ParamSpec CorrelationFigure::validParams() {
   ParamSpec s(doc());
-  s.string("d_value", "d_value", "name of the d_value entry to draw");
+  s.string("d_value", "d_value", "name of the d_value entry to draw")
+      .readsResult({"curve", "dimensions", "n_points", "r_min", "r_max", "intercept", "D", "r2", "range"});
   s.string("file", "", "PNG file name (default: <name>.png)");
   s.string("title", "", "figure title");
   return s;

@@ -17,6 +17,7 @@ ParamSpec DValuePost::validParams() {
   s.real("c_max", d.c_max, "", "automatic r_max: the last radius with C(r) at most this").above(0.0).atMost(1.0);
   s.integer("radii", 60, "log-spaced radii of the correlation integral").atLeast(8);
   s.integer("max_points", 20000, "beyond this many events, a seeded random sample of them").atLeast(100);
+  s.gives(kDValueResult);
   return s;
 }
 

@@ -10,7 +10,8 @@ std::string FmdFigure::doc() {
 
 ParamSpec FmdFigure::validParams() {
   ParamSpec s(doc());
-  s.string("b_value", "b_value", "name of the b_value entry to draw");
+  s.string("b_value", "b_value", "name of the b_value entry to draw")
+      .readsResult({"fmd", "mc", "a", "b", "sigma_b", "method", "mc_method", "bin", "n"});
   s.string("file", "", "PNG file name (default: <name>.png)");
   s.string("title", "", "figure title");
   return s;

@@ -11,6 +11,14 @@
 
 namespace crackle::seismicity {
 
+// The results of the estimators that other entries read (their figures): each type declares
+// them with ParamSpec::gives, the pipeline checks every result it returns against them, and a
+// reader's keys (ParamDecl::readsResult) against its source's at `check`.
+inline const std::vector<std::string> kBValueResult = {
+    "b", "sigma_b", "sigma_b_aki", "mc", "a", "n", "mean_magnitude", "bin", "method", "mc_method", "fmd"};
+inline const std::vector<std::string> kDValueResult = {"D",         "r_min", "r_max",      "n_pairs",  "r2",   "n_fit",
+                                                       "intercept", "range", "dimensions", "n_points", "curve"};
+
 // Every crack element that breaks is one raw event (physics.md section 11), appended to
 // events.csv as the run goes, once its source window has passed: the jump across it then
 // gives its moment tensor (moment_tensor.hpp).

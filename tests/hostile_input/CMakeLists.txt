@@ -127,6 +127,14 @@ hostile_case(catalog_dev_zero --expect-exit 2
   --expect "/dev/zero:1:1: error: no line end in 1 MiB of line 1: not a CSV text file .*reading stopped there"
   -- post --catalog /dev/zero --out {work}/out)
 
+# A post entry that fails (issue 24): exit 1 naming it; summary.json keeps the other entries'.
+hostile_case(post_failed_entry_keeps_others --expect-exit 1
+  --expect "failing_figure.yaml:3:3: error: post.fmd_figure \\(fmd_figure\\) failed: .*fmd.py failed"
+  --expect "crackle: post-processing failed for fmd_figure \\(fmd_figure\\)"
+  --summary post.fmd_figure.failed=true --summary post.b_value.population.events=400 --summary post.d_value.population.events=400
+  -- post --catalog ${PROJECT_SOURCE_DIR}/tests/seismicity/data/default_columns.csv
+  --pipeline ${scenes}/failing_figure.yaml --out {work}/out)
+
 # Memory bounded by input: the geophone records to the end are estimated at check and at run
 # before the first step, and refused beyond the limit (--max-memory; default half the machine's).
 hostile_case(geophones_every_1e-15_s --expect-exit 2

@@ -1,6 +1,6 @@
 crackle_add_test(test_seismicity
   test_kde.cpp test_bvalue.cpp test_dvalue.cpp test_catalog.cpp test_clustering.cpp test_detector.cpp
-  test_figure_process.cpp test_moment_tensor.cpp)
+  test_figure_process.cpp test_moment_tensor.cpp test_pipeline.cpp)
 target_link_libraries(test_seismicity PRIVATE crackle_seismology HDF5::HDF5 yaml-cpp)
 # The pipeline tests load the plugin from the build tree.
 add_dependencies(test_seismicity crackle_seismicity)

@@ -39,13 +39,17 @@ struct ParamDecl {
   std::vector<std::string> choices;      // Choice
   int list_size = -1;                    // RealList/StringList: required length, -1 any
   std::shared_ptr<const ParamSpec> sub;  // Block/BlockList
+  // A String naming another entry (of a pipeline) whose result this type reads: the keys it
+  // reads, checked against what that entry's type declares it gives (ParamSpec::gives).
+  std::vector<std::string> reads;
 
   // Fluent modifiers, so that a declaration reads as one line.
-  ParamDecl& atLeast(double v);     // v <= x
-  ParamDecl& above(double v);       // v <  x
-  ParamDecl& atMost(double v);      // x <= v
-  ParamDecl& below(double v);       // x <  v
-  ParamDecl& size(int n);           // lists
+  ParamDecl& atLeast(double v);  // v <= x
+  ParamDecl& above(double v);    // v <  x
+  ParamDecl& atMost(double v);   // x <= v
+  ParamDecl& below(double v);    // x <  v
+  ParamDecl& size(int n);        // lists
+  ParamDecl& readsResult(std::vector<std::string> keys);
   std::string defaultText() const;  // "30 deg", "[0, 0] m", "" when none
   std::string rangeText() const;    // "> 0", "[0, 0.5)", ""
 };
@@ -76,6 +80,10 @@ class ParamSpec {
   ParamDecl& blockList(const std::string& name, ParamSpec sub, const std::string& doc);
 
   const std::vector<ParamDecl>& decls() const { return decls_; }
+  // The keys of the result a type's entry gives, which others may read (readsResult); checked
+  // against each result it returns.
+  void gives(std::vector<std::string> keys) { gives_ = std::move(keys); }
+  const std::vector<std::string>& given() const { return gives_; }
   const ParamDecl* find(const std::string& name) const;
   // Keys accepted without a declaration (e.g. "type" of a plugin block).
   void allowKey(const std::string& key) { extra_keys_.push_back(key); }
@@ -92,7 +100,7 @@ class ParamSpec {
   ParamDecl& push(ParamDecl d);
   std::string doc_;
   std::vector<ParamDecl> decls_;
-  std::vector<std::string> extra_keys_;
+  std::vector<std::string> extra_keys_, gives_;
   bool by_owner_ = false;
 };
 

@@ -79,7 +79,38 @@ struct Entry {
   Place place;
   Filter filter;
   std::shared_ptr<PostProcessor> object;
+  std::vector<std::string> gives;  // the result keys its type declares
 };
+
+// The keys an entry reads from an earlier one (ParamDecl::readsResult) against what that one's
+// type declares it gives: a reader swapped in or a source swapped out fails at `check`, not
+// after the run.
+void checkResultsRead(const ParamSpec& spec, const Entry& e, const std::vector<Entry>& earlier, Diagnostics& diags) {
+  for (const ParamDecl& d : spec.decls()) {
+    if (d.reads.empty()) continue;
+    const std::string& source = e.params.string(d.name);
+    const auto it = std::find_if(earlier.begin(), earlier.end(), [&](const Entry& x) { return x.name == source; });
+    if (it == earlier.end()) {
+      std::vector<std::string> names;
+      for (const Entry& x : earlier) names.push_back(x.name);
+      const std::string near = didYouMean(source, names);
+      diags.error(e.params.place(d.name), "post." + e.name + ": no earlier pipeline entry named '" + source + "'" +
+                                              (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      continue;
+    }
+    std::string missing;
+    for (const std::string& key : d.reads)
+      if (std::find(it->gives.begin(), it->gives.end(), key) == it->gives.end())
+        missing += (missing.empty() ? "" : ", ") + key;
+    if (missing.empty()) continue;
+    std::string given;
+    for (const std::string& key : it->gives) given += (given.empty() ? "" : ", ") + key;
+    diags.error(e.params.place(d.name),
+                "post." + e.name + " (" + e.type + ") reads " + missing + " from the result of '" + source + "' (" +
+                    it->type + "), which " + (given.empty() ? "declares no result keys" : "declares only " + given) +
+                    ": name an entry whose type gives them, or declare them in its type (ParamSpec::gives)");
+  }
+}
 
 std::string knownTypes(const Registry& reg) {
   std::string s;
@@ -150,8 +181,9 @@ std::vector<Entry> readPipeline(const YAML::Node& pipeline, const std::string& f
                 "the magnitude this entry reads: energy (Gutenberg, from the kinetic energy) or moment (Mw from "
                 "the source's scalar moment; events without one are left out)");
     const std::size_t before = diags.list().size();
-    Entry e{name, type, validate(spec, node, source, "post." + name, diags), where, {}, {}};
+    Entry e{name, type, validate(spec, node, source, "post." + name, diags), where, {}, {}, te->params.given()};
     e.filter = readFilter(e.params, diags);
+    if (diags.list().size() == before) checkResultsRead(spec, e, entries, diags);
     if (diags.list().size() == before && e.params.string("events") == "clustered" && !makes_clustered)
       diags.error(e.params.place("events"),
                   "post." + name + ": 'events: clustered' needs an equivalent_events entry before it");
@@ -205,9 +237,19 @@ nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std:
       if (clustered && !st.clustered) throw InputError("no equivalent events (the equivalent_events entry made none)");
       if (population.empty()) throw InputError("no events in this population");
       result = e.object->run(ctx);
+      // What the type declares it gives, others read: a result without it is the type's bug.
+      for (const std::string& key : e.gives)
+        if (!result.contains(key))
+          throw std::logic_error("its result has no '" + key + "', which its type declares it gives");
     } catch (const InputError& err) {
+      // The data cannot give this result (too few events, no magnitude spread): reported.
       std::cerr << e.place.str() << ": warning: post." << e.name << " (" << e.type << "): " << err.what() << "\n";
       result = {{"error", err.what()}};
+    } catch (const std::exception& err) {
+      // The entry failed (a figure's script, a plugin's bug): the others' results are kept, and
+      // the command ends with exit status 1 naming it (failedEntries).
+      std::cerr << e.place.str() << ": error: post." << e.name << " (" << e.type << ") failed: " << err.what() << "\n";
+      result = {{"error", err.what()}, {"failed", true}};
     }
     if (!result.is_object()) result = {{"value", result}};
     result["type"] = e.type;
