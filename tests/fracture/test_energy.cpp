@@ -2,6 +2,7 @@
 // branch: work = sum of force . displacement increment (trapezoid rule), per unit crack area.
 #include <doctest/doctest.h>
 
+#include "crackle/sdk/cohesive_mode_I.hpp"
 #include "laws.hpp"
 
 using namespace laws;
@@ -69,7 +70,61 @@ void shearOff(double h) {
   CHECK(w.broke);
 }
 
+// A softening curve with a parameter of its own, as a researcher writes one with the SDK:
+// z(D) = (exp(-k D) - exp(-k)) / (1 - exp(-k)), its integral 1/k - exp(-k) / (1 - exp(-k)).
+struct ExponentialCurve {
+  static void declareParams(crackle::ParamSpec& s) {
+    s.real("decay", 5.0, "", "k, how fast the traction falls with damage").above(0).atMost(50);
+  }
+  ExponentialCurve() = default;
+  explicit ExponentialCurve(const crackle::Params& p) : k(p.real("decay")) {}
+  double operator()(double D) const { return (std::exp(-k * D) - std::exp(-k)) / (1 - std::exp(-k)); }
+  double integral() const { return 1 / k - std::exp(-k) / (1 - std::exp(-k)); }
+  double k = 5.0;
+};
+class ExponentialSoftening final : public CohesiveModeI<ExponentialCurve> {
+ public:
+  static crackle::ParamSpec validParams() {
+    crackle::ParamSpec s("exponential softening");
+    declareParams(s);
+    return s;
+  }
+  explicit ExponentialSoftening(const crackle::Params& p) : CohesiveModeI(p) {}
+};
+
 }  // namespace
+
+TEST_CASE("a softening curve with its own parameter: declared with the law, read, and G_I dissipated for each value") {
+  const crackle::ParamSpec spec = ExponentialSoftening::validParams();
+  REQUIRE(spec.find("decay") != nullptr);
+  CHECK_THROWS_WITH_AS(fixture::params(spec, "{tensile_strength: 5 MPa, G_I: 20 J/m^2, decay: -1}"),
+                       doctest::Contains("'law.decay' = -1 is out of range"), crackle::InputError);
+  const double h = 0.02;
+  for (double k : {1.0, 8.0}) {
+    CAPTURE(k);
+    ExponentialSoftening law(fixture::params(
+        spec, "{tensile_strength: 5 MPa, G_I: 20 J/m^2, normal_penalty: 300 GPa, shear_penalty: 200 GPa, decay: " +
+                  std::to_string(k) + "}"));
+    auto pair = fixture::makePair(1.5 * h, h, 0.3);
+    law.setup(pair.m, {0, 1});
+    const double integral = 1 / k - std::exp(-k) / (1 - std::exp(-k));
+    const double o_p = 2 * h * kFt / kPn, o_r = o_p + kGI / (kFt * integral);
+    // Half-way through the softening branch the traction is f_t z(1/2).
+    std::vector<crackle::Index> broke;
+    const double z_half = (std::exp(-k / 2) - std::exp(-k)) / (1 - std::exp(-k));
+    fixture::impose(pair, law, o_p, 0.0, broke);
+    CHECK(fixture::impose(pair, law, 0.5 * (o_p + o_r), 0.0, broke).sigma ==
+          doctest::Approx(kFt * z_half).epsilon(1e-6));
+    auto fresh = fixture::makePair(1.5 * h, h, 0.3);
+    law.setup(fresh.m, {0, 1});
+    Work w;
+    drive(fresh, law, 0.0, o_p, 0.0, 0.0, 200, 0.0, false, w);
+    drive(fresh, law, o_p, o_r, 0.0, 0.0, 4000, 0.0, true, w);
+    drive(fresh, law, o_r, 1.01 * o_r, 0.0, 0.0, 1, 0.0, true, w);
+    CHECK(w.broke);
+    CHECK(w.softening == doctest::Approx(kGI).epsilon(0.01));
+  }
+}
 
 TEST_CASE("pull-apart dissipates G_I per unit area over the softening branch") {
   for (double h : {0.005, 0.02, 0.08})

@@ -11,7 +11,19 @@
 //     static double integral() { return 0.5; }
 //   };
 //   class MyLaw final : public crackle::fracture::CohesiveModeI<Linear> { ... kType, doc() ... };
+//
+// A curve with parameters of its own (an exponential law's decay, a bilinear law's kink)
+// declares them and reads them; its integral may then depend on them:
+//
+//   struct Exponential {
+//     static void declareParams(crackle::ParamSpec& s) { s.real("decay", 5, "", "k").above(0); }
+//     explicit Exponential(const crackle::Params& p) : k(p.real("decay")) {}
+//     double operator()(double D) const { ... }
+//     double integral() const { ... }
+//     double k;
+//   };
 #include <algorithm>
+#include <type_traits>
 
 #include "crackle/sdk/cohesive_law.hpp"
 
@@ -35,18 +47,22 @@ class CohesiveModeI : public CohesiveLaw {
     FailureMode mode(double, double) const { return FailureMode::ModeI; }
   };
 
-  // tensile_strength, G_I, the penalties and track_work.
+  // tensile_strength, G_I, the curve's own parameters (when it declares any), the penalties and
+  // track_work.
   static void declareParams(ParamSpec& s) {
     s.realRequired("tensile_strength", "Pa", "f_t, peak normal traction").above(0);
     s.realRequired("G_I", "J/m^2", "Mode I fracture energy, dissipated by the softening branch").above(0);
+    if constexpr (requires { Curve::declareParams(s); }) Curve::declareParams(s);
     declarePenalties(s);
     declareWorkTracking(s);
   }
 
-  explicit CohesiveModeI(const Params& p, Curve curve = {}) : CohesiveLaw(p) {
+  // A curve constructible from the parameters reads its own; another is taken as given.
+  explicit CohesiveModeI(const Params& p) : CohesiveModeI(p, makeCurve(p)) {}
+  CohesiveModeI(const Params& p, Curve curve) : CohesiveLaw(p) {
     point_.f_t = p.real("tensile_strength");
-    point_.inv_softening_length = point_.f_t * Curve::integral() / p.real("G_I");
     point_.curve = curve;
+    point_.inv_softening_length = point_.f_t * point_.curve.integral() / p.real("G_I");
   }
   const Point& point() const { return point_; }
   void addForces(Model& m, Range r, std::vector<Index>& broke) const override {
@@ -54,6 +70,10 @@ class CohesiveModeI : public CohesiveLaw {
   }
 
  private:
+  static Curve makeCurve(const Params& p) {
+    if constexpr (std::is_constructible_v<Curve, const Params&>) return Curve(p);
+    else return Curve{};
+  }
   Point point_;
 };
 
