@@ -50,3 +50,16 @@ function(crackle_add_plugin_library name)
   set_target_properties(${name} PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
 endfunction()
+
+# crackle_add_law_test(NAME LAW.yaml [PLUGIN target]): a ctest that runs crackle-law-test on the
+# file (a crack law on the two-triangle pair against the tractions, damage and dissipated energy
+# it expects; sdk/README.md, "Test a crack law"), with the plugin's folder on CRACKLE_PLUGIN_PATH.
+function(crackle_add_law_test name yaml)
+  cmake_parse_arguments(arg "" "PLUGIN" "" ${ARGN})
+  set(folder "")
+  if(arg_PLUGIN)
+    set(folder $<TARGET_FILE_DIR:${arg_PLUGIN}>)
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env CRACKLE_PLUGIN_PATH=${folder}
+    $<TARGET_FILE:crackle::law_test> ${yaml})
+endfunction()

@@ -13,11 +13,22 @@ set_target_properties(crackle_cohesive PROPERTIES EXPORT_NAME cohesive
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(crackle_sdk INTERFACE crackle_cohesive)
 
+# crackle-law-test: one crack law on the two-triangle pair against a YAML file of expectations
+# (crackle_add_law_test in CracklePlugin.cmake registers one as a ctest, in the tree and out).
+add_executable(crackle_law_test law_test/crackle_law_test.cpp)
+add_executable(crackle::law_test ALIAS crackle_law_test)
+target_include_directories(crackle_law_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crackle_law_test PRIVATE crackle_core yaml-cpp)
+target_compile_options(crackle_law_test PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
+set_target_properties(crackle_law_test PROPERTIES OUTPUT_NAME crackle-law-test EXPORT_NAME law_test
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 # Install: headers, libraries and the package (lib/cmake/crackle).
 include(CMakePackageConfigHelpers)
 set(crackle_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/crackle)
 install(DIRECTORY include/crackle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS crackle_core crackle_sdk crackle_cohesive crackle_seismology EXPORT crackleTargets
+install(TARGETS crackle_core crackle_sdk crackle_cohesive crackle_seismology crackle_law_test EXPORT crackleTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -10,7 +10,7 @@ endfunction()
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(path bin/crackle lib/libcrackle_core.so lib/crackle/libcrackle_fracture.so
+foreach(path bin/crackle bin/crackle-law-test lib/libcrackle_core.so lib/crackle/libcrackle_fracture.so
         include/crackle/sdk/cohesive_mode_I.hpp lib/cmake/crackle/crackleConfig.cmake lib/cmake/crackle/CracklePlugin.cmake)
   if(NOT EXISTS ${prefix}/${path})
     message(FATAL_ERROR "the install has no ${path}")
@@ -33,6 +33,13 @@ foreach(example linear_softening b_positive first_break)
   endif()
   run(${CMAKE_COMMAND} --build ${WORK}/${example}/build)
 endforeach()
+
+# The crack law's own check (crackle_add_law_test in its CMakeLists.txt): the installed
+# crackle-law-test runs its law_test.yaml.
+run(${CMAKE_CTEST_COMMAND} --test-dir ${WORK}/linear_softening/build --output-on-failure)
+if(NOT run_out MATCHES "law_linear_softening [.]+ +Passed")
+  message(FATAL_ERROR "the out-of-tree law test did not run and pass:\n${run_out}")
+endif()
 
 # The crack law, found through the scene's plugins.paths; no plugin path from the environment.
 set(ENV{CRACKLE_PLUGIN_PATH} "")
