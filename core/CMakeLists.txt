@@ -26,7 +26,7 @@ if(CRACKLE_FUZZ_COVERAGE)
   endforeach()
 endif()
 target_link_libraries(crackle_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp Boost::boost Boost::filesystem ${CMAKE_DL_LIBS}
           HDF5::HDF5 crackle_gmsh hwy::hwy)
 set_target_properties(crackle_core PROPERTIES OUTPUT_NAME crackle_core)

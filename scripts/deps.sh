@@ -5,7 +5,7 @@
 #                            libFuzzer runtimes and LLVM's OpenMP (scripts/sanitize.sh), and
 #                            ParaView 5.11's pvpython under Xvfb (tests/view: ParaView as the client)
 set -euo pipefail
-pkgs=(g++ cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-program-options-dev
+pkgs=(g++ cmake ninja-build pkg-config libboost-dev libboost-program-options-dev
       libboost-filesystem-dev libyaml-cpp-dev libhdf5-dev doctest-dev libgmsh-dev nlohmann-json3-dev
       libfftw3-dev libmseed-dev libhwy-dev python3-numpy python3-matplotlib python3-h5py ffmpeg)
 if [ "${1:-}" = "--test" ]; then

@@ -1,4 +1,4 @@
-// crackle bench: deterministic performance cases on structured plates (issue 5).
+// crackle bench: deterministic performance cases on structured plates (docs/performance.md).
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>

@@ -50,9 +50,9 @@ NeoHookean::NeoHookean(const Params& p)
 double NeoHookean::pWaveSpeed() const { return std::sqrt((lambda_ + 2 * mu_) / rho_); }
 double NeoHookean::sWaveSpeed() const { return std::sqrt(mu_ / rho_); }
 
-// The element limit, viscous damping included (issue 11: the limit used before, (h / c_p)
-// (sqrt(1 + xi^2) - xi), took the highest mode's damping ratio to be xi; it is 2 to 3 xi, and the
-// step was up to 2.9 times too long for xi >= 10, unstable at safety 0.5).
+// The element limit, viscous damping included. (The textbook (h / c_p) (sqrt(1 + xi^2) - xi)
+// takes the highest mode's damping ratio to be xi; it is 2 to 3 xi, and that step is up to 2.9
+// times too long for xi >= 10, unstable at safety 0.5.)
 //
 // Scheme. Simulation::step makes the forces from u(n) and the velocity it holds, v(n-1/2), then
 // updates v and u: linearised, M (u+ - 2u + u-)/dt^2 + C (u - u-)/dt + K u = 0. Writing

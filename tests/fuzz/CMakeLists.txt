@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 11): the scene loader, the unit parser, the .msh reader, the
+# libFuzzer targets: the scene loader, the unit parser, the .msh reader, the
 # catalogue readers and the checkpoint reader of --restart. Built only with -DCRACKLE_FUZZ=ON (clang, ASan + UBSan; see
 # cmake/CrackleSanitize.cmake); scripts/fuzz.sh runs them, docs/testing.md tells how.
 if(NOT CRACKLE_FUZZ)

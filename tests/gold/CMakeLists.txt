@@ -1,4 +1,4 @@
-# Reference results (issue 12): each verification scene run through the CLI, its summary.json
+# Reference results: each verification scene run through the CLI, its summary.json
 # keys against tests/gold/NAME.yaml with per-key tolerances (gold.py says how to update one).
 file(GLOB gold_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(gold ${gold_files})

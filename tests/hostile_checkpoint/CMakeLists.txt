@@ -1,4 +1,4 @@
-# A stopped run's folder damaged as a hostile user would (issue 22), then --restart: exit 2
+# A stopped run's folder damaged as a hostile user would, then --restart: exit 2
 # naming the file and what is wrong, the folder left as it was (label hostile).
 crackle_add_test(test_hostile_checkpoint test_state_files.cpp)
 target_link_libraries(test_hostile_checkpoint PRIVATE HDF5::HDF5)

@@ -1,4 +1,4 @@
-# Hostile input (issue 22): each case a scene or command line a user could write by mistake, run
+# Hostile input: each case a scene or command line a user could write by mistake, run
 # through the CLI; it asserts the exit status and the key words of the message (the place, the
 # key, the numbers), and for runs what summary.json reports. Label `hostile`; each case takes
 # about a second.
@@ -127,7 +127,7 @@ hostile_case(catalog_dev_zero --expect-exit 2
   --expect "/dev/zero:1:1: error: no line end in 1 MiB of line 1: not a CSV text file .*reading stopped there"
   -- post --catalog /dev/zero --out {work}/out)
 
-# A post entry that fails (issue 24): exit 1 naming it; summary.json keeps the other entries'.
+# A post entry that fails: exit 1 naming it; summary.json keeps the other entries'.
 hostile_case(post_failed_entry_keeps_others --expect-exit 1
   --expect "failing_figure.yaml:3:3: error: post.fmd_figure \\(fmd_figure\\) failed: .*fmd.py failed"
   --expect "crackle: post-processing failed for fmd_figure \\(fmd_figure\\)"

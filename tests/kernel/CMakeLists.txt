@@ -58,7 +58,7 @@ add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
   "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI 7"
   "-DCOMMAND=${crackle_exe};plugins" -DENV=CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/bad_abi_plugins -P ${expect})
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
-# The SDK's rough edges (issue 24): an empty registration is named, an unoptimised build warned
+# The SDK's rough edges: an empty registration is named, an unoptimised build warned
 # about, a debug-mode standard library refused with the fix.
 set(empty_dir ${PROJECT_BINARY_DIR}/tests/crackle_test_empty)
 crackle_cli_test_env(cli_plugin_empty_registration_named 0
@@ -161,7 +161,7 @@ add_test(NAME cli_events_same_on_1_and_2_threads COMMAND ${CMAKE_COMMAND} -DCRAC
   -DSCENE=${PROJECT_SOURCE_DIR}/configs/verification/pull_apart.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/events_threads
   -P ${CMAKE_CURRENT_SOURCE_DIR}/same_events.cmake)
 
-# The bench's JSON carries the fields of issue 5, and absent stages cost zero.
+# The bench's JSON carries every case's fields, and absent stages cost zero.
 # The catalogue's memory bound is measured without sanitizers (ASan's quarantine keeps freed rows).
 if(CRACKLE_SANITIZE)
   set(bench_memory OFF)
@@ -171,7 +171,7 @@ endif()
 add_test(NAME cli_bench_fields COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe} -DMEMORY_BOUND=${bench_memory}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_fields.cmake)
 
-# Smaller input defects (issue 11, item 7): each is an input error (exit 2) at its place.
+# Smaller input defects: each is an input error (exit 2) at its place.
 crackle_cli_test(cli_duplicate_key_names_both_lines 2
   "bad_duplicate_key.yaml:6:72: error: duplicate key 'E' in materials.rock \\(first given at [^)]*bad_duplicate_key.yaml:6:29\\).*bad_duplicate_key.yaml:8:1: error: duplicate key 'time' \\(first given at [^)]*bad_duplicate_key.yaml:7:1\\)"
   ${crackle_exe} check ${scenes}/bad_duplicate_key.yaml)

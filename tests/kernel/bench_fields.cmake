@@ -1,5 +1,5 @@
-# `crackle bench --json` at the small size: every case has the fields issue 5 asks for, the
-# elastic case its bare-loop comparison, every case its energy guard's cost (issue 11), and stages
+# `crackle bench --json` at the small size: every case has its fields (docs/performance.md), the
+# elastic case its bare-loop comparison, every case its energy guard's cost, and stages
 # a case does not have read zero seconds; the roofline's counts and the machine's ceilings are there.
 execute_process(COMMAND ${CRACKLE} bench --json --size small --case elastic --case intact_fdem
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -67,7 +67,7 @@ if(NOT peak GREATER 1 OR NOT stream GREATER 0.5 OR target STREQUAL "")
   message(FATAL_ERROR "machine ceilings: ${peak} GFlop/s, ${stream} GB/s, vector target '${target}'")
 endif()
 
-# Reading a catalogue (issue 22): the peak memory beyond the events' own columns is at most about
+# Reading a catalogue: the peak memory beyond the events' own columns is at most about
 # 100 bytes per event (22 measured at 1e6 events, 41 at 1e5, where the 1 MiB line buffer counts).
 execute_process(COMMAND ${CRACKLE} bench --json --size small --case catalogue_read
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

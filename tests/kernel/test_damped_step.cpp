@@ -1,7 +1,7 @@
 // The stable step under viscous damping, over the whole admitted range of `damping` (xi >= 0):
 // the element limit derived in plugins/elastic/neo_hookean.cpp (stableTimeStep), on a lone
 // triangle, on FDEM meshes with penalty springs, and on a small pulled FDEM bar whose crack
-// elements break (issue 11, item 1).
+// elements break.
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails, naming each file, where a C++ source of the tree differs from what clang-format makes of
-# it with the committed .clang-format (issue 12: the style file matches the tree's style).
+# it with the committed .clang-format (the style file matches the tree's style).
 #   tests/style/check_format.sh SOURCE_DIR
 set -euo pipefail
 cd "$1"

@@ -1,6 +1,6 @@
 # Stability: a small FDEM bar pulled apart at both ends until it breaks, run for each damping
 # ratio of the range (tests/stability/CMakeLists.txt sets materials.rock.damping from 0 to
-# 1000): the automatic step follows the viscous limit (issue 11, item 1).
+# 1000): the automatic step follows the viscous limit.
 description: pulled FDEM bar, damping over its range
 geometry:
   domain: {rectangle: {min: [0, 0], max: [0.2 m, 0.05 m]}}
