@@ -3,7 +3,7 @@ find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
 add_library(crackle_doctest_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/doctest_main.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/crackle_test.cpp)
 target_include_directories(crackle_doctest_main PUBLIC ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(crackle_doctest_main PUBLIC crackle::core)
+target_link_libraries(crackle_doctest_main PUBLIC crackle_run)
 target_compile_definitions(crackle_doctest_main PRIVATE CRACKLE_BINARY_DIR="${PROJECT_BINARY_DIR}"
   CRACKLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

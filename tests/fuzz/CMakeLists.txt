@@ -10,7 +10,7 @@ endif()
 # fuzz_NAME_seeds that replays them and the reproducers of fixed bugs (regressions/NAME/).
 function(crackle_add_fuzzer name source)
   add_executable(fuzz_${name} ${source})
-  target_link_libraries(fuzz_${name} PRIVATE crackle::core)
+  target_link_libraries(fuzz_${name} PRIVATE crackle_run)
   target_compile_options(fuzz_${name} PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_FUZZ_COVERAGE})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   set(seeds ${PROJECT_BINARY_DIR}/fuzz/${name}/seeds)

@@ -9,22 +9,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "crackle/checksum.hpp"
 #include "crackle/energy_balance.hpp"
 #include "crackle/scene.hpp"
 
 namespace crackle {
 
 inline constexpr const char* kCheckpointName = "checkpoint.h5";
-
-// 64-bit FNV-1a (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211) of
-// `n` bytes, continuing from `h`: the checksum of a checkpoint's datasets and structure, and of
-// the files a run appends to (docs/geometry-and-output.md, "The checkpoint's header").
-inline constexpr std::uint64_t kFnv1aBasis = 14695981039346656037ULL;
-std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = kFnv1aBasis);
-
-// The first `length` bytes of the file at `path`: their FNV-1a and how many line ends they hold.
-// False when the file cannot be opened or holds fewer bytes.
-bool filePrefix(const std::string& path, long length, std::uint64_t& hash, long& lines);
 
 // What the runner itself carries from step to step.
 struct RunnerState {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "crackle/checkpoint.hpp"
+#include "crackle/checksum.hpp"
 #include "crackle/error.hpp"
 
 namespace crackle {
