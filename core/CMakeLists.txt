@@ -64,9 +64,8 @@ install(TARGETS crackle_mesh crackle_run LIBRARY DESTINATION ${CMAKE_INSTALL_LIB
 
 file(GLOB CRACKLE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crackle ${CRACKLE_CLI_SOURCES})
-# `crackle post` reads catalogues and runs the pipeline itself: it links the seismology library
-# of plugins/seismicity (the kernel library does not).
-target_link_libraries(crackle PRIVATE crackle_run crackle_seismology Boost::program_options yaml-cpp hwy::hwy)
+# `crackle post` reaches the post-processing through the plugin that provides it, like a run.
+target_link_libraries(crackle PRIVATE crackle_run Boost::program_options yaml-cpp hwy::hwy)
 # Highway's foreach_target includes peak_probe.cpp again by name, once per instruction set.
 target_include_directories(crackle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_options(crackle PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})

@@ -13,8 +13,10 @@
 #include <fstream>
 #include <string>
 
-#include "crackle/catalog.hpp"
+#include <yaml-cpp/yaml.h>
+
 #include "crackle/error.hpp"
+#include "crackle/plugin.hpp"
 
 namespace crackle::cli {
 namespace {
@@ -57,6 +59,11 @@ nlohmann::json benchCatalogRead(std::size_t rows) {
     std::fclose(f);
   }
   const auto file_bytes = fs::file_size(file);
+  const PostRunStage* provider = Registry::instance().postRunStage();
+  if (!provider || !provider->catalog) throw std::runtime_error("crackle bench: no post-processing plugin loaded");
+  const PostRunStage& stage = *provider;
+  const fs::path out = fs::temp_directory_path() / ("crackle-bench-catalogue-" + std::to_string(getpid()));
+  fs::create_directories(out);
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("crackle bench: pipe failed");
   const pid_t child = fork();
@@ -71,12 +78,13 @@ nlohmann::json benchCatalogRead(std::size_t rows) {
       std::ofstream("/proc/self/clear_refs") << "5";  // resets VmHWM to VmRSS
       const std::size_t before = statusBytes("VmRSS");
       const auto t0 = std::chrono::steady_clock::now();
-      CatalogReport report;
-      const Catalog c = readCatalogCsv(file.string(), CatalogMapping{}, report);
+      // The post-processing plugin's stage with an empty pipeline: the catalogue read, nothing run.
+      const nlohmann::json summary =
+          stage.catalog(file.string(), YAML::Node(), YAML::Load("[]"), "crackle bench", [&] { return out.string(); });
       m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const std::size_t peak = statusBytes("VmHWM");
-      m.events = c.size();
-      m.catalogue_bytes = c.bytes();
+      m.events = summary["events"].get<std::size_t>();
+      m.catalogue_bytes = summary["catalogue_bytes"].get<std::size_t>();
       m.peak_growth = peak > before ? peak - before : 0;
       m.ok = before > 0 && peak > 0;
     } catch (const std::exception& e) {
@@ -92,6 +100,7 @@ nlohmann::json benchCatalogRead(std::size_t rows) {
   int status = 0;
   if (child > 0) waitpid(child, &status, 0);
   fs::remove(file);
+  fs::remove_all(out);
   if (got != static_cast<ssize_t>(sizeof m) || !m.ok)
     throw std::runtime_error("crackle bench: the catalogue case's child failed (no /proc/self/status?)");
   const double n = static_cast<double>(m.events);

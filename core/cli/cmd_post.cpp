@@ -10,7 +10,7 @@
 
 #include "commands.hpp"
 #include "crackle/params.hpp"
-#include "crackle/post_processor.hpp"
+#include "crackle/plugin.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
 #include "parse.hpp"
@@ -105,29 +105,34 @@ int reportFailedPost(const nlohmann::json& post, const std::string& out_dir) {
 
 namespace {
 
+// The post-processing plugin's stage (libcrackle_seismicity provides it).
+const PostRunStage& postStage() {
+  Registry& reg = Registry::instance();
+  if (!reg.postRunStage()) PluginLoader(reg).loadDefault();
+  const PostRunStage* stage = reg.postRunStage();
+  if (!stage || !stage->catalog) {
+    std::string folders;
+    for (const std::string& f : reg.searched()) folders += (folders.empty() ? "" : ", ") + f;
+    throw InputError(Place{"crackle post"},
+                     "no plugin provides post-processing (libcrackle_seismicity); plugin "
+                     "folders searched: " +
+                         (folders.empty() ? "none" : folders));
+  }
+  return *stage;
+}
+
 int postCatalog(const std::string& csv, const std::string& pipeline_file, std::string out_dir) {
   const PostFile pf = readPostFile(pipeline_file);
-  const CatalogMapping mapping = pf.has_catalog ? readCatalogMapping(pf.catalog, pipeline_file) : CatalogMapping{};
   if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(csv).stem()).string();
-  PostState st;
-  CatalogReport report;
-  st.raw = readCatalogCsv(csv, mapping, report);
-  OutputFolder folder(out_dir, {csv, pipeline_file});  // written aside, replaces out_dir at the end
-  st.out_dir = folder.path();
-  st.share_dir = shareDir();
-  nlohmann::json summary = {{"source", csv},
-                            {"rows", report.rows},
-                            {"events", st.raw.size()},
-                            {"dimensions", st.raw.dimensions},
-                            {"skipped_rows", report.skipped_rows},
-                            {"duplicates", report.duplicates},
-                            {"duplicate_lines", report.duplicate_lines}};
-  summary["post"] = runPipeline(st, pf.pipeline, pipeline_file);
-  if (st.clustered) summary["clustered_events"] = st.clustered->events.size();
-  writeSummary(folder.path(), summary);
-  folder.commit();
-  std::cout << "crackle post: " << st.raw.size() << " events from " << csv << " (" << report.skipped_rows
-            << " rows skipped, " << report.duplicates << " duplicates) -> " << out_dir << "/summary.json\n";
+  std::optional<OutputFolder> folder;  // written aside once the catalogue is read, replaces out_dir at the end
+  const nlohmann::json summary = postStage().catalog(csv, pf.catalog, pf.pipeline, pipeline_file, [&] {
+    folder.emplace(out_dir, std::vector<std::string>{csv, pipeline_file});
+    return folder->path();
+  });
+  writeSummary(folder->path(), summary);
+  folder->commit();
+  std::cout << "crackle post: " << summary["events"] << " events from " << csv << " (" << summary["skipped_rows"]
+            << " rows skipped, " << summary["duplicates"] << " duplicates) -> " << out_dir << "/summary.json\n";
   return reportFailedPost(summary["post"], out_dir);
 }
 
@@ -158,7 +163,7 @@ int postRun(const std::string& run_dir, const std::string& pipeline_file, std::s
   if (!in_place) folder.emplace(out_dir, std::vector<std::string>{run_dir, pipeline_file, source});
   const std::string write_dir = in_place ? run_dir : folder->path();
   long clustered = 0;
-  nlohmann::json post = postProcessRun(run_dir, pipeline, source, write_dir, clustered);
+  nlohmann::json post = postStage().run(run_dir, pipeline, source, write_dir, clustered);
   if (!in_place) summary = {{"run", run_dir}};
   summary["post"] = post;
   if (!summary.contains("events") || !summary["events"].is_object()) summary["events"] = nlohmann::json::object();

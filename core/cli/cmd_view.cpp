@@ -15,7 +15,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "crackle/post_processor.hpp"
+#include "crackle/plugin.hpp"
 #include "errors.hpp"
 #include "parse.hpp"
 

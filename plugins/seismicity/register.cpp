@@ -19,5 +19,5 @@ void crackle_register(crackle::Registry& r) {
   // Every breaking crack element is an event: a scene with cracks and no `events:` block gets it.
   r.setDefaultType(crackle::EventDetector::kKind, CrackBreak::kType);
   // The pipeline of a scene's `post:` (its default when none is given) runs after the run.
-  r.setPostRunStage({{}, {}, &crackle::validatePipeline, &crackle::postProcessRun});
+  r.setPostRunStage({{}, {}, &crackle::validatePipeline, &crackle::postProcessRun, &crackle::postProcessCatalog});
 }

@@ -67,9 +67,10 @@ if(NOT peak GREATER 1 OR NOT stream GREATER 0.5 OR target STREQUAL "")
   message(FATAL_ERROR "machine ceilings: ${peak} GFlop/s, ${stream} GB/s, vector target '${target}'")
 endif()
 
-# Reading a catalogue: the peak memory beyond the events' own columns is at most about
-# 100 bytes per event (22 measured at 1e6 events, 41 at 1e5, where the 1 MiB line buffer counts).
-execute_process(COMMAND ${CRACKLE} bench --json --size small --case catalogue_read
+# Reading a catalogue: the peak memory beyond the events' own columns is at most about 100
+# bytes per event (27 measured at 1e6 events: the 1 MiB line buffer and the stage's few MiB
+# count less there than at 1e5, where they are 97).
+execute_process(COMMAND ${CRACKLE} bench --json --size default --case catalogue_read
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "crackle bench --case catalogue_read failed (${rc}): ${err}")
@@ -80,7 +81,7 @@ string(JSON own GET "${out}" cases 0 catalogue_bytes_per_event)
 if(NOT MEMORY_BOUND)
   set(beyond 0)  # a sanitized build: its allocator's quarantine is no measure of the reader
 endif()
-if(NOT events EQUAL 100000 OR NOT own GREATER 100 OR NOT beyond LESS 100)
+if(NOT events EQUAL 1000000 OR NOT own GREATER 100 OR NOT beyond LESS 100)
   message(FATAL_ERROR "catalogue_read: ${events} events, ${own} B/event of columns, ${beyond} B/event beyond them (bound 100)")
 endif()
 message(STATUS "ok: bench fields of ${n} cases; catalogue_read ${beyond} B/event beyond the catalogue")

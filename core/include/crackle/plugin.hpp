@@ -79,6 +79,13 @@ struct PostRunStage {
   std::function<nlohmann::json(const std::string& run_dir, const YAML::Node& block, const std::string& file,
                                const std::string& out_dir, long& clustered)>
       run;
+  // `crackle post --catalog CSV`: reads the catalogue with the column mapping `catalog` (a null
+  // node: the default columns), then asks `out_dir()` for the folder (so that a bad catalogue
+  // leaves nothing) and post-processes it there by `pipeline`; returns summary.json (the
+  // catalogue's counts and `post`). An entry that failed carries `failed: true` in `post`.
+  std::function<nlohmann::json(const std::string& csv, const YAML::Node& catalog, const YAML::Node& pipeline,
+                               const std::string& file, const std::function<std::string()>& out_dir)>
+      catalog;
 };
 
 class Registry {

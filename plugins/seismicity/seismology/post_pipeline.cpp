@@ -294,4 +294,26 @@ nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipe
   return post;
 }
 
+nlohmann::json postProcessCatalog(const std::string& csv, const YAML::Node& catalog, const YAML::Node& pipeline,
+                                  const std::string& file, const std::function<std::string()>& out_dir) {
+  const bool mapped = catalog.IsDefined() && !catalog.IsNull();
+  const CatalogMapping mapping = mapped ? readCatalogMapping(catalog, file) : CatalogMapping{};
+  PostState st;
+  CatalogReport report;
+  st.raw = readCatalogCsv(csv, mapping, report);
+  st.out_dir = out_dir();
+  st.share_dir = shareDir();
+  nlohmann::json summary = {{"source", csv},
+                            {"rows", report.rows},
+                            {"events", st.raw.size()},
+                            {"dimensions", st.raw.dimensions},
+                            {"skipped_rows", report.skipped_rows},
+                            {"duplicates", report.duplicates},
+                            {"duplicate_lines", report.duplicate_lines},
+                            {"catalogue_bytes", st.raw.bytes()}};
+  summary["post"] = runPipeline(st, pipeline, file);
+  if (st.clustered) summary["clustered_events"] = st.clustered->events.size();
+  return summary;
+}
+
 }  // namespace crackle

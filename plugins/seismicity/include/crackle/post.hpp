@@ -4,6 +4,7 @@
 // (Owned by the microseismicity work; postProcessRun is what `crackle run` and `crackle post`
 // call.) Formulas: docs/physics.md sections 12 to 15; choices: docs/microseismicity.md.
 #include <cstddef>
+#include <functional>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <span>
@@ -25,6 +26,13 @@ namespace crackle {
 // When out_dir is run_dir and the run has a results.h5, its /events group is (re)written.
 nlohmann::json postProcessRun(const std::string& run_dir, const YAML::Node& pipeline, const std::string& file,
                               const std::string& out_dir, long& clustered_count);
+
+// An external or simulated catalogue (PostRunStage::catalog): read with the mapping `catalog`
+// of `file` (null: the default columns), post-processed by `pipeline` into the folder out_dir()
+// gives once it is read; returns summary.json: source, rows, events, dimensions, skipped rows,
+// duplicates, the columns' bytes (`catalogue_bytes`), `post` and the clustered events' count.
+nlohmann::json postProcessCatalog(const std::string& csv, const YAML::Node& catalog, const YAML::Node& pipeline,
+                                  const std::string& file, const std::function<std::string()>& out_dir);
 
 // --- Diffusion KDE (Botev, Grotowski, Kroese 2010) ---------------------------------------
 // t - xi(t), the fixed-point map of physics.md section 13, with I_k = k^2, A_k = a_k^2.
