@@ -201,6 +201,137 @@ class StopSignals {
 
 }  // namespace
 
+namespace {
+
+// The field outputs: one at the start and at every output.every (their clock the output stage's).
+class FieldOutputs {
+ public:
+  FieldOutputs(const Scene& S, const RunOptions& options, const RunnerState& resumed)
+      : sim_(*S.sim), every_(S.output_every), last_(resumed.last_output), next_(resumed.next_output) {
+    const Model& m = sim_.model();
+    if (every_ <= 0) return;
+    writer_ = options.restart ? std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields, resumed.outputs)
+                              : std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields);
+    if (options.restart) return;
+    write();
+    next_ = every_;
+  }
+  void atStep() {
+    if (!writer_ || sim_.model().time < next_ - 1e-12 * every_) return;
+    write();
+    next_ += every_;
+  }
+  void atEnd() {  // the final state, unless just written
+    if (writer_ && sim_.model().time > last_) write();
+  }
+  // The series the processes added in finish(), then results.h5 closed.
+  void close() {
+    if (writer_) writer_->writeSeries(sim_.model());
+    writer_.reset();
+  }
+  RunnerState state() const { return {next_, last_, writer_ ? writer_->outputs() : 0L}; }
+
+ private:
+  void write() {
+    const auto t0 = Clock::now();
+    writer_->write(sim_.model());
+    last_ = sim_.model().time;
+    sim_.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  Simulation& sim_;
+  double every_, last_, next_;
+  std::unique_ptr<ResultsWriter> writer_;
+};
+
+// Checkpoints and stops (a signal, --stop-after-steps) fall on a step where the energy balance
+// begins a check: its open check is then the one a restart begins again, and the run continues
+// bit for bit. Returns the signal that stops the run there (0: go on).
+class Checkpoints {
+ public:
+  Checkpoints(const Scene& S, const RunOptions& options, const EnergyBalance& energy, long energy_every)
+      : S_(S), options_(options), energy_(energy), every_(energy_every), last_(Clock::now()) {}
+  int atStep(const FieldOutputs& outputs) {
+    const long step = S_.sim->model().step;
+    if (step % every_ != 0) return 0;
+    int stop = 0;
+    if (options_.stop_after_steps > 0 && step >= options_.stop_after_steps) stop = SIGTERM;
+    if (StopSignals::received()) stop = StopSignals::received();
+    const bool due = (options_.checkpoint_steps > 0 && step % options_.checkpoint_steps < every_) ||
+                     (options_.checkpoint_minutes > 0 && std::chrono::duration<double>(Clock::now() - last_).count() >=
+                                                             60.0 * options_.checkpoint_minutes);
+    if (stop || due) {
+      writeCheckpoint(options_.out_dir, S_, outputs.state(), energy_);
+      last_ = Clock::now();
+    }
+    return stop;
+  }
+
+ private:
+  const Scene& S_;
+  const RunOptions& options_;
+  const EnergyBalance& energy_;
+  long every_;
+  Clock::time_point last_;
+};
+
+// What the run reports of itself (summary.json's run part); the processes add theirs.
+nlohmann::json runSummary(const Scene& S, int threads, const ThreadChoice& choice, const EnergyBalance& energy) {
+  const Simulation& sim = *S.sim;
+  const Model& m = sim.model();
+  nlohmann::json summary;
+  summary["scene"] = S.file;
+  summary["steps"] = m.step;
+  summary["dt_s"] = m.dt;
+  summary["stable_dt_s"] = S.stable_dt;
+  summary["dt_origin"] = S.user_dt ? "scene" : "automatic";
+  summary["simulated_time_s"] = m.time;
+  summary["threads"] = threads;
+  if (!choice.note.empty()) summary["threads_note"] = choice.note;
+  summary["openmp_wait"] = openmpWaitPolicy();
+  long broken = 0;
+  for (Index c = 0; c < m.cracks.size(); ++c)
+    broken += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
+  summary["counts"] = {{"nodes", m.nodes.size()},
+                       {"triangles", m.triangles.size()},
+                       {"crack_elements", m.cracks.size()},
+                       {"broken_crack_elements", broken}};
+  summary["energy_J_per_m"] = {{"kinetic", sim.kineticEnergy()}, {"strain", sim.strainEnergy()}};
+  summary["energy_balance"] = energy.summary();
+  summary["stages"] = sim.activeStages();
+  return summary;
+}
+
+// The detector appends events.csv as the run goes; a row it could not write (a full disk)
+// would otherwise pass for fewer events, or for a bad catalogue in the post-processing.
+void checkEventsFile(const nlohmann::json& summary, const fs::path& events_csv) {
+  if (!(summary.contains("event_detector") && summary["event_detector"].value("file", "") == "events.csv" &&
+        summary["event_detector"].contains("events") && summary["event_detector"]["events"].is_number()))
+    return;
+  const long expected = summary["event_detector"]["events"].get<long>(), rows = csvDataRows(events_csv);
+  if (rows != expected)
+    throw std::runtime_error(events_csv.string() + ": cannot write: it holds " + std::to_string(rows) + " of the " +
+                             std::to_string(expected) + " events the run detected (is the disk full?)");
+}
+
+// The post-processing, a plugin library's stage (none: the run ends without it), into summary.
+void postProcess(const Scene& S, const RunOptions& options, const fs::path& events_csv, nlohmann::json& summary) {
+  const PostRunStage* post_stage = Registry::instance().postRunStage();
+  if (!post_stage || !fs::exists(events_csv)) return;
+  long clustered = 0;
+  try {
+    summary["post"] = post_stage->run(options.out_dir, S.root["post"], S.file, options.out_dir, clustered);
+  } catch (const InputError& e) {
+    // The pipeline was validated with the scene: what is left to go wrong is the catalogue
+    // this run wrote, which is not the user's input.
+    std::string why = e.what();
+    if (!e.diagnostics().empty()) why = e.diagnostics().front().str();
+    throw std::runtime_error(events_csv.string() + ": written by this run but cannot be read back (" + why + ")");
+  }
+  summary["events"]["clustered"] = clustered;
+}
+
+}  // namespace
+
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
   fs::create_directories(options.out_dir);
   const ThreadChoice choice = chooseThreads(options.threads);
@@ -219,57 +350,27 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     checkCheckpointScene(checkpoint.string(), S);
     resumed = readCheckpoint(checkpoint.string(), S);
   }
-  std::unique_ptr<ResultsWriter> writer;
-  if (S.output_every > 0)
-    writer = options.restart ? std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields, resumed.outputs)
-                             : std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields);
-  double last_output = resumed.last_output;
-  auto timed_output = [&] {
-    const auto t0 = Clock::now();
-    writer->write(m);
-    last_output = m.time;
-    sim.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  double next_output = resumed.next_output;
-  if (writer && !options.restart) {
-    timed_output();
-    next_output = S.output_every;
-  }
+  FieldOutputs outputs(S, options, resumed);
   // Built on the restored state: it begins its first check there, as the stopped run did at
-  // the checkpoint's step (a multiple of energy_every, below).
+  // the checkpoint's step (a multiple of energy_every).
   const long energy_every = std::max(1L, S.guards.integer("energy_every"));
   EnergyBalance energy(sim, {S.guards.real("energy_tolerance"), energy_every});
   if (options.restart) readCheckpointBalance(checkpoint.string(), S, energy);
   const fs::path energy_csv = fs::path(options.out_dir) / "energy.csv";
   Progress progress(options.quiet, S.max_steps);
-  StopSignals signals;
+  const StopSignals signals;
+  Checkpoints checkpoints(S, options, energy, energy_every);
+
+  // The loop: a step (forces, velocities, positions, detectors: Simulation::step), the energy
+  // guard, the field outputs, the progress line, checkpoints and stops.
   int stop = 0;
-  auto last_checkpoint = Clock::now();
-  auto save = [&] {
-    writeCheckpoint(options.out_dir, S, {next_output, last_output, writer ? writer->outputs() : 0L}, energy);
-    last_checkpoint = Clock::now();
-  };
   try {
-    for (long k = m.step; k < S.max_steps; ++k) {
+    for (long k = m.step; k < S.max_steps && !stop; ++k) {
       sim.step(S.ctx);
       energy.afterStep(S.max_steps - k - 1);
-      if (writer && m.time >= next_output - 1e-12 * S.output_every) {
-        timed_output();
-        next_output += S.output_every;
-      }
+      outputs.atStep();
       progress.update(m.step, m.time);
-      if (k + 1 == S.max_steps) break;
-      // Checkpoints (and stops) fall on a step where the energy balance begins a check: its
-      // open check is then the one a restart begins again, and the run continues bit for bit.
-      if (m.step % energy_every != 0) continue;
-      if (options.stop_after_steps > 0 && m.step >= options.stop_after_steps) stop = SIGTERM;
-      if (StopSignals::received()) stop = StopSignals::received();
-      const bool due =
-          (options.checkpoint_steps > 0 && m.step % options.checkpoint_steps < energy_every) ||
-          (options.checkpoint_minutes > 0 &&
-           std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= 60.0 * options.checkpoint_minutes);
-      if (stop || due) save();
-      if (stop) break;
+      if (k + 1 < S.max_steps) stop = checkpoints.atStep(outputs);
     }
   } catch (const InstabilityError&) {
     // The balance up to the stop is part of the diagnosis (the fields' last frame is the last
@@ -277,67 +378,22 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     writeFileChecked(energy_csv.string(), energy.csv());
     throw;
   }
-  if (writer && m.time > last_output) timed_output();  // the final state, unless just written
+  outputs.atEnd();
   progress.update(m.step, m.time, true);
 
-  nlohmann::json summary;
-  summary["scene"] = S.file;
-  summary["steps"] = m.step;
-  summary["dt_s"] = m.dt;
-  summary["stable_dt_s"] = S.stable_dt;
-  summary["dt_origin"] = S.user_dt ? "scene" : "automatic";
-  summary["simulated_time_s"] = m.time;
-  summary["threads"] = threads;
-  if (!choice.note.empty()) summary["threads_note"] = choice.note;
-  summary["openmp_wait"] = openmpWaitPolicy();
-  summary["counts"] = {{"nodes", m.nodes.size()},
-                       {"triangles", m.triangles.size()},
-                       {"crack_elements", m.cracks.size()},
-                       {"broken_crack_elements", 0}};
-  long broken = 0;
-  for (Index c = 0; c < m.cracks.size(); ++c)
-    broken += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
-  summary["counts"]["broken_crack_elements"] = broken;
-  summary["energy_J_per_m"] = {{"kinetic", sim.kineticEnergy()}, {"strain", sim.strainEnergy()}};
-  summary["energy_balance"] = energy.summary();
-  summary["stages"] = sim.activeStages();
+  nlohmann::json summary = runSummary(S, threads, choice, energy);
   bool has_detector = false;
   for (const auto& p : sim.processes()) {
     p->finish(m, S.ctx, summary);
     has_detector |= p->stage() == Stage::Events;
   }
-  if (writer) writer->writeSeries(m);  // rows the processes added in finish()
-  writer.reset();                      // closes results.h5
-
-  // The detector appends events.csv as the run goes; a row it could not write (a full disk)
-  // would otherwise pass for fewer events, or for a bad catalogue in the post-processing.
+  outputs.close();
   const fs::path events_csv = fs::path(options.out_dir) / "events.csv";
-  if (summary.contains("event_detector") && summary["event_detector"].value("file", "") == "events.csv" &&
-      summary["event_detector"].contains("events") && summary["event_detector"]["events"].is_number()) {
-    const long expected = summary["event_detector"]["events"].get<long>(), rows = csvDataRows(events_csv);
-    if (rows != expected)
-      throw std::runtime_error(events_csv.string() + ": cannot write: it holds " + std::to_string(rows) + " of the " +
-                               std::to_string(expected) + " events the run detected (is the disk full?)");
-  }
-
-  long clustered = 0;
+  checkEventsFile(summary, events_csv);
   summary["events"] = {{"raw", has_detector ? sim.brokenCount() : 0}, {"clustered", 0}};
   summary["post"] = nlohmann::json::object();
   const auto t_post = Clock::now();
-  // The post-processing is a plugin library's stage; without one the run ends here.
-  const PostRunStage* post_stage = Registry::instance().postRunStage();
-  if (post_stage && fs::exists(events_csv) && !stop) {  // a stopped run is post-processed when it ends
-    try {
-      summary["post"] = post_stage->run(options.out_dir, S.root["post"], S.file, options.out_dir, clustered);
-    } catch (const InputError& e) {
-      // The pipeline was validated with the scene: what is left to go wrong is the catalogue
-      // this run wrote, which is not the user's input.
-      std::string why = e.what();
-      if (!e.diagnostics().empty()) why = e.diagnostics().front().str();
-      throw std::runtime_error(events_csv.string() + ": written by this run but cannot be read back (" + why + ")");
-    }
-    summary["events"]["clustered"] = clustered;
-  }
+  if (!stop) postProcess(S, options, events_csv, summary);  // a stopped run is post-processed when it ends
   sim.stageSeconds()[static_cast<size_t>(Stage::Events)] +=
       std::chrono::duration<double>(Clock::now() - t_post).count();
   summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
