@@ -256,6 +256,103 @@ std::size_t countLines(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// The header's columns the mapping reads (required ones refused when missing) and the optional
+// ones of a crackle events.csv.
+struct Columns {
+  std::vector<std::size_t> datetime;
+  std::optional<std::size_t> time, z, magnitude, energy, id, mode, iface, damage_I, damage_II, element, vertex_1,
+      vertex_2, length, fracture;
+  std::size_t x = 0, y = 0;
+  std::optional<std::size_t> source[10];
+
+  Columns(const Reader& r, const CatalogMapping& m, const std::string& path) {
+    if (!m.datetime.empty()) {
+      if (m.datetime.size() != 6)
+        throw InputError(Place{path, 0, 0}, "datetime needs six columns (year, month, day, hour, minute, second)");
+      for (const std::string& c : m.datetime) datetime.push_back(r.require(c, "date and time"));
+    } else {
+      time = r.require(m.time, "time in seconds");
+    }
+    x = r.require(m.x, "x in metres");
+    y = r.require(m.y, "y in metres");
+    z = r.find(m.z);
+    magnitude = r.find(m.magnitude);
+    energy = r.find(m.energy);
+    if (!magnitude && !energy) r.require(m.magnitude, "magnitude, or " + m.energy + " in J");
+    id = r.find("id");
+    mode = r.find("mode");
+    iface = r.find("interface");
+    damage_I = r.find("damage_I");
+    damage_II = r.find("damage_II");
+    element = r.find("element");
+    vertex_1 = r.find("vertex_1");
+    vertex_2 = r.find("vertex_2");
+    length = r.find("length_m");
+    fracture = r.find("fracture_id");
+    for (int k = 0; k < 10; ++k) source[k] = r.find(kSourceColumns[k]);
+  }
+};
+
+// One data row as an event; false when a needed value is missing (the row is skipped). A value
+// that is there but wrong is an InputError at its field.
+bool readRow(const Reader& r, const Columns& c, const CatalogMapping& m, const std::vector<Field>& row, long line_no,
+             long next_id, Event& e) {
+  bool missing = false;
+  auto need = [&](std::size_t col) {
+    const auto v = r.number(row, col, line_no);
+    if (!v) missing = true;
+    return v.value_or(kNaN);
+  };
+  if (c.time) {
+    e.time = need(*c.time);
+  } else {
+    double part[6];
+    for (int k = 0; k < 6; ++k) part[k] = need(c.datetime[static_cast<std::size_t>(k)]);
+    if (!missing) e.time = checkedDateTime(part, c.datetime, row, r, line_no);
+  }
+  e.x = need(c.x);
+  e.y = need(c.y);
+  if (c.z) e.z = need(*c.z);
+  if (c.magnitude) {
+    e.magnitude = need(*c.magnitude);
+    if (std::isfinite(e.magnitude)) checkMagnitude(e.magnitude, row[*c.magnitude], m.magnitude, false, r, line_no);
+    e.energy = r.optional(row, c.energy, line_no, kNaN);
+    if (!std::isfinite(e.energy) && std::isfinite(e.magnitude)) e.energy = energyFromMagnitude(e.magnitude);
+  } else {
+    e.energy = need(*c.energy);
+    if (!(e.energy > 0.0) && !missing)
+      throw InputError(r.place(line_no, row[*c.energy].column), "column '" + m.energy + "': energy must be > 0");
+    e.magnitude = magnitudeFromEnergy(e.energy);
+    if (std::isfinite(e.magnitude)) checkMagnitude(e.magnitude, row[*c.energy], m.energy, true, r, line_no);
+  }
+  if (missing) return false;
+  e.id = static_cast<long>(r.optional(row, c.id, line_no, static_cast<double>(next_id)));
+  auto parsed = [&](std::optional<std::size_t> col, auto parse, auto fallback) {
+    if (!col) return fallback;
+    try {
+      return parse(row[*col].text);
+    } catch (const std::invalid_argument& err) {
+      throw InputError(r.place(line_no, row[*col].column), "column '" + r.name(*col) + "': " + err.what());
+    }
+  };
+  e.mode = parsed(c.mode, parseMode, FailureMode::None);
+  e.interface = parsed(c.iface, parseInterface, Interface::IntactRock);
+  e.damage_I = r.optional(row, c.damage_I, line_no, kNaN);
+  e.damage_II = r.optional(row, c.damage_II, line_no, kNaN);
+  e.element = static_cast<Index>(r.optional(row, c.element, line_no, kNone));
+  e.vertex_1 = static_cast<Index>(r.optional(row, c.vertex_1, line_no, kNone));
+  e.vertex_2 = static_cast<Index>(r.optional(row, c.vertex_2, line_no, kNone));
+  e.length = r.optional(row, c.length, line_no, kNaN);
+  e.fracture_id = static_cast<long>(r.optional(row, c.fracture, line_no, -1));
+  double* source[10] = {&e.m0, &e.mw, &e.iso, &e.dc, &e.clvd, &e.stress_drop, &e.m_xx, &e.m_yy, &e.m_xy, &e.m_zz};
+  for (int k = 0; k < 10; ++k) *source[k] = r.optional(row, c.source[k], line_no, kNaN);
+  return true;
+}
+
+}  // namespace
+
 Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, CatalogReport& report) {
   report = CatalogReport{};
   report.file = path;
@@ -272,31 +369,11 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
   if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
   const std::vector<Field> header = splitCsv(line);
   const Reader r(path, header);
-
-  std::vector<std::size_t> dt_cols;
-  std::optional<std::size_t> t_col;
-  if (!m.datetime.empty()) {
-    if (m.datetime.size() != 6)
-      throw InputError(Place{path, 0, 0}, "datetime needs six columns (year, month, day, hour, minute, second)");
-    for (const std::string& c : m.datetime) dt_cols.push_back(r.require(c, "date and time"));
-  } else {
-    t_col = r.require(m.time, "time in seconds");
-  }
-  const std::size_t x_col = r.require(m.x, "x in metres"), y_col = r.require(m.y, "y in metres");
-  const auto z_col = r.find(m.z);
-  auto mag_col = r.find(m.magnitude);
-  const auto energy_col = r.find(m.energy);
-  if (!mag_col && !energy_col) r.require(m.magnitude, "magnitude, or " + m.energy + " in J");
-  const auto id_col = r.find("id"), mode_col = r.find("mode"), iface_col = r.find("interface");
-  const auto dI_col = r.find("damage_I"), dII_col = r.find("damage_II"), el_col = r.find("element");
-  const auto v1_col = r.find("vertex_1"), v2_col = r.find("vertex_2"), len_col = r.find("length_m");
-  const auto frac_col = r.find("fracture_id");
-  std::optional<std::size_t> source_col[10];
-  for (int k = 0; k < 10; ++k) source_col[k] = r.find(kSourceColumns[k]);
+  const Columns columns(r, m, path);
 
   Catalog cat;
-  cat.dimensions = z_col ? 3 : 2;
-  cat.has_mesh = v1_col && v2_col;
+  cat.dimensions = columns.z ? 3 : 2;
+  cat.has_mesh = columns.vertex_1 && columns.vertex_2;
   std::vector<long> lines;
   const std::size_t expected_rows = countLines(path);
   cat.reserve(expected_rows);
@@ -311,58 +388,10 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
       throw InputError(r.place(line_no, 1),
                        "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(row.size()));
     Event e;
-    bool missing = false;
-    auto need = [&](std::size_t col) {
-      const auto v = r.number(row, col, line_no);
-      if (!v) missing = true;
-      return v.value_or(kNaN);
-    };
-    if (t_col) {
-      e.time = need(*t_col);
-    } else {
-      double part[6];
-      for (int k = 0; k < 6; ++k) part[k] = need(dt_cols[static_cast<std::size_t>(k)]);
-      if (!missing) e.time = checkedDateTime(part, dt_cols, row, r, line_no);
-    }
-    e.x = need(x_col);
-    e.y = need(y_col);
-    if (z_col) e.z = need(*z_col);
-    if (mag_col) {
-      e.magnitude = need(*mag_col);
-      if (std::isfinite(e.magnitude)) checkMagnitude(e.magnitude, row[*mag_col], m.magnitude, false, r, line_no);
-      e.energy = r.optional(row, energy_col, line_no, kNaN);
-      if (!std::isfinite(e.energy) && std::isfinite(e.magnitude)) e.energy = energyFromMagnitude(e.magnitude);
-    } else {
-      e.energy = need(*energy_col);
-      if (!(e.energy > 0.0) && !missing)
-        throw InputError(r.place(line_no, row[*energy_col].column), "column '" + m.energy + "': energy must be > 0");
-      e.magnitude = magnitudeFromEnergy(e.energy);
-      if (std::isfinite(e.magnitude)) checkMagnitude(e.magnitude, row[*energy_col], m.energy, true, r, line_no);
-    }
-    if (missing) {
+    if (!readRow(r, columns, m, row, line_no, static_cast<long>(cat.size() + 1), e)) {
       ++report.skipped_rows;
       continue;
     }
-    e.id = static_cast<long>(r.optional(row, id_col, line_no, static_cast<double>(cat.size() + 1)));
-    auto parsed = [&](std::optional<std::size_t> col, auto parse, auto fallback) {
-      if (!col) return fallback;
-      try {
-        return parse(row[*col].text);
-      } catch (const std::invalid_argument& err) {
-        throw InputError(r.place(line_no, row[*col].column), "column '" + r.name(*col) + "': " + err.what());
-      }
-    };
-    e.mode = parsed(mode_col, parseMode, FailureMode::None);
-    e.interface = parsed(iface_col, parseInterface, Interface::IntactRock);
-    e.damage_I = r.optional(row, dI_col, line_no, kNaN);
-    e.damage_II = r.optional(row, dII_col, line_no, kNaN);
-    e.element = static_cast<Index>(r.optional(row, el_col, line_no, kNone));
-    e.vertex_1 = static_cast<Index>(r.optional(row, v1_col, line_no, kNone));
-    e.vertex_2 = static_cast<Index>(r.optional(row, v2_col, line_no, kNone));
-    e.length = r.optional(row, len_col, line_no, kNaN);
-    e.fracture_id = static_cast<long>(r.optional(row, frac_col, line_no, -1));
-    double* source[10] = {&e.m0, &e.mw, &e.iso, &e.dc, &e.clvd, &e.stress_drop, &e.m_xx, &e.m_yy, &e.m_xy, &e.m_zz};
-    for (int k = 0; k < 10; ++k) *source[k] = r.optional(row, source_col[k], line_no, kNaN);
     cat.push(e);
     lines.push_back(line_no);
   }
@@ -371,7 +400,7 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
                      report.rows == 0
                          ? "empty catalogue: no events after the header"
                          : "empty catalogue: all " + std::to_string(report.rows) + " rows miss a needed value");
-  if (!t_col) {  // date-time: seconds since the first event
+  if (!columns.time) {  // date-time: seconds since the first event
     const double t0 = *std::min_element(cat.time.begin(), cat.time.end());
     for (double& t : cat.time) t -= t0;
   }
