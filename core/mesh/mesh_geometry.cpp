@@ -94,67 +94,77 @@ std::vector<double> triangleEstimates(const Geometry& geo) {
   return parts;
 }
 
-Geometry readGeometry(const Params& g) {
-  Diagnostics diags;
-  Geometry geo;
-  const Params& dom = g.block("domain");
-  const bool rect = dom.has("rectangle"), disc = dom.has("disc");
-  if (rect == disc) {
-    throw InputError(dom.where(), "geometry.domain: give exactly one of `rectangle` or `disc`");
+namespace {
+
+// Where each local size comes from, for the triangle-count check.
+struct SizeSource {
+  Place place;
+  std::string key;
+  double size;
+};
+
+// The geometry block read part by part; every error goes into `diags`, thrown at the end.
+class GeometryReader {
+ public:
+  explicit GeometryReader(const Params& block) : g(block) {}
+  Geometry read() {
+    readDomain();
+    readMesh();
+    if (g.has("holes")) readHoles();
+    if (g.has("polylines")) readPolylines();
+    if (g.has("fracture_sets")) readFractureSets();
+    checkTriangleCount();
+    diags.throwIfAny();
+    return geo;
   }
-  if (rect) {
-    const Params& r = dom.block("rectangle");
-    const auto &lo = r.realList("min"), &hi = r.realList("max");
-    geo.domain = Domain{false, lo[0], lo[1], hi[0], hi[1], 0, 0, 0, {}};
-    if (!(hi[0] > lo[0] && hi[1] > lo[1]))
-      diags.error(r.where(), "geometry.domain.rectangle: `max` must exceed `min` in x and y");
-  } else {
-    const Params& d = dom.block("disc");
-    const auto& c = d.realList("center");
-    geo.domain = Domain{true, 0, 0, 0, 0, c[0], c[1], d.real("radius"), {}};
-    if (d.has("arcs")) {
-      for (const Params& a : d.blocks("arcs")) {
-        const double from = std::fmod(std::fmod(a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
-        double span = std::fmod(std::fmod(a.real("to") - a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
-        if (span < 1e-9) span = kTwoPi;  // from == to: the whole rim
-        geo.domain.arcs.push_back({a.string("name"), from, from + span});
+
+ private:
+  // The domain: a rectangle, or a disc with named arcs of its rim.
+  void readDomain() {
+    const Params& dom = g.block("domain");
+    rect = dom.has("rectangle");
+    const bool disc = dom.has("disc");
+    if (rect == disc) {
+      throw InputError(dom.where(), "geometry.domain: give exactly one of `rectangle` or `disc`");
+    }
+    if (rect) {
+      const Params& r = dom.block("rectangle");
+      const auto &lo = r.realList("min"), &hi = r.realList("max");
+      geo.domain = Domain{false, lo[0], lo[1], hi[0], hi[1], 0, 0, 0, {}};
+      if (!(hi[0] > lo[0] && hi[1] > lo[1]))
+        diags.error(r.where(), "geometry.domain.rectangle: `max` must exceed `min` in x and y");
+    } else {
+      const Params& d = dom.block("disc");
+      const auto& c = d.realList("center");
+      geo.domain = Domain{true, 0, 0, 0, 0, c[0], c[1], d.real("radius"), {}};
+      if (d.has("arcs")) {
+        for (const Params& a : d.blocks("arcs")) {
+          const double from = std::fmod(std::fmod(a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
+          double span = std::fmod(std::fmod(a.real("to") - a.real("from"), kTwoPi) + kTwoPi, kTwoPi);
+          if (span < 1e-9) span = kTwoPi;  // from == to: the whole rim
+          geo.domain.arcs.push_back({a.string("name"), from, from + span});
+        }
       }
     }
+    geo.region = g.string("region");
+    if (rect) names.insert(names.end(), {"left", "right", "bottom", "top"});
+    if (!rect)
+      for (std::size_t i = 0; i < geo.domain.arcs.size(); ++i)
+        claimName(geo.domain.arcs[i].name, dom.block("disc").blocks("arcs")[i].where());
   }
-  geo.region = g.string("region");
 
-  const Params& m = g.block("mesh");
-  geo.mesh.size = m.real("size") > 0 ? m.real("size") : geo.domain.extent() / 40.0;
-  geo.mesh.near_distance = m.real("near_distance");
-  const std::string& algorithm = m.string("algorithm");
-  geo.mesh.algorithm = algorithm == "meshadapt" ? 1 : algorithm == "delaunay" ? 5 : 6;
-  geo.mesh.seed = static_cast<int>(m.integer("seed"));
-  // Where each size comes from, for the triangle-count check: mesh.size, then one per hole,
-  // polyline and fracture set; `owner` maps each hole and polyline to its source.
-  struct Source {
-    Place place;
-    std::string key;
-    double size;
-  };
-  std::vector<Source> sources{{m.place("size"), "geometry.mesh.size", geo.mesh.size}};
-  std::vector<std::size_t> owner;
-  auto sizeSource = [&](const Params& p, const std::string& what, double size) {
-    if (p.has("size")) sources.push_back({p.place("size"), p.dottedPath() + ".size (" + what + ")", size});
-    owner.push_back(p.has("size") ? sources.size() - 1 : 0);
-  };
+  void readMesh() {
+    const Params& m = g.block("mesh");
+    geo.mesh.size = m.real("size") > 0 ? m.real("size") : geo.domain.extent() / 40.0;
+    geo.mesh.near_distance = m.real("near_distance");
+    const std::string& algorithm = m.string("algorithm");
+    geo.mesh.algorithm = algorithm == "meshadapt" ? 1 : algorithm == "delaunay" ? 5 : 6;
+    geo.mesh.seed = static_cast<int>(m.integer("seed"));
+    sources = {{m.place("size"), "geometry.mesh.size", geo.mesh.size}};
+  }
 
-  std::vector<std::string> names{"outer", "hole"};
-  if (rect) names.insert(names.end(), {"left", "right", "bottom", "top"});
-  auto claimName = [&](const std::string& name, const Place& place) {
-    if (std::find(names.begin(), names.end(), name) != names.end())
-      diags.error(place, "geometry: the edge group name '" + name + "' is used twice");
-    names.push_back(name);
-  };
-  if (disc)
-    for (std::size_t i = 0; i < geo.domain.arcs.size(); ++i)
-      claimName(geo.domain.arcs[i].name, dom.block("disc").blocks("arcs")[i].where());
-
-  if (g.has("holes")) {
+  // Holes with their casing rings and perforation slots.
+  void readHoles() {
     const auto& holes = g.blocks("holes");
     for (std::size_t i = 0; i < holes.size(); ++i) {
       const Params& h = holes[i];
@@ -221,7 +231,8 @@ Geometry readGeometry(const Params& g) {
       geo.holes.push_back(std::move(hole));
     }
   }
-  if (g.has("polylines")) {
+
+  void readPolylines() {
     for (const Params& p : g.blocks("polylines")) {
       Polyline line{p.string("name"), p.realList("points"), p.has("size") ? p.real("size") : geo.mesh.size};
       claimName(line.name, p.where());
@@ -237,7 +248,9 @@ Geometry readGeometry(const Params& g) {
       geo.polylines.push_back(std::move(line));
     }
   }
-  if (g.has("fracture_sets")) {
+
+  // Sets of parallel fractures: traces at `spacing`, segments of `length` and `gap`, seeded.
+  void readFractureSets() {
     const Domain& d = geo.domain;
     const double bx0 = d.disc ? d.cx - d.r : d.x0, bx1 = d.disc ? d.cx + d.r : d.x1;
     const double by0 = d.disc ? d.cy - d.r : d.y0, by1 = d.disc ? d.cy + d.r : d.y1;
@@ -275,27 +288,52 @@ Geometry readGeometry(const Params& g) {
       }
     }
   }
+
   // Refuse what would exhaust memory rather than let Gmsh try: every local size counts, not
   // only mesh.size. The error names the size key that adds the most triangles.
-  const std::vector<double> parts = triangleEstimates(geo);
-  std::vector<double> by_source(sources.size(), 0.0);
-  for (std::size_t k = 0; k < parts.size(); ++k) by_source[k == 0 ? 0 : owner[k - 1]] += parts[k];
-  const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
-  if (total > kMaxTriangles) {
-    const Source& worst =
-        sources[static_cast<std::size_t>(std::max_element(by_source.begin(), by_source.end()) - by_source.begin())];
-    char text[160];
-    std::snprintf(text, sizeof text, ": %g m would make about %s triangles (at most %s)", worst.size,
-                  count(total).c_str(), count(kMaxTriangles).c_str());
-    std::string message = worst.key + text;
-    if (&worst != &sources[0]) {
-      std::snprintf(text, sizeof text, " with mesh.size %g m", geo.mesh.size);
-      message += text;
+  void checkTriangleCount() {
+    const std::vector<double> parts = triangleEstimates(geo);
+    std::vector<double> by_source(sources.size(), 0.0);
+    for (std::size_t k = 0; k < parts.size(); ++k) by_source[k == 0 ? 0 : owner[k - 1]] += parts[k];
+    const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
+    if (total > kMaxTriangles) {
+      const SizeSource& worst =
+          sources[static_cast<std::size_t>(std::max_element(by_source.begin(), by_source.end()) - by_source.begin())];
+      char text[160];
+      std::snprintf(text, sizeof text, ": %g m would make about %s triangles (at most %s)", worst.size,
+                    count(total).c_str(), count(kMaxTriangles).c_str());
+      std::string message = worst.key + text;
+      if (&worst != &sources[0]) {
+        std::snprintf(text, sizeof text, " with mesh.size %g m", geo.mesh.size);
+        message += text;
+      }
+      diags.error(worst.place, message);
     }
-    diags.error(worst.place, message);
   }
-  diags.throwIfAny();
-  return geo;
-}
+
+  // A size key of an entry: the mesh's own (0) unless the entry gives `size`; `owner` maps each
+  // hole and polyline to its source.
+  void sizeSource(const Params& p, const std::string& what, double size) {
+    if (p.has("size")) sources.push_back({p.place("size"), p.dottedPath() + ".size (" + what + ")", size});
+    owner.push_back(p.has("size") ? sources.size() - 1 : 0);
+  }
+  void claimName(const std::string& name, const Place& place) {
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      diags.error(place, "geometry: the edge group name '" + name + "' is used twice");
+    names.push_back(name);
+  }
+
+  const Params& g;
+  Diagnostics diags;
+  Geometry geo;
+  bool rect = true;
+  std::vector<SizeSource> sources;
+  std::vector<std::size_t> owner;
+  std::vector<std::string> names{"outer", "hole"};  // the edge groups the geometry makes
+};
+
+}  // namespace
+
+Geometry readGeometry(const Params& g) { return GeometryReader(g).read(); }
 
 }  // namespace crackle::mesh_detail
