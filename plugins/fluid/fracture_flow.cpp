@@ -120,63 +120,36 @@ static void pushElement(Model& m, Index c, double p) {
   pushFace(m.nodes, b2, b1, p);
 }
 
-bool FractureFlow::setup(Model& m, RunContext& ctx) {
-  const WetWhen when = params_.string("wet") == "opened" ? WetWhen::Opened : WetWhen::Broken;
-  cavity_.setup(m, params_.string("source"), when, params_.place("source"));
-  model_ = &m;
-  cell_of_crack_.assign(static_cast<std::size_t>(m.cracks.size()), -1);
-  Index n_vertices = 0;
-  for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
-  junction_of_vertex_.assign(static_cast<std::size_t>(n_vertices), -1);
-  crack_of_.assign(1, kNone);
-  net_.resize(1);
-  net_.fixed[0] = rate_control_ ? 0 : 1;
-  wet_since_.assign(1, 0.0);
-  rebuildNetwork(m);
-  measure(m);
-  if (rate_control_ && !(net_.volume[0] > 0.0))
-    throw InputError(params_.place("source"),
-                     "fluid: the well of '" + params_.string("source") +
-                         "' starts with no volume, so rate control has nothing to fill; give the interface an "
-                         "'aperture', or the driver a 'system_volume'");
-  // What is wet at the start holds fluid at the start pressure (zero under rate control).
-  const double p0 = rate_control_ ? 0.0 : value_ * history_(m.time);
-  net_.pressure[0] = p0;
-  for (std::size_t k = 0; k < net_.volume.size(); ++k) {
-    net_.stored[k] = net_.volume[k] * (1.0 + p0 / bulk_modulus_);
-    wet_since_[k] = m.time;
-  }
-  net_.updatePressures(bulk_modulus_);
-  stored0_ = storedTotal();
-
-  // The well's spring (physics as in `injection`): sum |dV/dx_i|^2 / m_i over its faces.
-  {
-    Nodes& N = m.nodes;
-    std::vector<double> fx = N.fx, fy = N.fy;  // setup only: keep the accumulators as they were
-    std::fill(N.fx.begin(), N.fx.end(), 0.0);
-    std::fill(N.fy.begin(), N.fy.end(), 0.0);
-    cavity_.addSourceForces(m, 1.0);
-    for (Index k = 0; k < cavity_.sourceCracks(); ++k)
-      pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], 1.0);
-    double sum = 0.0, sx = 0.0, sy = 0.0, count = 0.0;
-    for (std::size_t n = 0; n < N.fx.size(); ++n) {
-      const double g2 = N.fx[n] * N.fx[n] + N.fy[n] * N.fy[n];
-      if (g2 > 0.0) {
-        sum += g2 / N.mass[n];
-        sx += N.X[n];
-        sy += N.Y[n];
-        count += 1.0;
-      }
+// The well's spring (physics as in `injection`): sum |dV/dx_i|^2 / m_i over its faces, and the
+// source's centre.
+void FractureFlow::measureWellSpring(Model& m) {
+  Nodes& N = m.nodes;
+  std::vector<double> fx = N.fx, fy = N.fy;  // setup only: keep the accumulators as they were
+  std::fill(N.fx.begin(), N.fx.end(), 0.0);
+  std::fill(N.fy.begin(), N.fy.end(), 0.0);
+  cavity_.addSourceForces(m, 1.0);
+  for (Index k = 0; k < cavity_.sourceCracks(); ++k)
+    pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], 1.0);
+  double sum = 0.0, sx = 0.0, sy = 0.0, count = 0.0;
+  for (std::size_t n = 0; n < N.fx.size(); ++n) {
+    const double g2 = N.fx[n] * N.fx[n] + N.fy[n] * N.fy[n];
+    if (g2 > 0.0) {
+      sum += g2 / N.mass[n];
+      sx += N.X[n];
+      sy += N.Y[n];
+      count += 1.0;
     }
-    N.fx = fx;
-    N.fy = fy;
-    well_omega2_ = sum;
-    source_x_ = count > 0 ? sx / count : 0.0;
-    source_y_ = count > 0 ? sy / count : 0.0;
   }
-  start_omega2_ = rate_control_ ? (bulk_modulus_ / net_.volume[0]) * well_omega2_ : 0.0;
-  for (std::size_t k = 1; k < net_.volume.size(); ++k) start_omega2_ = std::max(start_omega2_, cellOmega2(m, k));
+  N.fx = fx;
+  N.fy = fy;
+  well_omega2_ = sum;
+  source_x_ = count > 0 ? sx / count : 0.0;
+  source_y_ = count > 0 ? sy / count : 0.0;
+}
 
+// The regime (physics.md section 16) as a note `crackle check` prints, from the E' of the
+// material `material` names (default: the scene's first).
+void FractureFlow::noteRegime(Model& m) {
   // The material whose E' enters K_m: one of the scene's, by name.
   const MaterialGroup* mat = m.materials.empty() ? nullptr : &m.materials[0];
   if (const std::string& name = params_.string("material"); !name.empty()) {
@@ -219,7 +192,10 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
       m.notes.push_back("fluid regime: give fluid.G_I (the rock's Mode I fracture energy) for K_m");
     }
   }
+}
 
+// The crack fields the driver writes: wet, its pressure, its aperture and the fluid it holds.
+void FractureFlow::addFields(Model& m) {
   m.fields.push_back({FieldSource::On::Crack, "wet", 1, [this, &m](std::vector<double>& out) {
                         for (Index c = 0; c < m.cracks.size(); ++c) out[static_cast<std::size_t>(c)] = cavity_.isWet(c);
                       }});
@@ -244,6 +220,43 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
                           out[static_cast<std::size_t>(c)] = k > 0 ? net_.stored[static_cast<std::size_t>(k)] : 0.0;
                         }
                       }});
+}
+
+bool FractureFlow::setup(Model& m, RunContext& ctx) {
+  const WetWhen when = params_.string("wet") == "opened" ? WetWhen::Opened : WetWhen::Broken;
+  cavity_.setup(m, params_.string("source"), when, params_.place("source"));
+  model_ = &m;
+  cell_of_crack_.assign(static_cast<std::size_t>(m.cracks.size()), -1);
+  Index n_vertices = 0;
+  for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
+  junction_of_vertex_.assign(static_cast<std::size_t>(n_vertices), -1);
+  crack_of_.assign(1, kNone);
+  net_.resize(1);
+  net_.fixed[0] = rate_control_ ? 0 : 1;
+  wet_since_.assign(1, 0.0);
+  rebuildNetwork(m);
+  measure(m);
+  if (rate_control_ && !(net_.volume[0] > 0.0))
+    throw InputError(params_.place("source"),
+                     "fluid: the well of '" + params_.string("source") +
+                         "' starts with no volume, so rate control has nothing to fill; give the interface an "
+                         "'aperture', or the driver a 'system_volume'");
+  // What is wet at the start holds fluid at the start pressure (zero under rate control).
+  const double p0 = rate_control_ ? 0.0 : value_ * history_(m.time);
+  net_.pressure[0] = p0;
+  for (std::size_t k = 0; k < net_.volume.size(); ++k) {
+    net_.stored[k] = net_.volume[k] * (1.0 + p0 / bulk_modulus_);
+    wet_since_[k] = m.time;
+  }
+  net_.updatePressures(bulk_modulus_);
+  stored0_ = storedTotal();
+
+  measureWellSpring(m);
+  start_omega2_ = rate_control_ ? (bulk_modulus_ / net_.volume[0]) * well_omega2_ : 0.0;
+  for (std::size_t k = 1; k < net_.volume.size(); ++k) start_omega2_ = std::max(start_omega2_, cellOmega2(m, k));
+
+  noteRegime(m);
+  addFields(m);
   record_.setup(m, ctx);
   if (!ctx.out_dir.empty()) {
     profile_path_ = (std::filesystem::path(ctx.out_dir) / "fluid_profile.csv").string();

@@ -38,6 +38,9 @@ class FractureFlow final : public FluidDriver {
   void loadState(StateReader& r) override;
 
  private:
+  void measureWellSpring(Model& m);
+  void noteRegime(Model& m);
+  void addFields(Model& m);
   void rebuildNetwork(const Model& m);
   void measure(const Model& m);  // volumes and conductances from the current geometry
   double wellPressure() const { return net_.pressure[0]; }
