@@ -3,6 +3,7 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -80,116 +81,135 @@ WaveformLocation::WaveformLocation(const Params& p) : p_(p) {
   if (!(p.real("lta") > p.real("sta"))) throw InputError(p.place("lta"), "lta must be longer than sta");
 }
 
-nlohmann::json WaveformLocation::run(PostContext& ctx) {
+namespace {
+
+// The traces of results.h5 /series/geophones and where the receivers are; c the P-wave speed
+// recorded with them (their mean), unless the entry gives one.
+struct Recording {
+  Series traces;
+  std::vector<double> rx, ry;
+  double c = 0.0;
+};
+Recording readRecording(const PostContext& ctx, const Params& p) {
   const PostState& st = ctx.state;
   if (st.run_dir.empty()) throw InputError(ctx.place, "waveform_location needs a run folder with geophone traces");
   const std::string path = (std::filesystem::path(st.run_dir) / "results.h5").string();
   if (!std::filesystem::exists(path)) throw InputError(Place{path}, "no results.h5 in the run folder");
-  Series traces, where;
+  Recording r;
+  Series where;
   try {
     H5::Exception::dontPrint();
     H5::H5File f(path, H5F_ACC_RDONLY);
-    traces = readSeries(f, "geophones", path);
+    r.traces = readSeries(f, "geophones", path);
     where = readSeries(f, "geophone_receivers", path);
   } catch (const H5::Exception& e) {
     throw InputError(Place{path}, "cannot read the geophone series: " + e.getDetailMsg());
   }
   const std::size_t nr = where.count;
-  if (traces.width != 1 + 2 * nr || traces.count < 2)
+  if (r.traces.width != 1 + 2 * nr || r.traces.count < 2)
     throw InputError(Place{path}, "/series/geophones does not match its receivers");
-  std::vector<double> rx(nr), ry(nr);
-  double c = 0.0;
+  r.rx.resize(nr);
+  r.ry.resize(nr);
   for (std::size_t i = 0; i < nr; ++i) {
-    rx[i] = where.rows[3 * i];
-    ry[i] = where.rows[3 * i + 1];
-    c += where.rows[3 * i + 2] / static_cast<double>(nr);
+    r.rx[i] = where.rows[3 * i];
+    r.ry[i] = where.rows[3 * i + 1];
+    r.c += where.rows[3 * i + 2] / static_cast<double>(nr);
   }
-  if (p_.has("p_wave_speed")) c = p_.real("p_wave_speed");
-  if (!(c > 0.0)) throw InputError(ctx.place, "no P-wave speed recorded: give p_wave_speed");
+  if (p.has("p_wave_speed")) r.c = p.real("p_wave_speed");
+  if (!(r.c > 0.0)) throw InputError(ctx.place, "no P-wave speed recorded: give p_wave_speed");
+  return r;
+}
 
-  // Picks, receiver by receiver.
+// STA/LTA picks on each receiver's energy, receiver by receiver.
+std::vector<Pick> pickAll(const Recording& r, const Params& p) {
   StaLtaOptions o;
-  o.sta = p_.real("sta");
-  o.lta = p_.real("lta");
-  o.on = p_.real("on");
-  o.off = p_.real("off");
-  o.floor = p_.real("water_level");
-  const double t0 = traces.rows[0], dt = traces.rows[traces.width] - traces.rows[0];
+  o.sta = p.real("sta");
+  o.lta = p.real("lta");
+  o.on = p.real("on");
+  o.off = p.real("off");
+  o.floor = p.real("water_level");
+  const Series& tr = r.traces;
+  const double t0 = tr.rows[0], dt = tr.rows[tr.width] - tr.rows[0];
   std::vector<Pick> picks;
-  std::vector<double> energy(traces.count);
-  for (std::size_t i = 0; i < nr; ++i) {
-    for (std::size_t j = 0; j < traces.count; ++j) {
-      const double* row = &traces.rows[j * traces.width];
+  std::vector<double> energy(tr.count);
+  for (std::size_t i = 0; i < r.rx.size(); ++i) {
+    for (std::size_t j = 0; j < tr.count; ++j) {
+      const double* row = &tr.rows[j * tr.width];
       energy[j] = row[1 + 2 * i] * row[1 + 2 * i] + row[2 + 2 * i] * row[2 + 2 * i];
     }
     for (double t : staLtaPicks(energy, t0, dt, o)) picks.push_back({i, t});
   }
+  return picks;
+}
 
-  // Search box and association span.
-  double box[4];
-  const auto& region = p_.realList("region");
+// The search box: the entry's `region`, or the receivers' and the events' bounding box.
+std::array<double, 4> searchBox(const Recording& r, const Catalog& events, const std::vector<double>& region) {
+  std::array<double, 4> box{};
   if (region.size() == 4) {
-    std::copy(region.begin(), region.end(), box);
-  } else {
-    box[0] = *std::min_element(rx.begin(), rx.end());
-    box[1] = *std::min_element(ry.begin(), ry.end());
-    box[2] = *std::max_element(rx.begin(), rx.end());
-    box[3] = *std::max_element(ry.begin(), ry.end());
-    for (std::size_t k = 0; k < ctx.events.size(); ++k) {
-      box[0] = std::min(box[0], ctx.events.x[k]);
-      box[1] = std::min(box[1], ctx.events.y[k]);
-      box[2] = std::max(box[2], ctx.events.x[k]);
-      box[3] = std::max(box[3], ctx.events.y[k]);
-    }
+    std::copy(region.begin(), region.end(), box.begin());
+    return box;
   }
-  double aperture = 0.0;
-  for (std::size_t i = 0; i < nr; ++i)
-    for (std::size_t j = i + 1; j < nr; ++j) aperture = std::max(aperture, std::hypot(rx[i] - rx[j], ry[i] - ry[j]));
-  const double span = aperture / c + 2.0 * dt;
-  const std::vector<Location> located =
-      locate(picks, rx, ry, c, span, static_cast<std::size_t>(p_.integer("min_stations")), box, p_.real("grid"));
+  box[0] = *std::min_element(r.rx.begin(), r.rx.end());
+  box[1] = *std::min_element(r.ry.begin(), r.ry.end());
+  box[2] = *std::max_element(r.rx.begin(), r.rx.end());
+  box[3] = *std::max_element(r.ry.begin(), r.ry.end());
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    box[0] = std::min(box[0], events.x[k]);
+    box[1] = std::min(box[1], events.y[k]);
+    box[2] = std::max(box[2], events.x[k]);
+    box[3] = std::max(box[3], events.y[k]);
+  }
+  return box;
+}
 
-  // One-to-one matching with the model's events: each located event, in time order, takes the
-  // unmatched model event nearest in place among those within match_time of its origin time.
-  const Catalog& cat = ctx.events;
-  const double match_time = p_.has("match_time") ? p_.real("match_time") : span;
-  std::vector<long> match(located.size(), -1);
-  std::vector<char> taken(cat.size(), 0);
+// One-to-one matching with the model's events: each located event, in time order, takes the
+// unmatched model event nearest in place among those within match_time of its origin time.
+struct Matching {
+  std::vector<long> match;  // per located event: the model event, or -1
+  std::vector<char> taken;  // per model event
   std::vector<double> time_errors, place_errors;
+};
+Matching matchEvents(const std::vector<Location>& located, const Catalog& cat, double match_time) {
+  Matching mt{std::vector<long>(located.size(), -1), std::vector<char>(cat.size(), 0), {}, {}};
   for (std::size_t l = 0; l < located.size(); ++l) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < cat.size(); ++k) {
-      if (taken[k] || std::abs(cat.time[k] - located[l].time) > match_time) continue;
+      if (mt.taken[k] || std::abs(cat.time[k] - located[l].time) > match_time) continue;
       const double d = std::hypot(cat.x[k] - located[l].x, cat.y[k] - located[l].y);
       if (d < best) {
         best = d;
-        match[l] = static_cast<long>(k);
+        mt.match[l] = static_cast<long>(k);
       }
     }
-    if (match[l] >= 0) {
-      taken[static_cast<std::size_t>(match[l])] = 1;
-      time_errors.push_back(located[l].time - cat.time[static_cast<std::size_t>(match[l])]);
-      place_errors.push_back(best);
+    if (mt.match[l] >= 0) {
+      mt.taken[static_cast<std::size_t>(mt.match[l])] = 1;
+      mt.time_errors.push_back(located[l].time - cat.time[static_cast<std::size_t>(mt.match[l])]);
+      mt.place_errors.push_back(best);
     }
   }
+  return mt;
+}
 
-  std::ofstream out(ctx.outPath(p_.string("file")));
+void writeLocated(const std::string& path, const std::vector<Location>& located, const Matching& mt,
+                  const Catalog& cat) {
+  std::ofstream out(path);
   out.precision(17);
   out << "id,time_s,x_m,y_m,rms_s,stations,model_id,time_error_s,place_error_m\n";
   for (std::size_t l = 0; l < located.size(); ++l) {
     const Location& L = located[l];
     out << l + 1 << ',' << L.time << ',' << L.x << ',' << L.y << ',' << L.rms << ',' << L.picks.size() << ',';
-    if (match[l] >= 0) {
-      const std::size_t k = static_cast<std::size_t>(match[l]);
+    if (mt.match[l] >= 0) {
+      const std::size_t k = static_cast<std::size_t>(mt.match[l]);
       out << cat.id[k] << ',' << L.time - cat.time[k] << ',' << std::hypot(cat.x[k] - L.x, cat.y[k] - L.y);
     } else {
       out << ",,";
     }
     out << '\n';
   }
+}
 
-  // Detected fraction against magnitude (the population's magnitude: energy or moment).
-  const double bin = p_.real("magnitude_bin");
+// Detected fraction against magnitude (the population's magnitude: energy or moment).
+nlohmann::json detectability(const Catalog& cat, const std::vector<char>& taken, double bin) {
   nlohmann::json curve = nlohmann::json::array();
   double m_lo = std::numeric_limits<double>::infinity(), m_hi = -m_lo;
   for (double m : cat.magnitude)
@@ -197,38 +217,61 @@ nlohmann::json WaveformLocation::run(PostContext& ctx) {
       m_lo = std::min(m_lo, m);
       m_hi = std::max(m_hi, m);
     }
-  if (std::isfinite(m_lo))
-    for (double lo = std::floor(m_lo / bin) * bin; lo <= m_hi; lo += bin) {
-      long n = 0, found = 0;
-      for (std::size_t k = 0; k < cat.size(); ++k)
-        if (cat.magnitude[k] >= lo && cat.magnitude[k] < lo + bin) {
-          ++n;
-          found += taken[k];
-        }
-      if (n > 0)
-        curve.push_back({{"magnitude_min", lo},
-                         {"magnitude_max", lo + bin},
-                         {"events", n},
-                         {"detected", found},
-                         {"fraction", static_cast<double>(found) / static_cast<double>(n)}});
-    }
-  auto absMax = [](const std::vector<double>& v) {
-    double m = 0.0;
-    for (double x : v) m = std::max(m, std::abs(x));
-    return v.empty() ? std::numeric_limits<double>::quiet_NaN() : m;
-  };
-  std::vector<double> abs_time(time_errors.size());
-  std::transform(time_errors.begin(), time_errors.end(), abs_time.begin(), [](double x) { return std::abs(x); });
-  const long matched = static_cast<long>(time_errors.size());
+  if (!std::isfinite(m_lo)) return curve;
+  for (double lo = std::floor(m_lo / bin) * bin; lo <= m_hi; lo += bin) {
+    long n = 0, found = 0;
+    for (std::size_t k = 0; k < cat.size(); ++k)
+      if (cat.magnitude[k] >= lo && cat.magnitude[k] < lo + bin) {
+        ++n;
+        found += taken[k];
+      }
+    if (n > 0)
+      curve.push_back({{"magnitude_min", lo},
+                       {"magnitude_max", lo + bin},
+                       {"events", n},
+                       {"detected", found},
+                       {"fraction", static_cast<double>(found) / static_cast<double>(n)}});
+  }
+  return curve;
+}
+
+double absMax(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : m;
+}
+
+}  // namespace
+
+nlohmann::json WaveformLocation::run(PostContext& ctx) {
+  const Recording rec = readRecording(ctx, p_);
+  const std::vector<Pick> picks = pickAll(rec, p_);
+  const std::array<double, 4> box = searchBox(rec, ctx.events, p_.realList("region"));
+  // Picks within the array's aperture over c (and two samples) of each other are one event.
+  double aperture = 0.0;
+  for (std::size_t i = 0; i < rec.rx.size(); ++i)
+    for (std::size_t j = i + 1; j < rec.rx.size(); ++j)
+      aperture = std::max(aperture, std::hypot(rec.rx[i] - rec.rx[j], rec.ry[i] - rec.ry[j]));
+  const double dt = rec.traces.rows[rec.traces.width] - rec.traces.rows[0];
+  const double span = aperture / rec.c + 2.0 * dt;
+  const std::vector<Location> located =
+      locate(picks, rec.rx, rec.ry, rec.c, span, static_cast<std::size_t>(p_.integer("min_stations")), box.data(),
+             p_.real("grid"));
+  const Catalog& cat = ctx.events;
+  const Matching mt = matchEvents(located, cat, p_.has("match_time") ? p_.real("match_time") : span);
+  writeLocated(ctx.outPath(p_.string("file")), located, mt, cat);
+  std::vector<double> abs_time(mt.time_errors.size());
+  std::transform(mt.time_errors.begin(), mt.time_errors.end(), abs_time.begin(), [](double x) { return std::abs(x); });
+  const long matched = static_cast<long>(mt.time_errors.size());
   return {{"picks", picks.size()},
           {"located", located.size()},
           {"matched", matched},
           {"model_events", cat.size()},
           {"detected_fraction", cat.empty() ? 0.0 : static_cast<double>(matched) / static_cast<double>(cat.size())},
-          {"p_wave_speed_m_s", c},
-          {"time_error_s", {{"median_abs", median(abs_time)}, {"max_abs", absMax(time_errors)}}},
-          {"place_error_m", {{"median", median(place_errors)}, {"max", absMax(place_errors)}}},
-          {"detectability", curve},
+          {"p_wave_speed_m_s", rec.c},
+          {"time_error_s", {{"median_abs", median(abs_time)}, {"max_abs", absMax(mt.time_errors)}}},
+          {"place_error_m", {{"median", median(mt.place_errors)}, {"max", absMax(mt.place_errors)}}},
+          {"detectability", detectability(cat, mt.taken, p_.real("magnitude_bin"))},
           {"file", p_.string("file")}};
 }
 
