@@ -19,8 +19,7 @@ std::string MixedMode::doc() {
 ParamSpec MixedMode::validParams() {
   ParamSpec s(doc());
   s.realRequired("tensile_strength", "Pa", "f_t, peak normal traction").above(0);
-  s.realRequired("cohesion", "Pa", "c, shear strength at zero normal stress").above(0);
-  s.real("friction_angle", 30.0, "deg", "phi, of the peak and of the residual friction").atLeast(0).below(90);
+  declareShearStrength(s);
   s.realRequired("G_I", "J/m^2", "Mode I fracture energy").above(0);
   s.realRequired("G_II", "J/m^2", "Mode II fracture energy, above friction").above(0);
   declarePenalties(s);

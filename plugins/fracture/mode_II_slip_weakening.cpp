@@ -14,8 +14,7 @@ std::string ModeIISlipWeakening::doc() {
 
 ParamSpec ModeIISlipWeakening::validParams() {
   ParamSpec s(doc());
-  s.realRequired("cohesion", "Pa", "c, shear strength at zero normal stress").above(0);
-  s.real("friction_angle", 30.0, "deg", "phi, of the peak and of the residual friction").atLeast(0).below(90);
+  declareShearStrength(s);
   s.realRequired("G_II", "J/m^2", "Mode II fracture energy, dissipated above friction by the weakening").above(0);
   declarePenalties(s);
   declareWorkTracking(s);

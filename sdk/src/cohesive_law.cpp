@@ -53,6 +53,11 @@ void CohesiveLaw::declarePenalties(ParamSpec& spec) {
       .above(0);
 }
 
+void CohesiveLaw::declareShearStrength(ParamSpec& spec) {
+  spec.realRequired("cohesion", "Pa", "c, shear strength at zero normal stress").above(0);
+  spec.real("friction_angle", 30.0, "deg", "phi, of the peak and of the residual friction").atLeast(0).below(90);
+}
+
 void CohesiveLaw::declareWorkTracking(ParamSpec& spec) {
   spec.boolean("track_work", false,
                "keep the work the tractions do on each element (trapezoid rule on traction against "

@@ -30,6 +30,8 @@ class CohesiveLaw : public CrackLaw {
   static void declarePenalties(ParamSpec& spec);
   // Declares track_work.
   static void declareWorkTracking(ParamSpec& spec);
+  // Declares cohesion and friction_angle, the Mohr-Coulomb strength of the shear laws.
+  static void declareShearStrength(ParamSpec& spec);
 
   // Written by addForces, which is const in the interface: the damage reached is the law's own
   // state, one slot per element end, and each batch touches only its own elements.
