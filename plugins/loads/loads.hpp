@@ -10,18 +10,41 @@
 
 namespace crackle::loads {
 
-// A checkpoint of a load whose only state is its work (between steps a NodalWork holds no more).
-inline void saveWork(StateWriter& w, const NodalWork& work) { w.value("work", work.work()); }
-inline void loadWork(StateReader& r, NodalWork& work) {
-  double v = 0.0;
-  r.value("work", v);
-  work.setWork(v);
-}
+// A load whose only state between steps is the work it did (a NodalWork holds no more): that
+// work for the energy balance and the checkpoint.
+class WorkingLoad : public Load {
+ public:
+  double externalWork() const override { return work_.work(); }
+  void saveState(StateWriter& w) const override { w.value("work", work_.work()); }
+  void loadState(StateReader& r) override {
+    double v = 0.0;
+    r.value("work", v);
+    work_.setWork(v);
+  }
+
+ protected:
+  NodalWork work_;
+};
+
+// Nodal forces: their work is closed after each step.
+class ForceLoad : public WorkingLoad {
+ public:
+  void afterStep(Model& m, RunContext&) override { work_.close(m); }
+};
+
+// Velocities set on `nodes_`: their velocities before the update are kept for the work.
+class ConstraintLoad : public WorkingLoad {
+ public:
+  void addForces(Model& m) override { work_.before(m, nodes_); }
+
+ protected:
+  std::vector<Index> nodes_;
+};
 
 // Initial stress in every triangle (of the listed materials) with the matching tractions
 // sigma_0 n on the listed boundaries, so that the initial state is in equilibrium; excavated
 // groups (a borehole) lose theirs smoothly over the excavation time.
-class InSituStress final : public Load {
+class InSituStress final : public ForceLoad {
  public:
   static constexpr const char* kType = "in_situ_stress";
   static std::string doc();
@@ -29,14 +52,9 @@ class InSituStress final : public Load {
   explicit InSituStress(const Params& p);
   bool setup(Model& m, RunContext&) override;
   void addForces(Model& m) override;
-  void afterStep(Model& m, RunContext&) override { work_.close(m); }
-  double externalWork() const override { return work_.work(); }
-  void saveState(StateWriter& w) const override { saveWork(w, work_); }
-  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
-  NodalWork work_;
   double sxx_, syy_, sxy_, excavation_time_;
   std::vector<Index> nodes_, dug_nodes_;
   std::vector<double> fx_, fy_, dug_fx_, dug_fy_;  // per node: sigma_0 n of its edges
@@ -57,52 +75,40 @@ class InitialVelocity final : public Load {
 };
 
 // Fixed displacement (zero velocity) in x and/or y on boundary nodes.
-class FixedBoundary final : public Load {
+class FixedBoundary final : public ConstraintLoad {
  public:
   static constexpr const char* kType = "fixed";
   static std::string doc();
   static ParamSpec validParams();
   explicit FixedBoundary(const Params& p);
   bool setup(Model& m, RunContext&) override;
-  void addForces(Model& m) override { work_.before(m, nodes_); }
   void constrain(Model& m) override;
-  double externalWork() const override { return work_.work(); }
-  void saveState(StateWriter& w) const override { saveWork(w, work_); }
-  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
-  NodalWork work_;
   bool x_, y_;
-  std::vector<Index> nodes_;
 };
 
 // Prescribed velocity (times a history) on boundary nodes.
-class PrescribedVelocity final : public Load {
+class PrescribedVelocity final : public ConstraintLoad {
  public:
   static constexpr const char* kType = "prescribed_velocity";
   static std::string doc();
   static ParamSpec validParams();
   explicit PrescribedVelocity(const Params& p);
   bool setup(Model& m, RunContext&) override;
-  void addForces(Model& m) override { work_.before(m, nodes_); }
   void constrain(Model& m) override;
-  double externalWork() const override { return work_.work(); }
-  void saveState(StateWriter& w) const override { saveWork(w, work_); }
-  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
-  NodalWork work_;
   bool has_x_, has_y_;
   double vx_, vy_;
   TimeHistory history_;
-  std::vector<Index> nodes_;
 };
 
 // Pressure (follower, normal to the current edge) and/or a fixed traction vector, times a
 // history, on boundary edges.
-class BoundaryTraction final : public Load {
+class BoundaryTraction final : public ForceLoad {
  public:
   static constexpr const char* kType = "boundary_traction";
   static std::string doc();
@@ -110,38 +116,27 @@ class BoundaryTraction final : public Load {
   explicit BoundaryTraction(const Params& p);
   bool setup(Model& m, RunContext&) override;
   void addForces(Model& m) override;
-  void afterStep(Model& m, RunContext&) override { work_.close(m); }
-  double externalWork() const override { return work_.work(); }
-  void saveState(StateWriter& w) const override { saveWork(w, work_); }
-  void loadState(StateReader& r) override { loadWork(r, work_); }
 
  private:
   Params p_;
-  NodalWork work_;
   double pressure_, tx_, ty_;
   TimeHistory history_;
   std::vector<std::array<Index, 2>> edges_;
 };
 
 // Lysmer-Kuhlemeyer absorbing boundary: tractions -rho c_p v_n n - rho c_s v_t t.
-class AbsorbingBoundary final : public Load {
+class AbsorbingBoundary final : public ConstraintLoad {
  public:
   static constexpr const char* kType = "absorbing_boundary";
   static std::string doc();
   static ParamSpec validParams();
   explicit AbsorbingBoundary(const Params& p);
   bool setup(Model& m, RunContext&) override;
-  void addForces(Model& m) override { work_.before(m, nodes_); }
   void constrain(Model& m) override;
-  // The dashpots' work (negative: what the waves took out of the model).
-  double externalWork() const override { return work_.work(); }
-  void saveState(StateWriter& w) const override { saveWork(w, work_); }
-  void loadState(StateReader& r) override { loadWork(r, work_); }
+  // Its work (externalWork) is the dashpots': negative, what the waves took out of the model.
 
  private:
   Params p_;
-  NodalWork work_;
-  std::vector<Index> nodes_;
   std::vector<double> cxx_, cxy_, cyy_;  // per node: f = -C v
 };
 
