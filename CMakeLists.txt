@@ -24,8 +24,8 @@ option(CRACKLE_BUILD_SDK_EXAMPLES "Build the sdk/examples plugins in the tree (n
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CRACKLE_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/crackle)
-# The SDK examples' modules: not where crackle looks by default, so that the build tree holds
-# what ships (crackle plugins, docs/reference.md); their tests name the folder.
+# The SDK examples' modules, apart from what ships: the build tree's crackle loads them too
+# (kExamplePluginFolder, crackle/plugin.hpp), its scene reference leaves them out.
 set(CRACKLE_EXAMPLE_PLUGIN_DIR ${PROJECT_BINARY_DIR}/lib/crackle-examples)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)

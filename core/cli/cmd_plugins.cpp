@@ -25,8 +25,6 @@ int cmdPlugins(int argc, char** argv) {
     Registry& reg = Registry::instance();
     PluginLoader loader(reg);
     loader.loadDefault();
-    for (const std::string& lib : reg.emptyLibraries())
-      std::cerr << lib << ": warning: loaded but registered no type: is its crackle_register empty?\n";
     // NAME is a type (`mixed_mode`) or a kind (`crack_law`: every type of it).
     std::vector<const TypeEntry*> shown;
     std::vector<std::string> names, kinds;
@@ -64,7 +62,10 @@ int cmdPlugins(int argc, char** argv) {
       for (const auto& [block, spec] : blocks)
         std::cout << "### `" << block << "`\n\n" << spec.doc() << "\n\n" << toMarkdown(spec) << "\n";
       std::string kind;
-      std::vector<const TypeEntry*> sorted = shown;
+      // What ships: the SDK examples document themselves (sdk/examples).
+      std::vector<const TypeEntry*> sorted;
+      for (const TypeEntry* e : shown)
+        if (!isExamplePlugin(*e)) sorted.push_back(e);
       std::stable_sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->kind < b->kind; });
       for (const auto* e : sorted) {
         if (e->kind != kind) std::cout << "## Plugins of kind `" << (kind = e->kind) << "`\n\n";

@@ -377,7 +377,7 @@ int cmdSweep(int argc, char** argv) {
     double disk = 0.0;  // what all the variants will write together
     for (size_t k = 0; k < all_values.size(); ++k) {
       try {
-        disk += estimateDisk(*loadScene(S.scene, all_sets[k], "", loader, limits)).total();
+        disk += estimateDisk(*loadScene(S.scene, all_sets[k], "", loader, limits)).written();
       } catch (const InputError& e) {
         throw refuse(k, e);
       }

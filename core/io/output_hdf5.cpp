@@ -29,15 +29,6 @@ const char* kXdmfName = "results.xdmf";
 const char* kBulkXdmfName = "bulk.xdmf";
 const char* kCracksXdmfName = "cracks.xdmf";
 
-std::size_t entityCount(const Model& model, FieldSource::On on) {
-  switch (on) {
-    case FieldSource::On::Node: return static_cast<std::size_t>(model.nodes.size());
-    case FieldSource::On::Triangle: return static_cast<std::size_t>(model.triangles.size());
-    case FieldSource::On::Crack: return static_cast<std::size_t>(model.cracks.size());
-  }
-  return 0;
-}
-
 // Components as stored: 2-D vectors get z = 0 so that ParaView sees 3-vectors.
 int storedComponents(int components) { return components == 2 ? 3 : components; }
 
@@ -407,6 +398,15 @@ void ResultsWriter::writeSeries(const Model& model) {
   } catch (const H5::Exception& e) {
     w.fail(" /series", e);
   }
+}
+
+std::size_t entityCount(const Model& model, FieldSource::On on) {
+  switch (on) {
+    case FieldSource::On::Node: return static_cast<std::size_t>(model.nodes.size());
+    case FieldSource::On::Triangle: return static_cast<std::size_t>(model.triangles.size());
+    case FieldSource::On::Crack: return static_cast<std::size_t>(model.cracks.size());
+  }
+  return 0;
 }
 
 }  // namespace crackle

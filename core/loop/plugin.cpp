@@ -318,6 +318,9 @@ void PluginLoader::loadLibrary(const std::string& file) {
     throw;
   }
   registry_.endLibrary();
+  const auto& empty = registry_.emptyLibraries();
+  if (std::find(empty.begin(), empty.end(), canonical) != empty.end())
+    std::cerr << canonical << ": warning: loaded but registered no type: is its crackle_register empty?\n";
   loaded_.push_back(canonical);
 }
 
@@ -338,11 +341,16 @@ void PluginLoader::loadDirectory(const std::string& dir) {
   for (const auto& p : libs) loadLibrary(p.string());
 }
 
+bool isExamplePlugin(const TypeEntry& type) {
+  return std::filesystem::path(type.library).parent_path().filename() == kExamplePluginFolder;
+}
+
 void PluginLoader::loadDefault() {
   namespace fs = std::filesystem;
   const fs::path exe = executableDir();
   // Build tree and install tree share the layout bin/ + lib/crackle/.
-  for (const fs::path& candidate : {exe / ".." / "lib" / "crackle", exe / ".." / "lib64" / "crackle"}) {
+  for (const fs::path& candidate :
+       {exe / ".." / "lib" / "crackle", exe / ".." / "lib64" / "crackle", exe / ".." / "lib" / kExamplePluginFolder}) {
     std::error_code ec;
     if (fs::is_directory(candidate, ec)) loadDirectory(fs::weakly_canonical(candidate).string());
   }

@@ -7,20 +7,12 @@
 #include <limits>
 
 #include "crackle/error.hpp"
+#include "crackle/output.hpp"
 #include "crackle/scene.hpp"
 #include "crackle/simulation.hpp"
 
 namespace crackle {
 namespace {
-
-double entities(const Model& m, FieldSource::On on) {
-  switch (on) {
-    case FieldSource::On::Node: return static_cast<double>(m.nodes.size());
-    case FieldSource::On::Triangle: return static_cast<double>(m.triangles.size());
-    case FieldSource::On::Crack: return static_cast<double>(m.cracks.size());
-  }
-  return 0.0;
-}
 
 // An events.csv row holds 24 numbers written shortest-exact (up to about 20 characters each),
 // and results.h5's /events 26 columns of 8 bytes.
@@ -40,7 +32,7 @@ DiskEstimate estimateDisk(const Scene& S) {
       const bool written = S.output_fields.empty() ||
                            std::find(S.output_fields.begin(), S.output_fields.end(), f.name) != S.output_fields.end();
       if (!written) continue;
-      const double bytes = entities(m, f.on) * f.components * (f.integer ? 4.0 : 8.0);
+      const double bytes = static_cast<double>(entityCount(m, f.on)) * f.components * (f.integer ? 4.0 : 8.0);
       if (f.constant) once += bytes;
       else d.per_output += bytes;
     }
@@ -69,7 +61,7 @@ void checkRunDisk(const Scene& S, const SceneLimits& limits, const std::string& 
   const double limit = given ? limits.max_disk_bytes : freeDiskBytes(out_dir);
   // What the run will write whatever happens: the events' bound is reported, not refused on (a
   // run in which every crack element breaks is the exception).
-  if (d.fields + d.records <= limit) return;
+  if (d.written() <= limit) return;
   std::string parts;
   auto add = [&](double bytes, const std::string& what) {
     if (bytes > 0.0) parts += (parts.empty() ? "" : ", ") + what + " " + formatBytes(bytes);
@@ -86,8 +78,7 @@ void checkRunDisk(const Scene& S, const SceneLimits& limits, const std::string& 
   if (d.fields >= d.records && d.fields >= d.events)
     where = S.output.has("every") ? S.output.place("every") : S.time.place(S.time.has("end") ? "end" : "steps");
   else if (d.records >= d.events) where = S.record_place;
-  throw InputError(where, "the run would write about " + formatBytes(d.fields + d.records) + ": " + parts +
-                              "; more than " +
+  throw InputError(where, "the run would write about " + formatBytes(d.written()) + ": " + parts + "; more than " +
                               (given ? "the limit of " + formatBytes(limit) + " (--max-disk)"
                                      : formatBytes(limit) + " free where it writes (--max-disk sets another limit)"));
 }

@@ -2,8 +2,8 @@
 # a user builds it with outside the tree: find_package(crackle) there finds the package file
 # written below, since this tree already defines crackle::sdk, crackle::seismology and
 # crackle_add_plugin, which puts each module in lib/crackle-examples (CRACKLE_EXAMPLE_PLUGIN_DIR),
-# which the tests that run an example name in CRACKLE_PLUGIN_PATH: the default plugin folder
-# holds what ships. The modules are not installed: an installed crackle holds the product's
+# which the build tree's crackle loads beside lib/crackle, so that the examples' scenes run from
+# the tree (their plugins.paths `build` is where a user builds them). The modules are not installed: an installed crackle holds the product's
 # plugins, and a user builds an example against it (tests/sdk/sdk_examples.cmake does).
 set(crackle_DIR ${CMAKE_CURRENT_BINARY_DIR}/package)
 file(CONFIGURE OUTPUT ${crackle_DIR}/crackleConfig.cmake

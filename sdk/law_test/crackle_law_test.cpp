@@ -108,14 +108,15 @@ int run(const std::string& file) {
     double work = 0.0, peak_sigma = prev.sigma, peak_tau = std::abs(prev.tau);
     std::printf(" path %s\n", path.string("name").c_str());
     const long steps = path.integer("steps");
+    double prev_o = O[0], prev_s = S[0];  // where the last increment ended
     for (std::size_t seg = 1; seg < O.size(); ++seg)
       for (long k = 1; k <= steps; ++k) {
         const double f = static_cast<double>(k) / static_cast<double>(steps);
         const double o = O[seg - 1] + f * (O[seg] - O[seg - 1]), s = S[seg - 1] + f * (S[seg] - S[seg - 1]);
-        const double o_before = O[seg - 1] + (f - 1.0 / static_cast<double>(steps)) * (O[seg] - O[seg - 1]);
-        const double s_before = S[seg - 1] + (f - 1.0 / static_cast<double>(steps)) * (S[seg] - S[seg - 1]);
         const sdk::Traction now = sdk::impose(pair, *law, o, s, broke);
-        work += 0.5 * (prev.sigma + now.sigma) * (o - o_before) + 0.5 * (prev.tau + now.tau) * (s - s_before);
+        work += 0.5 * (prev.sigma + now.sigma) * (o - prev_o) + 0.5 * (prev.tau + now.tau) * (s - prev_s);
+        prev_o = o;
+        prev_s = s;
         peak_sigma = std::max(peak_sigma, now.sigma);
         peak_tau = std::max(peak_tau, std::abs(now.tau));
         for (std::size_t a = 0; a < at.size(); ++a) {

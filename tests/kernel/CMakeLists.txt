@@ -80,7 +80,8 @@ crackle_cli_test(cli_plugins_unknown_names_folders 2
   ${crackle_exe} plugins crak_law)
 
 # Every committed scene checks, as a user runs it from the tree: configs/ and sdk/examples (whose
-# plugins the tree builds too, CRACKLE_BUILD_SDK_EXAMPLES, into lib/crackle-examples). A scene is a YAML
+# plugins the tree builds too, CRACKLE_BUILD_SDK_EXAMPLES, into lib/crackle-examples, which the
+# build tree's crackle loads by default). A scene is a YAML
 # file with a top-level geometry block; the others there are sweeps (scene: ...) and post pipelines.
 file(GLOB_RECURSE committed_yaml RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/configs/*.yaml ${PROJECT_SOURCE_DIR}/sdk/examples/*.yaml)
@@ -95,10 +96,7 @@ foreach(yaml ${committed_yaml})
     continue()
   endif()
   string(REGEX REPLACE "[/.]" "_" name "${yaml}")
-  # An example's scene finds its plugin in the examples' folder (its plugins.paths `build` is
-  # where a user builds it).
-  crackle_cli_test_env(cli_check_${name} 0 "scene .*: ok.*stable time step" CRACKLE_PLUGIN_PATH=${CRACKLE_EXAMPLE_PLUGIN_DIR}
-    ${crackle_exe} check ${PROJECT_SOURCE_DIR}/${yaml})
+  crackle_cli_test(cli_check_${name} 0 "scene .*: ok.*stable time step" ${crackle_exe} check ${PROJECT_SOURCE_DIR}/${yaml})
   math(EXPR committed_scenes "${committed_scenes} + 1")
 endforeach()
 if(committed_scenes LESS expected_scenes)

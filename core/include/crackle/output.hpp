@@ -35,5 +35,7 @@ class ResultsWriter {
 // stress (xx, yy, xy, zz), sigma_1 and sigma_3 (max and min in-plane principal), material;
 // and, when there are crack elements: damage, damage_I, damage_II, broken, opening, slip.
 void addStandardFields(Model& model);
+// The nodes, triangles or crack elements a field has a value for.
+std::size_t entityCount(const Model& model, FieldSource::On on);
 
 }  // namespace crackle

@@ -156,6 +156,12 @@ class Registry {
   PostRunStage post_run_;
 };
 
+// The folder of a build tree that holds the SDK examples' modules (never installed): loaded by
+// default, so that the examples' scenes run from the tree, and not part of what ships (the
+// scene reference leaves its types out).
+inline constexpr const char* kExamplePluginFolder = "crackle-examples";
+bool isExamplePlugin(const TypeEntry& type);
+
 // Loads plugin libraries: from the build or install tree beside the executable
 // (../lib/crackle), CRACKLE_PLUGIN_PATH (':'-separated), and directories a scene lists.
 class PluginLoader {
@@ -165,7 +171,8 @@ class PluginLoader {
   void loadDirectory(const std::string& dir);
   // Loads one library. Throws InputError quoting the loader's reason, or naming both ABI numbers.
   void loadLibrary(const std::string& file);
-  // The default places: beside the executable, then CRACKLE_PLUGIN_PATH.
+  // The default places: beside the executable (../lib/crackle, and in a build tree the SDK
+  // examples' ../lib/crackle-examples), then CRACKLE_PLUGIN_PATH.
   void loadDefault();
   const std::vector<std::string>& loaded() const { return loaded_; }
 

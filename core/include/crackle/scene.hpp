@@ -55,13 +55,15 @@ struct DiskEstimate {
   double fields = 0.0, outputs = 0.0, per_output = 0.0;
   double events = 0.0, records = 0.0;
   double total() const { return fields + events + records; }
+  // What the run writes whatever happens (the events' bound aside): what the limits refuse.
+  double written() const { return fields + records; }
 };
 DiskEstimate estimateDisk(const Scene& scene);
 // The bytes free to this user on the file system that holds `dir` (or its nearest existing
 // parent; "" is the working folder); infinity when it cannot be asked.
 double freeDiskBytes(const std::string& dir);
-// Refuses (InputError at the key that costs the most) a run whose field outputs and records
-// exceed the limit: --max-disk, or the space free in `out_dir`. The events' bound is reported.
+// Refuses (InputError at the key that costs the most) a run whose written() exceeds the limit:
+// --max-disk, or the space free in `out_dir`. The events' bound is reported.
 void checkRunDisk(const Scene& scene, const SceneLimits& limits, const std::string& out_dir);
 
 // Half the machine's physical memory: the default memory limit.
