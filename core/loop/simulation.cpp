@@ -1,5 +1,7 @@
 #include "crackle/simulation.hpp"
 
+#include "stage_clock.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -146,10 +148,7 @@ void Simulation::initialise(RunContext& ctx) {
   T.has_initial_stress = false;
   for (Index t = 0; t < T.size() && !T.has_initial_stress; ++t)
     T.has_initial_stress = T.s0xx[t] != 0.0 || T.s0yy[t] != 0.0 || T.s0xy[t] != 0.0;
-  // Force stages in data-flow order: contact, fluid, then loads and boundaries.
-  std::stable_sort(processes_.begin(), processes_.end(), [](const auto& a, const auto& b) {
-    return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
-  });
+  orderByStage();
   flow_of_.assign(processes_.size(), nullptr);
   for (std::size_t i = 0; i < processes_.size(); ++i)
     if (auto* f = dynamic_cast<FluidDriver*>(processes_[i].get()); f && f->hasFlow()) flow_of_[i] = f;
@@ -227,44 +226,59 @@ void Simulation::setTimeStep(double dt, const Place& where) {
   model_.dt = dt;
 }
 
-void Simulation::step(RunContext& ctx) {
-  Model& m = model_;
-  auto t0 = Clock::now();
-  auto lap = [&](Stage s) {
-    const auto t1 = Clock::now();
-    stage_seconds_[static_cast<size_t>(s)] += std::chrono::duration<double>(t1 - t0).count();
-    t0 = t1;
-  };
+// The processes run in the order of their Stage (process.hpp), the data flow's: contact, fluid,
+// detectors, outputs, then loads and boundaries; within a stage, in the scene's order.
+void Simulation::orderByStage() {
+  std::stable_sort(processes_.begin(), processes_.end(), [](const auto& a, const auto& b) {
+    return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
+  });
+}
 
-  const TileForces tiles = addTileForces();
+// One step, each line a stage in order (as LAMMPS' Verlet::run): the clock charges each stage
+// the wall time since the previous one, so that no stage times itself.
+void Simulation::step(RunContext& ctx) {
+  StageClock clock(stage_seconds_);
+  addTileForces(clock);     // bulk and crack-element forces, tile by tile; the broken elements
+  addProcessForces(clock);  // processes_ in orderByStage's order, each fluid driver's flow after it
+  integrate(clock);         // v += dt f / m, the constraints, u += dt v; t += dt
+  for (const auto& p : processes_) {
+    p->afterStep(model_, ctx);  // detectors and records: events, probes
+    clock.lap(p->stage());
+  }
+}
+
+void Simulation::addTileForces(StageClock& clock) {
+  const TileForces tiles = runTiles();
   if (has_crack_tasks_) {
     // The pass's wall time is shared between the bulk and crack stages in proportion to the
     // thread-seconds each part of the tiles took.
     const double both = tiles.bulk_seconds + tiles.crack_seconds;
-    const double share = both > 0 ? tiles.bulk_seconds / both : 1.0;
-    const auto t1 = Clock::now();
-    const double wall = std::chrono::duration<double>(t1 - t0).count();
-    stage_seconds_[static_cast<size_t>(Stage::Bulk)] += wall * share;
-    stage_seconds_[static_cast<size_t>(Stage::Cracks)] += wall * (1.0 - share);
-    t0 = t1;
+    clock.lapShared(Stage::Bulk, Stage::Cracks, both > 0 ? tiles.bulk_seconds / both : 1.0);
   } else {
-    lap(Stage::Bulk);
+    clock.lap(Stage::Bulk);
   }
   if (tiles.inverted > 0) {
+    const Model& m = model_;
     std::ostringstream s;
     s << tiles.inverted << " triangle(s) inverted (J <= 0) at step " << m.step << ", t = " << m.time
       << " s: the step is too large for the motion, or the loading is beyond what the mesh can take";
     throw InstabilityError(s.str());
   }
+}
 
+void Simulation::addProcessForces(StageClock& clock) {
   for (std::size_t i = 0; i < processes_.size(); ++i) {
-    processes_[i]->addForces(m);
-    lap(processes_[i]->stage());
+    processes_[i]->addForces(model_);
+    clock.lap(processes_[i]->stage());
     if (FluidDriver* f = flow_of_[i]) {
-      f->advanceFlow(m);
-      lap(Stage::FluidFlow);
+      f->advanceFlow(model_);
+      clock.lap(Stage::FluidFlow);
     }
   }
+}
+
+void Simulation::integrate(StageClock& clock) {
+  Model& m = model_;
   // The velocity update, the constraints and the position update in one parallel region (the
   // constraints, plugin code, on one thread between two barriers): a region each woke the
   // threads twice more a step.
@@ -277,11 +291,11 @@ void Simulation::step(RunContext& ctx) {
 #pragma omp single
     {
       sumViscousWork();
-      lap(Stage::Other);
+      clock.lap(Stage::Other);
       try {
         for (const auto& p : processes_) {
           p->constrain(m);
-          lap(p->stage());
+          clock.lap(p->stage());
         }
       } catch (...) {
         failed = std::current_exception();
@@ -304,20 +318,15 @@ void Simulation::step(RunContext& ctx) {
   if (failed) std::rethrow_exception(failed);
   m.time += m.dt;
   ++m.step;
-  const bool finite = !bad;
-  lap(Stage::Other);
-  if (!finite) {
+  clock.lap(Stage::Other);
+  if (bad) {
     std::ostringstream s;
     s << "non-finite velocity at step " << m.step << ", t = " << m.time << " s";
     throw InstabilityError(s.str());
   }
-  for (const auto& p : processes_) {
-    p->afterStep(m, ctx);
-    lap(p->stage());
-  }
 }
 
-Simulation::TileForces Simulation::addTileForces() {
+Simulation::TileForces Simulation::runTiles() {
   // Forces start at zero: the velocity update of the previous step cleared them as it read
   // them (one pass over the nodes less), and initialise() cleared them before the first step.
   // Tile by tile (a tile's triangles, then its crack elements, whose nodes are then in cache),

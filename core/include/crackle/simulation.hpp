@@ -13,6 +13,7 @@
 
 namespace crackle {
 
+class StageClock;
 using StageSeconds = std::array<double, static_cast<size_t>(Stage::Count)>;
 
 class Simulation {
@@ -69,15 +70,20 @@ class Simulation {
   struct TileWork {
     std::vector<Task> bulk, cracks;
   };
-  // The stages of step(), in order; step() clocks them.
+  // The stages of step(), in order, each charging its time to the clock.
+  void addTileForces(StageClock& clock);     // bulk and crack forces; throws on an inverted triangle
+  void addProcessForces(StageClock& clock);  // each process's forces, and a fluid driver's flow
+  void integrate(StageClock& clock);         // velocities, constraints, positions, time
+  void orderByStage();                       // the processes in the data flow's order (initialise)
+
   struct TileForces {
     Index inverted = 0;                              // triangles with J <= 0
     double bulk_seconds = 0.0, crack_seconds = 0.0;  // thread-seconds of each part (with cracks)
   };
-  TileForces addTileForces();  // bulk and crack forces tile by tile; fills broke_
-  void prepareRates();         // dt / m per node, when the step has changed
-  void updateVelocities();     // v += dt f / m (and the viscous work's partial sums); clears the forces
-  void sumViscousWork();       // the partial sums into the viscous work, once a step
+  TileForces runTiles();    // bulk and crack forces tile by tile; fills broke_
+  void prepareRates();      // dt / m per node, when the step has changed
+  void updateVelocities();  // v += dt f / m (and the viscous work's partial sums); clears the forces
+  void sumViscousWork();    // the partial sums into the viscous work, once a step
 
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
