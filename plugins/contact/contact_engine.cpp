@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "crackle/error.hpp"
+#include "pair_force.hpp"
 
 namespace crackle::contact {
 namespace {
@@ -243,125 +244,25 @@ void Engine::computePairForces(const Model& m) {
   const Faces& f = surface_.faces();
   const Slaves& sl = surface_.slaves();
   const auto& nd = m.nodes;
-  const double pn = s_.normal_penalty, pt = s_.tangential_penalty, mu = s_.friction, ramp = end_ramp_;
   Pairs& P = pairs_;
   const Index n_slaves = sl.count();
-  // A pair that touched in the last step and is now past the contact band (deeper than the
-  // depth, within the face's span) went through it: the penalty could not stop the node within
-  // max_depth in one step. Its force fades to zero there by design, so the faces would pass
-  // through each other without a word; the run stops instead.
+  // A pair that went through its face (pair::measure): the penalty could not stop the node
+  // within max_depth in one step. Its force fades to zero there by design, so the faces would
+  // pass through each other without a word; the run stops instead.
+  const pair::PairLaw law{s_.normal_penalty, s_.tangential_penalty, s_.friction, end_ramp_};
+  const double ramp = end_ramp_;
   Index overruns = 0, overrun_node = kNone;
 #pragma omp parallel for schedule(static) reduction(+ : overruns) if (P.size() > kParallelPairs)
   for (Index s = 0; s < n_slaves; ++s) {
     const Index node = sl.node[s];
-    // Pass 1: penetration and end weight of each of the slave's pairs.
-    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) {
-      const Index e = P.face[k], a = f.n0[e], b = f.n1[e];
-      const double ax = nd.x(a), ay = nd.y(a);
-      const double tx = nd.x(b) - ax, ty = nd.y(b) - ay;
-      const double dx = nd.x(node) - ax, dy = nd.y(node) - ay;
-      // Most candidates are out of reach: on the outer side of the face's line, deeper than
-      // the depth (with the gap), or beyond an end's ramp. Tested without a root or a division
-      // on c = pen_0 L (pen_0: penetration without the gap) and d = along L.
-      const double len2 = tx * tx + ty * ty;
-      const double c = dy * tx - dx * ty, d = dx * tx + dy * ty, reach = f.depth[e] + f.gap[e] + P.offset[k];
-      const bool beyond_start = d < 0.0 && d * d >= ramp * ramp * len2;
-      const bool beyond_end = d > len2 && (d - len2) * (d - len2) >= ramp * ramp * len2;
-      const bool open = c <= 0.0 && f.gap[e] >= 0.0;
-      if (open) P.offset[k] = 0.0;  // the start overlap is gone
-      if (open || (c > 0.0 && c * c >= reach * reach * len2) || beyond_start || beyond_end) {
-        if (P.active[k] && !open && !beyond_start && !beyond_end) {
-          ++overruns;
-#pragma omp critical(contact_overrun)
-          overrun_node = overrun_node == kNone ? node : std::min(overrun_node, node);
-        }
-        P.weight[k] = 0.0;
-        continue;
-      }
-      const double len = std::sqrt(len2);
-      const double along = d / len;
-      // Penetration past the face's gap; outward normal (ty, -tx)/L.
-      const double pen_start = c / len - f.gap[e];
-      // The start overlap only shrinks, and only while the pair is open past it (no force then).
-      if (pen_start < P.offset[k]) P.offset[k] = std::max(pen_start, 0.0);
-      const double pen = pen_start - P.offset[k];
-      const double w = contactWeight(along, len, ramp);
-      const bool touching = w > 0.0 && pen > 0.0 && pen < f.depth[e];
-      if (P.active[k] && w > 0.0 && pen >= f.depth[e]) {
+    const double px = nd.x(node), py = nd.y(node);
+    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k)
+      if (pair::measure(f, nd, P, k, px, py, ramp)) {
         ++overruns;
 #pragma omp critical(contact_overrun)
         overrun_node = overrun_node == kNone ? node : std::min(overrun_node, node);
       }
-      P.pen[k] = touching ? pen : 0.0;
-      P.weight[k] = touching ? w : 0.0;
-      P.xi[k] = along / len;
-    }
-    // Pass 2: forces.
-    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) {
-      if (!(P.weight[k] > 0.0)) {
-        P.active[k] = 0;
-        P.fx[k] = P.fy[k] = 0.0;
-        continue;
-      }
-      const Index e = P.face[k];
-      const double tx = nd.x(f.n1[e]) - nd.x(f.n0[e]), ty = nd.y(f.n1[e]) - nd.y(f.n0[e]);
-      const double len = std::sqrt(tx * tx + ty * ty);
-      const double ex = tx / len, ey = ty / len;  // unit tangent; normal is (ey, -ex)
-      const double pen = P.pen[k], depth = f.depth[e], xi = P.xi[k];
-      // The normal force derives from the potential k w(a) G(pen): past half the depth it fades
-      // to zero at the depth, so that no pair ever switches on (or off) under load, and the
-      // slope of the end weight adds a tangential force -k w'(a) G(pen). Without it a node
-      // pressed at an end and let go further in gains k G dw each time.
-      const double kn = pn * sl.stiffness[s];
-      const bool shallow = pen < 0.5 * depth;
-      const double fade = shallow ? 1.0 : 2.0 * (1.0 - pen / depth);
-      const double potential =
-          shallow ? 0.5 * pen * pen : pen * pen * (1.0 - 2.0 * pen / (3.0 * depth)) - depth * depth / 24.0;
-      const double fn = kn * P.weight[k] * fade * pen;  // > 0, pushes the slave out
-      // The conservative part is the gradient of k w(a, L) G(pen) with respect to all three
-      // nodes. Normal: the face's nodes share -f_n by the (unclamped) coordinate xi, exactly.
-      // End weights w = c1(a) c2(L - a): dw/da on the slave and, with the turn of the face
-      // (da/dx_1 = -t - d_perp / L, da/dx_2 = d_perp / L, d_perp = -pen_0 n) and its length
-      // (dL/dx_1 = -t, dL/dx_2 = t), on the face's nodes.
-      const double along = xi * len, in_start = (along + ramp) / (2.0 * ramp),
-                   in_end = (len - along + ramp) / (2.0 * ramp);
-      const double c1 = std::clamp(in_start, 0.0, 1.0), c2 = std::clamp(in_end, 0.0, 1.0);
-      const double dc1 = in_start > 0.0 && in_start < 1.0 ? 0.5 / ramp : 0.0;
-      const double dc2 = in_end > 0.0 && in_end < 1.0 ? 0.5 / ramp : 0.0;
-      const double dw_da = dc1 * c2 - c1 * dc2, dw_dl = c1 * dc2;
-      const double kg = kn * potential;
-      const double pen0 = pen + f.gap[e] + P.offset[k];  // the geometric depth behind the line
-      const double nx = ey, ny = -ex;                    // outward normal
-      // Forces from the weight's gradient: -kG dw/dx on each node.
-      const double ws = -kg * dw_da;                 // on the slave, along t
-      const double turn = -kg * dw_da * pen0 / len;  // the d_perp / L terms, along n: n0 +, n1 -
-      const double f0wx = kg * (dw_da + dw_dl) * ex + turn * nx, f0wy = kg * (dw_da + dw_dl) * ey + turn * ny;
-      const double f1wx = -kg * dw_dl * ex - turn * nx, f1wy = -kg * dw_dl * ey - turn * ny;
-      double ft = ws;
-      double stick = 0.0;
-      if (pt > 0.0) {
-        // Not weighted: near an end the Coulomb limit mu f_n goes to zero by itself.
-        const double kt = pt * sl.stiffness[s];
-        if (!P.active[k]) P.anchor[k] = xi;  // first touch: the spring starts unstretched
-        stick = kt * (P.anchor[k] - xi) * len;
-        const double limit = mu * fn;
-        if (std::abs(stick) > limit) {  // Coulomb: slip, and move the anchor along with the slave
-          stick = std::copysign(limit, stick);
-          P.anchor[k] = xi + stick / (kt * len);
-        }
-        ft += stick;
-      }
-      P.active[k] = 1;
-      // Friction is not a potential: its reaction goes to the face's nodes by the coordinate,
-      // clamped to the face (beyond an end, the end node takes it).
-      const double xc = std::clamp(xi, 0.0, 1.0);
-      P.fx[k] = fn * nx + ft * ex;
-      P.fy[k] = fn * ny + ft * ey;
-      P.f0x[k] = -(1.0 - xi) * fn * nx + f0wx - (1.0 - xc) * stick * ex;
-      P.f0y[k] = -(1.0 - xi) * fn * ny + f0wy - (1.0 - xc) * stick * ey;
-      P.f1x[k] = -xi * fn * nx + f1wx - xc * stick * ex;
-      P.f1y[k] = -xi * fn * ny + f1wy - xc * stick * ey;
-    }
+    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) pair::force(f, nd, P, k, sl.stiffness[s], law);
   }
   if (overruns > 0 && s_.stop_on_overrun) {
     char text[400];
