@@ -21,8 +21,8 @@ namespace {
 
 // Raised when the layout below changes: an older checkpoint is then refused, not misread.
 // 2: the header of checksums before the HDF5 file, the build, texts as datasets, the appended
-// files' lines and checksums.
-constexpr long kFormat = 2;
+// files' lines and checksums. 3: the plugins' members one dataset each (their stateFields lists).
+constexpr long kFormat = 3;
 
 // The crackle that wrote a checkpoint: a restart continues bit for bit only on the same one.
 const char* const kBuild = "crackle " CRACKLE_VERSION_STRING " (" CRACKLE_COMPILER_ID ")";

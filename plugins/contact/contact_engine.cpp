@@ -377,57 +377,41 @@ Index Engine::activeCount() const {
   return n;
 }
 
-namespace {
-// The arrays of a pair list, by name, for saving and loading alike.
-template <class P, class F>
-void forEachPairArray(P& p, F&& f) {
-  f("pair_slave", p.slave);
-  f("pair_face", p.face);
-  f("pair_active", p.active);
-  f("pair_anchor", p.anchor);
-  f("pair_fx", p.fx);
-  f("pair_fy", p.fy);
-  f("pair_f0x", p.f0x);
-  f("pair_f0y", p.f0y);
-  f("pair_f1x", p.f1x);
-  f("pair_f1y", p.f1y);
-  f("pair_xi", p.xi);
-  f("pair_pen", p.pen);
-  f("pair_weight", p.weight);
-  f("pair_offset", p.offset);
+template <class Self, class Visit>
+void Engine::stateFields(Self& self, Visit&& visit) {
+  auto& p = self.pairs_;
+  visit("pair_slave", p.slave);
+  const long pairs = static_cast<long>(p.slave.size());
+  visit("pair_face", p.face, pairs);
+  visit("pair_active", p.active, pairs);
+  visit("pair_anchor", p.anchor, pairs);
+  visit("pair_fx", p.fx, pairs);
+  visit("pair_fy", p.fy, pairs);
+  visit("pair_f0x", p.f0x, pairs);
+  visit("pair_f0y", p.f0y, pairs);
+  visit("pair_f1x", p.f1x, pairs);
+  visit("pair_f1y", p.f1y, pairs);
+  visit("pair_xi", p.xi, pairs);
+  visit("pair_pen", p.pen, pairs);
+  visit("pair_weight", p.weight, pairs);
+  visit("pair_offset", p.offset, pairs);
+  visit("slave_begin", self.slave_begin_);
+  visit("dirty", self.dirty_);
+  visit("faces_seen", self.faces_seen_);
+  visit("slaves_seen", self.slaves_seen_);
+  visit("searches", self.searches_);
+  visit("work", self.work_);
+  visit("forces_done", self.forces_done_);
 }
-}  // namespace
 
 void Engine::save(StateWriter& w) const {
   surface_.save(w);
-  forEachPairArray(pairs_, [&](const char* key, const auto& v) { w.array(key, v); });
-  w.array("slave_begin", slave_begin_);
-  w.value("dirty", dirty_);
-  w.value("faces_seen", faces_seen_);
-  w.value("slaves_seen", slaves_seen_);
-  w.value("searches", searches_);
-  w.value("work", work_);
-  w.value("forces_done", forces_done_);
+  stateFields(*this, SaveFields{w});
 }
 
 void Engine::load(const StateReader& r) {
   surface_.load(r);
-  long pairs = -1;
-  forEachPairArray(pairs_, [&](const char* key, auto& v) {
-    std::remove_reference_t<decltype(v)> read;
-    r.array(key, read, pairs);
-    pairs = static_cast<long>(read.size());
-    v.assign(read.begin(), read.end());  // into the reserved capacity
-  });
-  std::vector<Index> begin;
-  r.array("slave_begin", begin);
-  slave_begin_.assign(begin.begin(), begin.end());
-  r.value("dirty", dirty_);
-  r.value("faces_seen", faces_seen_);
-  r.value("slaves_seen", slaves_seen_);
-  r.value("searches", searches_);
-  r.value("work", work_);
-  r.value("forces_done", forces_done_);
+  stateFields(*this, LoadFields{r});
 }
 
 }  // namespace crackle::contact

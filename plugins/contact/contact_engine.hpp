@@ -92,6 +92,8 @@ class Engine {
   void load(const StateReader& r);
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   template <class Visit>
   void forEachPotentialFace(const Model& m, Visit&& visit) const;
   void computePairForces(const Model& m);

@@ -91,44 +91,30 @@ bool Surface::addCrackFaces(const Model& m, Index c) {
   return true;
 }
 
-void Surface::save(StateWriter& w) const {
-  w.array("face_n0", faces_.n0);
-  w.array("face_n1", faces_.n1);
-  w.array("face_tri", faces_.tri);
-  w.array("face_depth", faces_.depth);
-  w.array("face_gap", faces_.gap);
-  w.array("slave_node", slaves_.node);
-  w.array("slave_length", slaves_.length);
-  w.array("slave_elem_size", slaves_.elem_size);
-  w.array("slave_stiffness", slaves_.stiffness);
-  w.array("slave_ux0", slaves_.ux0);
-  w.array("slave_uy0", slaves_.uy0);
-  w.array("slave_of_node", slave_of_node_);
-  w.array("crack_added", crack_added_);
+template <class Self, class Visit>
+void Surface::stateFields(Self& self, Visit&& visit) {
+  auto& f = self.faces_;
+  auto& sl = self.slaves_;
+  visit("face_n0", f.n0);
+  const long faces = static_cast<long>(f.n0.size());
+  visit("face_n1", f.n1, faces);
+  visit("face_tri", f.tri, faces);
+  visit("face_depth", f.depth, faces);
+  visit("face_gap", f.gap, faces);
+  visit("slave_node", sl.node);
+  const long slaves = static_cast<long>(sl.node.size());
+  visit("slave_length", sl.length, slaves);
+  visit("slave_elem_size", sl.elem_size, slaves);
+  visit("slave_stiffness", sl.stiffness, slaves);
+  visit("slave_ux0", sl.ux0, slaves);
+  visit("slave_uy0", sl.uy0, slaves);
+  visit("slave_of_node", self.slave_of_node_, static_cast<long>(self.slave_of_node_.size()));
+  visit("crack_added", self.crack_added_, static_cast<long>(self.crack_added_.size()));
 }
 
-void Surface::load(const StateReader& r) {
-  // Read into the vectors reset() reserved, so that later additions still do not allocate.
-  auto into = [&](const char* key, auto& v, long expected = -1) {
-    std::remove_reference_t<decltype(v)> read;
-    r.array(key, read, expected);
-    v.assign(read.begin(), read.end());
-  };
-  into("face_n0", faces_.n0);
-  const long faces = static_cast<long>(faces_.n0.size());
-  into("face_n1", faces_.n1, faces);
-  into("face_tri", faces_.tri, faces);
-  into("face_depth", faces_.depth, faces);
-  into("face_gap", faces_.gap, faces);
-  into("slave_node", slaves_.node);
-  const long slaves = static_cast<long>(slaves_.node.size());
-  into("slave_length", slaves_.length, slaves);
-  into("slave_elem_size", slaves_.elem_size, slaves);
-  into("slave_stiffness", slaves_.stiffness, slaves);
-  into("slave_ux0", slaves_.ux0, slaves);
-  into("slave_uy0", slaves_.uy0, slaves);
-  into("slave_of_node", slave_of_node_, static_cast<long>(slave_of_node_.size()));
-  into("crack_added", crack_added_, static_cast<long>(crack_added_.size()));
-}
+// Loaded into the vectors reset() reserved (LoadFields assigns), so that later additions still
+// do not allocate.
+void Surface::save(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void Surface::load(const StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::contact

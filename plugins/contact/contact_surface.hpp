@@ -52,6 +52,8 @@ class Surface {
   void load(const StateReader& r);
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   Index slaveFor(Index node);
   double max_depth_ = 0.25;
   Faces faces_;

@@ -43,7 +43,14 @@ class FlowNetwork {
   double neededSubsteps() const { return needed_; }
   // Net volume that fixed cells have pushed into the network so far.
   double boundaryInflow() const { return boundary_inflow_; }
-  void setBoundaryInflow(double v) { boundary_inflow_ = v; }
+  // What a checkpoint keeps of the network (state.hpp's field list), `cells` long; its topology
+  // is rebuilt by the owner, not saved.
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit, long cells) {
+    visit("stored", self.stored, cells);
+    visit("pressure", self.pressure, cells);
+    visit("boundary_inflow", self.boundary_inflow_);
+  }
   // Flux out of a cell in the last sub-step (m^2/s, positive out): the flow a fixed cell feeds.
   double lastOutflow(int cell) const { return -flux_[static_cast<std::size_t>(cell)]; }
 

@@ -60,19 +60,15 @@ void FluidRecord::close() {
   file_ = nullptr;
 }
 
-void FluidRecord::save(StateWriter& w) const {
-  w.array("record", std::vector<double>{every_, next_});
-  w.value("records", records_);
-  w.file("fluid_pressure_csv", file_);
+template <class Self, class Visit>
+void FluidRecord::stateFields(Self& self, Visit&& visit) {
+  visit("record_every", self.every_);
+  visit("record_next", self.next_);
+  visit("records", self.records_);
+  visit.file("fluid_pressure_csv", self.file_, self.path_);
 }
 
-void FluidRecord::load(StateReader& r) {
-  std::vector<double> v;
-  r.array("record", v, 2);
-  every_ = v[0];
-  next_ = v[1];
-  r.value("records", records_);
-  file_ = r.file("fluid_pressure_csv", path_, file_);
-}
+void FluidRecord::save(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void FluidRecord::load(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::fluid

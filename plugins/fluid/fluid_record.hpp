@@ -43,6 +43,8 @@ class FluidRecord {
   void load(StateReader& r);
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   double every_ = 0.0, next_ = 0.0;
   long records_ = 0;
   std::size_t series_ = 0;

@@ -546,29 +546,36 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
   summary["fluid"] = f;
 }
 
+template <class Self, class Visit>
+void FractureFlow::stateFields(Self& self, Visit&& visit) {
+  const long cells = static_cast<long>(self.crack_of_.size());
+  FlowNetwork::stateFields(self.net_, visit, cells);
+  visit("wet_since", self.wet_since_, cells);
+  visit("last_geometric", self.last_geometric_, cells);
+  visit("last_pressure", self.last_pressure_, cells);
+  visit("injected", self.injected_);
+  visit("leaked", self.leaked_);
+  visit("stored0", self.stored0_);
+  visit("rate", self.rate_);
+  visit("work", self.work_);
+  visit("breakdown_pressure", self.breakdown_p_);
+  visit("breakdown_time", self.breakdown_t_);
+  visit("max_pressure", self.max_p_);
+  visit("balance_error", self.balance_error_);
+  visit("next_profile", self.next_profile_);
+  visit("substeps", self.substeps_);
+  visit("max_substeps", self.max_substeps_);
+  visit("steps", self.steps_);
+  visit("profiles", self.profiles_);
+  visit("grown", self.grown_);
+  visit("profile_scheduled", self.profile_scheduled_);
+  visit.file("fluid_profile_csv", self.profile_, self.profile_path_);
+}
+
 void FractureFlow::saveState(StateWriter& w) const {
   cavity_.save(w);
-  w.array("stored", net_.stored);
-  w.array("pressure", net_.pressure);
-  w.array("wet_since", wet_since_);
-  w.array("last_geometric", last_geometric_);
-  w.array("last_pressure", last_pressure_);
-  const std::vector<double> values = {injected_,
-                                      leaked_,
-                                      stored0_,
-                                      rate_,
-                                      work_,
-                                      breakdown_p_,
-                                      breakdown_t_,
-                                      max_p_,
-                                      balance_error_,
-                                      next_profile_,
-                                      net_.boundaryInflow()};
-  w.array("fluid", values);
-  w.array("counts", std::vector<long>{substeps_, max_substeps_, steps_, profiles_, grown_ ? 1L : 0L,
-                                      profile_scheduled_ ? 1L : 0L});
+  stateFields(*this, SaveFields{w});
   record_.save(w);
-  w.file("fluid_profile_csv", profile_);
 }
 
 void FractureFlow::loadState(StateReader& r) {
@@ -581,25 +588,8 @@ void FractureFlow::loadState(StateReader& r) {
   last_geometric_.clear();
   last_pressure_.clear();
   rebuildNetwork(*model_);
-  const long cells = static_cast<long>(crack_of_.size());
-  r.array("stored", net_.stored, cells);
-  r.array("pressure", net_.pressure, cells);
-  r.array("wet_since", wet_since_, cells);
-  r.array("last_geometric", last_geometric_, cells);
-  r.array("last_pressure", last_pressure_, cells);
-  std::vector<double> v;
-  r.array("fluid", v, 11);
-  double* const members[] = {&injected_,    &leaked_,      &stored0_, &rate_,          &work_,
-                             &breakdown_p_, &breakdown_t_, &max_p_,   &balance_error_, &next_profile_};
-  for (std::size_t i = 0; i < 10; ++i) *members[i] = v[i];
-  net_.setBoundaryInflow(v[10]);
-  std::vector<long> counts;
-  r.array("counts", counts, 6);
-  substeps_ = counts[0], max_substeps_ = counts[1], steps_ = counts[2], profiles_ = counts[3];
-  grown_ = counts[4] != 0;
-  profile_scheduled_ = counts[5] != 0;
+  stateFields(*this, LoadFields{r});
   record_.load(r);
-  profile_ = r.file("fluid_profile_csv", profile_path_, profile_);
 }
 
 }  // namespace crackle::fluid

@@ -38,6 +38,8 @@ class FractureFlow final : public FluidDriver {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   void measureWellSpring(Model& m);
   void noteRegime(Model& m);
   void addFields(Model& m);

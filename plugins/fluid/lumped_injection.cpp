@@ -220,28 +220,36 @@ void LumpedInjection::finish(Model& m, RunContext&, nlohmann::json& summary) {
   summary["fluid"] = f;
 }
 
+template <class Self, class Visit>
+void LumpedInjection::stateFields(Self& self, Visit&& visit) {
+  visit("open_until_pumping", self.open_until_pumping_);
+  visit("pressure", self.p_);
+  visit("stored", self.stored_);
+  visit("stored0", self.stored0_);
+  visit("volume0", self.volume0_);
+  visit("injected", self.injected_);
+  visit("rate", self.rate_);
+  visit("work", self.work_);
+  visit("last_volume", self.last_volume_);
+  visit("last_pressure", self.last_p_);
+  visit("joined_volume", self.joined_volume_);
+  visit("breakdown_pressure", self.breakdown_p_);
+  visit("breakdown_time", self.breakdown_t_);
+  visit("max_pressure", self.max_p_);
+  visit("balance_error", self.balance_error_);
+  visit("grown", self.grown_);
+  visit("have_last", self.have_last_);
+}
+
 void LumpedInjection::saveState(StateWriter& w) const {
   cavity_.save(w);
-  w.value("open_until_pumping", open_until_pumping_);
-  const double values[] = {p_,           stored_, stored0_,       volume0_,     injected_,    rate_,  work_,
-                           last_volume_, last_p_, joined_volume_, breakdown_p_, breakdown_t_, max_p_, balance_error_};
-  w.array("fluid", std::vector<double>(std::begin(values), std::end(values)));
-  w.value("grown", grown_);
-  w.value("have_last", have_last_);
+  stateFields(*this, SaveFields{w});
   record_.save(w);
 }
 
 void LumpedInjection::loadState(StateReader& r) {
   cavity_.load(r);
-  r.value("open_until_pumping", open_until_pumping_);
-  std::vector<double> v;
-  r.array("fluid", v, 14);
-  double* const members[] = {&p_,           &stored_,      &stored0_,     &volume0_,      &injected_,
-                             &rate_,        &work_,        &last_volume_, &last_p_,       &joined_volume_,
-                             &breakdown_p_, &breakdown_t_, &max_p_,       &balance_error_};
-  for (std::size_t i = 0; i < v.size(); ++i) *members[i] = v[i];
-  r.value("grown", grown_);
-  r.value("have_last", have_last_);
+  stateFields(*this, LoadFields{r});
   record_.load(r);
 }
 

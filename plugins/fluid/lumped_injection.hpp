@@ -35,6 +35,8 @@ class LumpedInjection final : public FluidDriver {
   const WetCavity& cavity() const { return cavity_; }
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   void record(Model& m, bool force);
   double pressureFor(double volume) const;
 

@@ -245,26 +245,19 @@ double WetCavity::stiffnessSum(const Model& m) const {
   return sum;
 }
 
-void WetCavity::save(StateWriter& w) const {
-  w.array("wet_list", wet_list_);
-  w.array("wet", wet_);
-  w.array("wet_vertex", wet_vertex_);
-  w.array("frontier", frontier_);
-  w.array("cavity_nodes", cavity_nodes_);
-  w.array("slot", slot_);
-  w.array("gx", gx_);
-  w.array("gy", gy_);
+template <class Self, class Visit>
+void WetCavity::stateFields(Self& self, Visit&& visit) {
+  visit("wet_list", self.wet_list_);
+  visit("wet", self.wet_, static_cast<long>(self.wet_.size()));
+  visit("wet_vertex", self.wet_vertex_, static_cast<long>(self.wet_vertex_.size()));
+  visit("frontier", self.frontier_);
+  visit("cavity_nodes", self.cavity_nodes_);
+  visit("slot", self.slot_, static_cast<long>(self.slot_.size()));
+  visit("gx", self.gx_, static_cast<long>(self.cavity_nodes_.size()));
+  visit("gy", self.gy_, static_cast<long>(self.cavity_nodes_.size()));
 }
 
-void WetCavity::load(const StateReader& r) {
-  r.array("wet_list", wet_list_);
-  r.array("wet", wet_, static_cast<long>(wet_.size()));
-  r.array("wet_vertex", wet_vertex_, static_cast<long>(wet_vertex_.size()));
-  r.array("frontier", frontier_);
-  r.array("cavity_nodes", cavity_nodes_);
-  r.array("slot", slot_, static_cast<long>(slot_.size()));
-  r.array("gx", gx_, static_cast<long>(cavity_nodes_.size()));
-  r.array("gy", gy_, static_cast<long>(cavity_nodes_.size()));
-}
+void WetCavity::save(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void WetCavity::load(const StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::fluid

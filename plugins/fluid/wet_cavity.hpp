@@ -56,6 +56,8 @@ class WetCavity {
   void load(const StateReader& r);
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   bool open(const Model& m, Index c) const;
   void wet(const Model& m, Index c, std::vector<Index>& frontier_vertices);
   void addNode(Index n);

@@ -239,18 +239,15 @@ void Geophones::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
   summary["geophones"] = d;
 }
 
-void Geophones::saveState(StateWriter& w) const {
-  w.array("last", last_);
-  w.array("velocity_last", velocity_last_);
-  w.value("t_last", t_last_);
-  w.value("next_sample", next_sample_);
+template <class Self, class Visit>
+void Geophones::stateFields(Self& self, Visit&& visit) {
+  visit("last", self.last_, static_cast<long>(self.last_.size()));
+  visit("velocity_last", self.velocity_last_, static_cast<long>(self.velocity_last_.size()));
+  visit("t_last", self.t_last_);
+  visit("next_sample", self.next_sample_);
 }
 
-void Geophones::loadState(StateReader& r) {
-  r.array("last", last_, static_cast<long>(last_.size()));
-  r.array("velocity_last", velocity_last_, static_cast<long>(velocity_last_.size()));
-  r.value("t_last", t_last_);
-  r.value("next_sample", next_sample_);
-}
+void Geophones::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void Geophones::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::geophones

@@ -25,6 +25,8 @@ class Geophones final : public Monitor {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   struct Receiver {
     double x = 0, y = 0;
     std::string station;

@@ -68,13 +68,13 @@ void Gravity::afterStep(Model& m, RunContext&) {
   open_ = 0.0;
 }
 
-void Gravity::saveState(StateWriter& w) const { w.array("work", std::vector<double>{work_, open_}); }
-
-void Gravity::loadState(StateReader& r) {
-  std::vector<double> v;
-  r.array("work", v, 2);
-  work_ = v[0];
-  open_ = v[1];
+template <class Self, class Visit>
+void Gravity::stateFields(Self& self, Visit&& visit) {
+  visit("work", self.work_);
+  visit("open_work", self.open_);
 }
+
+void Gravity::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void Gravity::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::loads

@@ -21,6 +21,8 @@ class Gravity final : public Load {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   // sum of f . v over the loaded nodes: the power of the (constant) forces.
   double power(const Model& m) const;
   Params p_;

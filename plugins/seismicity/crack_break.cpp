@@ -212,30 +212,20 @@ void CrackBreak::finish(Model& model, RunContext&, nlohmann::json& summary) {
   summary["event_detector"] = d;
 }
 
-void CrackBreak::saveState(StateWriter& w) const {
-  w.value("count", count_);
-  w.array("sums", std::vector<double>{energy_sum_, magnitude_min_, magnitude_max_});
-  w.file("events_csv", file_);
-  w.array("pending", pending_);
-  w.array("source_counts", std::vector<long>{truncated_, with_source_});
-  w.array("mode_table", std::vector<long>(&mode_table_[0][0], &mode_table_[0][0] + 16));
+template <class Self, class Visit>
+void CrackBreak::stateFields(Self& self, Visit&& visit) {
+  visit("count", self.count_);
+  visit("energy_sum", self.energy_sum_);
+  visit("magnitude_min", self.magnitude_min_);
+  visit("magnitude_max", self.magnitude_max_);
+  visit.file("events_csv", self.file_, self.path_);
+  visit("pending", self.pending_);
+  visit("truncated", self.truncated_);
+  visit("with_source", self.with_source_);
+  visit("mode_table", self.mode_table_);
 }
 
-void CrackBreak::loadState(StateReader& r) {
-  r.value("count", count_);
-  std::vector<double> sums;
-  r.array("sums", sums, 3);
-  energy_sum_ = sums[0];
-  magnitude_min_ = sums[1];
-  magnitude_max_ = sums[2];
-  file_ = r.file("events_csv", path_, file_);
-  r.array("pending", pending_);
-  std::vector<long> counts, table;
-  r.array("source_counts", counts, 2);
-  truncated_ = counts[0];
-  with_source_ = counts[1];
-  r.array("mode_table", table, 16);
-  std::copy(table.begin(), table.end(), &mode_table_[0][0]);
-}
+void CrackBreak::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void CrackBreak::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::seismicity

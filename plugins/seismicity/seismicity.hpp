@@ -37,6 +37,8 @@ class CrackBreak final : public EventDetector {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   // An event waiting for its jump to settle; plain values, saved as bytes in a checkpoint.
   struct Pending {
     Event event;

@@ -73,16 +73,14 @@ void BrazilianStrengthProbe::finish(Model& m, RunContext&, nlohmann::json& summa
                                               {{"peak_load_N", peak_}, {"peak_time_s", t_peak_}});
 }
 
-void BrazilianStrengthProbe::saveState(StateWriter& w) const {
-  w.array("load", std::vector<double>{peak_, t_peak_, last_});
+template <class Self, class Visit>
+void BrazilianStrengthProbe::stateFields(Self& self, Visit&& visit) {
+  visit("peak_load", self.peak_);
+  visit("peak_time", self.t_peak_);
+  visit("last_load", self.last_);
 }
 
-void BrazilianStrengthProbe::loadState(StateReader& r) {
-  std::vector<double> v;
-  r.array("load", v, 3);
-  peak_ = v[0];
-  t_peak_ = v[1];
-  last_ = v[2];
-}
+void BrazilianStrengthProbe::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void BrazilianStrengthProbe::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::verification

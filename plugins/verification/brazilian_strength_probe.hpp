@@ -24,6 +24,8 @@ class BrazilianStrengthProbe final : public Monitor {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   Params p_;
   double diameter_, tensile_strength_;
   std::array<std::vector<Index>, 2> nodes_;  // of the top and the bottom arc

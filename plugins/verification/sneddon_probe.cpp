@@ -86,17 +86,14 @@ void SneddonProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
                          {"centre_opening_error", w / w_expected - 1}});
 }
 
-void SneddonProbe::saveState(StateWriter& w) const {
-  w.array("sums", std::vector<double>{volume_sum_, opening_sum_});
-  w.value("samples", samples_);
+template <class Self, class Visit>
+void SneddonProbe::stateFields(Self& self, Visit&& visit) {
+  visit("volume_sum", self.volume_sum_);
+  visit("opening_sum", self.opening_sum_);
+  visit("samples", self.samples_);
 }
 
-void SneddonProbe::loadState(StateReader& r) {
-  std::vector<double> v;
-  r.array("sums", v, 2);
-  volume_sum_ = v[0];
-  opening_sum_ = v[1];
-  r.value("samples", samples_);
-}
+void SneddonProbe::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void SneddonProbe::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::verification

@@ -19,6 +19,8 @@ class SneddonProbe final : public Monitor {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   Params p_;
   std::vector<Index> elements_;
   Index centre_a_ = kNone, centre_b_ = kNone;  // the node pair at the crack's centre vertex

@@ -95,28 +95,22 @@ void WaveSpeedProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
                                                {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}});
 }
 
-void WaveSpeedProbe::saveState(StateWriter& w) const {
-  for (std::size_t i = 0; i < probes_.size(); ++i) {
-    const Probe& p = probes_[i];
-    w.array("probe_" + std::to_string(i), std::vector<double>{p.prev, p.prev2, p.t_prev, p.peak, p.t_peak});
-    w.value("probe_" + std::to_string(i) + "_samples", p.samples);
-    w.value("probe_" + std::to_string(i) + "_found", p.found);
+template <class Self, class Visit>
+void WaveSpeedProbe::stateFields(Self& self, Visit&& visit) {
+  for (std::size_t i = 0; i < self.probes_.size(); ++i) {
+    auto& p = self.probes_[i];
+    const std::string key = "probe_" + std::to_string(i) + "_";
+    visit(key + "prev", p.prev);
+    visit(key + "prev2", p.prev2);
+    visit(key + "t_prev", p.t_prev);
+    visit(key + "peak", p.peak);
+    visit(key + "t_peak", p.t_peak);
+    visit(key + "samples", p.samples);
+    visit(key + "found", p.found);
   }
 }
 
-void WaveSpeedProbe::loadState(StateReader& r) {
-  for (std::size_t i = 0; i < probes_.size(); ++i) {
-    Probe& p = probes_[i];
-    std::vector<double> v;
-    r.array("probe_" + std::to_string(i), v, 5);
-    p.prev = v[0];
-    p.prev2 = v[1];
-    p.t_prev = v[2];
-    p.peak = v[3];
-    p.t_peak = v[4];
-    r.value("probe_" + std::to_string(i) + "_samples", p.samples);
-    r.value("probe_" + std::to_string(i) + "_found", p.found);
-  }
-}
+void WaveSpeedProbe::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void WaveSpeedProbe::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::verification

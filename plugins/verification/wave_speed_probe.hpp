@@ -21,6 +21,8 @@ class WaveSpeedProbe final : public Monitor {
   void loadState(StateReader& r) override;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   // The largest local maximum of |mean velocity| seen so far at one probe line, with the
   // last two samples that a parabola through three needs.
   struct Probe {

@@ -170,17 +170,16 @@ bool CohesiveLaw::absorbedWork(const Model&, Range r, double& joules) const {
   return true;
 }
 
-void CohesiveLaw::saveState(StateWriter& w) const {
-  w.array("reached", data_.reached);
-  w.array("work", data_.work);
-  w.array("last", data_.last);
+// setup() sized the arrays for this scene: the checkpoint's must match them.
+template <class Self, class Visit>
+void CohesiveLaw::stateFields(Self& self, Visit&& visit) {
+  auto& d = self.data_;
+  visit("reached", d.reached, static_cast<long>(d.reached.size()));
+  visit("work", d.work, static_cast<long>(d.work.size()));
+  visit("last", d.last, static_cast<long>(d.last.size()));
 }
 
-void CohesiveLaw::loadState(StateReader& r) {
-  // setup() sized the arrays for this scene: the checkpoint's must match them.
-  r.array("reached", data_.reached, static_cast<long>(data_.reached.size()));
-  r.array("work", data_.work, static_cast<long>(data_.work.size()));
-  r.array("last", data_.last, static_cast<long>(data_.last.size()));
-}
+void CohesiveLaw::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
+void CohesiveLaw::loadState(StateReader& r) { stateFields(*this, LoadFields{r}); }
 
 }  // namespace crackle::fracture

@@ -10,10 +10,12 @@ usage: hostile_checkpoint.py CRACKLE SCENE WORK_DIR CASE
 """
 import hashlib
 import os
+import re
 import shutil
 import signal
 import subprocess
 import sys
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -141,7 +143,11 @@ elif case == "removed_dataset":
 elif case == "documented_checksums_then_other_build":
     # The header holds the documented FNV-1a of each dataset's stored bytes, where HDF5 says they lie.
     magic, fields, datasets = header(ckpt)
-    check(magic == "crackle checkpoint" and fields["format"] == "2", f"the header begins {magic!r}, format {fields['format']}")
+    # The format is the one docs/geometry-and-output.md's header shows.
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "geometry-and-output.md").read_text()
+    documented = re.search(r"^crackle checkpoint\nformat (\d+)$", doc, re.M).group(1)
+    check(magic == "crackle checkpoint" and fields["format"] == documented,
+          f"the header begins {magic!r}, format {fields['format']} (documented: {documented})")
     with open(ckpt, "rb") as f:
         data = f.read()
     check(int(fields["length"]) == len(data), f"its length is the file's ({fields['length']})")

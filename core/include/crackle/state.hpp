@@ -93,4 +93,55 @@ class StateReader {
   std::string where_;
 };
 
+// An object's checkpointed members as one list that its saveState and loadState both walk, so
+// that a member named once is saved and read back alike:
+//   template <class Self, class Visit> static void stateFields(Self& self, Visit&& visit) {
+//     visit("work", self.work_);                                     // a number or a flag
+//     visit("wet", self.wet_, static_cast<long>(self.wet_.size()));  // an array of this length
+//     visit.file("events_csv", self.file_, self.path_);              // a file it appends to
+//   }
+//   void saveState(StateWriter& w) const override { stateFields(*this, SaveFields{w}); }
+//   void loadState(StateReader& r) override { stateFields(*this, LoadFields{r}); }
+// A length is evaluated before its member is read back: the size that setup() gave it.
+struct SaveFields {
+  StateWriter& w;
+  template <class T>
+  void operator()(const std::string& key, const std::vector<T>& v, long /*expected*/ = -1) const {
+    w.array(key, v);
+  }
+  template <class T>
+  void operator()(const std::string& key, const T& v) const {
+    if constexpr (std::is_array_v<T>) {  // a fixed table, flat
+      using E = std::remove_all_extents_t<T>;
+      const E* first = reinterpret_cast<const E*>(&v);
+      w.array(key, std::vector<E>(first, first + sizeof(T) / sizeof(E)));
+    } else {
+      w.value(key, v);
+    }
+  }
+  void file(const std::string& key, std::FILE* f, const std::string& /*path*/) const { w.file(key, f); }
+};
+
+struct LoadFields {
+  const StateReader& r;
+  template <class T>
+  void operator()(const std::string& key, std::vector<T>& v, long expected = -1) const {
+    std::vector<T> read;
+    r.array(key, read, expected);
+    v.assign(read.begin(), read.end());  // into the capacity setup() reserved
+  }
+  template <class T>
+  void operator()(const std::string& key, T& v) const {
+    if constexpr (std::is_array_v<T>) {
+      using E = std::remove_all_extents_t<T>;
+      std::vector<E> read;
+      r.array(key, read, static_cast<long>(sizeof(T) / sizeof(E)));
+      std::memcpy(static_cast<void*>(&v), read.data(), sizeof(T));
+    } else {
+      r.value(key, v);
+    }
+  }
+  void file(const std::string& key, std::FILE*& f, const std::string& path) const { f = r.file(key, path, f); }
+};
+
 }  // namespace crackle

@@ -38,6 +38,8 @@ class CohesiveLaw : public CrackLaw {
   mutable CrackElementData data_;
 
  private:
+  template <class Self, class Visit>
+  static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   double normal_penalty_ = 0.0, shear_penalty_ = 0.0;  // 0: from penalty_factor
   double penalty_factor_ = 10.0;
   bool track_work_ = false;
