@@ -98,7 +98,33 @@ void Simulation::initialise(RunContext& ctx) {
     for (Index n : T.nodes[t]) m.nodes.mass[n] += share;
   }
 
-  // Work lists: per colour, per tile, the batches of each law inside the tile's ranges.
+  buildWorkLists();
+
+  for (size_t l = 0; l < m.crack_laws.size(); ++l)
+    for (const Range& r : m.crack_laws[l].batches) crack_[l]->setup(m, r);
+
+  // A process with nothing to do in this scene is dropped: the scene pays nothing for it.
+  std::vector<std::shared_ptr<Process>> kept;
+  for (auto& p : processes_)
+    if (p->setup(m, ctx)) kept.push_back(p);
+  processes_ = std::move(kept);
+  // After the processes' setup, which fills the initial stress.
+  T.has_initial_stress = false;
+  for (Index t = 0; t < T.size() && !T.has_initial_stress; ++t)
+    T.has_initial_stress = T.s0xx[t] != 0.0 || T.s0yy[t] != 0.0 || T.s0xy[t] != 0.0;
+  orderByStage();
+  flow_of_.assign(processes_.size(), nullptr);
+  for (std::size_t i = 0; i < processes_.size(); ++i)
+    if (auto* f = dynamic_cast<FluidDriver*>(processes_[i].get()); f && f->hasFlow()) flow_of_[i] = f;
+  ctx.broke_this_step = &broke_;
+  dt_over_mass_.reserve(static_cast<size_t>(m.nodes.size()));
+  initialised_ = true;
+}
+
+void Simulation::buildWorkLists() {
+  Model& m = model_;
+  const Triangles& T = m.triangles;
+  // Per colour, per tile, the batches of each law inside the tile's ranges.
   std::vector<Model::Tile> tiles = m.tiles;
   std::vector<Range> colours = m.tile_colours;
   if (tiles.empty()) {
@@ -135,26 +161,6 @@ void Simulation::initialise(RunContext& ctx) {
   broke_.reserve(static_cast<size_t>(m.cracks.size()));
   inverted_per_task_.assign(static_cast<size_t>(all_tiles), 0);
   seconds_per_task_.assign(static_cast<size_t>(all_tiles), {0.0, 0.0});
-
-  for (size_t l = 0; l < m.crack_laws.size(); ++l)
-    for (const Range& r : m.crack_laws[l].batches) crack_[l]->setup(m, r);
-
-  // A process with nothing to do in this scene is dropped: the scene pays nothing for it.
-  std::vector<std::shared_ptr<Process>> kept;
-  for (auto& p : processes_)
-    if (p->setup(m, ctx)) kept.push_back(p);
-  processes_ = std::move(kept);
-  // After the processes' setup, which fills the initial stress.
-  T.has_initial_stress = false;
-  for (Index t = 0; t < T.size() && !T.has_initial_stress; ++t)
-    T.has_initial_stress = T.s0xx[t] != 0.0 || T.s0yy[t] != 0.0 || T.s0xy[t] != 0.0;
-  orderByStage();
-  flow_of_.assign(processes_.size(), nullptr);
-  for (std::size_t i = 0; i < processes_.size(); ++i)
-    if (auto* f = dynamic_cast<FluidDriver*>(processes_[i].get()); f && f->hasFlow()) flow_of_[i] = f;
-  ctx.broke_this_step = &broke_;
-  dt_over_mass_.reserve(static_cast<size_t>(m.nodes.size()));
-  initialised_ = true;
 }
 
 double Simulation::stableTimeStep(std::string& who) const {

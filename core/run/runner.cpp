@@ -330,6 +330,45 @@ void postProcess(const Scene& S, const RunOptions& options, const fs::path& even
   summary["events"]["clustered"] = clustered;
 }
 
+// After the loop: the processes' finish() into the summary, results.h5 closed, events.csv
+// checked against the detector's count, and the post-processing (a stopped run's waits until
+// it ends), its clock the events stage's.
+void finishRun(Scene& S, const RunOptions& options, FieldOutputs& outputs, int stop, nlohmann::json& summary) {
+  Simulation& sim = *S.sim;
+  Model& m = sim.model();
+  bool has_detector = false;
+  for (const auto& p : sim.processes()) {
+    p->finish(m, S.ctx, summary);
+    has_detector |= p->stage() == Stage::Events;
+  }
+  outputs.close();
+  const fs::path events_csv = fs::path(options.out_dir) / "events.csv";
+  checkEventsFile(summary, events_csv);
+  summary["events"] = {{"raw", has_detector ? sim.brokenCount() : 0}, {"clustered", 0}};
+  summary["post"] = nlohmann::json::object();
+  const auto t_post = Clock::now();
+  if (!stop) postProcess(S, options, events_csv, summary);  // a stopped run is post-processed when it ends
+  sim.stageSeconds()[static_cast<size_t>(Stage::Events)] +=
+      std::chrono::duration<double>(Clock::now() - t_post).count();
+}
+
+nlohmann::json stageSummary(const Simulation& sim) {
+  nlohmann::json stages;
+  for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
+    stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
+  return stages;
+}
+
+// Where and why the run stopped, for summary.json.
+nlohmann::json interruption(const Model& m, const RunOptions& options, int stop) {
+  nlohmann::json out = {{"signal", stop == SIGINT ? "SIGINT" : "SIGTERM"},
+                        {"step", m.step},
+                        {"time_s", m.time},
+                        {"checkpoint", kCheckpointName}};
+  if (options.stop_after_steps > 0 && !StopSignals::received()) out["signal"] = "--stop-after-steps";
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
@@ -382,34 +421,11 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   progress.update(m.step, m.time, true);
 
   nlohmann::json summary = runSummary(S, threads, choice, energy);
-  bool has_detector = false;
-  for (const auto& p : sim.processes()) {
-    p->finish(m, S.ctx, summary);
-    has_detector |= p->stage() == Stage::Events;
-  }
-  outputs.close();
-  const fs::path events_csv = fs::path(options.out_dir) / "events.csv";
-  checkEventsFile(summary, events_csv);
-  summary["events"] = {{"raw", has_detector ? sim.brokenCount() : 0}, {"clustered", 0}};
-  summary["post"] = nlohmann::json::object();
-  const auto t_post = Clock::now();
-  if (!stop) postProcess(S, options, events_csv, summary);  // a stopped run is post-processed when it ends
-  sim.stageSeconds()[static_cast<size_t>(Stage::Events)] +=
-      std::chrono::duration<double>(Clock::now() - t_post).count();
+  finishRun(S, options, outputs, stop, summary);
   summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
-  nlohmann::json stages;
-  for (size_t s = 0; s < static_cast<size_t>(Stage::Count); ++s)
-    stages[toString(static_cast<Stage>(s))] = sim.stageSeconds()[s];
-  summary["stage_seconds"] = stages;
+  summary["stage_seconds"] = stageSummary(sim);
   summary["bytes"] = modelBytes(m);
-  if (stop) {
-    summary["interrupted"] = {{"signal", stop == SIGINT ? "SIGINT" : "SIGTERM"},
-                              {"step", m.step},
-                              {"time_s", m.time},
-                              {"checkpoint", kCheckpointName}};
-    if (options.stop_after_steps > 0 && !StopSignals::received())
-      summary["interrupted"]["signal"] = "--stop-after-steps";
-  }
+  if (stop) summary["interrupted"] = interruption(m, options, stop);
   writeFileChecked(energy_csv.string(), energy.csv());
   writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
   if (stop) {

@@ -75,6 +75,7 @@ class Simulation {
   void addProcessForces(StageClock& clock);  // each process's forces, and a fluid driver's flow
   void integrate(StageClock& clock);         // velocities, constraints, positions, time
   void orderByStage();                       // the processes in the data flow's order (initialise)
+  void buildWorkLists();                     // the tiles' batches per colour, their slots (initialise)
 
   struct TileForces {
     Index inverted = 0;                              // triangles with J <= 0
