@@ -137,23 +137,9 @@ struct Run {
 // code reaches, the whole run what a user saw.
 constexpr long kBlocks = 20;
 
-std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guard) {
-  auto run = std::make_unique<Run>();
-  Simulation& sim = run->sim;
-  RunContext& ctx = run->ctx;
-  // Square plate of about target_triangles triangles (two per cell).
-  // (an even number of cells for the fluid case, whose notch lies on the middle grid line).
-  const Index n0 = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
-  const Index n = c.fluid ? 2 * (n0 / 2) : n0;
-  const double size = 1.0, h = size / n;
-#ifdef __GLIBC__
-  // Freed pages of the previous case back to the system: otherwise this case reuses them and
-  // its growth of resident memory reads low.
-  malloc_trim(0);
-#endif
-  const std::size_t rss0 = residentBytes();
-  MeshData mesh = structuredRectangle(n, n, 0, 0, size, size);
-  if (c.fluid) addNotch(mesh, size, h);
+// The discretisation of the plate: one material; with cracks, intact-rock crack elements on
+// every edge and, for the fluid case, the notch as a pre-existing fracture.
+DiscretiseOptions plateOptions(const Case& c, const MeshData& mesh) {
   DiscretiseOptions opt;
   opt.material_names = {"rock"};
   opt.region_material = {0};
@@ -169,27 +155,24 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
       opt.group_aperture.back() = 1e-4;
     }
   }
-  Model& m = sim.model();
-  discretise(mesh, opt, m);
-  // The elastic case runs beside the same physics as one plain loop, block for block.
-  std::unique_ptr<BareElasticLoop>& bare = run->bare;
-  const std::size_t rss_before_bare = residentBytes();
-  if (!c.cracks) bare = std::make_unique<BareElasticLoop>(mesh, 30e9, 0.25, 2700.0, 0.1, size);
-  const std::size_t bare_bytes = residentBytes() - rss_before_bare;  // not the framework's
-  mesh = MeshData{};
+  return opt;
+}
+
+// The weak rock of the fragmenting and hydrofrac cases. Its fracture energies scale with the
+// element size (0.5 and 2.5 J/m^2 at h = 1/71 m), so that the softening opening spans the same
+// share of an element at every size: the same problem in element units, which breaks as far
+// in as many steps.
+std::shared_ptr<CrackLaw> weakRock(double h, const std::string& work) {
+  const double scale = h * 71.0;
+  return make<CrackLaw>("mixed_mode", "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " +
+                                          std::to_string(0.5 * scale) + " J/m^2, G_II: " + std::to_string(2.5 * scale) +
+                                          " J/m^2, penalty_factor: 10" + work + "}");
+}
+
+// The case's material, crack laws and processes.
+void addPhysics(Simulation& sim, const Case& c, double h) {
   sim.setMaterials({make<BulkLaw>("neo_hookean", "{E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}")});
-  // The weak rock of the fragmenting and hydrofrac cases. Its fracture energies scale with the
-  // element size (0.5 and 2.5 J/m^2 at h = 1/71 m), so that the softening opening spans the same
-  // share of an element at every size: the same problem in element units, which breaks as far
-  // in as many steps.
   const std::string work = c.track_work ? ", track_work: true" : "";
-  auto weakRock = [&] {
-    const double scale = h * 71.0;
-    return make<CrackLaw>(
-        "mixed_mode",
-        "{tensile_strength: 2 MPa, cohesion: 6 MPa, friction_angle: 30 deg, G_I: " + std::to_string(0.5 * scale) +
-            " J/m^2, G_II: " + std::to_string(2.5 * scale) + " J/m^2, penalty_factor: 10" + work + "}");
-  };
   if (c.fluid) {
     // The intact case's plate of weak rock under in-situ stress (sigma_yy = -2 MPa across the
     // notch, sigma_xx = -4 MPa along it; absorbing outer edges), water pumped into the notch at
@@ -199,12 +182,10 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
     // hydrofrac_flow (fracture_flow, water's viscosity along the fracture, its sub-steps in the
     // fluid_flow stage). Both at a fifth of water's bulk modulus, as the KGD
     // verification scene: at 2.2 GPa the spring of the fluid in a thin full element (K_f L /
-    // (a m), docs/fluid.md) needs a step below the solid's. (Before, the plate was free and the
-    // notch held at 8 MPa: the fracture ran to the plate's edges and split it, the halves pushed
-    // apart by the pressure with no contact between faces that overlapped: not a hydraulic
-    // fracture, and fracture_flow stopped on its step guard at 1.46 ms, or at 0.22 GPa on an
-    // inverted triangle at 1.82 ms with 770 wet elements.)
-    sim.setCrackLaws({weakRock()});
+    // (a m), docs/fluid.md) needs a step below the solid's. The confinement and the contact are
+    // what keep it a hydraulic fracture: a free plate splits, its halves pushed apart with no
+    // contact between the faces.
+    sim.setCrackLaws({weakRock(h, work)});
     sim.addProcess(make<Load>("in_situ_stress", "{xx: -4 MPa, yy: -2 MPa, boundary: [outer]}"));
     sim.addProcess(make<Load>("absorbing_boundary", "{boundary: [outer]}"));
     sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
@@ -214,7 +195,7 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   } else if (c.fragmenting) {
     // Weak rock that its initial velocity (below) breaks up, in tension and in shear; the
     // fragments collide and slide on each other through the contact stage.
-    sim.setCrackLaws({weakRock()});
+    sim.setCrackLaws({weakRock(h, work)});
     sim.addProcess(make<Contact>("penalty_contact", "{friction: 0.6}"));
   } else if (c.cracks) {
     // Strong enough that nothing breaks: the intact FDEM cost.
@@ -227,20 +208,17 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   if (c.geophones)
     sim.addProcess(
         make<Monitor>("geophones", "{line: {from: [0.005, 0.5], to: [0.995, 0.5], count: 100}, every: 1 us}"));
-  sim.initialise(ctx);
-  std::string who;
-  sim.setTimeStep(0.5 * sim.stableTimeStep(who));
-  const Index nt = m.triangles.size();
-  // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
-  const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));
-  // A smooth initial velocity field, so that every element deforms. The fragmenting case's field
-  // has cells of 16 elements that alternately expand and contract, at 0.5 m/s (a stress of about
-  // rho c_p v = 5 MPa, 2.5 times the tensile strength): with the fracture energies scaled to h,
-  // the same problem in element units at every mesh size, in which about 5 % of the crack
-  // elements break within the first hundred steps and the fragments press and slide on each
-  // other, whatever the case's number of steps.
+}
+
+// A smooth initial velocity field, so that every element deforms; the fluid case starts at rest.
+// The fragmenting case's field has cells of 16 elements that alternately expand and contract, at
+// 0.5 m/s (a stress of about rho c_p v = 5 MPa, 2.5 times the tensile strength): with the
+// fracture energies scaled to h, the same problem in element units at every mesh size, in which
+// about 5 % of the crack elements break within the first hundred steps and the fragments press
+// and slide on each other, whatever the case's number of steps.
+void setInitialVelocity(Model& m, const Case& c, double h, double size) {
   const double wavenumber = 2.0 * M_PI / (16.0 * h), amplitude = 0.5;
-  for (Index i = 0; i < m.nodes.size() && !c.fluid; ++i) {  // the fluid case starts at rest
+  for (Index i = 0; i < m.nodes.size() && !c.fluid; ++i) {
     const double X = m.nodes.X[i], Y = m.nodes.Y[i];
     if (c.fragmenting) {
       m.nodes.vx[i] = amplitude * std::sin(wavenumber * X) * std::cos(wavenumber * Y);
@@ -250,6 +228,40 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
       m.nodes.vy[i] = 0.01 * std::cos(1.7 * X / size) * std::sin(2.9 * Y / size);
     }
   }
+}
+
+std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guard) {
+  auto run = std::make_unique<Run>();
+  Simulation& sim = run->sim;
+  // Square plate of about target_triangles triangles (two per cell).
+  // (an even number of cells for the fluid case, whose notch lies on the middle grid line).
+  const Index n0 = static_cast<Index>(std::lround(std::sqrt(target_triangles / 2.0)));
+  const Index n = c.fluid ? 2 * (n0 / 2) : n0;
+  const double size = 1.0, h = size / n;
+#ifdef __GLIBC__
+  // Freed pages of the previous case back to the system: otherwise this case reuses them and
+  // its growth of resident memory reads low.
+  malloc_trim(0);
+#endif
+  const std::size_t rss0 = residentBytes();
+  MeshData mesh = structuredRectangle(n, n, 0, 0, size, size);
+  if (c.fluid) addNotch(mesh, size, h);
+  const DiscretiseOptions opt = plateOptions(c, mesh);
+  Model& m = sim.model();
+  discretise(mesh, opt, m);
+  // The elastic case runs beside the same physics as one plain loop, block for block.
+  const std::size_t rss_before_bare = residentBytes();
+  if (!c.cracks) run->bare = std::make_unique<BareElasticLoop>(mesh, 30e9, 0.25, 2700.0, 0.1, size);
+  const std::size_t bare_bytes = residentBytes() - rss_before_bare;  // not the framework's
+  mesh = MeshData{};
+  addPhysics(sim, c, h);
+  sim.initialise(run->ctx);
+  std::string who;
+  sim.setTimeStep(0.5 * sim.stableTimeStep(who));
+  const Index nt = m.triangles.size();
+  // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
+  const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));
+  setInitialVelocity(m, c, h, size);
   if (with_guard) run->guard = std::make_unique<EnergyBalance>(sim, EnergyGuardSettings{});
   const std::size_t rss1 = residentBytes();
   run->triangles = nt;
@@ -418,156 +430,205 @@ nlohmann::json benchScene(const std::string& name, const std::string& file, doub
   return result;
 }
 
+// The command line of crackle bench.
+struct BenchOptions {
+  std::vector<int> thread_counts;
+  std::string size = "default";
+  std::vector<std::string> only;  // --case: empty for every case
+  bool json = false;
+  bool guards = true;
+  std::vector<Index> sizes;  // the plates' triangles, by --size
+  // Whether --case names `name`; with `by_default`, also when no --case was given.
+  bool named(const std::string& name, bool by_default) const {
+    return (by_default && only.empty()) || std::find(only.begin(), only.end(), name) != only.end();
+  }
+};
+
+// Reads the command line into o; false after --help (printed), an InputError when it is wrong.
+bool parseBenchOptions(int argc, char** argv, BenchOptions& o) {
+  po::options_description opts(
+      "crackle bench [--json] [--threads N]... [--size default|large|small] [--case NAME]... [--no-guards]");
+  opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
+      "threads,t", po::value(&o.thread_counts)->composing(),
+      "OpenMP threads (default 1); given several times, each case runs with each count, their blocks "
+      "in turn, so that speed-ups come from one run")("size", po::value(&o.size),
+                                                      "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
+      "case", po::value(&o.only)->composing(),
+      "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
+      "elastic_geophones, loaded_machine, intact_fdem_scalar, *_track_work, catalogue_read); intact_fdem and "
+      "intact_fdem_scalar (the "
+      "plugins' scalar loops) and intact_fdem_track_work run their blocks in turn, as do hydrofrac, "
+      "hydrofrac_flow and hydrofrac_track_work, fragmenting_contact and fragmenting_contact_track_work, and "
+      "elastic and elastic_geophones; "
+      "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy; example1 "
+      "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown; catalogue_read "
+      "reads a catalogue of 1e5, 1e6 or 1e7 events (small, default, large) and reports its peak memory")(
+      "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, opts), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw InputError(Place{"crackle bench"}, e.what());
+  }
+  checkThreadCounts(vm, "crackle bench");
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return false;
+  }
+  o.json = vm.count("json") > 0;
+  o.guards = !vm.count("no-guards");
+  o.sizes = {10000, 100000};
+  if (o.size == "small") o.sizes = {10000};
+  else if (o.size == "large") o.sizes = {10000, 100000, 1000000};
+  else if (o.size != "default") throw InputError(Place{"crackle bench"}, "--size is small, default or large");
+  return true;
+}
+
+// The plate cases in groups. Cases of one group run their blocks in turn, so that their ratio
+// comes from the same phases of the machine: the two fluid drivers on the same scene.
+std::vector<std::vector<Case>> caseGroups() {
+  return {{{"elastic", false, false}, {"elastic_geophones", false, false, false, true}},
+          {{"intact_fdem", true, false},
+           {"intact_fdem_scalar", true, false, false, false, false, false, true},
+           {"intact_fdem_track_work", true, false, false, false, false, false, false, true}},
+          {{"fragmenting_contact", true, true},
+           {"fragmenting_contact_track_work", true, true, false, false, false, false, false, true}},
+          {{"hydrofrac", true, false, true},
+           {"hydrofrac_flow", true, false, true, false, true},
+           {"hydrofrac_track_work", true, false, true, false, false, false, false, true}},
+          {{"loaded_machine", true, false, false, false, false, true}}};
+}
+
+// A plate case's line of the text output.
+void printCase(const nlohmann::json& r) {
+  std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
+            << r["crack_elements"] << "  threads " << r["threads"] << "  steps " << r["steps"] << "  wall "
+            << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
+            << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
+            << std::flush;
+}
+
+// The group's reports, with each case's ratios to the others of its group: runs holds the chosen
+// cases one after the other, each by thread count, then size.
+void reportGroup(const std::vector<const Case*>& chosen, const std::vector<std::unique_ptr<Run>>& runs,
+                 std::size_t thread_counts, std::size_t sizes, const BenchOptions& o, const Ceilings& ceilings,
+                 nlohmann::json& out) {
+  const bool loaded = chosen.front()->loaded;
+  const std::size_t per_case = thread_counts * sizes;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Case& c = *chosen[i / per_case];
+    const std::size_t first = i - i % per_case, j = i % per_case;
+    const Run& smallest = *runs[first + j - j % sizes];
+    auto r = report(c, *runs[i], smallest, *runs[first + j % sizes], runs[i]->threads, ceilings);
+    if (c.geophones && !chosen.front()->geophones)
+      // Recording against the same plate without it, same size and thread count, fastest blocks.
+      r["cost_vs_elastic"] = bestCost(*runs[i]) / bestCost(*runs[j]);
+    if (c.track_work)
+      // Keeping the crack laws' work (the energy balance complete) against not, fastest blocks.
+      r["cost_vs_without_track_work"] = bestCost(*runs[i]) / bestCost(*runs[j]);
+    if (c.scalar)
+      // The vectorised loops' speed-up over these, on the same plate, size and thread count, fastest blocks.
+      r["vector_speed_up"] = bestCost(*runs[i]) / bestCost(*runs[j]);
+    if (loaded)
+      // Whole loops (what a user waits for), two threads against one, beside the same busy process.
+      r["whole_loop_vs_one_thread"] = wholeCost(*runs[i]) / wholeCost(*runs[first]);
+    if (c.flow && chosen.front()->fluid && !chosen.front()->flow)
+      // Against the lumped driver on the same scene, size and thread count, fastest blocks.
+      r["cost_vs_injection"] = bestCost(*runs[i]) / bestCost(*runs[j]);
+    if (!o.json) printCase(r);
+    out.push_back(r);
+  }
+}
+
+// One group's chosen cases. Every size and thread count of them is set up first, then they run
+// their blocks in turn: ratios between them (size scaling, speed-up, one driver against the
+// other) come from the same phases of the machine.
+void benchGroup(const std::vector<const Case*>& chosen, const BenchOptions& o, const Ceilings& ceilings,
+                nlohmann::json& out) {
+  // The loaded case: one and two threads at 1e4 triangles, whatever was asked.
+  const bool loaded = chosen.front()->loaded;
+  const std::vector<int> group_threads = loaded ? std::vector<int>{1, 2} : o.thread_counts;
+  const std::vector<Index> group_sizes = loaded ? std::vector<Index>{10000} : o.sizes;
+  std::vector<std::unique_ptr<Run>> runs;  // case by case, then thread count, then size
+  for (const Case* c : chosen)
+    for (int requested : group_threads)
+      for (Index n : group_sizes) {
+        const int threads = setThreads(requested);
+        runs.push_back(setUp(*c, n, o.guards));
+        runs.back()->threads = threads;
+      }
+  {
+    std::unique_ptr<BusyProcess> busy;
+    if (loaded) busy = std::make_unique<BusyProcess>();
+    for (long b = 0; b < kBlocks; ++b)
+      for (auto& r : runs) runBlock(*r, b);
+  }
+  reportGroup(chosen, runs, group_threads.size(), group_sizes.size(), o, ceilings, out);
+}
+
+// Reading a field catalogue: its peak memory beyond the events, and its speed.
+void benchCatalogue(const BenchOptions& o, nlohmann::json& out) {
+  auto r = benchCatalogRead(o.size == "small" ? 100000 : o.size == "large" ? 10000000 : 1000000);
+  if (!o.json)
+    std::cout << "catalogue_read  events " << r["events"] << "  wall " << r["wall_s"].get<double>() << " s  "
+              << r["events_per_s"].get<double>() / 1e6 << " M events/s  peak "
+              << r["peak_bytes_per_event"].get<double>() << " B/event, "
+              << r["peak_bytes_per_event_beyond_catalogue"].get<double>() << " beyond the catalogue's "
+              << r["catalogue_bytes_per_event"].get<double>() << "\n"
+              << std::flush;
+  out.push_back(r);
+}
+
+// The seed's example 1 as committed, past its breakdown (2.33 ms), on each --threads count.
+void benchExample1(const BenchOptions& o, PluginLoader& loader, nlohmann::json& out) {
+  for (int requested : o.thread_counts) {
+    auto r = benchScene("example1", std::string(CRACKLE_SOURCE_DIR) + "/configs/hydrofrac/example1_clustering.yaml",
+                        2.5e-3, requested, loader);
+    if (!o.json)
+      std::cout << "example1  triangles " << r["triangles"] << "  threads " << r["threads"] << "  steps " << r["steps"]
+                << " of " << r["scene_steps"] << "  wall " << r["wall_s"].get<double>() << " s  "
+                << r["ns_per_triangle_step"].get<double>() << " ns per triangle-step\n"
+                << std::flush;
+    out.push_back(r);
+  }
+}
+
+// The cases as JSON with the machine's ceilings, or the ceilings' line after the text output.
+void printSummary(const BenchOptions& o, const Ceilings& ceilings, const nlohmann::json& out) {
+  const nlohmann::json machine = {{"peak_gflops_per_core", ceilings.gflops},
+                                  {"stream_GB_per_s_per_core", ceilings.stream_gbps},
+                                  {"probe_target", ceilings.target}};
+  if (o.json)
+    std::cout << nlohmann::json{{"cases", out}, {"vector_target", vectorTarget()}, {"machine", machine}}.dump(2)
+              << "\n";
+  else
+    std::cout << "vectorised loops: " << vectorTarget() << "; one core's peak " << ceilings.gflops
+              << " GFlop/s, STREAM triad " << ceilings.stream_gbps << " GB/s\n";
+}
+
 }  // namespace
 
 int cmdBench(int argc, char** argv) {
   return guarded([&] {
-    std::vector<int> thread_counts;
-    std::string size = "default";
-    std::vector<std::string> only;
-    po::options_description opts(
-        "crackle bench [--json] [--threads N]... [--size default|large|small] [--case NAME]... [--no-guards]");
-    opts.add_options()("help,h", "this help")("json", "print the cases as JSON")(
-        "threads,t", po::value(&thread_counts)->composing(),
-        "OpenMP threads (default 1); given several times, each case runs with each count, their blocks "
-        "in turn, so that speed-ups come from one run")("size", po::value(&size),
-                                                        "small: 1e4 triangles; default: 1e4 and 1e5; large: also 1e6")(
-        "case", po::value(&only)->composing(),
-        "run only these cases (elastic, intact_fdem, fragmenting_contact, hydrofrac, hydrofrac_flow, "
-        "elastic_geophones, loaded_machine, intact_fdem_scalar, *_track_work, catalogue_read); intact_fdem and "
-        "intact_fdem_scalar (the "
-        "plugins' scalar loops) and intact_fdem_track_work run their blocks in turn, as do hydrofrac, "
-        "hydrofrac_flow and hydrofrac_track_work, fragmenting_contact and fragmenting_contact_track_work, and "
-        "elastic and elastic_geophones; "
-        "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy; example1 "
-        "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown; catalogue_read "
-        "reads a catalogue of 1e5, 1e6 or 1e7 events (small, default, large) and reports its peak memory")(
-        "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
-    po::variables_map vm;
-    try {
-      po::store(po::parse_command_line(argc, argv, opts), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw InputError(Place{"crackle bench"}, e.what());
-    }
-    checkThreadCounts(vm, "crackle bench");
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
-    const bool guards = !vm.count("no-guards");
-    std::vector<Index> sizes = {10000, 100000};
-    if (size == "small") sizes = {10000};
-    else if (size == "large") sizes = {10000, 100000, 1000000};
-    else if (size != "default") throw InputError(Place{"crackle bench"}, "--size is small, default or large");
+    BenchOptions o;
+    if (!parseBenchOptions(argc, argv, o)) return 0;
     PluginLoader loader;
     loader.loadDefault();
-    if (thread_counts.empty()) thread_counts = {1};
+    if (o.thread_counts.empty()) o.thread_counts = {1};
     const Ceilings ceilings = measureCeilings();
-    // Cases of one group run their blocks in turn, so that their ratio comes from the same phases
-    // of the machine: the two fluid drivers on the same scene.
-    const std::vector<std::vector<Case>> groups = {
-        {{"elastic", false, false}, {"elastic_geophones", false, false, false, true}},
-        {{"intact_fdem", true, false},
-         {"intact_fdem_scalar", true, false, false, false, false, false, true},
-         {"intact_fdem_track_work", true, false, false, false, false, false, false, true}},
-        {{"fragmenting_contact", true, true},
-         {"fragmenting_contact_track_work", true, true, false, false, false, false, false, true}},
-        {{"hydrofrac", true, false, true},
-         {"hydrofrac_flow", true, false, true, false, true},
-         {"hydrofrac_track_work", true, false, true, false, false, false, false, true}},
-        {{"loaded_machine", true, false, false, false, false, true}}};
+    const std::vector<std::vector<Case>> groups = caseGroups();
     nlohmann::json out = nlohmann::json::array();
     for (const auto& group : groups) {
-      // Every size and thread count of the group's cases is set up first, then they run their
-      // blocks in turn: ratios between them (size scaling, speed-up, one driver against the
-      // other) come from the same phases of the machine.
       std::vector<const Case*> chosen;
       for (const Case& c : group)
-        if (only.empty() || std::find(only.begin(), only.end(), c.name) != only.end()) chosen.push_back(&c);
-      if (chosen.empty()) continue;
-      // The loaded case: one and two threads at 1e4 triangles, whatever was asked.
-      const bool loaded = chosen.front()->loaded;
-      const std::vector<int> group_threads = loaded ? std::vector<int>{1, 2} : thread_counts;
-      const std::vector<Index> group_sizes = loaded ? std::vector<Index>{10000} : sizes;
-      std::vector<std::unique_ptr<Run>> runs;  // case by case, then thread count, then size
-      for (const Case* c : chosen)
-        for (int requested : group_threads)
-          for (Index n : group_sizes) {
-            const int threads = setThreads(requested);
-            runs.push_back(setUp(*c, n, guards));
-            runs.back()->threads = threads;
-          }
-      {
-        std::unique_ptr<BusyProcess> busy;
-        if (loaded) busy = std::make_unique<BusyProcess>();
-        for (long b = 0; b < kBlocks; ++b)
-          for (auto& r : runs) runBlock(*r, b);
-      }
-      const std::size_t per_case = group_threads.size() * group_sizes.size();
-      for (std::size_t i = 0; i < runs.size(); ++i) {
-        const Case& c = *chosen[i / per_case];
-        const std::size_t first = i - i % per_case, j = i % per_case;
-        const Run& smallest = *runs[first + j - j % group_sizes.size()];
-        auto r = report(c, *runs[i], smallest, *runs[first + j % group_sizes.size()], runs[i]->threads, ceilings);
-        if (c.geophones && !chosen.front()->geophones)
-          // Recording against the same plate without it, same size and thread count, fastest blocks.
-          r["cost_vs_elastic"] = bestCost(*runs[i]) / bestCost(*runs[j]);
-        if (c.track_work)
-          // Keeping the crack laws' work (the energy balance complete) against not, fastest blocks.
-          r["cost_vs_without_track_work"] = bestCost(*runs[i]) / bestCost(*runs[j]);
-        if (c.scalar)
-          // The vectorised loops' speed-up over these, on the same plate, size and thread count, fastest blocks.
-          r["vector_speed_up"] = bestCost(*runs[i]) / bestCost(*runs[j]);
-        if (loaded)
-          // Whole loops (what a user waits for), two threads against one, beside the same busy process.
-          r["whole_loop_vs_one_thread"] = wholeCost(*runs[i]) / wholeCost(*runs[first]);
-        if (c.flow && chosen.front()->fluid && !chosen.front()->flow)
-          // Against the lumped driver on the same scene, size and thread count, fastest blocks.
-          r["cost_vs_injection"] = bestCost(*runs[i]) / bestCost(*runs[j]);
-        if (!vm.count("json"))
-          std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
-                    << r["crack_elements"] << "  threads " << r["threads"] << "  steps " << r["steps"] << "  wall "
-                    << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
-                    << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
-                    << std::flush;
-        out.push_back(r);
-      }
+        if (o.named(c.name, true)) chosen.push_back(&c);
+      if (!chosen.empty()) benchGroup(chosen, o, ceilings, out);
     }
-    // Reading a field catalogue: its peak memory beyond the events, and its speed.
-    if (only.empty() || std::find(only.begin(), only.end(), "catalogue_read") != only.end()) {
-      auto r = benchCatalogRead(size == "small" ? 100000 : size == "large" ? 10000000 : 1000000);
-      if (!vm.count("json"))
-        std::cout << "catalogue_read  events " << r["events"] << "  wall " << r["wall_s"].get<double>() << " s  "
-                  << r["events_per_s"].get<double>() / 1e6 << " M events/s  peak "
-                  << r["peak_bytes_per_event"].get<double>() << " B/event, "
-                  << r["peak_bytes_per_event_beyond_catalogue"].get<double>() << " beyond the catalogue's "
-                  << r["catalogue_bytes_per_event"].get<double>() << "\n"
-                  << std::flush;
-      out.push_back(r);
-    }
-    // The seed's example 1 as committed, past its breakdown (2.33 ms), only when asked for.
-    if (std::find(only.begin(), only.end(), "example1") != only.end())
-      for (int requested : thread_counts) {
-        auto r = benchScene("example1", std::string(CRACKLE_SOURCE_DIR) + "/configs/hydrofrac/example1_clustering.yaml",
-                            2.5e-3, requested, loader);
-        if (!vm.count("json"))
-          std::cout << "example1  triangles " << r["triangles"] << "  threads " << r["threads"] << "  steps "
-                    << r["steps"] << " of " << r["scene_steps"] << "  wall " << r["wall_s"].get<double>() << " s  "
-                    << r["ns_per_triangle_step"].get<double>() << " ns per triangle-step\n"
-                    << std::flush;
-        out.push_back(r);
-      }
+    if (o.named("catalogue_read", true)) benchCatalogue(o, out);
+    if (o.named("example1", false)) benchExample1(o, loader, out);  // only when asked for
     setVectorLoops(true);
-    const nlohmann::json machine = {{"peak_gflops_per_core", ceilings.gflops},
-                                    {"stream_GB_per_s_per_core", ceilings.stream_gbps},
-                                    {"probe_target", ceilings.target}};
-    if (vm.count("json"))
-      std::cout << nlohmann::json{{"cases", out}, {"vector_target", vectorTarget()}, {"machine", machine}}.dump(2)
-                << "\n";
-    else
-      std::cout << "vectorised loops: " << vectorTarget() << "; one core's peak " << ceilings.gflops
-                << " GFlop/s, STREAM triad " << ceilings.stream_gbps << " GB/s\n";
+    printSummary(o, ceilings, out);
     return 0;
   });
 }

@@ -320,121 +320,162 @@ void plot(const std::string& csv, const std::string& png, const std::string& sho
   else if (!quiet) std::cout << "wrote " << shown_png << "\n";
 }
 
+// The command line of crackle sweep.
+struct SweepOptions {
+  std::string sweep_file, out;
+  int threads = 0;
+  LimitOptions limit_options;
+  long max_variants = 1000;
+  bool quiet = false;
+};
+
+// Reads the command line into o; false after --help (printed), an InputError when it is wrong.
+bool parseSweepOptions(int argc, char** argv, SweepOptions& o) {
+  po::options_description opts("crackle sweep SWEEP.yaml [options]");
+  opts.add_options()("help,h", "this help")("out,o", po::value(&o.out), "output folder (default out/<sweep stem>)")(
+      "threads,t", po::value(&o.threads), "OpenMP threads of each run (default: all cores)")(
+      "quiet,q", "no progress output")("max-variants", po::value(&o.max_variants),
+                                       "refuse a sweep of more variants than this (default 1000)");
+  o.limit_options.addTo(opts, "a variant");
+  po::variables_map vm;
+  if (!parseCommandLine(argc, argv, opts, o.sweep_file, "crackle sweep", vm)) {
+    std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
+              << "  parameters: {dotted.key: [v1, v2, ...] | {from, to, count, scale: linear|log}}}\n"
+              << "Writes OUT/variant_<k>/ (one run each), OUT/sweep.csv and OUT/sweep.png.\n";
+    return false;
+  }
+  if (o.sweep_file.empty()) throw InputError(Place{"crackle sweep"}, "no sweep file given (crackle sweep SWEEP.yaml)");
+  o.quiet = vm.count("quiet") > 0;
+  if (o.max_variants < 1) throw InputError(Place{"--max-variants"}, "the variant limit must be at least 1");
+  return true;
+}
+
+// Each variant's values (one per parameter), its --set options and its label.
+struct Variants {
+  std::vector<std::vector<std::string>> values, sets;
+  std::vector<std::string> labels;
+};
+
+Variants describeVariants(const SweepFile& S) {
+  Variants V;
+  V.values = variants(S);
+  V.sets.resize(V.values.size());
+  V.labels.resize(V.values.size());
+  for (size_t k = 0; k < V.values.size(); ++k)
+    for (size_t i = 0; i < S.parameters.size(); ++i) {
+      V.sets[k].push_back(S.parameters[i].key + "=" + V.values[k][i]);
+      V.labels[k] += (V.labels[k].empty() ? "" : ", ") + S.parameters[i].key + " = " + V.values[k][i];
+    }
+  return V;
+}
+
+// A bad value of the sweep: the sweep file's place first (of the last parameter the scene's
+// messages name, else of the first parameter), then the scene's messages.
+InputError invalidVariant(const SweepFile& S, const Variants& V, size_t k, const InputError& e) {
+  std::vector<Diagnostic> diags{{S.parameters.front().place, "variant " + std::to_string(k) + " (" + V.labels[k] +
+                                                                 ") of the sweep is not a valid scene:"}};
+  std::string messages = e.what();
+  for (const auto& d : e.diagnostics()) {
+    diags.push_back(d);
+    messages += d.message;
+  }
+  for (auto it = S.parameters.rbegin(); it != S.parameters.rend(); ++it)
+    if (messages.find(it->key) != std::string::npos) diags.front().place = it->place;
+  if (e.diagnostics().empty()) diags.push_back({Place{S.scene}, e.what()});
+  return InputError(std::move(diags));
+}
+
+// Every variant is checked (as `crackle check` would) before the first runs, and before
+// anything is written: a bad value of the last is not found after the others ran. What they
+// would write together must fit in the space free where the sweep writes.
+void checkVariants(const SweepFile& S, const Variants& V, const SweepOptions& o, PluginLoader& loader,
+                   const SceneLimits& limits) {
+  double disk = 0.0;  // what all the variants will write together
+  for (size_t k = 0; k < V.values.size(); ++k) {
+    try {
+      disk += estimateDisk(*loadScene(S.scene, V.sets[k], "", loader, limits)).written();
+    } catch (const InputError& e) {
+      throw invalidVariant(S, V, k, e);
+    }
+  }
+  if (const double free = freeDiskBytes(o.out); disk > free)
+    throw InputError(Place{o.sweep_file}, "the " + std::to_string(V.values.size()) + " variants would write about " +
+                                              formatBytes(disk) +
+                                              " (crackle check gives each one's estimate), more "
+                                              "than the " +
+                                              formatBytes(free) + " free where the sweep writes (" + o.out + ")");
+}
+
+// Variant k run into dir, quietly: its row of the CSV. An unstable or failed run is a row with
+// that status; an invalid scene stops the sweep.
+Row runVariant(const SweepFile& S, const Variants& V, size_t k, const std::string& dir, const SweepOptions& o,
+               PluginLoader& loader, const SceneLimits& limits) {
+  Row row;
+  row.values = V.values[k];
+  try {
+    auto scene = loadScene(S.scene, V.sets[k], dir, loader, limits);
+    RunOptions ro;
+    ro.out_dir = dir;
+    ro.quiet = true;
+    ro.threads = o.threads;
+    row.summary = runScene(*scene, ro);
+  } catch (const InputError& e) {
+    throw invalidVariant(S, V, k, e);
+  } catch (const InstabilityError& e) {
+    row.status = std::string("unstable: ") + e.what();
+  } catch (const std::exception& e) {
+    row.status = std::string("failed: ") + e.what();
+  }
+  return row;
+}
+
+// The progress line of a variant that ran: its steps, triangles, wall time and error, or its status.
+void printOutcome(const Row& row) {
+  if (row.status == "ok") {
+    std::cout << "  " << row.summary["steps"] << " steps, " << row.summary["counts"]["triangles"] << " triangles, "
+              << row.summary["wall_time_s"].get<double>() << " s";
+    if (row.summary.contains("verification"))
+      std::cout << ", error " << 100 * row.summary["verification"]["error"].get<double>() << " %";
+    std::cout << std::endl;
+  } else {
+    std::cout << "  " << row.status << std::endl;
+  }
+}
+
 }  // namespace
 
 int cmdSweep(int argc, char** argv) {
   return guarded([&] {
-    std::string sweep_file, out;
-    int threads = 0;
-    LimitOptions limit_options;
-    long max_variants = 1000;
-    po::options_description opts("crackle sweep SWEEP.yaml [options]");
-    opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<sweep stem>)")(
-        "threads,t", po::value(&threads), "OpenMP threads of each run (default: all cores)")(
-        "quiet,q", "no progress output")("max-variants", po::value(&max_variants),
-                                         "refuse a sweep of more variants than this (default 1000)");
-    limit_options.addTo(opts, "a variant");
-    po::variables_map vm;
-    if (!parseCommandLine(argc, argv, opts, sweep_file, "crackle sweep", vm)) {
-      std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
-                << "  parameters: {dotted.key: [v1, v2, ...] | {from, to, count, scale: linear|log}}}\n"
-                << "Writes OUT/variant_<k>/ (one run each), OUT/sweep.csv and OUT/sweep.png.\n";
-      return 0;
-    }
-    if (sweep_file.empty()) throw InputError(Place{"crackle sweep"}, "no sweep file given (crackle sweep SWEEP.yaml)");
-    const bool quiet = vm.count("quiet") > 0;
-    if (max_variants < 1) throw InputError(Place{"--max-variants"}, "the variant limit must be at least 1");
-    const SceneLimits& limits = limit_options.parsed();
-    const SweepFile S = readSweep(sweep_file, max_variants);
+    SweepOptions o;
+    if (!parseSweepOptions(argc, argv, o)) return 0;
+    const SceneLimits& limits = o.limit_options.parsed();
+    const SweepFile S = readSweep(o.sweep_file, o.max_variants);
     PluginLoader loader;
-    refuseTooManyVariants(S, max_variants, limits, loader);
-    if (out.empty()) out = (fs::path("out") / fs::path(sweep_file).stem()).string();
-    const auto all_values = variants(S);
-    // Each variant's --set options and its label.
-    std::vector<std::vector<std::string>> all_sets(all_values.size());
-    std::vector<std::string> labels(all_values.size());
-    for (size_t k = 0; k < all_values.size(); ++k)
-      for (size_t i = 0; i < S.parameters.size(); ++i) {
-        all_sets[k].push_back(S.parameters[i].key + "=" + all_values[k][i]);
-        labels[k] += (labels[k].empty() ? "" : ", ") + S.parameters[i].key + " = " + all_values[k][i];
-      }
-    // Bad values of the sweep: name the sweep file's place first, then the scene's messages.
-    const auto refuse = [&](size_t k, const InputError& e) {
-      std::vector<Diagnostic> diags{{S.parameters.front().place, "variant " + std::to_string(k) + " (" + labels[k] +
-                                                                     ") of the sweep is not a valid scene:"}};
-      std::string messages = e.what();
-      for (const auto& d : e.diagnostics()) {
-        diags.push_back(d);
-        messages += d.message;
-      }
-      for (auto it = S.parameters.rbegin(); it != S.parameters.rend(); ++it)
-        if (messages.find(it->key) != std::string::npos) diags.front().place = it->place;
-      if (e.diagnostics().empty()) diags.push_back({Place{S.scene}, e.what()});
-      return InputError(std::move(diags));
-    };
-    // Every variant is checked (as `crackle check` would) before the first runs, and before
-    // anything is written: a bad value of the last is not found after the others ran.
-    double disk = 0.0;  // what all the variants will write together
-    for (size_t k = 0; k < all_values.size(); ++k) {
-      try {
-        disk += estimateDisk(*loadScene(S.scene, all_sets[k], "", loader, limits)).written();
-      } catch (const InputError& e) {
-        throw refuse(k, e);
-      }
-    }
-    if (const double free = freeDiskBytes(out); disk > free)
-      throw InputError(Place{sweep_file}, "the " + std::to_string(all_values.size()) + " variants would write about " +
-                                              formatBytes(disk) +
-                                              " (crackle check gives each one's estimate), more "
-                                              "than the " +
-                                              formatBytes(free) + " free where the sweep writes (" + out + ")");
+    refuseTooManyVariants(S, o.max_variants, limits, loader);
+    if (o.out.empty()) o.out = (fs::path("out") / fs::path(o.sweep_file).stem()).string();
+    const Variants V = describeVariants(S);
+    checkVariants(S, V, o, loader, limits);
 
     // The whole sweep is written into OUT.partial and replaces OUT at the end: no variant of an
     // earlier sweep stays beside this one's (docs/geometry-and-output.md, "The output folder").
-    OutputFolder folder(out, {sweep_file, S.scene});
+    OutputFolder folder(o.out, {o.sweep_file, S.scene});
     const std::string csv = (fs::path(folder.path()) / "sweep.csv").string();
     std::vector<Row> rows;
     bool all_ok = true;
-    for (size_t k = 0; k < all_values.size(); ++k) {
-      Row row;
-      row.values = all_values[k];
+    for (size_t k = 0; k < V.values.size(); ++k) {
       const std::string dir = (fs::path(folder.path()) / ("variant_" + std::to_string(k))).string();
-      if (!quiet)
-        std::cout << "variant_" << k << " (" << k + 1 << " of " << all_values.size() << "): " << labels[k] << std::endl;
-      try {
-        auto scene = loadScene(S.scene, all_sets[k], dir, loader, limits);
-        RunOptions ro;
-        ro.out_dir = dir;
-        ro.quiet = true;
-        ro.threads = threads;
-        row.summary = runScene(*scene, ro);
-      } catch (const InputError& e) {
-        throw refuse(k, e);
-      } catch (const InstabilityError& e) {
-        row.status = std::string("unstable: ") + e.what();
-        all_ok = false;
-      } catch (const std::exception& e) {
-        row.status = std::string("failed: ") + e.what();
-        all_ok = false;
-      }
-      if (!quiet) {
-        if (row.status == "ok") {
-          std::cout << "  " << row.summary["steps"] << " steps, " << row.summary["counts"]["triangles"]
-                    << " triangles, " << row.summary["wall_time_s"].get<double>() << " s";
-          if (row.summary.contains("verification"))
-            std::cout << ", error " << 100 * row.summary["verification"]["error"].get<double>() << " %";
-          std::cout << std::endl;
-        } else {
-          std::cout << "  " << row.status << std::endl;
-        }
-      }
+      if (!o.quiet)
+        std::cout << "variant_" << k << " (" << k + 1 << " of " << V.values.size() << "): " << V.labels[k] << std::endl;
+      Row row = runVariant(S, V, k, dir, o, loader, limits);
+      if (!o.quiet) printOutcome(row);
+      all_ok = all_ok && row.status == "ok";
       rows.push_back(std::move(row));
       writeCsv(csv, S, rows);
     }
-    plot(csv, (fs::path(folder.path()) / "sweep.png").string(), (fs::path(out) / "sweep.png").string(), quiet);
+    plot(csv, (fs::path(folder.path()) / "sweep.png").string(), (fs::path(o.out) / "sweep.png").string(), o.quiet);
     folder.commit();
-    if (!quiet)
-      std::cout << "wrote " << (fs::path(out) / "sweep.csv").string() << " (" << rows.size() << " variants)"
+    if (!o.quiet)
+      std::cout << "wrote " << (fs::path(o.out) / "sweep.csv").string() << " (" << rows.size() << " variants)"
                 << std::endl;
     return all_ok ? 0 : 1;
   });

@@ -83,6 +83,123 @@ std::optional<double> fixedPointRoot(double n_data, const Spectrum& sp) {
   }
 }
 
+// The data's share in each bin of width dx from grid_min (the last bin takes the top), added to
+// prop (zeros).
+void binProportions(std::span<const double> data, double grid_min, double dx, std::vector<double>& prop) {
+  const std::size_t n = prop.size();
+  for (double v : data) {
+    auto j = static_cast<std::size_t>((v - grid_min) / dx);
+    prop[std::min(j, n - 1)] += 1.0;
+  }
+  for (double& p : prop) p /= static_cast<double>(data.size());
+}
+
+// a = DCT-II (REDFT10) of the proportions: 2 sum x cos(...), Botev's a_k for k >= 1 and 2 a_0.
+void forwardDct(std::vector<double>& prop, std::vector<double>& a) {
+  fftw_plan fwd = fftw_plan_r2r_1d(static_cast<int>(prop.size()), prop.data(), a.data(), FFTW_REDFT10,
+                                   FFTW_ESTIMATE | FFTW_PRESERVE_INPUT);
+  fftw_execute(fwd);
+  fftw_destroy_plan(fwd);
+}
+
+// Silverman's rule of thumb as a dimensionless t: h = 0.9 min(sd, IQR/1.34) N^-1/5 in data
+// units, over the grid range R.
+double silvermanTStar(std::span<const double> data, double R) {
+  std::vector<double> all(data.begin(), data.end());
+  std::sort(all.begin(), all.end());
+  const double count = static_cast<double>(all.size());
+  const double mean = std::accumulate(all.begin(), all.end(), 0.0) / count;
+  double var = 0.0;
+  for (double v : all) var += (v - mean) * (v - mean);
+  const double sd = std::sqrt(var / count);
+  const double iqr = all[3 * all.size() / 4] - all[all.size() / 4];
+  const double spread = iqr > 0 ? std::min(sd, iqr / 1.34) : sd;
+  const double h = 0.9 * spread * std::pow(count, -0.2);
+  return (h / R) * (h / R);
+}
+
+// t* from the fixed point over the distinct data values, or Silverman's when the map has no
+// root (out.fallback); and the bandwidth in data units.
+void chooseBandwidth(std::span<const double> data, const std::vector<double>& a, double R, KdeResult& out) {
+  const std::size_t n = a.size();
+  std::vector<double> I(n - 1), A(n - 1);
+  for (std::size_t k = 1; k < n; ++k) {
+    I[k - 1] = static_cast<double>(k) * static_cast<double>(k);
+    A[k - 1] = a[k] * a[k];
+  }
+  std::vector<double> sorted(data.begin(), data.end());
+  std::sort(sorted.begin(), sorted.end());
+  const auto n_unique = static_cast<double>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+  if (auto root = fixedPointRoot(n_unique, Spectrum(I, A))) {
+    out.t_star = *root;
+  } else {
+    out.fallback = true;
+    out.t_star = silvermanTStar(data, R);
+  }
+  out.bandwidth = std::sqrt(out.t_star) * R;
+}
+
+// The smoothed density on the bin centres. REDFT01 of (REDFT10 .* exp / 2) is 2^k times the
+// smoothed proportions; `a` is scaled in place, `smooth` (of its size) takes the REDFT01.
+void smoothDensity(std::vector<double>& a, std::vector<double>& smooth, double R, double dx, KdeResult& out) {
+  const std::size_t n = a.size();
+  const double pi2 = std::numbers::pi * std::numbers::pi;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double kk = static_cast<double>(k) * static_cast<double>(k);
+    a[k] *= 0.5 * std::exp(-kk * pi2 * out.t_star / 2.0);
+  }
+  fftw_plan inv = fftw_plan_r2r_1d(static_cast<int>(n), a.data(), smooth.data(), FFTW_REDFT01, FFTW_ESTIMATE);
+  fftw_execute(inv);
+  fftw_destroy_plan(inv);
+  out.centres.resize(n);
+  out.density.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    out.centres[j] = out.grid_min + (static_cast<double>(j) + 0.5) * dx;
+    out.density[j] = smooth[j] / R;
+  }
+}
+
+// Local minima with depth: accepted when below (1 - min_depth) of the peaks on both sides,
+// the left peak counted from the previous accepted minimum.
+std::vector<std::size_t> deepMinima(const std::vector<double>& d, double min_depth) {
+  const std::size_t n = d.size();
+  std::vector<std::size_t> candidates, minima;
+  for (std::size_t j = 1; j + 1 < n; ++j)
+    if (d[j] < d[j - 1] && d[j] <= d[j + 1]) candidates.push_back(j);
+  std::size_t left_start = 0;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::size_t j = candidates[c];
+    const std::size_t right_end = c + 1 < candidates.size() ? candidates[c + 1] : n - 1;
+    const double left_peak =
+        *std::max_element(d.begin() + static_cast<long>(left_start), d.begin() + static_cast<long>(j) + 1);
+    const double right_peak =
+        *std::max_element(d.begin() + static_cast<long>(j), d.begin() + static_cast<long>(right_end) + 1);
+    if (d[j] < (1.0 - min_depth) * std::min(left_peak, right_peak)) {
+      minima.push_back(j);
+      left_start = j;
+    }
+  }
+  return minima;
+}
+
+// The minima that divide data: the lowest one between each pair of occupied bins.
+std::vector<std::size_t> dividingMinima(const std::vector<std::size_t>& minima, const std::vector<double>& d,
+                                        const std::vector<double>& prop) {
+  const std::size_t n = d.size();
+  std::vector<std::size_t> occupied;
+  for (std::size_t j = 0; j < n; ++j)
+    if (prop[j] > 0.0) occupied.push_back(j);
+  std::vector<std::size_t> dividing;
+  std::size_t next = 0;
+  for (std::size_t b = 0; b + 1 < occupied.size(); ++b) {
+    std::size_t best = n;
+    for (; next < minima.size() && minima[next] < occupied[b + 1]; ++next)
+      if (minima[next] > occupied[b] && (best == n || d[minima[next]] < d[best])) best = minima[next];
+    if (best != n) dividing.push_back(best);
+  }
+  return dividing;
+}
+
 }  // namespace
 
 double kdeFixedPointResidual(double t, double n_data, std::span<const double> I, std::span<const double> A) {
@@ -109,93 +226,11 @@ KdeResult diffusionKde(std::span<const double> data, int grid_power, double min_
   const double dx = R / static_cast<double>(n);
 
   std::vector<double> prop(n, 0.0), a(n), smooth(n);
-  for (double v : data) {
-    auto j = static_cast<std::size_t>((v - out.grid_min) / dx);
-    prop[std::min(j, n - 1)] += 1.0;
-  }
-  for (double& p : prop) p /= static_cast<double>(data.size());
-
-  const int ni = static_cast<int>(n);
-  fftw_plan fwd = fftw_plan_r2r_1d(ni, prop.data(), a.data(), FFTW_REDFT10, FFTW_ESTIMATE | FFTW_PRESERVE_INPUT);
-  fftw_execute(fwd);
-  fftw_destroy_plan(fwd);
-  // REDFT10 is 2 sum x cos(...): Botev's a_k for k >= 1, and 2 a_0.
-  std::vector<double> I(n - 1), A(n - 1);
-  for (std::size_t k = 1; k < n; ++k) {
-    I[k - 1] = static_cast<double>(k) * static_cast<double>(k);
-    A[k - 1] = a[k] * a[k];
-  }
-  std::vector<double> sorted(data.begin(), data.end());
-  std::sort(sorted.begin(), sorted.end());
-  const auto n_unique = static_cast<double>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
-
-  if (auto root = fixedPointRoot(n_unique, Spectrum(I, A))) {
-    out.t_star = *root;
-  } else {
-    // Silverman's rule of thumb: h = 0.9 min(sd, IQR/1.34) N^-1/5, in data units.
-    out.fallback = true;
-    std::vector<double> all(data.begin(), data.end());
-    std::sort(all.begin(), all.end());
-    const double count = static_cast<double>(all.size());
-    const double mean = std::accumulate(all.begin(), all.end(), 0.0) / count;
-    double var = 0.0;
-    for (double v : all) var += (v - mean) * (v - mean);
-    const double sd = std::sqrt(var / count);
-    const double iqr = all[3 * all.size() / 4] - all[all.size() / 4];
-    const double spread = iqr > 0 ? std::min(sd, iqr / 1.34) : sd;
-    const double h = 0.9 * spread * std::pow(count, -0.2);
-    out.t_star = (h / R) * (h / R);
-  }
-  out.bandwidth = std::sqrt(out.t_star) * R;
-
-  // Smoothed coefficients; REDFT01 of (REDFT10 .* exp / 2) is 2^k times the smoothed proportions.
-  const double pi2 = std::numbers::pi * std::numbers::pi;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double kk = static_cast<double>(k) * static_cast<double>(k);
-    a[k] *= 0.5 * std::exp(-kk * pi2 * out.t_star / 2.0);
-  }
-  fftw_plan inv = fftw_plan_r2r_1d(ni, a.data(), smooth.data(), FFTW_REDFT01, FFTW_ESTIMATE);
-  fftw_execute(inv);
-  fftw_destroy_plan(inv);
-  out.centres.resize(n);
-  out.density.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    out.centres[j] = out.grid_min + (static_cast<double>(j) + 0.5) * dx;
-    out.density[j] = smooth[j] / R;
-  }
-
-  // Local minima with depth: accepted when below (1 - min_depth) of the peaks on both sides,
-  // the left peak counted from the previous accepted minimum.
-  const auto& d = out.density;
-  std::vector<std::size_t> candidates;
-  for (std::size_t j = 1; j + 1 < n; ++j)
-    if (d[j] < d[j - 1] && d[j] <= d[j + 1]) candidates.push_back(j);
-  std::size_t left_start = 0;
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
-    const std::size_t j = candidates[c];
-    const std::size_t right_end = c + 1 < candidates.size() ? candidates[c + 1] : n - 1;
-    const double left_peak =
-        *std::max_element(d.begin() + static_cast<long>(left_start), d.begin() + static_cast<long>(j) + 1);
-    const double right_peak =
-        *std::max_element(d.begin() + static_cast<long>(j), d.begin() + static_cast<long>(right_end) + 1);
-    if (d[j] < (1.0 - min_depth) * std::min(left_peak, right_peak)) {
-      out.minima.push_back(j);
-      left_start = j;
-    }
-  }
-  // Keep the minima that divide data: the lowest one between each pair of occupied bins.
-  std::vector<std::size_t> occupied;
-  for (std::size_t j = 0; j < n; ++j)
-    if (prop[j] > 0.0) occupied.push_back(j);
-  std::vector<std::size_t> dividing;
-  std::size_t next = 0;
-  for (std::size_t b = 0; b + 1 < occupied.size(); ++b) {
-    std::size_t best = n;
-    for (; next < out.minima.size() && out.minima[next] < occupied[b + 1]; ++next)
-      if (out.minima[next] > occupied[b] && (best == n || d[out.minima[next]] < d[best])) best = out.minima[next];
-    if (best != n) dividing.push_back(best);
-  }
-  out.minima = std::move(dividing);
+  binProportions(data, out.grid_min, dx, prop);
+  forwardDct(prop, a);
+  chooseBandwidth(data, a, R, out);
+  smoothDensity(a, smooth, R, dx, out);
+  out.minima = dividingMinima(deepMinima(out.density, min_depth), out.density, prop);
   return out;
 }
 
