@@ -51,6 +51,29 @@ void energyFields(State& e, Visit&& visit) {
   visit("energy_warnings", e.warnings);
 }
 
+// The kernel's carried state as one list, walked with SaveFields to write and LoadFields to read
+// (the step counter of broken elements and the viscous work go through Simulation's setters).
+template <class M, class Runner, class Visit>
+void kernelFields(M& m, Runner& runner, Visit&& visit) {
+  const long nn = m.nodes.size(), nc = m.cracks.size();
+  visit("time", m.time);
+  visit("dt", m.dt);
+  visit("step", m.step);
+  visit("ux", m.nodes.ux, nn);
+  visit("uy", m.nodes.uy, nn);
+  visit("vx", m.nodes.vx, nn);
+  visit("vy", m.nodes.vy, nn);
+  visit("damage_I", m.cracks.damage_I, nc);
+  visit("damage_II", m.cracks.damage_II, nc);
+  visit("damage", m.cracks.damage, nc);
+  visit("broken", m.cracks.broken, nc);
+  visit("mode", m.cracks.mode, nc);
+  visit("t_break", m.cracks.t_break, nc);
+  visit("next_output", runner.next_output);
+  visit("last_output", runner.last_output);
+  visit("outputs", runner.outputs);
+}
+
 // A value of the table; a list of lines is saved as their bytes, one '\n' after each.
 template <class T>
 void put(StateWriter& w, const std::string& key, const T& v) {
@@ -319,79 +342,70 @@ Header headerOf(const std::string& path, std::uint64_t userblock) {
   return h;
 }
 
+// What identifies the scene: its resolved YAML, its objects, the file, the build, the mesh.
+void writeScene(H5::H5File& file, const Scene& S, const std::string& where) {
+  const Model& m = S.sim->model();
+  H5::Group scene = file.createGroup("/scene");
+  writeText(scene, "yaml", YAML::Dump(S.root));
+  writeText(scene, "objects", memberList(S));
+  writeText(scene, "file", S.file);
+  writeText(scene, "build", kBuild);
+  StateWriter w(&scene, where + " /scene");
+  w.value("nodes", static_cast<long>(m.nodes.size()));
+  w.value("triangles", static_cast<long>(m.triangles.size()));
+  w.value("crack_elements", static_cast<long>(m.cracks.size()));
+  w.array("X", m.nodes.X);
+  w.array("Y", m.nodes.Y);
+}
+
+void writeKernel(H5::H5File& file, const Scene& S, const RunnerState& runner, const EnergyBalance& energy,
+                 const std::string& where) {
+  const Model& m = S.sim->model();
+  H5::Group kernel = file.createGroup("/kernel");
+  kernel.createGroup("series");
+  StateWriter w(&kernel, where + " /kernel");
+  kernelFields(m, runner, SaveFields{w});
+  w.value("broken_count", S.sim->brokenCount());
+  w.value("viscous_work", S.sim->viscousWork());
+  energyFields(energy.state(), [&](const char* key, const auto& field) { put(w, key, field); });
+  for (const TimeSeries& series : m.series) w.array("series/" + series.name, series.rows);
+}
+
+// The HDF5 file after a user block of `userblock` bytes: scene, kernel, each plugin object's state.
+void writeCheckpointFile(const fs::path& temp, hsize_t userblock, const Scene& S, const RunnerState& runner,
+                         const EnergyBalance& energy) {
+  const std::string where = temp.string();
+  H5::FileCreatPropList properties;
+  properties.setUserblock(userblock);
+  H5::H5File file(temp.string(), H5F_ACC_TRUNC, properties);
+  H5::Group root = file.openGroup("/");
+  {
+    StateWriter w(&root, where);
+    w.value("format", kFormat);
+  }
+  writeScene(file, S, where);
+  writeKernel(file, S, runner, energy, where);
+  file.createGroup("/plugins");
+  for (const char* kind : {"/plugins/bulk", "/plugins/crack", "/plugins/process"}) file.createGroup(kind);
+  for (const Member& mb : members(S)) {
+    H5::Group g = file.createGroup("/plugins/" + mb.group);
+    StateWriter w(&g, where + " /plugins/" + mb.group + " (" + describe(*mb.object) + ")");
+    mb.object->saveState(w);
+  }
+  file.flush(H5F_SCOPE_GLOBAL);
+  file.close();
+}
+
 }  // namespace
 
 void writeCheckpoint(const std::string& dir, const Scene& S, const RunnerState& runner, const EnergyBalance& energy) {
   const fs::path target = fs::path(dir) / kCheckpointName;
   const fs::path temp = fs::path(dir) / (std::string(kCheckpointName) + ".tmp");
-  const Model& m = S.sim->model();
-  std::string where = temp.string();
-  // The HDF5 file after a user block of `userblock` bytes.
-  auto write = [&](hsize_t userblock) {
-    H5::FileCreatPropList properties;
-    properties.setUserblock(userblock);
-    H5::H5File file(temp.string(), H5F_ACC_TRUNC, properties);
-    H5::Group root = file.openGroup("/");
-    {
-      StateWriter w(&root, where);
-      w.value("format", kFormat);
-    }
-    // What identifies the scene.
-    H5::Group scene = file.createGroup("/scene");
-    writeText(scene, "yaml", YAML::Dump(S.root));
-    writeText(scene, "objects", memberList(S));
-    writeText(scene, "file", S.file);
-    writeText(scene, "build", kBuild);
-    {
-      StateWriter w(&scene, where + " /scene");
-      w.value("nodes", static_cast<long>(m.nodes.size()));
-      w.value("triangles", static_cast<long>(m.triangles.size()));
-      w.value("crack_elements", static_cast<long>(m.cracks.size()));
-      w.array("X", m.nodes.X);
-      w.array("Y", m.nodes.Y);
-    }
-    // The kernel's state.
-    H5::Group kernel = file.createGroup("/kernel");
-    kernel.createGroup("series");
-    {
-      StateWriter w(&kernel, where + " /kernel");
-      w.value("time", m.time);
-      w.value("dt", m.dt);
-      w.value("step", m.step);
-      w.value("broken_count", S.sim->brokenCount());
-      w.array("ux", m.nodes.ux);
-      w.array("uy", m.nodes.uy);
-      w.array("vx", m.nodes.vx);
-      w.array("vy", m.nodes.vy);
-      w.array("damage_I", m.cracks.damage_I);
-      w.array("damage_II", m.cracks.damage_II);
-      w.array("damage", m.cracks.damage);
-      w.array("broken", m.cracks.broken);
-      w.array("mode", m.cracks.mode);
-      w.array("t_break", m.cracks.t_break);
-      w.value("next_output", runner.next_output);
-      w.value("last_output", runner.last_output);
-      w.value("outputs", runner.outputs);
-      w.value("viscous_work", S.sim->viscousWork());
-      energyFields(energy.state(), [&](const char* key, const auto& field) { put(w, key, field); });
-      for (const TimeSeries& series : m.series) w.array("series/" + series.name, series.rows);
-    }
-    // Each plugin object's own state.
-    file.createGroup("/plugins");
-    for (const char* kind : {"/plugins/bulk", "/plugins/crack", "/plugins/process"}) file.createGroup(kind);
-    for (const Member& mb : members(S)) {
-      H5::Group g = file.createGroup("/plugins/" + mb.group);
-      StateWriter w(&g, where + " /plugins/" + mb.group + " (" + describe(*mb.object) + ")");
-      mb.object->saveState(w);
-    }
-    file.flush(H5F_SCOPE_GLOBAL);
-    file.close();
-  };
   auto failed = [&](const std::string& why) {
     std::error_code ec;
     fs::remove(temp, ec);
     const int err = errno;
-    return std::runtime_error(where + ": cannot write the checkpoint: " + why +
+    return std::runtime_error(temp.string() + ": cannot write the checkpoint: " + why +
                               (err ? std::string(" (") + std::strerror(err) + ")" : ""));
   };
   try {
@@ -399,7 +413,7 @@ void writeCheckpoint(const std::string& dir, const Scene& S, const RunnerState& 
     errno = 0;
     // Then the header into the user block, written again with a larger one if it does not fit.
     for (std::uint64_t userblock = kFirstUserBlock;; userblock *= 8) {
-      write(userblock);
+      writeCheckpointFile(temp, userblock, S, runner, energy);
       const std::string text = headerText(headerOf(temp.string(), userblock));
       if (text.size() < userblock) {
         std::fstream out(temp, std::ios::in | std::ios::out | std::ios::binary);
@@ -469,26 +483,10 @@ RunnerState readCheckpoint(const std::string& path, Scene& S) {
     H5::H5File file(path, H5F_ACC_RDONLY);
     H5::Group kernel = file.openGroup("/kernel");
     StateReader r(&kernel, path + " /kernel");
-    const long nn = m.nodes.size(), nc = m.cracks.size();
-    r.value("time", m.time);
-    r.value("dt", m.dt);
-    r.value("step", m.step);
+    kernelFields(m, runner, LoadFields{r});
     long broken = 0;
     r.value("broken_count", broken);
     S.sim->setBrokenCount(broken);
-    r.array("ux", m.nodes.ux, nn);
-    r.array("uy", m.nodes.uy, nn);
-    r.array("vx", m.nodes.vx, nn);
-    r.array("vy", m.nodes.vy, nn);
-    r.array("damage_I", m.cracks.damage_I, nc);
-    r.array("damage_II", m.cracks.damage_II, nc);
-    r.array("damage", m.cracks.damage, nc);
-    r.array("broken", m.cracks.broken, nc);
-    r.array("mode", m.cracks.mode, nc);
-    r.array("t_break", m.cracks.t_break, nc);
-    r.value("next_output", runner.next_output);
-    r.value("last_output", runner.last_output);
-    r.value("outputs", runner.outputs);
     for (const Member& mb : members(S)) {
       H5::Group g = file.openGroup("/plugins/" + mb.group);
       StateReader pr(&g, path + " /plugins/" + mb.group + " (" + describe(*mb.object) + ")");
