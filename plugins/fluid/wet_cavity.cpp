@@ -10,31 +10,59 @@ namespace crackle::fluid {
 
 void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, const Place& where) {
   when_ = when;
-  const CrackElements& C = m.cracks;
-  const Index nc = C.size();
+  const Index nc = m.cracks.size();
   Index n_vertices = 0;
   for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
   wet_.assign(static_cast<std::size_t>(nc), 0);
   wet_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
   slot_.assign(static_cast<std::size_t>(m.nodes.size()), kNone);
+  indexCracksByVertex(m, n_vertices);
 
+  // The source: boundary edges of that group (a hole, its perforations) and/or crack
+  // elements of an interface of that name (a pre-existing crack to pressurise).
+  std::vector<Index> vertices;
+  addSourceEdges(m, m.boundaryGroup(source), n_vertices, vertices);
+  Index igroup = kNone;
+  for (std::size_t g = 0; g < m.interface_names.size(); ++g)
+    if (m.interface_names[g] == source) igroup = static_cast<Index>(g);
+  Index source_cracks = 0;
+  if (igroup != kNone)
+    for (Index c = 0; c < nc; ++c)
+      if (m.cracks.group[c] == igroup) {
+        wet(m, c, vertices);
+        ++source_cracks;
+      }
+  source_cracks_ = source_cracks;
+  source_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
+  for (Index v : vertices) source_vertex_[static_cast<std::size_t>(v)] = 1;
+  if (source_edges_.empty() && source_cracks == 0) refuseSource(m, source, where);
+  if (!source_edges_.empty()) {
+    double area = 0.0;  // the solid is on the left of each edge: a cavity's area comes out negative
+    for (const auto& [a, b] : source_edges_) area += m.nodes.x(a) * m.nodes.y(b) - m.nodes.x(b) * m.nodes.y(a);
+    if (!(-0.5 * area > 0.0))
+      throw InputError(where,
+                       "the free edges of '" + source +
+                           "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
+  }
+  double unused = 0.0;
+  Index joined = 0;
+  visit(m, vertices, joined, unused);
+}
+
+void WetCavity::indexCracksByVertex(const Model& m, Index n_vertices) {
   // Mesh vertex -> the crack elements on it, for the connectivity of the network.
+  const CrackElements& C = m.cracks;
   vertex_start_.assign(static_cast<std::size_t>(n_vertices) + 1, 0);
-  for (Index c = 0; c < nc; ++c)
+  for (Index c = 0; c < C.size(); ++c)
     for (Index v : C.vertex[c]) ++vertex_start_[static_cast<std::size_t>(v) + 1];
   for (std::size_t v = 0; v < static_cast<std::size_t>(n_vertices); ++v) vertex_start_[v + 1] += vertex_start_[v];
   vertex_cracks_.assign(static_cast<std::size_t>(vertex_start_.back()), kNone);
   std::vector<Index> fill(vertex_start_.begin(), vertex_start_.end() - 1);
-  for (Index c = 0; c < nc; ++c)
+  for (Index c = 0; c < C.size(); ++c)
     for (Index v : C.vertex[c]) vertex_cracks_[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = c;
+}
 
-  // The source: boundary edges of that group (a hole, its perforations) and/or crack
-  // elements of an interface of that name (a pre-existing crack to pressurise).
-  const Index bgroup = m.boundaryGroup(source);
-  Index igroup = kNone;
-  for (std::size_t g = 0; g < m.interface_names.size(); ++g)
-    if (m.interface_names[g] == source) igroup = static_cast<Index>(g);
-  std::vector<Index> vertices;
+void WetCavity::addSourceEdges(const Model& m, Index bgroup, Index n_vertices, std::vector<Index>& vertices) {
   if (bgroup != kNone)
     for (Index e = 0; e < m.boundary.size(); ++e)
       if (m.boundary.group[e] == bgroup) {
@@ -47,54 +75,34 @@ void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, c
   // In FDEM the wall's edges have nodes of their own, one edge's end and the next edge's start
   // held together by a crack element's spring: the mouths between them close the wall into a
   // polygon, whose area does not depend on the origin and whose gradient is the force on it.
-  {
-    std::vector<Index> starting_at(static_cast<std::size_t>(n_vertices), kNone);
-    for (const auto& [a, b] : source_edges_) starting_at[static_cast<std::size_t>(m.nodes.vertex[a])] = a;
-    for (const auto& [a, b] : source_edges_) {
-      const Index c = starting_at[static_cast<std::size_t>(m.nodes.vertex[b])];
-      if (c != kNone && c != b) mouths_.push_back({b, c});
-    }
+  std::vector<Index> starting_at(static_cast<std::size_t>(n_vertices), kNone);
+  for (const auto& [a, b] : source_edges_) starting_at[static_cast<std::size_t>(m.nodes.vertex[a])] = a;
+  for (const auto& [a, b] : source_edges_) {
+    const Index c = starting_at[static_cast<std::size_t>(m.nodes.vertex[b])];
+    if (c != kNone && c != b) mouths_.push_back({b, c});
   }
-  Index source_cracks = 0;
-  if (igroup != kNone)
-    for (Index c = 0; c < nc; ++c)
-      if (C.group[c] == igroup) {
-        wet(m, c, vertices);
-        ++source_cracks;
-      }
-  source_cracks_ = source_cracks;
-  source_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
-  for (Index v : vertices) source_vertex_[static_cast<std::size_t>(v)] = 1;
-  if (source_edges_.empty() && source_cracks == 0) {
-    std::vector<std::string> known;
-    for (const auto& b : m.boundary_names)
-      if (b != "boundary") known.push_back(b);
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    if (std::find(known.begin(), known.end(), source) != known.end())
-      throw InputError(
-          where,
-          "the edge group '" + source +
-              "' is in the mesh, but a fluid source needs free edges (a hole) or crack elements along it, and it "
-              "has neither: its edges lie inside the solid, and " +
-              (nc == 0 ? std::string("the scene has no crack elements at all")
-                       : "no crack element lies along them: list it under cracks.interfaces (a pre_existing "
-                         "fracture with an 'aperture', or a bedding interface), or give cracks.bulk: true"));
-    const std::string near = didYouMean(source, known);
-    throw InputError(where, "no edge group '" + source + "' with free edges or crack elements" +
-                                (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; the mesh has: " + list);
-  }
-  if (!source_edges_.empty()) {
-    double area = 0.0;  // the solid is on the left of each edge: a cavity's area comes out negative
-    for (const auto& [a, b] : source_edges_) area += m.nodes.x(a) * m.nodes.y(b) - m.nodes.x(b) * m.nodes.y(a);
-    if (!(-0.5 * area > 0.0))
-      throw InputError(where,
-                       "the free edges of '" + source +
-                           "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
-  }
-  double unused = 0.0;
-  Index joined = 0;
-  visit(m, vertices, joined, unused);
+}
+
+// A source with neither free edges nor crack elements: says which of the two the group lacks,
+// or which groups the mesh has.
+void WetCavity::refuseSource(const Model& m, const std::string& source, const Place& where) {
+  std::vector<std::string> known;
+  for (const auto& b : m.boundary_names)
+    if (b != "boundary") known.push_back(b);
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  if (std::find(known.begin(), known.end(), source) != known.end())
+    throw InputError(
+        where,
+        "the edge group '" + source +
+            "' is in the mesh, but a fluid source needs free edges (a hole) or crack elements along it, and it "
+            "has neither: its edges lie inside the solid, and " +
+            (m.cracks.size() == 0 ? std::string("the scene has no crack elements at all")
+                                  : "no crack element lies along them: list it under cracks.interfaces (a pre_existing "
+                                    "fracture with an 'aperture', or a bedding interface), or give cracks.bulk: true"));
+  const std::string near = didYouMean(source, known);
+  throw InputError(where, "no edge group '" + source + "' with free edges or crack elements" +
+                              (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; the mesh has: " + list);
 }
 
 bool WetCavity::open(const Model& m, Index c) const {

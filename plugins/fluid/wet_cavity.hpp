@@ -58,6 +58,10 @@ class WetCavity {
  private:
   template <class Self, class Visit>
   static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
+  // setup()'s phases.
+  void indexCracksByVertex(const Model& m, Index n_vertices);
+  void addSourceEdges(const Model& m, Index bgroup, Index n_vertices, std::vector<Index>& vertices);
+  [[noreturn]] static void refuseSource(const Model& m, const std::string& source, const Place& where);
   bool open(const Model& m, Index c) const;
   void wet(const Model& m, Index c, std::vector<Index>& frontier_vertices);
   void addNode(Index n);
