@@ -198,26 +198,28 @@ std::vector<std::string> groupNames(const Geometry& geo) {
   return names;
 }
 
-// Polyline pieces by origin (kept where they lie in the solid), every other curve by where
-// its midpoint lies: on the outline, on a hole or a slot, or on a ring's outer circle. A
-// curve that bounds no kept surface lies inside a hole or slot (the hole's wall across a slot,
-// a slot's side within the hole) and is removed.
-void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
-  const Domain& d = geo.domain;
-  const double tol = 1e-9 * std::max(d.scale(), 1e-3);
-  auto inHole = [&](const std::array<double, 3>& m) {
-    for (const Hole& h : geo.holes) {
-      if (std::hypot(m[0] - h.cx, m[1] - h.cy) < h.radii[0] - tol) return true;
-      for (const Perforation& p : h.perforations)
-        if (h.inSlot(p, m[0], m[1], tol)) return true;
-    }
-    return false;
-  };
+// Whether a point lies inside a hole (within its innermost radius) or one of its slots.
+bool inHoleOrSlot(const Geometry& geo, const std::array<double, 3>& m, double tol) {
+  for (const Hole& h : geo.holes) {
+    if (std::hypot(m[0] - h.cx, m[1] - h.cy) < h.radii[0] - tol) return true;
+    for (const Perforation& p : h.perforations)
+      if (h.inSlot(p, m[0], m[1], tol)) return true;
+  }
+  return false;
+}
+
+// The curves bounding the kept (region) surfaces.
+gmsh::vectorpair keptBoundary(const Classified& c) {
   gmsh::vectorpair kept, bounding;
   for (const auto& [region, surfaces] : c.region_surfaces)
     for (int s : surfaces) kept.emplace_back(2, s);
   gmsh::model::getBoundary(kept, bounding, false, false, false);
-  c.groups.names = groupNames(geo);
+  return bounding;
+}
+
+// Polyline pieces by origin, kept where their midpoint lies in the solid and removed
+// elsewhere; returns every polyline piece, kept or not.
+std::vector<int> classifyPolylinePieces(const Geometry& geo, const Shapes& shapes, double tol, Classified& c) {
   c.polyline_curves.resize(geo.polylines.size());
   std::vector<int> line_pieces;
   for (std::size_t p = 0; p < geo.polylines.size(); ++p) {
@@ -226,7 +228,7 @@ void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
         if (dim != 1 || std::find(line_pieces.begin(), line_pieces.end(), tag) != line_pieces.end()) continue;
         line_pieces.push_back(tag);
         const auto m = midpoint(tag);
-        if (!d.contains(m[0], m[1], tol) || inHole(m)) {
+        if (!geo.domain.contains(m[0], m[1], tol) || inHoleOrSlot(geo, m, tol)) {
           c.discard.emplace_back(1, tag);
           continue;
         }
@@ -235,6 +237,64 @@ void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
       }
     }
   }
+  return line_pieces;
+}
+
+// A curve whose midpoint `m` is on the outline: "outer", and its named arc of a disc or its
+// side of a rectangle.
+void addOutlineGroups(const Domain& d, int tag, const std::array<double, 3>& m, double tol, CurveGroups& groups) {
+  if (d.disc) {
+    if (std::abs(std::hypot(m[0] - d.cx, m[1] - d.cy) - d.r) < tol) {
+      groups.add("outer", tag);
+      const double angle = std::atan2(m[1] - d.cy, m[0] - d.cx);
+      for (const Arc& a : d.arcs)
+        if (a.holds(angle)) groups.add(a.name, tag);
+    }
+  } else {
+    const bool left = std::abs(m[0] - d.x0) < tol, right = std::abs(m[0] - d.x1) < tol;
+    const bool bottom = std::abs(m[1] - d.y0) < tol, top = std::abs(m[1] - d.y1) < tol;
+    if (left || right || bottom || top) groups.add("outer", tag);
+    if (left) groups.add("left", tag);
+    if (right) groups.add("right", tag);
+    if (bottom) groups.add("bottom", tag);
+    if (top) groups.add("top", tag);
+  }
+}
+
+// A curve whose midpoint `m` is on a hole's wall or slot (the hole's groups and curves) or
+// on a ring's outer circle (the ring's group).
+void addHoleGroups(const Geometry& geo, int tag, const std::array<double, 3>& m, double tol, Classified& c) {
+  for (std::size_t h = 0; h < geo.holes.size(); ++h) {
+    const Hole& hole = geo.holes[h];
+    const double rho = std::hypot(m[0] - hole.cx, m[1] - hole.cy);
+    for (const Perforation& p : hole.perforations)
+      if (hole.onSlot(p, m[0], m[1], tol)) {
+        c.groups.add("hole", tag);
+        c.groups.add(hole.name, tag);
+        c.hole_curves[h].push_back(tag);
+      }
+    for (std::size_t k = 0; k < hole.radii.size(); ++k) {
+      if (std::abs(rho - hole.radii[k]) >= tol) continue;
+      if (k == 0) {
+        c.groups.add("hole", tag);
+        c.groups.add(hole.name, tag);
+        c.hole_curves[h].push_back(tag);
+      } else {
+        c.groups.add(hole.name + "_ring" + std::to_string(k), tag);
+      }
+    }
+  }
+}
+
+// Polyline pieces by origin, every other curve by where its midpoint lies: on the outline, on
+// a hole or a slot, or on a ring's outer circle. A curve that bounds no kept surface lies
+// inside a hole or slot (the hole's wall across a slot, a slot's side within the hole) and is
+// removed.
+void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
+  const double tol = 1e-9 * std::max(geo.domain.scale(), 1e-3);
+  const gmsh::vectorpair bounding = keptBoundary(c);
+  c.groups.names = groupNames(geo);
+  const std::vector<int> line_pieces = classifyPolylinePieces(geo, shapes, tol, c);
   c.hole_curves.resize(geo.holes.size());
   gmsh::vectorpair curves;
   gmsh::model::getEntities(curves, 1);
@@ -245,42 +305,8 @@ void classifyCurves(const Geometry& geo, const Shapes& shapes, Classified& c) {
       continue;
     }
     const auto m = midpoint(tag);
-    if (d.disc) {
-      if (std::abs(std::hypot(m[0] - d.cx, m[1] - d.cy) - d.r) < tol) {
-        c.groups.add("outer", tag);
-        const double angle = std::atan2(m[1] - d.cy, m[0] - d.cx);
-        for (const Arc& a : d.arcs)
-          if (a.holds(angle)) c.groups.add(a.name, tag);
-      }
-    } else {
-      const bool left = std::abs(m[0] - d.x0) < tol, right = std::abs(m[0] - d.x1) < tol;
-      const bool bottom = std::abs(m[1] - d.y0) < tol, top = std::abs(m[1] - d.y1) < tol;
-      if (left || right || bottom || top) c.groups.add("outer", tag);
-      if (left) c.groups.add("left", tag);
-      if (right) c.groups.add("right", tag);
-      if (bottom) c.groups.add("bottom", tag);
-      if (top) c.groups.add("top", tag);
-    }
-    for (std::size_t h = 0; h < geo.holes.size(); ++h) {
-      const Hole& hole = geo.holes[h];
-      const double rho = std::hypot(m[0] - hole.cx, m[1] - hole.cy);
-      for (const Perforation& p : hole.perforations)
-        if (hole.onSlot(p, m[0], m[1], tol)) {
-          c.groups.add("hole", tag);
-          c.groups.add(hole.name, tag);
-          c.hole_curves[h].push_back(tag);
-        }
-      for (std::size_t k = 0; k < hole.radii.size(); ++k) {
-        if (std::abs(rho - hole.radii[k]) >= tol) continue;
-        if (k == 0) {
-          c.groups.add("hole", tag);
-          c.groups.add(hole.name, tag);
-          c.hole_curves[h].push_back(tag);
-        } else {
-          c.groups.add(hole.name + "_ring" + std::to_string(k), tag);
-        }
-      }
-    }
+    addOutlineGroups(geo.domain, tag, m, tol, c.groups);
+    addHoleGroups(geo, tag, m, tol, c);
   }
 }
 

@@ -105,13 +105,14 @@ void appendTriangles(const std::string& source, const std::vector<int>& surfaces
     }
   }
 }
-}  // namespace
 
-MeshData extractMesh(const std::string& source) {
-  MeshData mesh;
-  std::vector<std::size_t> tri_nodes;  // Gmsh node tags, three per triangle
+using VertexIndex = std::unordered_map<std::size_t, Index>;  // Gmsh node tag -> vertex
+
+// The triangles of every physical surface (of every surface when there are none), as Gmsh
+// node tags, three per triangle, with their regions in `mesh`.
+std::vector<std::size_t> gatherTriangles(const std::string& source, MeshData& mesh) {
+  std::vector<std::size_t> tri_nodes;
   std::unordered_set<std::size_t> taken;
-
   gmsh::vectorpair surface_groups;
   gmsh::model::getPhysicalGroups(surface_groups, 2);
   if (surface_groups.empty()) {
@@ -129,21 +130,29 @@ MeshData extractMesh(const std::string& source) {
     appendTriangles(source, entities, region, taken, tri_nodes, mesh.triangle_region);
   }
   if (tri_nodes.empty()) throw InputError(source + ": the mesh holds no triangles");
+  return tri_nodes;
+}
 
-  // Compact vertex numbering: the nodes used by triangles, in tag order.
+// Compact vertex numbering: the nodes used by triangles, in tag order.
+VertexIndex numberVertices(const std::vector<std::size_t>& tri_nodes) {
   std::vector<std::size_t> used(tri_nodes);
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
-  std::unordered_map<std::size_t, Index> vertex_of;
+  VertexIndex vertex_of;
   vertex_of.reserve(used.size());
   for (std::size_t i = 0; i < used.size(); ++i) vertex_of.emplace(used[i], static_cast<Index>(i));
+  return vertex_of;
+}
 
+// The vertices' coordinates into `mesh`, each vertex defined and the mesh planar; returns the
+// largest coordinate magnitude, the scale of the zero-area test.
+double readCoordinates(const std::string& source, const VertexIndex& vertex_of, MeshData& mesh) {
   std::vector<std::size_t> node_tags;
   std::vector<double> coords, param;
   gmsh::model::mesh::getNodes(node_tags, coords, param, -1, -1, false, false);
-  mesh.x.assign(used.size(), 0.0);
-  mesh.y.assign(used.size(), 0.0);
-  std::vector<char> found(used.size(), 0);
+  mesh.x.assign(vertex_of.size(), 0.0);
+  mesh.y.assign(vertex_of.size(), 0.0);
+  std::vector<char> found(vertex_of.size(), 0);
   double max_abs_z = 0.0, extent = 0.0;
   for (std::size_t i = 0; i < node_tags.size(); ++i) {
     auto it = vertex_of.find(node_tags[i]);
@@ -157,13 +166,18 @@ MeshData extractMesh(const std::string& source) {
   if (std::find(found.begin(), found.end(), 0) != found.end())
     throw InputError(source + ": a triangle refers to a node the mesh does not define");
   if (max_abs_z > 1e-9 * std::max(extent, 1.0)) throw InputError(source + ": the mesh is not planar (nodes off z = 0)");
+  return extent;
+}
 
+// The triangles in vertex numbers, counter-clockwise; a zero-area one is an error.
+void orientTriangles(const std::string& source, const std::vector<std::size_t>& tri_nodes, const VertexIndex& vertex_of,
+                     double extent, MeshData& mesh) {
   const std::size_t n_tri = tri_nodes.size() / 3;
   mesh.triangles.resize(n_tri);
   const double degenerate = 1e-14 * extent * extent;
   for (std::size_t t = 0; t < n_tri; ++t) {
-    std::array<Index, 3> tri{vertex_of[tri_nodes[3 * t]], vertex_of[tri_nodes[3 * t + 1]],
-                             vertex_of[tri_nodes[3 * t + 2]]};
+    std::array<Index, 3> tri{vertex_of.at(tri_nodes[3 * t]), vertex_of.at(tri_nodes[3 * t + 1]),
+                             vertex_of.at(tri_nodes[3 * t + 2])};
     const double twice_area = (mesh.x[tri[1]] - mesh.x[tri[0]]) * (mesh.y[tri[2]] - mesh.y[tri[0]]) -
                               (mesh.x[tri[2]] - mesh.x[tri[0]]) * (mesh.y[tri[1]] - mesh.y[tri[0]]);
     if (std::abs(twice_area) <= degenerate)
@@ -171,7 +185,11 @@ MeshData extractMesh(const std::string& source) {
     if (twice_area < 0) std::swap(tri[1], tri[2]);
     mesh.triangles[t] = tri;
   }
+}
 
+// The line elements of every physical curve as edges of its group; each edge's nodes must be
+// vertices of triangles.
+void readEdgeGroups(const std::string& source, const VertexIndex& vertex_of, MeshData& mesh) {
   gmsh::vectorpair curve_groups;
   gmsh::model::getPhysicalGroups(curve_groups, 1);
   for (const auto& [dim, tag] : curve_groups) {
@@ -191,6 +209,16 @@ MeshData extractMesh(const std::string& source) {
       }
     }
   }
+}
+}  // namespace
+
+MeshData extractMesh(const std::string& source) {
+  MeshData mesh;
+  const std::vector<std::size_t> tri_nodes = gatherTriangles(source, mesh);
+  const VertexIndex vertex_of = numberVertices(tri_nodes);
+  const double extent = readCoordinates(source, vertex_of, mesh);
+  orientTriangles(source, tri_nodes, vertex_of, extent, mesh);
+  readEdgeGroups(source, vertex_of, mesh);
   return mesh;
 }
 
@@ -283,8 +311,93 @@ int nodesOfElementType(long long type) {
 // by anything): so does this check, or a name with a suffix would be read by Gmsh alone.
 bool section(const std::string& word, const char* name) { return word.rfind(name, 0) == 0; }
 
+constexpr long long kMaxTag = 2147483647;  // Gmsh holds tags as int
+
+// Gmsh 4.8 reads as many names as the count says, past the section's end (a segfault in
+// GModel::setPhysicalName, found by fuzz_msh): each entry is `dim tag "name"` on its line.
+void checkPhysicalNames(MshTokens& t) {
+  const long long count = t.number("$PhysicalNames", 0, kMaxTag);
+  for (long long i = 0; i < count; ++i) {
+    t.number("$PhysicalNames (a dimension)", 0, 3);
+    t.number("$PhysicalNames (a physical tag)", 1, kMaxTag);
+    std::string name = t.restOfLine();
+    const auto start = name.find_first_not_of(" \t");
+    name = start == std::string::npos ? std::string() : name.substr(start);
+    if (name.size() < 2 || name.front() != '"' || name.back() != '"' || name.find('"', 1) != name.size() - 1)
+      t.fail("$PhysicalNames entry " + std::to_string(i + 1) + " of " + std::to_string(count) +
+             ": the name must be one quoted string, it is '" + name.substr(0, 40) + "'");
+  }
+  t.expect("$EndPhysicalNames");
+}
+
+// Counts Gmsh sizes its loops by: every counted item must be in the file.
+void checkEntities(MshTokens& t) {
+  const long long points = t.number("$Entities", 0, kMaxTag), curves = t.number("$Entities", 0, kMaxTag);
+  const long long surfaces = t.number("$Entities", 0, kMaxTag), volumes = t.number("$Entities", 0, kMaxTag);
+  const long long per_dim[4] = {points, curves, surfaces, volumes};
+  for (int dim = 0; dim < 4; ++dim)
+    for (long long i = 0; i < per_dim[dim]; ++i) {
+      t.number("$Entities (an entity tag)", 1, kMaxTag);
+      t.skip(dim == 0 ? 3 : 6, "$Entities (a bounding box)");
+      t.skip(t.number("$Entities (a physical-tag count)", 0, kMaxTag), "$Entities (physical tags)");
+      if (dim > 0) t.skip(t.number("$Entities (a bounding-entity count)", 0, kMaxTag), "$Entities (bounding entities)");
+    }
+  t.expect("$EndEntities");
+}
+
+// Node tags as declared (count and tag range) and each defined once; adds them to `nodes`.
+void checkNodes(MshTokens& t, std::unordered_set<long long>& nodes) {
+  const long long blocks = t.number("$Nodes", 0, kMaxTag), count = t.number("$Nodes", 0, kMaxTag);
+  const long long min_tag = t.number("$Nodes", 0, kMaxTag), max_tag = t.number("$Nodes", 0, kMaxTag);
+  long long seen = 0, lo = kMaxTag, hi = 0;
+  for (long long b = 0; b < blocks; ++b) {
+    const long long dim = t.number("$Nodes", 0, 3);
+    t.number("$Nodes", -kMaxTag, kMaxTag);  // entity tag
+    const long long parametric = t.number("$Nodes", 0, 1), n = t.number("$Nodes", 0, count - seen);
+    for (long long i = 0; i < n; ++i) {
+      const long long tag = t.number("$Nodes (a node tag)", 1, kMaxTag);
+      if (!nodes.insert(tag).second) t.fail("node " + std::to_string(tag) + " is defined twice");
+      lo = std::min(lo, tag), hi = std::max(hi, tag);
+    }
+    t.skip(n * (3 + parametric * dim), "$Nodes");
+    seen += n;
+  }
+  if (seen != count || (count > 0 && (lo != min_tag || hi != max_tag)))
+    t.fail("$Nodes declares " + std::to_string(count) + " nodes tagged " + std::to_string(min_tag) + " to " +
+           std::to_string(max_tag) + ", its blocks hold " + std::to_string(seen));
+  t.expect("$EndNodes");
+}
+
+// Elements as counted, of 2-D types, every node they name among `nodes` (those read so far).
+void checkElements(MshTokens& t, const std::unordered_set<long long>& nodes) {
+  const long long blocks = t.number("$Elements", 0, kMaxTag), count = t.number("$Elements", 0, kMaxTag);
+  t.number("$Elements", 0, kMaxTag);  // tag range: Gmsh does not size tables by it
+  t.number("$Elements", 0, kMaxTag);
+  long long seen = 0;
+  for (long long b = 0; b < blocks; ++b) {
+    t.number("$Elements", 0, 3);               // entity dimension
+    t.number("$Elements", -kMaxTag, kMaxTag);  // entity tag
+    const long long type = t.number("$Elements", 0, kMaxTag);
+    const int per = nodesOfElementType(type);
+    if (per == 0) t.fail("element type " + std::to_string(type) + " is not one of a 2-D mesh");
+    const long long n = t.number("$Elements", 0, count - seen);
+    for (long long i = 0; i < n; ++i) {
+      t.number("$Elements (an element tag)", 1, kMaxTag);
+      for (int k = 0; k < per; ++k) {
+        const long long tag = t.number("$Elements (a node tag)", 1, kMaxTag);
+        if (!nodes.count(tag))
+          t.fail("an element refers to node " + std::to_string(tag) + ", which $Nodes does not define");
+      }
+    }
+    seen += n;
+  }
+  if (seen != count)
+    t.fail("$Elements declares " + std::to_string(count) + " elements, its blocks hold " + std::to_string(seen));
+  t.expect("$EndElements");
+}
+
+// The header must say ASCII; then each section Gmsh trusts is checked, others are skipped.
 void requireConsistentAsciiMsh(const std::string& file) {
-  constexpr long long kMaxTag = 2147483647;  // Gmsh holds tags as int
   MshTokens t(file);
   std::string word;
   t.next(word);  // $MeshFormat
@@ -293,81 +406,10 @@ void requireConsistentAsciiMsh(const std::string& file) {
     throw InputError(file + ":2: binary .msh files are not read; save the mesh as ASCII (Mesh.Binary = 0)");
   std::unordered_set<long long> nodes;
   while (t.next(word)) {
-    if (section(word, "$PhysicalNames")) {
-      // Gmsh 4.8 reads as many names as the count says, past the section's end (a segfault in
-      // GModel::setPhysicalName, found by fuzz_msh): each entry is `dim tag "name"` on its line.
-      const long long count = t.number("$PhysicalNames", 0, kMaxTag);
-      for (long long i = 0; i < count; ++i) {
-        t.number("$PhysicalNames (a dimension)", 0, 3);
-        t.number("$PhysicalNames (a physical tag)", 1, kMaxTag);
-        std::string name = t.restOfLine();
-        const auto start = name.find_first_not_of(" \t");
-        name = start == std::string::npos ? std::string() : name.substr(start);
-        if (name.size() < 2 || name.front() != '"' || name.back() != '"' || name.find('"', 1) != name.size() - 1)
-          t.fail("$PhysicalNames entry " + std::to_string(i + 1) + " of " + std::to_string(count) +
-                 ": the name must be one quoted string, it is '" + name.substr(0, 40) + "'");
-      }
-      t.expect("$EndPhysicalNames");
-    } else if (section(word, "$Entities")) {
-      // Counts Gmsh sizes its loops by: every counted item must be in the file.
-      const long long points = t.number("$Entities", 0, kMaxTag), curves = t.number("$Entities", 0, kMaxTag);
-      const long long surfaces = t.number("$Entities", 0, kMaxTag), volumes = t.number("$Entities", 0, kMaxTag);
-      const long long per_dim[4] = {points, curves, surfaces, volumes};
-      for (int dim = 0; dim < 4; ++dim)
-        for (long long i = 0; i < per_dim[dim]; ++i) {
-          t.number("$Entities (an entity tag)", 1, kMaxTag);
-          t.skip(dim == 0 ? 3 : 6, "$Entities (a bounding box)");
-          t.skip(t.number("$Entities (a physical-tag count)", 0, kMaxTag), "$Entities (physical tags)");
-          if (dim > 0)
-            t.skip(t.number("$Entities (a bounding-entity count)", 0, kMaxTag), "$Entities (bounding entities)");
-        }
-      t.expect("$EndEntities");
-    } else if (section(word, "$Nodes")) {
-      const long long blocks = t.number("$Nodes", 0, kMaxTag), count = t.number("$Nodes", 0, kMaxTag);
-      const long long min_tag = t.number("$Nodes", 0, kMaxTag), max_tag = t.number("$Nodes", 0, kMaxTag);
-      long long seen = 0, lo = kMaxTag, hi = 0;
-      for (long long b = 0; b < blocks; ++b) {
-        const long long dim = t.number("$Nodes", 0, 3);
-        t.number("$Nodes", -kMaxTag, kMaxTag);  // entity tag
-        const long long parametric = t.number("$Nodes", 0, 1), n = t.number("$Nodes", 0, count - seen);
-        for (long long i = 0; i < n; ++i) {
-          const long long tag = t.number("$Nodes (a node tag)", 1, kMaxTag);
-          if (!nodes.insert(tag).second) t.fail("node " + std::to_string(tag) + " is defined twice");
-          lo = std::min(lo, tag), hi = std::max(hi, tag);
-        }
-        t.skip(n * (3 + parametric * dim), "$Nodes");
-        seen += n;
-      }
-      if (seen != count || (count > 0 && (lo != min_tag || hi != max_tag)))
-        t.fail("$Nodes declares " + std::to_string(count) + " nodes tagged " + std::to_string(min_tag) + " to " +
-               std::to_string(max_tag) + ", its blocks hold " + std::to_string(seen));
-      t.expect("$EndNodes");
-    } else if (section(word, "$Elements")) {
-      const long long blocks = t.number("$Elements", 0, kMaxTag), count = t.number("$Elements", 0, kMaxTag);
-      t.number("$Elements", 0, kMaxTag);  // tag range: Gmsh does not size tables by it
-      t.number("$Elements", 0, kMaxTag);
-      long long seen = 0;
-      for (long long b = 0; b < blocks; ++b) {
-        t.number("$Elements", 0, 3);               // entity dimension
-        t.number("$Elements", -kMaxTag, kMaxTag);  // entity tag
-        const long long type = t.number("$Elements", 0, kMaxTag);
-        const int per = nodesOfElementType(type);
-        if (per == 0) t.fail("element type " + std::to_string(type) + " is not one of a 2-D mesh");
-        const long long n = t.number("$Elements", 0, count - seen);
-        for (long long i = 0; i < n; ++i) {
-          t.number("$Elements (an element tag)", 1, kMaxTag);
-          for (int k = 0; k < per; ++k) {
-            const long long tag = t.number("$Elements (a node tag)", 1, kMaxTag);
-            if (!nodes.count(tag))
-              t.fail("an element refers to node " + std::to_string(tag) + ", which $Nodes does not define");
-          }
-        }
-        seen += n;
-      }
-      if (seen != count)
-        t.fail("$Elements declares " + std::to_string(count) + " elements, its blocks hold " + std::to_string(seen));
-      t.expect("$EndElements");
-    }
+    if (section(word, "$PhysicalNames")) checkPhysicalNames(t);
+    else if (section(word, "$Entities")) checkEntities(t);
+    else if (section(word, "$Nodes")) checkNodes(t, nodes);
+    else if (section(word, "$Elements")) checkElements(t, nodes);
   }
 }
 }  // namespace
