@@ -4,6 +4,8 @@
 
 namespace crackle {
 
+// One declaration list, long because the block has many keys: each line is a key's type,
+// unit, range and doc, from which validation and docs/reference.md both come.
 ParamSpec geometrySpec() {
   ParamSpec rectangle("A rectangle aligned with the axes.");
   rectangle.realListRequired("min", "m", "lower-left corner [x, y]").size(2);

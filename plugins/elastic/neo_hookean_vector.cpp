@@ -42,6 +42,9 @@ HWY_INLINE Gradient<V> gradient(D d, const double (&diff)[4][kMaxLanes], const V
           hn::Add(hn::Mul(d1y, G[0]), hn::Mul(d2y, G[1])), hn::Add(hn::Mul(d1y, G[2]), hn::Mul(d2y, G[3]))};
 }
 
+// The bulk stage's hot loop, W triangles at a time: gather, deformation gradient, stress,
+// scatter. Kept in one body (its phases marked inside) so that what stays in vector registers
+// from one phase to the next is in view where the loop is tuned.
 template <bool kDamped, bool kPrestressed>
 Index forces(Model& m, Range r, const NeoHookeanConstants& c) {
   const hn::ScalableTag<double> d;
