@@ -20,24 +20,12 @@
 #include "errors.hpp"
 #include "limit_options.hpp"
 #include "parse.hpp"
+#include "sweep.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
-namespace crackle::cli {
-namespace {
-
-struct SweepParameter {
-  std::string key;                  // dotted path into the scene
-  std::vector<std::string> values;  // YAML text of each value, as --set takes it
-  Place place;                      // of the key in the sweep file
-};
-
-struct SweepFile {
-  std::string file, scene;
-  bool zip = false;
-  std::vector<SweepParameter> parameters;
-};
+namespace crackle::cli::sweep {
 
 std::string formatNumber(double v) {
   char buf[32];
@@ -263,13 +251,6 @@ std::string jsonCell(const nlohmann::json& j) {
   return csvCell(j.dump());
 }
 
-struct Row {
-  std::vector<std::string> values;
-  std::string status = "ok";
-  nlohmann::json summary;
-};
-
-// Written after each variant, so that a sweep stopped half way keeps what it ran.
 void writeCsv(const std::string& path, const SweepFile& S, const std::vector<Row>& rows) {
   bool verified = false;
   for (const auto& r : rows) verified |= r.summary.contains("verification");
@@ -301,7 +282,6 @@ void writeCsv(const std::string& path, const SweepFile& S, const std::vector<Row
   writeFileChecked(path, os.str());
 }
 
-// The figure is a convenience: a missing python or matplotlib is reported, not fatal.
 void plot(const std::string& csv, const std::string& png, const std::string& shown_png, bool quiet) {
   const fs::path script = fs::path(shareDir()) / "plot_sweep.py";
   const std::string python = "/usr/bin/python3";
@@ -320,41 +300,39 @@ void plot(const std::string& csv, const std::string& png, const std::string& sho
   else if (!quiet) std::cout << "wrote " << shown_png << "\n";
 }
 
-// The command line of crackle sweep.
-struct SweepOptions {
-  std::string sweep_file, out;
-  int threads = 0;
-  LimitOptions limit_options;
-  long max_variants = 1000;
-  bool quiet = false;
-};
-
 // Reads the command line into o; false after --help (printed), an InputError when it is wrong.
 bool parseSweepOptions(int argc, char** argv, SweepOptions& o) {
   po::options_description opts("crackle sweep SWEEP.yaml [options]");
   opts.add_options()("help,h", "this help")("out,o", po::value(&o.out), "output folder (default out/<sweep stem>)")(
       "threads,t", po::value(&o.threads), "OpenMP threads of each run (default: all cores)")(
       "quiet,q", "no progress output")("max-variants", po::value(&o.max_variants),
-                                       "refuse a sweep of more variants than this (default 1000)");
+                                       "refuse a sweep of more variants than this (default 1000)")(
+      "emit", po::value(&o.emit),
+      "slurm|list: write OUT/commands.txt (one crackle run per variant) and, for slurm, the job-array script "
+      "OUT/sweep.slurm, instead of running the variants")(
+      "collect", po::value(&o.collect), "DIR: gather DIR's finished variants (of --emit) into DIR/sweep.csv");
   o.limit_options.addTo(opts, "a variant");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, o.sweep_file, "crackle sweep", vm)) {
     std::cout << "SWEEP.yaml: {scene: PATH (relative to SWEEP.yaml), mode: grid|zip,\n"
               << "  parameters: {dotted.key: [v1, v2, ...] | {from, to, count, scale: linear|log}}}\n"
-              << "Writes OUT/variant_<k>/ (one run each), OUT/sweep.csv and OUT/sweep.png.\n";
+              << "Writes OUT/variant_<k>/ (one run each), OUT/sweep.csv and OUT/sweep.png.\n"
+              << "On a cluster: crackle sweep SWEEP.yaml --emit slurm --out DIR; sbatch DIR/sweep.slurm;\n"
+              << "  then crackle sweep --collect DIR (the same sweep.csv and sweep.png).\n";
     return false;
   }
+  if (!o.collect.empty()) {
+    if (!o.sweep_file.empty() || !o.emit.empty())
+      throw InputError(Place{"--collect"}, "--collect DIR reads DIR's sweep.json: give no sweep file and no --emit");
+    return true;
+  }
   if (o.sweep_file.empty()) throw InputError(Place{"crackle sweep"}, "no sweep file given (crackle sweep SWEEP.yaml)");
+  if (!o.emit.empty() && o.emit != "slurm" && o.emit != "list")
+    throw InputError(Place{"--emit"}, "'" + o.emit + "' is not a batch format: --emit slurm or --emit list");
   o.quiet = vm.count("quiet") > 0;
   if (o.max_variants < 1) throw InputError(Place{"--max-variants"}, "the variant limit must be at least 1");
   return true;
 }
-
-// Each variant's values (one per parameter), its --set options and its label.
-struct Variants {
-  std::vector<std::vector<std::string>> values, sets;
-  std::vector<std::string> labels;
-};
 
 Variants describeVariants(const SweepFile& S) {
   Variants V;
@@ -442,12 +420,16 @@ void printOutcome(const Row& row) {
   }
 }
 
-}  // namespace
+}  // namespace crackle::cli::sweep
+
+namespace crackle::cli {
 
 int cmdSweep(int argc, char** argv) {
+  using namespace sweep;
   return guarded([&] {
     SweepOptions o;
     if (!parseSweepOptions(argc, argv, o)) return 0;
+    if (!o.collect.empty()) return collectSweep(o.collect, o.quiet);
     const SceneLimits& limits = o.limit_options.parsed();
     const SweepFile S = readSweep(o.sweep_file, o.max_variants);
     PluginLoader loader;
@@ -455,6 +437,7 @@ int cmdSweep(int argc, char** argv) {
     if (o.out.empty()) o.out = (fs::path("out") / fs::path(o.sweep_file).stem()).string();
     const Variants V = describeVariants(S);
     checkVariants(S, V, o, loader, limits);
+    if (!o.emit.empty()) return emitSweep(S, V, o);
 
     // The whole sweep is written into OUT.partial and replaces OUT at the end: no variant of an
     // earlier sweep stays beside this one's (docs/geometry-and-output.md, "The output folder").

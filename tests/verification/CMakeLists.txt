@@ -17,6 +17,10 @@ add_test(NAME cli_sweep_log_range_zip COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crack
   "-DPARAMS=geometry.mesh.size,time.safety"
   "-DCELLS=\n0,40 mm,0.5,ok,.*\n1,28.2843 mm,0.4,ok,.*\n2,20 mm,0.3,ok,"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_sweep.cmake)
+# The batch sweep: a Slurm job array run task by task as Slurm would, --collect equal to the
+# local sweep but for the wall time, --emit list, a missing and a failed variant named.
+add_test(NAME cli_sweep_emit_slurm_then_collect_equals_local COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep_batch.py ${crackle_exe} ${sweeps} ${PROJECT_BINARY_DIR}/tests/sweep_batch)
 set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
 function(crackle_sweep_refusal name regex sweep)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCODE=2 "-DREGEX=${regex}"
