@@ -187,3 +187,40 @@ TEST_CASE("the FMD figure is a PNG, and results.h5 gets /events") {
   h5.openDataSet("/events/time_s").getSpace().getSimpleExtentDims(&n);
   CHECK(n == 34);
 }
+
+TEST_CASE("filter fracture: largest keeps the main fracture's events, raw or equivalent, and an id keeps its own") {
+  test::loadSeismicityPlugin();
+  const std::string run = freshDir("run_main_fracture");
+  writeEventsCsv(run + "/events.csv", threeBursts());  // fracture 0: 30 events in 3 bursts; fracture 1: 4
+  const YAML::Node pipeline = YAML::Load(
+      "- {name: fractures, type: spatial_clustering}\n"
+      "- {name: segments, type: kde_temporal_clustering}\n"
+      "- {name: clusters, type: equivalent_events}\n"
+      "- {name: main_raw, type: b_value, events: raw, min_events: 2, filter: {fracture: [largest]}}\n"
+      "- {name: main, type: b_value, min_events: 2, filter: {fracture: [largest]}}\n"
+      "- {name: dfn, type: b_value, events: raw, min_events: 2, filter: {fracture: [1]}}\n"
+      "- {name: both, type: b_value, events: raw, min_events: 2, filter: {fracture: [0, 1]}}\n");
+  long clustered = -1;
+  const nlohmann::json post = postProcessRun(run, pipeline, "test.yaml", run, clustered);
+  CHECK(post["main_raw"]["population"]["events"] == 30);
+  CHECK(post["main_raw"]["population"]["filter"]["fracture_id"] == 0);
+  CHECK(post["main"]["population"]["source"] == "clustered");
+  CHECK(post["main"]["population"]["events"] == 3);  // the three bursts, not fracture 1's event
+  CHECK(post["dfn"]["population"]["events"] == 4);
+  CHECK(post["both"]["population"]["events"] == 34);
+}
+
+TEST_CASE("filter fracture without a spatial_clustering before it, or with a bad id, is refused at check") {
+  test::loadSeismicityPlugin();
+  Diagnostics diags;
+  validatePipeline(YAML::Load("- {name: d, type: d_value, filter: {fracture: [largest]}}\n"
+                              "- {name: f, type: spatial_clustering}\n"
+                              "- {name: b, type: b_value, filter: {fracture: [main, -1]}}\n"),
+                   "post.yaml", diags);
+  std::string all;
+  for (const auto& d : diags.list()) all += d.str() + "\n";
+  CHECK(all.find("post.yaml:1:") != std::string::npos);
+  CHECK(all.find("post.d: 'filter.fracture' needs a spatial_clustering entry before it") != std::string::npos);
+  CHECK(all.find("'main' is no fracture: give largest or an id of spatial_clustering's") != std::string::npos);
+  CHECK(all.find("'-1' is no fracture") != std::string::npos);
+}

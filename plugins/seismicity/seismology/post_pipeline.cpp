@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include "crackle/params.hpp"
@@ -23,6 +25,9 @@ ParamSpec filterSpec() {
   s.realOptional("t_max", "s", "latest event time kept");
   s.realOptional("m_min", "", "smallest magnitude kept");
   s.realOptional("m_max", "", "largest magnitude kept");
+  s.stringList("fracture", {},
+               "fractures kept (of an earlier spatial_clustering): their ids, or largest, the fracture with the most "
+               "raw events (the main hydraulic fracture, as the seed's example 3 takes D)");
   return s;
 }
 
@@ -31,7 +36,10 @@ struct Filter {
   std::vector<FailureMode> modes;
   double t_min = -std::numeric_limits<double>::infinity(), t_max = std::numeric_limits<double>::infinity();
   double m_min = -std::numeric_limits<double>::infinity(), m_max = std::numeric_limits<double>::infinity();
+  std::vector<long> fractures;    // spatial_clustering's ids kept (empty: all)
+  bool largest_fracture = false;  // and the one with the most raw events, found when the entry runs
   nlohmann::json describe = nlohmann::json::object();
+  bool byFracture() const { return largest_fracture || !fractures.empty(); }
 };
 
 Filter readFilter(const Params& entry, Diagnostics& diags) {
@@ -48,6 +56,16 @@ Filter readFilter(const Params& entry, Diagnostics& diags) {
     } catch (const std::invalid_argument& e) {
       diags.error(p.place("mode"), e.what());
     }
+  for (const std::string& s : p.stringList("fracture")) {
+    char* end = nullptr;
+    const long id = std::strtol(s.c_str(), &end, 10);
+    if (s == "largest") f.largest_fracture = true;
+    else if (!s.empty() && *end == '\0' && id >= 0) f.fractures.push_back(id);
+    else
+      diags.error(p.place("fracture"),
+                  "'" + s + "' is no fracture: give largest or an id of spatial_clustering's (0, 1, ...)");
+  }
+  if (f.byFracture()) f.describe["fracture"] = p.stringList("fracture");
   if (!f.interfaces.empty()) f.describe["interface"] = p.stringList("interface");
   if (!f.modes.empty()) f.describe["mode"] = p.stringList("mode");
   for (auto [key, slot] : {std::pair{"t_min", &f.t_min}, {"t_max", &f.t_max}, {"m_min", &f.m_min}, {"m_max", &f.m_max}})
@@ -68,9 +86,33 @@ std::vector<std::size_t> select(const Catalog& c, const Filter& f, const std::ve
     if (!f.modes.empty() && std::find(f.modes.begin(), f.modes.end(), c.mode[i]) == f.modes.end()) continue;
     if (c.time[i] < f.t_min || c.time[i] > f.t_max) continue;
     if (magnitude[i] < f.m_min || magnitude[i] > f.m_max) continue;
+    if (!f.fractures.empty() &&
+        std::find(f.fractures.begin(), f.fractures.end(), c.fracture_id[i]) == f.fractures.end())
+      continue;
     rows.push_back(i);
   }
   return rows;
+}
+
+// The fracture with the most raw events (ties: the first), or -1 when none was found.
+long largestFracture(const std::vector<long>& fracture_of_event) {
+  std::map<long, long> events;
+  for (long f : fracture_of_event)
+    if (f >= 0) ++events[f];
+  long best = -1, most = 0;
+  for (const auto& [f, n] : events)
+    if (n > most) best = f, most = n;
+  return best;
+}
+
+// The entry's filter with `largest` resolved on this run's fractures.
+Filter resolved(const Filter& f, const PostState& st) {
+  Filter out = f;
+  if (!f.largest_fracture) return out;
+  const long id = largestFracture(st.raw.fracture_id);
+  out.fractures.push_back(id);  // -1 (none) keeps no event that a fracture holds
+  out.describe["fracture_id"] = id;
+  return out;
 }
 
 struct Entry {
@@ -144,6 +186,7 @@ std::vector<Entry> readPipeline(const YAML::Node& pipeline, const std::string& f
   }
   std::set<std::string> names;
   bool makes_clustered = false;  // an earlier entry makes equivalent events
+  bool makes_fractures = false;  // an earlier entry numbers the fractures
   for (const YAML::Node& node : list) {
     const Place where = placeOf(node, source);
     if (!node.IsMap()) {
@@ -187,7 +230,11 @@ std::vector<Entry> readPipeline(const YAML::Node& pipeline, const std::string& f
     if (diags.list().size() == before && e.params.string("events") == "clustered" && !makes_clustered)
       diags.error(e.params.place("events"),
                   "post." + name + ": 'events: clustered' needs an equivalent_events entry before it");
+    if (diags.list().size() == before && e.filter.byFracture() && !makes_fractures)
+      diags.error(e.params.block("filter").place("fracture"),
+                  "post." + name + ": 'filter.fracture' needs a spatial_clustering entry before it");
     makes_clustered |= type == "equivalent_events";
+    makes_fractures |= type == "spatial_clustering";
     if (diags.list().size() != before) continue;
     // The type's own checks of its parameters together (its constructor).
     try {
@@ -220,8 +267,9 @@ nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std:
     const bool clustered = events == "clustered" || (events == "auto" && st.clustered);
     const Catalog& src = clustered && st.clustered ? st.clustered->events : st.raw;
     const bool moment = e.params.string("magnitude") == "moment";
-    std::vector<std::size_t> rows = clustered && !st.clustered ? std::vector<std::size_t>{}
-                                                               : select(src, e.filter, moment ? src.mw : src.magnitude);
+    const Filter filter = resolved(e.filter, st);
+    std::vector<std::size_t> rows =
+        clustered && !st.clustered ? std::vector<std::size_t>{} : select(src, filter, moment ? src.mw : src.magnitude);
     if (moment) std::erase_if(rows, [&](std::size_t r) { return !std::isfinite(src.mw[r]); });
     // Every event, in order, and the magnitudes as read: the entry works on the catalogue itself
     // (a copy would double the memory of a large catalogue).
@@ -255,7 +303,7 @@ nlohmann::json runPipeline(PostState& st, const YAML::Node& pipeline, const std:
     result["type"] = e.type;
     result["population"] = {{"source", clustered ? "clustered" : "raw"}, {"events", population.size()}};
     if (moment) result["population"]["magnitude"] = "moment";
-    if (!e.filter.describe.empty()) result["population"]["filter"] = e.filter.describe;
+    if (!filter.describe.empty()) result["population"]["filter"] = filter.describe;
     st.results[e.name] = std::move(result);
   }
   return st.results;
