@@ -19,4 +19,4 @@ loads:
   - {type: prescribed_velocity, boundary: [top], vy: -0.05 m/s, history: {shape: ramp, rise: 20 us}}
   - {type: prescribed_velocity, boundary: [bottom], vy: 0.05 m/s, history: {shape: ramp, rise: 20 us}}
 time: {end: 0.7 ms, safety: 0.5}
-output: {every: 0.02 ms, fields: [displacement, damage, broken]}
+output: {every: 0.02 ms, fields: [displacement, damage, broken, mode]}

@@ -72,7 +72,7 @@ monitors:
     every: 1 us
     network: CK
 time: {end: 3 ms, safety: 0.5}
-output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, wet, fluid_pressure]}
+output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, mode, interface, wet, fluid_pressure]}
 post:
   - {name: fractures, type: spatial_clustering}
   - {name: segments, type: kde_temporal_clustering}

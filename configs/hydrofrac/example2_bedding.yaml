@@ -99,7 +99,7 @@ fluid:
   history: {shape: table, times: [0, 0.4 ms, 0.5 ms], values: [0, 0, 1]}
 events: {type: crack_break}
 time: {end: 4.5 ms, safety: 0.5}
-output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, wet, fluid_pressure]}
+output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, mode, interface, wet, fluid_pressure]}
 post:
   - {name: fractures, type: spatial_clustering}
   - {name: segments, type: kde_temporal_clustering}

@@ -86,7 +86,7 @@ fluid:
   history: {shape: table, times: [0, 0.4 ms, 0.5 ms], values: [0, 0, 1]}
 events: {type: crack_break}
 time: {end: 4.5 ms, safety: 0.5}
-output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, wet, fluid_pressure]}
+output: {every: 0.1 ms, fields: [displacement, velocity, sigma_1, damage, broken, mode, interface, wet, fluid_pressure]}
 post:
   - {name: fractures, type: spatial_clustering}
   - {name: segments, type: kde_temporal_clustering}
@@ -96,6 +96,7 @@ post:
   - {name: b_dfn, type: b_value, events: raw, filter: {interface: [bedding]}}
   - {name: D_hf, type: d_value, events: raw, min_pairs: 10, filter: {interface: [intact_rock]}}
   - {name: D_all, type: d_value, events: raw, min_pairs: 10}
+  - {name: D_main, type: d_value, events: raw, min_pairs: 10, filter: {fracture: [largest]}}
   - {name: fmd_hf, type: fmd_figure, b_value: b_hf, title: "Example 3: FMD of the HF (intact rock) events"}
   - {name: fmd_dfn, type: fmd_figure, b_value: b_dfn, title: "Example 3: FMD of the DFN (reactivation) events"}
   - {name: density, type: density_figure, title: "Example 3: failure density of the main fracture and the fluid pressure"}

@@ -27,4 +27,4 @@ fluid:
   history: {shape: table, times: [0, 1 ms, 1.1 ms], values: [0, 0, 1]}
   fill: at_pumping   # the well open while it is excavated: the pump starts from zero pressure
 time: {end: 3.2 ms, safety: 0.5}
-output: {every: 0.1 ms, fields: [sigma_1, damage, broken, wet, fluid_pressure]}
+output: {every: 0.1 ms, fields: [sigma_1, damage, broken, mode, wet, fluid_pressure]}

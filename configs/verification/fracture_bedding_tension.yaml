@@ -24,4 +24,4 @@ monitors:
   # (plus the pre-peak energy 2/3 f_t o_p, o_p = 2 h f_t / p_n: the error falls with h).
   - {type: fracture_energy_probe, law: bedding, expected: 5 J/m^2}
 time: {end: 0.4 ms, safety: 0.5}
-output: {every: 0.02 ms, fields: [displacement, damage, broken]}
+output: {every: 0.02 ms, fields: [displacement, damage, broken, mode]}

@@ -108,6 +108,9 @@ void addStandardFields(Model& model) {
                       }});
   addIfAbsent(model, crackScalar(model, "mode", &CrackElements::mode));
   addIfAbsent(model, crackScalar(model, "initial_aperture", &CrackElements::aperture0, true));
+  // The kind of interface each crack element lies on (0 intact rock, 1 bedding, 2 pre-existing),
+  // so that a map draws the bedding planes and the DFN's traces.
+  addIfAbsent(model, crackScalar(model, "interface", &CrackElements::interface, true));
 }
 
 }  // namespace crackle

@@ -3,6 +3,7 @@
 // drawn by scripts/fracture_drawing.py as `crackle view` draws.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "seismicity.hpp"
 
@@ -10,9 +11,11 @@ namespace crackle::seismicity {
 
 std::string FractureMapFigure::doc() {
   return "PNG map of the events as circles sized by energy over the maximum principal stress (sigma_1) "
-         "on the deformed mesh of the last output in results.h5 when present, with the broken crack "
-         "elements as lines coloured by mode and the wet network and borehole when there is fluid "
-         "(the drawing of `crackle view`).";
+         "on the deformed mesh of the last output in results.h5 when present, its colour scale clipped to "
+         "the field's 1st and 99th percentiles, with the bedding planes and pre-existing fractures as thin "
+         "grey traces (output field `interface`), the broken crack elements as lines coloured by mode "
+         "(field `mode`) and the wet network and borehole when there is fluid (the drawing of `crackle "
+         "view`). Its result gives the axes' place in the picture and the colour range (`layout`).";
 }
 
 ParamSpec FractureMapFigure::validParams() {
@@ -46,8 +49,18 @@ nlohmann::json FractureMapFigure::run(PostContext& ctx) {
                          {"title", p_.string("title")}};
   const auto h5 = std::filesystem::path(ctx.state.run_dir) / "results.h5";
   if (!ctx.state.run_dir.empty() && std::filesystem::exists(h5)) data["results_h5"] = h5.string();
+  // The figure's layout (the axes in pixels, the data limits, the clipped colour range) into the
+  // result, for a reader of summary.json and for the tests that look at the picture.
+  const std::string layout = ctx.outPath(ctx.name + ".layout.json");
+  data["layout"] = layout;
   ctx.runScript("fracture_map.py", {writeFigureInput(ctx, ctx.name, data), ctx.outPath(png)});
-  return {{"file", png}, {"events_drawn", drawn}, {"background", data.contains("results_h5")}};
+  nlohmann::json result = {{"file", png}, {"events_drawn", drawn}, {"background", data.contains("results_h5")}};
+  std::ifstream in(layout);
+  const nlohmann::json drawn_layout = nlohmann::json::parse(in, nullptr, false);
+  in.close();
+  std::filesystem::remove(layout);
+  if (drawn_layout.is_object()) result["layout"] = drawn_layout;
+  return result;
 }
 
 }  // namespace crackle::seismicity

@@ -16,3 +16,8 @@ add_test(NAME view_refuses_what_it_cannot_draw
           ${bar_split} ${PROJECT_BINARY_DIR}/tests/view/refusals)
 set_tests_properties(view_refuses_what_it_cannot_draw PROPERTIES
   ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300 LABELS hostile)
+add_test(NAME fracture_map_draws_breaks_by_mode_traces_thin_and_a_clipped_scale
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_fracture_map.py $<TARGET_FILE:crackle>
+          ${bar_split} ${PROJECT_BINARY_DIR}/tests/view/fracture_map)
+set_tests_properties(fracture_map_draws_breaks_by_mode_traces_thin_and_a_clipped_scale PROPERTIES
+  ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300)

@@ -1,6 +1,7 @@
 """Draws one output of a run as the seed's figures do (Zhao et al. 2014, Figs. 4, 5, 7): a field on
-the deformed mesh, the broken crack elements as lines coloured by failure mode, the wet network
-and the borehole when there is fluid, and the events as circles sized by energy. Shared by
+the deformed mesh, the bedding planes and pre-existing fractures as thin grey traces, the broken
+crack elements as lines coloured by failure mode, the wet network and the borehole when there is
+fluid, and the events as circles sized by energy. Shared by
 `crackle view` (view.py) and the fracture_map_figure post-processor (fracture_map.py)."""
 import csv
 
@@ -9,6 +10,8 @@ import numpy as np
 # Failure mode (0 none, 1 I, 2 II, 3 mixed) -> line colour: pure hues that no colour map below
 # uses, so that a test can find the broken elements' pixels.
 MODE_COLOURS = {1: ("#ff0000", "Mode I"), 2: ("#0000ff", "Mode II"), 3: ("#ff8c00", "mixed mode")}
+# Interface kind (output field `interface`: 1 bedding, 2 pre-existing) -> its trace, thin and grey.
+TRACE_STYLES = {1: ("#3c3c3c", "bedding"), 2: ("#8c8c8c", "pre-existing fracture")}
 WET_COLOUR = "#00e5ff"
 EVENT_COLOUR = "#ff00ff"
 STRESS_LIKE = ("sigma_", "stress_", "fluid_pressure")
@@ -85,7 +88,7 @@ def event_sizes(energy, all_energy):
         return energy
     logs = np.log10(np.maximum(all_energy, 1e-300))
     lo, span = logs.min(), max(np.ptp(logs), 1e-12)
-    return 12 + 250 * (np.log10(np.maximum(energy, 1e-300)) - lo) / span
+    return 6 + 90 * (np.log10(np.maximum(energy, 1e-300)) - lo) / span  # small enough to show the fractures
 
 
 def draw(ax, results, k, field="sigma_1", limits=None, events=None, all_energy=None, warp=1.0,
@@ -116,7 +119,15 @@ def draw(ax, results, k, field="sigma_1", limits=None, events=None, all_energy=N
         artist = ax.add_collection(lines)
     if artist is not None and colorbar:
         label = field + (" (%s)" % unit if unit else "")
-        ax.figure.colorbar(artist, ax=ax, label=label, fraction=0.046, pad=0.03)
+        ax.figure.colorbar(artist, ax=ax, label=label, fraction=0.046, pad=0.06)  # clear of the last x tick
+    interface = results.array(k, "interface")
+    if interface is not None and len(segments):  # the bedding planes and DFN traces, beneath the breaks
+        kinds = np.asarray(interface)
+        for kind, (colour, label) in TRACE_STYLES.items():
+            if np.any(kinds == kind):
+                # Not antialiased: a thin line keeps its own colour, not a blend with the field's.
+                ax.add_collection(LineCollection(segments[kinds == kind], colors=colour, linewidths=0.6,
+                                                 antialiaseds=False, label=label))
     wet = results.array(k, "wet")
     fluid = wet is not None
     if fluid and np.any(wet > 0.5):
@@ -147,10 +158,11 @@ def draw(ax, results, k, field="sigma_1", limits=None, events=None, all_energy=N
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     handles, _ = ax.get_legend_handles_labels()
-    if handles:  # one row above the axes, under the title: it hides nothing of the picture
+    rows = -(-len(handles) // 4)
+    if handles:  # rows of four above the axes, under the title: it hides nothing of the picture
         ax.legend(fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
     if title is not None:
-        ax.set_title(title, pad=16 if handles else 6)
+        ax.set_title(title, pad=6 + 13 * rows)
     return drawn
 
 
