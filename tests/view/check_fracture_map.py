@@ -1,7 +1,8 @@
 """ctest fracture_map_figure: the post-processor's map of a bar split on a bedding plane at
 x = 20 mm (scenes/bar_split.yaml) draws the broken elements in the Mode I colour on the
-bedding's column over the bar's height, the bedding's trace thin and grey before it breaks (in `crackle view`, the same drawing), and the field's colour scale clipped to its 1st and 99th percentiles
-(summary.json's layout.field_range against results.h5).
+bedding's column over the bar's height, the bedding's trace thin and grey before it breaks
+(in `crackle view`, the same drawing), and the field's colour scale clipped to its 1st and
+99th percentiles (summary.json's layout.field_range against results.h5).
 
     python3 check_fracture_map.py CRACKLE SCENE WORK_DIR"""
 import json
@@ -9,7 +10,7 @@ import os
 import subprocess
 import sys
 
-from view_run import fresh_run
+from view_run import Checks, fresh_run
 
 import h5py
 import matplotlib.image as mpimg
@@ -17,13 +18,7 @@ import numpy as np
 
 crackle, scene, work = sys.argv[1:4]
 run = fresh_run(crackle, scene, work)
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
+check = Checks()
 
 
 def draw_map(run_dir, name):
@@ -89,5 +84,4 @@ near = np.abs(grey - bedding_column(layout)) <= 4
 check(red.size == 0, "before the break: %d Mode I pixels" % red.size)
 check(grey.size > 20 and np.mean(near) > 0.9,
       "the bedding's trace: %d grey pixels, %.1f %% on its column" % (grey.size, 100 * np.mean(near) if grey.size else 0))
-print("%d failures" % len(failures))
-sys.exit(1 if failures else 0)
+check.finish()
