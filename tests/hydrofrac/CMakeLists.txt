@@ -8,3 +8,12 @@ foreach(plugin crackle_fluid crackle_loads crackle_elastic crackle_fracture)
     add_dependencies(test_hydrofrac ${plugin})
   endif()
 endforeach()
+
+# The resolution study's chain (configs/sweeps/example*_h.yaml, scripts/hydrofrac_study.py) on
+# its smallest variant, to 3.5 ms: about 100 s on one core; too slow under ASan (asan_slow).
+add_test(NAME hydrofrac_study_smallest_variant_fills_every_column
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study.py $<TARGET_FILE:crackle>
+          ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/example1_study_smallest.yaml ${PROJECT_SOURCE_DIR}/scripts/hydrofrac_study.py
+          ${PROJECT_BINARY_DIR}/tests/hydrofrac_study)
+set_tests_properties(hydrofrac_study_smallest_variant_fills_every_column PROPERTIES
+  ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 600 LABELS asan_slow)
