@@ -84,29 +84,28 @@ nlohmann::json manifest(const SweepFile& S, const Variants& V) {
           {"labels", V.labels}};
 }
 
-// The last line of a variant's log that says what went wrong (else its last line).
+// The last line of a variant's log that says what went wrong ("" when none does), without
+// crackle's prefixes, as the local sweep's status says it.
 std::string failureOf(const fs::path& log) {
   std::ifstream in(log);
-  std::string line, last, error;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    last = line;
+  std::string line, error;
+  while (std::getline(in, line))
     if (line.find("error") != std::string::npos || line.find("unstable") != std::string::npos) error = line;
-  }
-  std::string why = error.empty() ? last : error;
-  for (const char* prefix : {"crackle: ", "error: "})  // as the local sweep's status says it
-    if (why.rfind(prefix, 0) == 0) why.erase(0, std::string(prefix).size());
-  return why;
+  for (const char* prefix : {"crackle: ", "error: "})
+    if (error.rfind(prefix, 0) == 0) error.erase(0, std::string(prefix).size());
+  return error;
 }
 
-// What the scheduler left of variant k: its summary (ok), a checkpoint (stopped), a log of a
-// failed run, or nothing yet.
+// What the scheduler left of variant k: its summary (ok), a checkpoint (stopped), a log that
+// ends in an error (failed; the folder of a failed run is kept for the diagnosis), a run
+// folder still being written, or nothing yet.
 Row collectVariant(const fs::path& dir, size_t k, std::vector<std::string> values) {
   Row row;
   row.values = std::move(values);
   const fs::path done = dir / variantName(k) / "summary.json";
-  const fs::path stopped = dir / (variantName(k) + ".partial") / "checkpoint.h5";
+  const fs::path partial = dir / (variantName(k) + ".partial");
   const fs::path log = dir / "logs" / (variantName(k) + ".log");
+  const std::string error = fs::exists(log) ? failureOf(log) : "";
   if (fs::exists(done)) {
     std::ifstream in(done);
     row.summary = nlohmann::json::parse(in, nullptr, false);
@@ -114,10 +113,12 @@ Row collectVariant(const fs::path& dir, size_t k, std::vector<std::string> value
       row.summary = nlohmann::json::object();
       row.status = "failed: " + done.string() + " is not JSON";
     }
-  } else if (fs::exists(stopped)) {
-    row.status = "stopped: its checkpoint is in " + stopped.parent_path().string() + " (crackle run --restart)";
-  } else if (fs::exists(log) && fs::file_size(log) > 0) {
-    row.status = "failed: " + failureOf(log);
+  } else if (fs::exists(partial / "checkpoint.h5")) {
+    row.status = "stopped: its checkpoint is in " + partial.string() + " (crackle run --restart)";
+  } else if (!error.empty()) {
+    row.status = "failed: " + error;
+  } else if (fs::exists(partial)) {
+    row.status = "running: " + partial.string() + " is being written (or its run was killed)";
   } else {
     row.status = "missing: not run yet (no " + (dir / variantName(k)).string() + ")";
   }

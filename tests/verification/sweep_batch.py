@@ -2,7 +2,7 @@
 """crackle sweep on a scheduler: --emit slurm writes a job array whose tasks, run as Slurm would
 (SLURM_ARRAY_TASK_ID set, the script run by bash), leave the variants that --collect gathers into
 the same sweep.csv as the local sweep (all but the wall time); --emit list prints one command
-per variant; a missing or failed variant is named, and exits 1.
+per variant; a missing, running or failed variant is named, and exits 1.
 
 usage: sweep_batch.py CRACKLE SWEEPS_DIR WORK_DIR"""
 import csv
@@ -86,6 +86,10 @@ table = rows(os.path.join(batch, "sweep.csv"))
 status = table[0].index("status")
 check(rc == 1 and "variant_1: missing" in err, f"a missing variant is named, exit 1 (got {rc}: {err.strip()})")
 check(table[1][status] == "ok" and table[2][status].startswith("missing"), "its row says missing, the other's ok")
+
+os.makedirs(os.path.join(batch, "variant_1.partial"))  # as a run writes it, before its end
+rc, out, err = run(["sweep", "--collect", batch, "--quiet"])
+check(rc == 1 and "variant_1: running" in err, f"a variant being written is running, exit 1 (got {rc}: {err.strip()})")
 
 failing = os.path.join(work, "failing")
 rc, out, err = run(["sweep", os.path.join(sweeps, "short_run.yaml"), "--emit", "list", "--out", failing])
