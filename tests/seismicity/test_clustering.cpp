@@ -208,6 +208,15 @@ TEST_CASE("filter fracture: largest keeps the main fracture's events, raw or equ
   CHECK(post["main"]["population"]["events"] == 3);  // the three bursts, not fracture 1's event
   CHECK(post["dfn"]["population"]["events"] == 4);
   CHECK(post["both"]["population"]["events"] == 34);
+
+  // Fractures numbered among none of the events (a clustering of the bedding events, of which
+  // there are none): `largest` keeps nothing, not the events outside every fracture.
+  const YAML::Node none = YAML::Load(
+      "- {name: fractures, type: spatial_clustering, filter: {interface: [bedding]}}\n"
+      "- {name: main, type: b_value, events: raw, min_events: 2, filter: {fracture: [largest]}}\n");
+  const nlohmann::json empty = postProcessRun(run, none, "test.yaml", run, clustered);
+  CHECK(empty["main"]["population"]["events"] == 0);
+  CHECK(empty["main"]["population"]["filter"]["fracture_id"] == -1);
 }
 
 TEST_CASE("filter fracture without a spatial_clustering before it, or with a bad id, is refused at check") {

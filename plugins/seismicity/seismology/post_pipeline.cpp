@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -110,7 +111,8 @@ Filter resolved(const Filter& f, const PostState& st) {
   Filter out = f;
   if (!f.largest_fracture) return out;
   const long id = largestFracture(st.raw.fracture_id);
-  out.fractures.push_back(id);  // -1 (none) keeps no event that a fracture holds
+  // No fracture found: an id that no event has (-1 would keep the events of no fracture).
+  out.fractures.push_back(id >= 0 ? id : std::numeric_limits<long>::min());
   out.describe["fracture_id"] = id;
   return out;
 }
