@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "crackle/plugin.hpp"
 #include "crackle/runner.hpp"
 #include "sweep.hpp"
 
@@ -30,19 +31,13 @@ std::string shellWord(const std::string& w) {
   return q + "'";
 }
 
-// The crackle that emits the sweep runs it: the same build, wherever the jobs start.
-std::string thisExecutable() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("crackle") : self.string();
-}
-
 std::string variantName(size_t k) { return "variant_" + std::to_string(k); }
 
 // Variant k as one shell line: crackle run on the sweep's scene (its relative paths stay valid)
 // with the variant's --set options, into OUT/variant_k, its output in OUT/logs/variant_k.log.
+// The crackle that emits the sweep runs it: the same build, wherever the jobs start.
 std::string runCommand(const SweepFile& S, const Variants& V, size_t k, const fs::path& out, int threads) {
-  std::vector<std::string> words = {thisExecutable(),
+  std::vector<std::string> words = {executablePath(),
                                     "run",
                                     fs::absolute(S.scene).lexically_normal().string(),
                                     "--out",

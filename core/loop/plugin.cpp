@@ -181,11 +181,15 @@ void Registry::clear() {
   registeredLibraries()[this].clear();
 }
 
-std::string executableDir() {
+std::string executablePath() {
   std::error_code ec;
-  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return ".";
-  return p.parent_path().string();
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("crackle") : p.string();
+}
+
+std::string executableDir() {
+  const std::filesystem::path p = executablePath();
+  return p.has_parent_path() ? p.parent_path().string() : ".";
 }
 
 std::string shareDir() {

@@ -253,25 +253,6 @@ void Simulation::step(RunContext& ctx) {
   }
 }
 
-void Simulation::addTileForces(StageClock& clock) {
-  const TileForces tiles = runTiles();
-  if (has_crack_tasks_) {
-    // The pass's wall time is shared between the bulk and crack stages in proportion to the
-    // thread-seconds each part of the tiles took.
-    const double both = tiles.bulk_seconds + tiles.crack_seconds;
-    clock.lapShared(Stage::Bulk, Stage::Cracks, both > 0 ? tiles.bulk_seconds / both : 1.0);
-  } else {
-    clock.lap(Stage::Bulk);
-  }
-  if (tiles.inverted > 0) {
-    const Model& m = model_;
-    std::ostringstream s;
-    s << tiles.inverted << " triangle(s) inverted (J <= 0) at step " << m.step << ", t = " << m.time
-      << " s: the step is too large for the motion, or the loading is beyond what the mesh can take";
-    throw InstabilityError(s.str());
-  }
-}
-
 void Simulation::addProcessForces(StageClock& clock) {
   for (std::size_t i = 0; i < processes_.size(); ++i) {
     processes_[i]->addForces(model_);
@@ -332,14 +313,13 @@ void Simulation::integrate(StageClock& clock) {
   }
 }
 
-Simulation::TileForces Simulation::runTiles() {
+void Simulation::addTileForces(StageClock& clock) {
   // Forces start at zero: the velocity update of the previous step cleared them as it read
   // them (one pass over the nodes less), and initialise() cleared them before the first step.
   // Tile by tile (a tile's triangles, then its crack elements, whose nodes are then in cache),
   // colour by colour: no two tiles of a colour share a node. With crack elements, each tile
   // clocks its two parts.
   Model& m = model_;
-  TileForces out;
   broke_.clear();
   const bool clock_tiles = has_crack_tasks_;
   // One parallel region for all colours, a barrier between them (the end of each `omp for`):
@@ -367,17 +347,32 @@ Simulation::TileForces Simulation::runTiles() {
       }
     }
   }
+  Index inverted = 0;
+  double bulk_seconds = 0.0, crack_seconds = 0.0;  // thread-seconds of each part of the tiles
   for (size_t k = 0; k < inverted_per_task_.size(); ++k) {
-    out.inverted += inverted_per_task_[k];
+    inverted += inverted_per_task_[k];
     broke_.insert(broke_.end(), broke_per_task_[k].begin(), broke_per_task_[k].end());
-    out.bulk_seconds += seconds_per_task_[k][0];
-    out.crack_seconds += seconds_per_task_[k][1];
+    bulk_seconds += seconds_per_task_[k][0];
+    crack_seconds += seconds_per_task_[k][1];
   }
   if (!broke_.empty()) {
     std::sort(broke_.begin(), broke_.end());
     broken_count_ += static_cast<long>(broke_.size());
   }
-  return out;
+  if (has_crack_tasks_) {
+    // The pass's wall time is shared between the bulk and crack stages in proportion to the
+    // thread-seconds each part took.
+    const double both = bulk_seconds + crack_seconds;
+    clock.lapShared(Stage::Bulk, Stage::Cracks, both > 0 ? bulk_seconds / both : 1.0);
+  } else {
+    clock.lap(Stage::Bulk);
+  }
+  if (inverted > 0) {
+    std::ostringstream s;
+    s << inverted << " triangle(s) inverted (J <= 0) at step " << m.step << ", t = " << m.time
+      << " s: the step is too large for the motion, or the loading is beyond what the mesh can take";
+    throw InstabilityError(s.str());
+  }
 }
 
 void Simulation::prepareRates() {

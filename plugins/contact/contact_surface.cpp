@@ -112,7 +112,7 @@ void Surface::stateFields(Self& self, Visit&& visit) {
   visit("crack_added", self.crack_added_, static_cast<long>(self.crack_added_.size()));
 }
 
-// Loaded into the vectors reset() reserved (LoadFields assigns), so that later additions still
+// Loaded into the vectors reset() reserved (StateReader::array keeps them), so that later additions still
 // do not allocate.
 void Surface::save(StateWriter& w) const { stateFields(*this, SaveFields{w}); }
 void Surface::load(const StateReader& r) { stateFields(*this, LoadFields{r}); }

@@ -181,7 +181,9 @@ class PluginLoader {
   std::vector<std::string> loaded_;
 };
 
-// Directory of the running executable (for finding plugins and share/ files).
+// The running executable ("crackle" when /proc/self/exe cannot be read), and its directory
+// (for finding plugins and share/ files; "." then).
+std::string executablePath();
 std::string executableDir();
 // The share folder of the running executable (plotting scripts): executableDir()/../share/crackle.
 std::string shareDir();

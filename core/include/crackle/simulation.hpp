@@ -71,20 +71,15 @@ class Simulation {
     std::vector<Task> bulk, cracks;
   };
   // The stages of step(), in order, each charging its time to the clock.
-  void addTileForces(StageClock& clock);     // bulk and crack forces; throws on an inverted triangle
+  void addTileForces(StageClock& clock);     // bulk and crack forces tile by tile, into broke_
+                                             // the elements that broke; throws on an inverted triangle
   void addProcessForces(StageClock& clock);  // each process's forces, and a fluid driver's flow
   void integrate(StageClock& clock);         // velocities, constraints, positions, time
   void orderByStage();                       // the processes in the data flow's order (initialise)
   void buildWorkLists();                     // the tiles' batches per colour, their slots (initialise)
-
-  struct TileForces {
-    Index inverted = 0;                              // triangles with J <= 0
-    double bulk_seconds = 0.0, crack_seconds = 0.0;  // thread-seconds of each part (with cracks)
-  };
-  TileForces runTiles();    // bulk and crack forces tile by tile; fills broke_
-  void prepareRates();      // dt / m per node, when the step has changed
-  void updateVelocities();  // v += dt f / m (and the viscous work's partial sums); clears the forces
-  void sumViscousWork();    // the partial sums into the viscous work, once a step
+  void prepareRates();                       // dt / m per node, when the step has changed
+  void updateVelocities();                   // v += dt f / m (and the viscous work's partial sums); clears the forces
+  void sumViscousWork();                     // the partial sums into the viscous work, once a step
 
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;

@@ -65,8 +65,10 @@ class StateReader {
   template <class T>
   void array(const std::string& key, std::vector<T>& v, long expected = -1) const {
     static_assert(std::is_trivially_copyable_v<T>, "a state array holds plain values");
+    // Into `v` (resize, assign), so that the capacity setup() reserved stays.
     if constexpr (std::is_same_v<T, double>) {
-      v = doubles(key, expected);
+      const std::vector<double> d = doubles(key, expected);
+      v.assign(d.begin(), d.end());
     } else if constexpr (std::is_integral_v<T> || std::is_enum_v<T>) {
       const std::vector<std::int64_t> w = integers(key, expected);
       v.resize(w.size());
@@ -126,9 +128,7 @@ struct LoadFields {
   const StateReader& r;
   template <class T>
   void operator()(const std::string& key, std::vector<T>& v, long expected = -1) const {
-    std::vector<T> read;
-    r.array(key, read, expected);
-    v.assign(read.begin(), read.end());  // into the capacity setup() reserved
+    r.array(key, v, expected);
   }
   template <class T>
   void operator()(const std::string& key, T& v) const {
