@@ -256,8 +256,7 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   mesh = MeshData{};
   addPhysics(sim, c, h);
   sim.initialise(run->ctx);
-  std::string who;
-  sim.setTimeStep(0.5 * sim.stableTimeStep(who));
+  sim.setAutomaticTimeStep(0.5);
   const Index nt = m.triangles.size();
   // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
   const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));
@@ -397,15 +396,20 @@ nlohmann::json benchScene(const std::string& name, const std::string& file, doub
     const int threads = setThreads(requested);
     Simulation& sim = *scene->sim;
     Model& m = sim.model();
-    const long steps = std::min(scene->max_steps, static_cast<long>(std::ceil(until / m.dt)));
+    // Blocks of simulated time: the automatic step shrinks as elements break, so the steps to
+    // `until` are counted as they are made.
+    until = std::min(until, scene->end_time);
+    long steps = 0;
     double wall = 0.0, best = std::numeric_limits<double>::infinity();
     for (long b = 0; b < kBlocks; ++b) {
-      const long n_b = steps * (b + 1) / kBlocks - steps * b / kBlocks;
+      const double block_end = until * static_cast<double>(b + 1) / kBlocks;
+      long n_b = 0;
       const auto t0 = std::chrono::steady_clock::now();
-      for (long k = 0; k < n_b; ++k) sim.step(scene->ctx);
+      for (; m.time < block_end - 1e-9 * m.dt && steps + n_b < scene->max_steps; ++n_b) sim.step(scene->ctx);
       const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       wall += w;
-      best = std::min(best, w / static_cast<double>(n_b));
+      steps += n_b;
+      if (n_b > 0) best = std::min(best, w / static_cast<double>(n_b));
     }
     const double nt = static_cast<double>(m.triangles.size());
     nlohmann::json stages;

@@ -163,13 +163,24 @@ void Simulation::buildWorkLists() {
   seconds_per_task_.assign(static_cast<size_t>(all_tiles), {0.0, 0.0});
 }
 
-double Simulation::stableTimeStep(std::string& who) const {
+namespace {
+
+// One part of the stable limit (bulk, crack springs, a process) and what sets it.
+struct Limit {
+  double dt = std::numeric_limits<double>::infinity();
+  std::string who;
+};
+
+// The parts add their stiffness on the same masses: by Weyl's inequality the largest frequency
+// of the sum is at most the sum of the parts' largest frequencies squared, so 1/dt^2 = sum of
+// 1/dt_i^2 is safe even where the parts' critical elements share nodes. Summed in the parts'
+// order, from `start`.
+double addInverseSquare(double start, double dt) { return std::isfinite(dt) ? start + 1.0 / (dt * dt) : start; }
+
+}  // namespace
+
+double Simulation::stableTimeStep(std::string& who, bool worst) const {
   const Model& m = model_;
-  // The smallest limit of each part (bulk, crack springs, each process), and what sets it.
-  struct Limit {
-    double dt = std::numeric_limits<double>::infinity();
-    std::string who;
-  };
   std::vector<Limit> parts;
   auto scan = [&](const auto& groups, const auto& laws, auto describe) {
     Limit part;
@@ -194,19 +205,16 @@ double Simulation::stableTimeStep(std::string& who) const {
   });
   for (const auto& p : processes_) {
     Limit part;
-    part.dt = p->stableTimeStep(m, part.who);
+    part.dt = worst ? p->worstStableTimeStep(m, part.who) : p->stableTimeStep(m, part.who);
     part.who = p->typeName() + ": " + part.who;
     parts.push_back(part);
   }
-  // The parts add their stiffness on the same masses: by Weyl's inequality the largest
-  // frequency of the sum is at most the sum of the parts' largest frequencies squared, so
-  // 1/dt^2 = sum of 1/dt_i^2 is safe even where the parts' critical elements share nodes.
   double inverse_square = 0.0;
   const Limit* dominant = nullptr;
   int finite = 0;
   for (const Limit& part : parts) {
+    inverse_square = addInverseSquare(inverse_square, part.dt);
     if (!std::isfinite(part.dt)) continue;
-    inverse_square += 1.0 / (part.dt * part.dt);
     ++finite;
     if (!dominant || part.dt < dominant->dt) dominant = &part;
   }
@@ -221,7 +229,7 @@ double Simulation::stableTimeStep(std::string& who) const {
 
 void Simulation::setTimeStep(double dt, const Place& where) {
   std::string who;
-  const double limit = stableTimeStep(who);
+  const double limit = stableTimeStep(who, true);
   if (!(dt > 0)) throw InputError(where, "the time step must be positive");
   if (dt > limit) {
     std::ostringstream s;
@@ -230,6 +238,36 @@ void Simulation::setTimeStep(double dt, const Place& where) {
     throw InputError(where, s.str());
   }
   model_.dt = dt;
+  automatic_safety_ = 0.0;
+}
+
+void Simulation::setAutomaticTimeStep(double safety) {
+  std::string who;
+  const double limit = stableTimeStep(who);
+  // The bulk and crack parts do not change: kept as stableTimeStep summed them (the same order,
+  // so that unchanged process limits give this step to the bit).
+  const Model& m = model_;
+  double bulk = std::numeric_limits<double>::infinity(), crack = bulk;
+  for (size_t i = 0; i < m.materials.size(); ++i)
+    for (const Range& r : m.materials[i].batches) {
+      Index crit = kNone;
+      bulk = std::min(bulk, bulk_[i]->stableTimeStep(m, r, crit));
+    }
+  for (size_t i = 0; i < m.crack_laws.size(); ++i)
+    for (const Range& r : m.crack_laws[i].batches) {
+      Index crit = kNone;
+      crack = std::min(crack, crack_[i]->stableTimeStep(m, r, crit));
+    }
+  fixed_inverse_square_ = addInverseSquare(addInverseSquare(0.0, bulk), crack);
+  automatic_safety_ = safety;
+  model_.dt = safety * limit;
+}
+
+void Simulation::followStableStep() {
+  double inverse_square = fixed_inverse_square_;
+  std::string who;
+  for (const auto& p : processes_) inverse_square = addInverseSquare(inverse_square, p->stableTimeStep(model_, who));
+  if (inverse_square > 0.0) model_.dt = std::min(model_.dt, automatic_safety_ / std::sqrt(inverse_square));
 }
 
 // The processes run in the order of their Stage (process.hpp), the data flow's: contact, fluid,
@@ -251,6 +289,7 @@ void Simulation::step(RunContext& ctx) {
     p->afterStep(model_, ctx);  // detectors and records: events, probes
     clock.lap(p->stage());
   }
+  if (automatic_safety_ > 0.0 && !broke_.empty()) followStableStep();  // new faces may touch
 }
 
 void Simulation::addProcessForces(StageClock& clock) {

@@ -22,7 +22,7 @@ namespace {
 // Raised when the layout below changes: an older checkpoint is then refused, not misread.
 // 2: the header of checksums before the HDF5 file, the build, texts as datasets, the appended
 // files' lines and checksums. 3: the plugins' members one dataset each (their stateFields lists).
-constexpr long kFormat = 3;
+constexpr long kFormat = 4;
 
 // The crackle that wrote a checkpoint: a restart continues bit for bit only on the same one.
 const char* const kBuild = "crackle " CRACKLE_VERSION_STRING " (" CRACKLE_COMPILER_ID ")";
@@ -72,6 +72,7 @@ void kernelFields(M& m, Runner& runner, Visit&& visit) {
   visit("next_output", runner.next_output);
   visit("last_output", runner.last_output);
   visit("outputs", runner.outputs);
+  visit("planned_steps", runner.steps);
 }
 
 // A value of the table; a list of lines is saved as their bytes, one '\n' after each.
@@ -364,7 +365,9 @@ void writeKernel(H5::H5File& file, const Scene& S, const RunnerState& runner, co
   H5::Group kernel = file.createGroup("/kernel");
   kernel.createGroup("series");
   StateWriter w(&kernel, where + " /kernel");
-  kernelFields(m, runner, SaveFields{w});
+  RunnerState planned = runner;
+  planned.steps = S.max_steps;
+  kernelFields(m, planned, SaveFields{w});
   w.value("broken_count", S.sim->brokenCount());
   w.value("viscous_work", S.sim->viscousWork());
   energyFields(energy.state(), [&](const char* key, const auto& field) { put(w, key, field); });
@@ -484,6 +487,7 @@ RunnerState readCheckpoint(const std::string& path, Scene& S) {
     H5::Group kernel = file.openGroup("/kernel");
     StateReader r(&kernel, path + " /kernel");
     kernelFields(m, runner, LoadFields{r});
+    S.max_steps = runner.steps;  // as the stopped run had it (the automatic step may have shrunk)
     long broken = 0;
     r.value("broken_count", broken);
     S.sim->setBrokenCount(broken);

@@ -122,7 +122,8 @@ using Clock = std::chrono::steady_clock;
 // A progress bar on a terminal, plain periodic lines otherwise, nothing when quiet.
 class Progress {
  public:
-  Progress(bool quiet, long total)
+  // `total` is the scene's step plan, which grows when the automatic step shrinks.
+  Progress(bool quiet, const long& total)
       : quiet_(quiet), tty_(isatty(STDOUT_FILENO) == 1), total_(total), start_(Clock::now()) {}
   void update(long step, double t, bool force = false) {
     if (quiet_) return;
@@ -147,9 +148,17 @@ class Progress {
 
  private:
   bool quiet_, tty_;
-  long total_;
+  const long& total_;
   Clock::time_point start_, last_{};
 };
+
+// The automatic step shrank (faces joined contact: Simulation::followStableStep): the steps left
+// to time.end at the new step. A run of time.steps keeps its count. Returns the step planned for.
+double replanSteps(Scene& S, const Model& m) {
+  if (S.time.integer("steps") > 0) return m.dt;
+  S.max_steps = m.step + static_cast<long>(std::ceil((S.end_time - m.time) / m.dt - 1e-9));
+  return m.dt;
+}
 
 }  // namespace
 
@@ -404,8 +413,10 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   // guard, the field outputs, the progress line, checkpoints and stops.
   int stop = 0;
   try {
+    double planned_dt = m.dt;
     for (long k = m.step; k < S.max_steps && !stop; ++k) {
       sim.step(S.ctx);
+      if (m.dt != planned_dt) planned_dt = replanSteps(S, m);
       energy.afterStep(S.max_steps - k - 1);
       outputs.atStep();
       progress.update(m.step, m.time);

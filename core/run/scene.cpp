@@ -22,8 +22,15 @@ ParamSpec timeSpec() {
   ParamSpec s("time integration: explicit central differences");
   s.realOptional("end", "s", "simulated time at which the run stops").above(0);
   s.integer("steps", 0, "number of steps (0: until 'end')").atLeast(0);
-  s.realOptional("dt", "s", "time step; left out: the automatic step safety * stable limit").above(0);
-  s.real("safety", 0.5, "", "fraction of the stable limit used by the automatic step").above(0).atMost(1);
+  s.realOptional("dt", "s",
+                 "time step, checked against the stable limit with every crack element broken; left out: the "
+                 "automatic step, safety * the stable limit of the faces that can touch, shrinking as elements break")
+      .above(0);
+  s.real("safety", 0.5, "",
+         "fraction of the stable limit used by the automatic step; above 1 only to measure the estimate's margin "
+         "(docs/stability.md): the guards stop what goes unstable")
+      .above(0)
+      .atMost(4);
   return s;
 }
 
@@ -663,7 +670,7 @@ void setTimeAndOutput(Scene& S, const SceneLimits& limits) {
     S.user_dt = true;
     S.sim->setTimeStep(S.time.real("dt"), S.time.place("dt"));
   } else {
-    S.sim->setTimeStep(S.time.real("safety") * S.stable_dt);
+    S.sim->setAutomaticTimeStep(S.time.real("safety"));
   }
   const double dt = model.dt;
   S.max_steps = S.time.integer("steps");

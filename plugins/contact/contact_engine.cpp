@@ -137,12 +137,14 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   searches_ = 0;
   work_ = 0.0;
   forces_done_ = false;
+  extendStepLimit(m, 0);
 }
 
 bool Engine::canTouch(const Model& m) const { return surface_.faces().size() > 0 || m.cracks.size() > 0; }
 
 void Engine::addBroken(const Model& m, const std::vector<Index>& cracks) {
   for (Index c : cracks) dirty_ = surface_.addCrackFaces(m, c) || dirty_;
+  if (!limit_.stale) extendStepLimit(m, limit_.faces_counted);
 }
 
 bool Engine::needsSearch(const Model& m) const {
@@ -323,18 +325,81 @@ void Engine::accumulateWork(const Model& m) {
   forces_done_ = true;
 }
 
+namespace {
+
+// A node at a mesh vertex where F faces end can be behind about half of those of other
+// triangles at once, each at end weight 1/2, and is a face node of as many springs of others.
+// Gershgorin on the stiffness matrix, with k = p length / h: omega^2 <= 2 k F / m, so the step
+// 2/omega = sqrt(2 m / (k F)). A node of a single face on each side (F = 2) gets sqrt(m / k):
+// two touching nodes, 2k on the reduced mass m/2. The nodes at one vertex touch one another:
+// take the stiffest spring and the lightest node of the vertex for each of them. (On a fully
+// fragmented, compressed pack the measured limit is 1.2 times this.)
+double vertexStep(double m_min, double k_max, int faces) {
+  return std::sqrt(2.0 * m_min / (k_max * std::max(2, faces)));
+}
+
+std::size_t vertexCount(const Model& m) {
+  if (m.nodes.vertex.size() != static_cast<std::size_t>(m.nodes.size()))
+    return static_cast<std::size_t>(m.nodes.size());
+  Index most = -1;
+  for (Index v : m.nodes.vertex) most = std::max(most, v);
+  return static_cast<std::size_t>(most + 1);
+}
+
+Index vertexOf(const Model& m, Index i) {
+  return m.nodes.vertex.size() == static_cast<std::size_t>(m.nodes.size()) ? m.nodes.vertex[i] : i;
+}
+
+}  // namespace
+
+void Engine::extendStepLimit(const Model& m, Index first_face) const {
+  StepLimit& L = limit_;
+  if (first_face == 0) {
+    const std::size_t n = vertexCount(m);
+    L.faces_at.assign(n, 0);
+    L.k_max.assign(n, 0.0);
+    L.m_min.assign(n, std::numeric_limits<double>::infinity());
+    L.dt = std::numeric_limits<double>::infinity();
+    L.node = kNone;
+  }
+  const Faces& f = surface_.faces();
+  const Slaves& sl = surface_.slaves();
+  for (Index e = first_face; e < f.size(); ++e)
+    for (Index i : {f.n0[e], f.n1[e]}) ++L.faces_at[static_cast<std::size_t>(vertexOf(m, i))];
+  // The slaves' lengths and sizes are final for these faces: each end's vertex takes them, and
+  // since a vertex's terms only grow (faces, springs), its step only shrinks.
+  for (Index e = first_face; e < f.size(); ++e)
+    for (Index i : {f.n0[e], f.n1[e]}) {
+      const Index s = surface_.slaveOf(i);
+      if (m.nodes.mass[i] <= 0.0 || sl.length[s] <= 0.0) continue;
+      const auto v = static_cast<std::size_t>(vertexOf(m, i));
+      L.k_max[v] = std::max(L.k_max[v], sl.stiffness[s]);
+      L.m_min[v] = std::min(L.m_min[v], m.nodes.mass[i]);
+    }
+  const double p = std::max(s_.normal_penalty, s_.tangential_penalty);
+  for (Index e = first_face; e < f.size() && p > 0.0; ++e)
+    for (Index i : {f.n0[e], f.n1[e]}) {
+      const auto v = static_cast<std::size_t>(vertexOf(m, i));
+      if (!(L.k_max[v] > 0.0)) continue;
+      const double dt = vertexStep(L.m_min[v], p * L.k_max[v], L.faces_at[v]);
+      if (dt < L.dt) {
+        L.dt = dt;
+        L.node = i;
+      }
+    }
+  L.faces_counted = f.size();
+  L.stale = false;
+}
+
 double Engine::stableTimeStep(const Model& m, Index& node) const {
-  // A node at a mesh vertex where F faces end (all the faces that may exist) can be behind
-  // about half of those of other triangles at once, each at end weight 1/2, and is a face node
-  // of as many springs of others. Gershgorin on the stiffness matrix, with k = p length / h:
-  // omega^2 <= 2 k F / m, so the step 2/omega = sqrt(2 m / (k F)). A node of a single face on
-  // each side (F = 2) gets sqrt(m / k): two touching nodes, 2k on the reduced mass m/2.
-  // (On a fully fragmented, compressed pack the measured limit is 1.2 times this.)
-  const std::size_t n = static_cast<std::size_t>(m.nodes.size());
-  const bool by_vertex = m.nodes.vertex.size() == n;
-  auto vertexOf = [&](Index i) { return static_cast<std::size_t>(by_vertex ? m.nodes.vertex[i] : i); };
-  std::size_t n_vertices = 0;
-  for (std::size_t i = 0; i < n; ++i) n_vertices = std::max(n_vertices, vertexOf(static_cast<Index>(i)) + 1);
+  if (limit_.stale) extendStepLimit(m, 0);
+  if (limit_.faces_counted != surface_.faces().size()) extendStepLimit(m, limit_.faces_counted);
+  node = limit_.node;
+  return limit_.dt;
+}
+
+double Engine::worstStableTimeStep(const Model& m, Index& node) const {
+  const std::size_t n = static_cast<std::size_t>(m.nodes.size()), n_vertices = vertexCount(m);
   std::vector<double> length(n, 0.0), h(n, std::numeric_limits<double>::infinity());
   std::vector<int> faces_at(n_vertices, 0);
   forEachPotentialFace(m, [&](Index p, Index q, Index t) {
@@ -343,26 +408,24 @@ double Engine::stableTimeStep(const Model& m, Index& node) const {
     for (Index i : {p, q}) {
       length[i] += half;
       h[i] = std::min(h[i], ht);
-      ++faces_at[vertexOf(i)];
+      ++faces_at[static_cast<std::size_t>(vertexOf(m, i))];
     }
   });
   const double p = std::max(s_.normal_penalty, s_.tangential_penalty);
   double best = std::numeric_limits<double>::infinity();
   node = kNone;
   if (p <= 0.0) return best;
-  // The nodes at one vertex touch one another: take the stiffest spring and the lightest node
-  // of the vertex for each of them.
   std::vector<double> k_max(n_vertices, 0.0), m_min(n_vertices, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
     if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
-    const std::size_t v = vertexOf(static_cast<Index>(i));
+    const auto v = static_cast<std::size_t>(vertexOf(m, static_cast<Index>(i)));
     k_max[v] = std::max(k_max[v], p * length[i] / h[i]);
     m_min[v] = std::min(m_min[v], m.nodes.mass[i]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
-    const std::size_t v = vertexOf(static_cast<Index>(i));
-    const double dt = std::sqrt(2.0 * m_min[v] / (k_max[v] * std::max(2, faces_at[v])));
+    const auto v = static_cast<std::size_t>(vertexOf(m, static_cast<Index>(i)));
+    const double dt = vertexStep(m_min[v], k_max[v], faces_at[v]);
     if (dt < best) {
       best = dt;
       node = static_cast<Index>(i);
@@ -412,6 +475,7 @@ void Engine::save(StateWriter& w) const {
 void Engine::load(const StateReader& r) {
   surface_.load(r);
   stateFields(*this, LoadFields{r});
+  limit_.stale = true;
 }
 
 }  // namespace crackle::contact

@@ -70,9 +70,13 @@ class Engine {
   // (the trapezoidal rule; the next addForces adds the other half with the new forces).
   void accumulateWork(const Model& m);
   double work() const { return work_; }  // J per metre, since setup
-  // Smallest stable step of the penalty springs of every face that can exist; `node` is the
-  // node that sets it.
+  // Smallest stable step of the penalty springs of the faces present (pre-existing, broken,
+  // boundary); `node` is the node that sets it. Kept up to date as faces join, so O(1): it only
+  // shrinks, and the kernel asks again after each step in which elements broke.
   double stableTimeStep(const Model& m, Index& node) const;
+  // The same over every face that can exist (every crack element broken): the bound a fixed
+  // time.dt is checked against, computed anew on each call.
+  double worstStableTimeStep(const Model& m, Index& node) const;
 
   // The candidate search, run by addForces when needed; public for tests.
   bool needsSearch(const Model& m) const;
@@ -99,6 +103,8 @@ class Engine {
   void computePairForces(const Model& m);
   void assemble(Model& m) const;
   double power(const Model& m) const;  // sum of the pair forces times relative velocities
+  // The per-vertex terms of stableTimeStep for the faces from `first_face` on (all: anew).
+  void extendStepLimit(const Model& m, Index first_face) const;
 
   Settings s_;
   std::vector<Index> surface_edges_;  // boundary edges that take part, each once
@@ -114,6 +120,17 @@ class Engine {
   long searches_ = 0;
   double work_ = 0.0;
   bool forces_done_ = false;  // a step has been integrated since setup
+  // stableTimeStep's terms per mesh vertex over the faces present, from the surface's slaves
+  // (their lengths and sizes are checkpointed; these are rebuilt from them after a load).
+  struct StepLimit {
+    std::vector<int> faces_at;         // face ends at the vertex
+    std::vector<double> k_max, m_min;  // its stiffest slave spring (/ penalty), lightest slave
+    Index faces_counted = 0;           // faces of the surface taken in so far
+    double dt = 0.0;                   // the smallest vertex limit, at `node`
+    Index node = kNone;
+    bool stale = true;  // set by load(): rebuild before use
+  };
+  mutable StepLimit limit_;
 };
 
 }  // namespace crackle::contact

@@ -85,6 +85,13 @@ double PenaltyContact::stableTimeStep(const Model& m, std::string& who) const {
   return dt;
 }
 
+double PenaltyContact::worstStableTimeStep(const Model& m, std::string& who) const {
+  Index node = kNone;
+  const double dt = engine_.worstStableTimeStep(m, node);
+  if (node != kNone) who = "contact penalty at node " + std::to_string(node) + ", every crack element broken";
+  return dt;
+}
+
 void PenaltyContact::afterStep(Model& m, RunContext& ctx) {
   engine_.accumulateWork(m);
   if (ctx.broke_this_step && !ctx.broke_this_step->empty()) engine_.addBroken(m, *ctx.broke_this_step);

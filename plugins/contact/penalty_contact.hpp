@@ -17,6 +17,7 @@ class PenaltyContact final : public Contact {
 
   bool setup(Model& m, RunContext& ctx) override;
   double stableTimeStep(const Model& m, std::string& who) const override;
+  double worstStableTimeStep(const Model& m, std::string& who) const override;
   void addForces(Model& m) override { engine_.addForces(m); }
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "contact_engine.hpp"
 #include "crackle/scene.hpp"
 
 namespace {
@@ -180,4 +181,48 @@ TEST_CASE("scene: two blocks collide across an open fracture; momentum kept, no 
     if (aperture > 0) CHECK(right_before < 1e-9 * p0[0]);  // nothing pushes before the gap closes
     CHECK(right_peak > 0.5 * p0[0]);                       // then the collision hands momentum over
   }
+}
+
+TEST_CASE("the automatic step follows contact's faces as elements break, and stays what a fresh count gives") {
+  auto scene = load("breaking_plate");
+  crackle::Simulation& sim = *scene->sim;
+  crackle::Model& m = sim.model();
+  const crackle::Process* contact = nullptr;
+  for (const auto& p : sim.processes())
+    if (p->typeName() == "penalty_contact") contact = p.get();
+  REQUIRE(contact != nullptr);
+  std::string who;
+  // No face exists before a breakage: contact imposes nothing yet, but a fixed step is checked
+  // against every crack element broken.
+  CHECK(std::isinf(contact->stableTimeStep(m, who)));
+  const double worst = contact->worstStableTimeStep(m, who);
+  REQUIRE(std::isfinite(worst));
+  const double start = m.dt;
+  CHECK(start == doctest::Approx(0.5 * sim.stableTimeStep(who)).epsilon(1e-15));
+
+  long steps_with_breaks = 0;
+  for (int k = 0; k < 300; ++k) {
+    const long before = sim.brokenCount();
+    sim.step(scene->ctx);
+    steps_with_breaks += sim.brokenCount() > before;
+  }
+  REQUIRE(sim.brokenCount() > 20);
+  REQUIRE(steps_with_breaks > 3);
+  // The step kept up: safety x the limit of the faces of now (the engine's running count, equal
+  // to one made anew over the broken elements within the order of its sums), and it shrank.
+  const double now = contact->stableTimeStep(m, who);
+  crackle::contact::Settings s;
+  s.normal_penalty = s.tangential_penalty = 30e9;  // the default: the largest Young's modulus
+  crackle::contact::Engine fresh(s);
+  fresh.setup(m, {});
+  crackle::Index node = crackle::kNone;
+  CHECK(now == doctest::Approx(fresh.stableTimeStep(m, node)).epsilon(1e-14));
+  CHECK(m.dt == doctest::Approx(0.5 * sim.stableTimeStep(who)).epsilon(1e-14));
+  CHECK(m.dt < 0.95 * start);
+  CHECK(now >= worst);
+  // Every element broken: the running count reaches the worst case.
+  std::vector<crackle::Index> all;
+  for (crackle::Index c = 0; c < m.cracks.size(); ++c) all.push_back(c);
+  fresh.addBroken(m, all);
+  CHECK(fresh.stableTimeStep(m, node) == doctest::Approx(worst).epsilon(1e-14));
 }

@@ -5,7 +5,7 @@ set:
 - post=[]
 keys:
   steps:
-    value: 39274
+    value: 39275
     abs: 0
   stable_dt_s:
     value: 1.0184918662042469e-07
@@ -32,44 +32,44 @@ keys:
     abs: 2
     rel: 0.02
   energy_J_per_m.kinetic:
-    value: 0.00570894723546887
+    value: 0.005708378260314256
     rel: 0.001
     abs: 1.0e-09
   energy_J_per_m.strain:
-    value: 4.951409939483541
+    value: 4.951288238655533
     rel: 0.001
     abs: 1.0e-09
   verification.error:
-    value: 0.0244843244638282
+    value: 0.024485251851896095
     abs: 0.0001
   verification.expected:
-    value: 0.09953142505880146
+    value: 0.09953133496062208
     rel: 1.0e-12
   verification.measured:
     value: 0.10196838476428835
     rel: 0.0001
   verification.pressure_Pa:
-    value: 2319913.4707701406
+    value: 2319900.86105065
     rel: 0.0001
   verification.pressure_error:
-    value: 0.025573629492891214
+    value: 0.025567590878431634
     abs: 0.0001
   verification.pressure_expected_Pa:
-    value: 2262064.277059516
+    value: 2262065.3008970185
     rel: 0.0001
   verification.time_s:
-    value: 0.0020000124776662345
+    value: 0.0020000097619795746
     rel: 0.0001
   fluid.breakdown_pressure_Pa:
     value: 6456353.729431364
     rel: 0.0001
   fluid.final_pressure_Pa:
-    value: 2319913.4707701406
+    value: 2319900.86105065
     rel: 0.0001
   fluid.wet_elements:
     value: 101
     abs: 2
     rel: 0.02
   fluid.volume_balance_error:
-    value: 1.2751616450741028e-12
+    value: 3.356944482820286e-12
     abs: 1.0e-09

@@ -5,10 +5,10 @@ set:
 - post=[]
 keys:
   steps:
-    value: 4156
+    value: 2890
     abs: 0
   stable_dt_s:
-    value: 2.1658805905481318e-07
+    value: 3.1144513442450727e-07
     rel: 1.0e-09
   counts.triangles:
     value: 490
@@ -32,10 +32,10 @@ keys:
     abs: 2
     rel: 0.02
   energy_J_per_m.kinetic:
-    value: 46.41978562840994
+    value: 46.41653490524791
     rel: 0.001
     abs: 1.0e-09
   energy_J_per_m.strain:
-    value: 0.6288727276415669
+    value: 0.6315810284201168
     rel: 0.001
     abs: 1.0e-09

@@ -87,8 +87,8 @@ hostile_case(max_steps_zero --expect-exit 2 --expect "--max-steps: error: the st
 # A sweep checks every variant before the first runs: variant 1's bad value is refused with
 # nothing run and nothing written.
 hostile_case(sweep_second_variant_bad --expect-exit 2 --nothing-written out
-  --expect "second_variant_bad.yaml:5:3: error: variant 1 \\(time.safety = 2\\) of the sweep is not a valid scene"
-  --expect "'time.safety' = 2 is out of range" --absent "variant_0 \\("
+  --expect "second_variant_bad.yaml:5:3: error: variant 1 \\(time.safety = 5\\) of the sweep is not a valid scene"
+  --expect "'time.safety' = 5 is out of range" --absent "variant_0 \\("
   -- sweep ${scenes}/second_variant_bad.yaml --out {work}/out)
 
 # Late or unclear errors made early and clear.

@@ -67,8 +67,7 @@ std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::stri
   for (auto& p : processes) sim->addProcess(p);
   RunContext ctx;
   sim->initialise(ctx);
-  std::string who;
-  sim->setTimeStep(safety * sim->stableTimeStep(who));
+  sim->setAutomaticTimeStep(safety);
   return sim;
 }
 

@@ -22,6 +22,7 @@ struct RunnerState {
   double next_output = 0.0;   // simulated time of the next field output
   double last_output = -1.0;  // time of the last regular field output (-1: none)
   long outputs = 0;           // field outputs written so far
+  long steps = 0;  // the steps planned to the end (Scene::max_steps; it grows when the automatic step shrinks)
 };
 
 // Writes DIR/checkpoint.h5 (through DIR/checkpoint.h5.tmp, renamed over the old one: a

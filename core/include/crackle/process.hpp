@@ -35,10 +35,15 @@ class Process : public Object {
   // nothing to do in this scene (e.g. contact with nothing that can touch): it is then dropped,
   // so the scene pays nothing for it.
   virtual bool setup(Model&, RunContext&) { return true; }
-  // Smallest stable step this process imposes (penalty springs); `who` names its origin.
+  // Smallest stable step this process imposes now (penalty springs); `who` names its origin.
+  // The automatic step asks again after every step in which crack elements broke (a limit may
+  // shrink as they break, contact's does): keep it cheap.
   virtual double stableTimeStep(const Model&, std::string& /*who*/) const {
     return std::numeric_limits<double>::infinity();
   }
+  // The smallest it can become over the run (every crack element broken): what a scene's fixed
+  // time.dt is checked against. By default the limit of now, for a limit that does not change.
+  virtual double worstStableTimeStep(const Model& m, std::string& who) const { return stableTimeStep(m, who); }
   virtual void addForces(Model&) {}  // in its stage, after the bulk and crack forces
   // After the velocity update, before positions move; on one thread inside the kernel's parallel
   // region of the node passes (an `omp parallel` in it runs on that thread alone).

@@ -31,11 +31,15 @@ class Simulation {
   // Masses, crack-law setup, process setup (processes with nothing to do are dropped),
   // work lists. Call once after the model's registries are filled.
   void initialise(RunContext& ctx);
-  // Smallest stable step over every element, penalty spring and process; `who` names it.
-  double stableTimeStep(std::string& who) const;
-  // Sets the step; refuses (InputError) a step above the stable limit, naming the limit and
+  // Smallest stable step over every element, penalty spring and process; `who` names it. Now,
+  // or the smallest it can become (`worst`: every crack element broken, Process::worstStableTimeStep).
+  double stableTimeStep(std::string& who, bool worst = false) const;
+  // A fixed step; refuses (InputError) a step above the worst stable limit, naming the limit and
   // the element or process that sets it.
   void setTimeStep(double dt, const Place& where = {});
+  // The automatic step: safety x the stable limit of now, followed as it shrinks (after each
+  // step in which elements broke, the processes' limits are asked again).
+  void setAutomaticTimeStep(double safety);
   // One step: forces, velocity update, constraints, positions, detectors.
   // Throws InstabilityError on an inverted element or a non-finite velocity.
   void step(RunContext& ctx);
@@ -78,6 +82,7 @@ class Simulation {
   void orderByStage();                       // the processes in the data flow's order (initialise)
   void buildWorkLists();                     // the tiles' batches per colour, their slots (initialise)
   void prepareRates();                       // dt / m per node, when the step has changed
+  void followStableStep();                   // the automatic step after a step with breakages
   void updateVelocities();                   // v += dt f / m (and the viscous work's partial sums); clears the forces
   void sumViscousWork();                     // the partial sums into the viscous work, once a step
 
@@ -98,6 +103,8 @@ class Simulation {
   std::vector<double> viscous_partial_;  // per node chunk: the viscous work of the step
   double viscous_work_ = 0.0, viscous_pairing_ = 0.0;
   double dt_of_rates_ = 0.0;
+  double automatic_safety_ = 0.0;      // 0: a fixed step
+  double fixed_inverse_square_ = 0.0;  // the bulk and crack parts of the limit, 1/dt^2 (they do not change)
   StageSeconds stage_seconds_{};
   long broken_count_ = 0;
   bool initialised_ = false;

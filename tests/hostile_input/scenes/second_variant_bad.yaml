@@ -1,5 +1,5 @@
-# Variant 1's time.safety (2) is out of range: the sweep is refused before variant 0 runs.
+# Variant 1's time.safety (5) is out of range: the sweep is refused before variant 0 runs.
 scene: small_flow.yaml
 mode: grid
 parameters:
-  time.safety: [0.5, 2]
+  time.safety: [0.5, 5]
