@@ -13,6 +13,6 @@ cracks:
 loads:
   - {type: prescribed_velocity, boundary: [left], vx: -1 m/s}
   - {type: prescribed_velocity, boundary: [right], vx: 1 m/s}
-time: {steps: 200}
+time: {steps: 200, safety: 0.5}
 output: {enabled: false}
 post: []

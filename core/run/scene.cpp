@@ -26,9 +26,9 @@ ParamSpec timeSpec() {
                  "time step, checked against the stable limit with every crack element broken; left out: the "
                  "automatic step, safety * the stable limit of the faces that can touch, shrinking as elements break")
       .above(0);
-  s.real("safety", 0.5, "",
-         "fraction of the stable limit used by the automatic step; above 1 only to measure the estimate's margin "
-         "(docs/stability.md): the guards stop what goes unstable")
+  s.real("safety", 0.9, "",
+         "fraction of the stable limit used by the automatic step (the limit is a bound, 1.2 to 3 times below the "
+         "measured one: docs/stability.md); above 1 only to measure that margin: the guards stop what goes unstable")
       .above(0)
       .atMost(4);
   return s;

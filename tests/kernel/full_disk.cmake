@@ -43,12 +43,12 @@ function(full_case size regex)
   set(failures "${failures}${f}" PARENT_SCOPE)
 endfunction()
 
-# The field outputs (454 KiB estimated) do not fit: refused before the first step, exit 2.
+# The field outputs (655 KiB estimated: 6 outputs, the 200 steps at the default safety 0.9) do not fit: refused before the first step, exit 2.
 unmount()
 mount_tmpfs(256k rc)
 execute_process(COMMAND ${CRACKLE} run ${SCENES}/small_break.yaml --out ${disk}/run --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-if(NOT rc EQUAL 2 OR NOT e MATCHES "error: the run would write about 454 KiB: the field outputs .* more than 2[0-9.]+ KiB free where it writes")
+if(NOT rc EQUAL 2 OR NOT e MATCHES "error: the run would write about 655 KiB: the field outputs .* more than 2[0-9.]+ KiB free where it writes")
   set(failures "${failures}\n256k: exit status ${rc}, expected 2 with the disk estimate:\n${e}")
 endif()
 # Written anyway (--max-disk): results.h5 does not fit (HDF5 1.10 used to crash at exit after

@@ -68,3 +68,10 @@ stability_cli(stability_collision_1000_past_limit ${collision} "--set=loads.0.vx
 stability_cli(stability_fractures_at_rest_stay_at_rest gravity_settling.yaml "--set=loads.0.g=[0, 0]"
   --set=geometry.fracture_sets.0.orientation=60 --set=geometry.fracture_sets.1.orientation=-30
   "--set=time.end=20 us" --max-final-energy 1e-12)
+
+# The Brazilian disc through its failure with contact between the broken faces: the automatic
+# step starts from the crack elements (no face exists) and shrinks as 143 elements break and
+# their faces join contact; the energy balance stays closed (measured 3.2e-3).
+stability_cli(stability_brazilian_disc_contact_after_failure ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml
+  "--set=contact={type: penalty_contact}" --set=cracks.law.track_work=true --set=post=[] --set=output.enabled=true
+  "--set=output.every=0.05 ms" --max-residual 1e-2 --min-area-ratio 0.99)
