@@ -362,14 +362,18 @@ void Simulation::addTileForces(StageClock& clock) {
   broke_.clear();
   const bool clock_tiles = has_crack_tasks_;
   // One parallel region for all colours, a barrier between them (the end of each `omp for`):
-  // a region per colour woke the threads four times a step. Tiles are handed out one by one
-  // (which thread runs a tile changes no sum), so that a thread whose core is taken by another
-  // process leaves its tiles to the others.
+  // a region per colour woke the threads four times a step. Each thread takes a contiguous block
+  // of each colour's tiles (which thread runs a tile changes no sum): tiles follow the space-
+  // filling curve, so its tiles' nodes are about the half of the nodes that the node passes give
+  // it, and stay in its cache. Handing tiles out one by one (dynamic) let them wander between the
+  // cores: on example 1, two threads, the node passes took 16.0 s against 10.2 s static, the whole
+  // run to 3 ms 1.17 times longer (paired runs); beside a busy process static is no worse (two
+  // threads 1.64 times one thread, 1.66 dynamic).
 #pragma omp parallel if (parallel_tiles_)
   for (size_t c = 0; c < tasks_.size(); ++c) {
     const std::vector<TileWork>& tasks = tasks_[c];
     const Index nt = static_cast<Index>(tasks.size()), first = colour_first_[c];
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
     for (Index k = 0; k < nt; ++k) {
       const TileWork& w = tasks[k];
       const Index slot = first + k;
