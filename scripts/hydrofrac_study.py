@@ -60,7 +60,13 @@ def statistics(row):
     for name, v in entries(s, "b_value"):
         pop = v.get("population", {})
         label = "%s (%s, %s)" % (name, pop.get("source", "raw"), pop.get("magnitude", "energy"))
-        out["b: " + label] = (v["b"], v["sigma_b"], v["mc"], v["n"]) if "b" in v else "(error: %s)" % v.get("error")
+        if "b" not in v:
+            out["b: " + label] = "(error: %s)" % v.get("error")
+        elif v.get("method") == "b_positive":  # insensitive to Mc: its differences, not Mc, count
+            out["b: " + label] = "%.2f +- %.2f (b+, dMc %.2f, %d differences)" % (
+                v["b"], v["sigma_b"], v["min_difference"], v["differences"])
+        else:
+            out["b: " + label] = (v["b"], v["sigma_b"], v["mc"], v["n"])
     for name, v in entries(s, "d_value"):
         out["D: " + name] = (v["D"], v["r_min"], v["r_max"], v["r2"]) if "D" in v else "(error: %s)" % v.get("error")
     for name, v in entries(s, "equivalent_events"):
