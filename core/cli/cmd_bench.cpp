@@ -256,7 +256,8 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
   mesh = MeshData{};
   addPhysics(sim, c, h);
   sim.initialise(run->ctx);
-  sim.setAutomaticTimeStep(0.5);
+  std::string who;
+  sim.setAutomaticTimeStep(0.5, who);
   const Index nt = m.triangles.size();
   // About 1e8 triangle-steps per case: 5-30 s at the speeds this machine reaches.
   const long steps = std::max<long>(20, static_cast<long>(1e8 / nt));

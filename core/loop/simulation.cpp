@@ -180,6 +180,11 @@ double addInverseSquare(double start, double dt) { return std::isfinite(dt) ? st
 }  // namespace
 
 double Simulation::stableTimeStep(std::string& who, bool worst) const {
+  double fixed = 0.0;
+  return stableTimeStep(who, worst, fixed);
+}
+
+double Simulation::stableTimeStep(std::string& who, bool worst, double& fixed_inverse_square) const {
   const Model& m = model_;
   std::vector<Limit> parts;
   auto scan = [&](const auto& groups, const auto& laws, auto describe) {
@@ -214,6 +219,7 @@ double Simulation::stableTimeStep(std::string& who, bool worst) const {
   int finite = 0;
   for (const Limit& part : parts) {
     inverse_square = addInverseSquare(inverse_square, part.dt);
+    if (&part == &parts[1]) fixed_inverse_square = inverse_square;  // bulk and crack parts: fixed
     if (!std::isfinite(part.dt)) continue;
     ++finite;
     if (!dominant || part.dt < dominant->dt) dominant = &part;
@@ -241,26 +247,13 @@ void Simulation::setTimeStep(double dt, const Place& where) {
   automatic_safety_ = 0.0;
 }
 
-void Simulation::setAutomaticTimeStep(double safety) {
-  std::string who;
-  const double limit = stableTimeStep(who);
-  // The bulk and crack parts do not change: kept as stableTimeStep summed them (the same order,
-  // so that unchanged process limits give this step to the bit).
-  const Model& m = model_;
-  double bulk = std::numeric_limits<double>::infinity(), crack = bulk;
-  for (size_t i = 0; i < m.materials.size(); ++i)
-    for (const Range& r : m.materials[i].batches) {
-      Index crit = kNone;
-      bulk = std::min(bulk, bulk_[i]->stableTimeStep(m, r, crit));
-    }
-  for (size_t i = 0; i < m.crack_laws.size(); ++i)
-    for (const Range& r : m.crack_laws[i].batches) {
-      Index crit = kNone;
-      crack = std::min(crack, crack_[i]->stableTimeStep(m, r, crit));
-    }
-  fixed_inverse_square_ = addInverseSquare(addInverseSquare(0.0, bulk), crack);
+double Simulation::setAutomaticTimeStep(double safety, std::string& who) {
+  // The bulk and crack parts do not change: followStableStep starts from their sum as summed
+  // here, so that unchanged process limits give this step to the bit.
+  const double limit = stableTimeStep(who, false, fixed_inverse_square_);
   automatic_safety_ = safety;
   model_.dt = safety * limit;
+  return limit;
 }
 
 void Simulation::followStableStep() {

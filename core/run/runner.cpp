@@ -153,11 +153,10 @@ class Progress {
 };
 
 // The automatic step shrank (faces joined contact: Simulation::followStableStep): the steps left
-// to time.end at the new step. A run of time.steps keeps its count. Returns the step planned for.
-double replanSteps(Scene& S, const Model& m) {
-  if (S.time.integer("steps") > 0) return m.dt;
-  S.max_steps = m.step + static_cast<long>(std::ceil((S.end_time - m.time) / m.dt - 1e-9));
-  return m.dt;
+// to time.end at the new step. A run of time.steps keeps its count.
+void replanSteps(Scene& S, const Model& m) {
+  if (S.time.integer("steps") == 0)
+    S.max_steps = m.step + static_cast<long>(std::ceil((S.end_time - m.time) / m.dt - 1e-9));
 }
 
 }  // namespace
@@ -416,7 +415,10 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     double planned_dt = m.dt;
     for (long k = m.step; k < S.max_steps && !stop; ++k) {
       sim.step(S.ctx);
-      if (m.dt != planned_dt) planned_dt = replanSteps(S, m);
+      if (m.dt != planned_dt) {
+        replanSteps(S, m);
+        planned_dt = m.dt;
+      }
       energy.afterStep(S.max_steps - k - 1);
       outputs.atStep();
       progress.update(m.step, m.time);

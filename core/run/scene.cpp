@@ -665,12 +665,12 @@ void checkRunMemory(const YAML::Node& R, const std::string& file, Scene& S, cons
 // The time step (the scene's or safety x the stable one), the step count and the outputs.
 void setTimeAndOutput(Scene& S, const SceneLimits& limits) {
   const Model& model = S.sim->model();
-  S.stable_dt = S.sim->stableTimeStep(S.stable_who);
   if (S.time.has("dt")) {
     S.user_dt = true;
+    S.stable_dt = S.sim->stableTimeStep(S.stable_who);
     S.sim->setTimeStep(S.time.real("dt"), S.time.place("dt"));
   } else {
-    S.sim->setAutomaticTimeStep(S.time.real("safety"));
+    S.stable_dt = S.sim->setAutomaticTimeStep(S.time.real("safety"), S.stable_who);
   }
   const double dt = model.dt;
   S.max_steps = S.time.integer("steps");

@@ -137,14 +137,13 @@ void Engine::setup(const Model& m, const std::vector<Index>& surface_groups) {
   searches_ = 0;
   work_ = 0.0;
   forces_done_ = false;
-  extendStepLimit(m, 0);
+  limit_ = StepLimit{};  // counted at the first stableTimeStep
 }
 
 bool Engine::canTouch(const Model& m) const { return surface_.faces().size() > 0 || m.cracks.size() > 0; }
 
 void Engine::addBroken(const Model& m, const std::vector<Index>& cracks) {
   for (Index c : cracks) dirty_ = surface_.addCrackFaces(m, c) || dirty_;
-  if (!limit_.stale) extendStepLimit(m, limit_.faces_counted);
 }
 
 bool Engine::needsSearch(const Model& m) const {
@@ -352,8 +351,7 @@ Index vertexOf(const Model& m, Index i) {
 
 }  // namespace
 
-void Engine::extendStepLimit(const Model& m, Index first_face) const {
-  StepLimit& L = limit_;
+void Engine::extendStepLimit(const Model& m, const Surface& surface, StepLimit& L, Index first_face) const {
   if (first_face == 0) {
     const std::size_t n = vertexCount(m);
     L.faces_at.assign(n, 0);
@@ -362,15 +360,15 @@ void Engine::extendStepLimit(const Model& m, Index first_face) const {
     L.dt = std::numeric_limits<double>::infinity();
     L.node = kNone;
   }
-  const Faces& f = surface_.faces();
-  const Slaves& sl = surface_.slaves();
+  const Faces& f = surface.faces();
+  const Slaves& sl = surface.slaves();
   for (Index e = first_face; e < f.size(); ++e)
     for (Index i : {f.n0[e], f.n1[e]}) ++L.faces_at[static_cast<std::size_t>(vertexOf(m, i))];
   // The slaves' lengths and sizes are final for these faces: each end's vertex takes them, and
   // since a vertex's terms only grow (faces, springs), its step only shrinks.
   for (Index e = first_face; e < f.size(); ++e)
     for (Index i : {f.n0[e], f.n1[e]}) {
-      const Index s = surface_.slaveOf(i);
+      const Index s = surface.slaveOf(i);
       if (m.nodes.mass[i] <= 0.0 || sl.length[s] <= 0.0) continue;
       const auto v = static_cast<std::size_t>(vertexOf(m, i));
       L.k_max[v] = std::max(L.k_max[v], sl.stiffness[s]);
@@ -388,50 +386,27 @@ void Engine::extendStepLimit(const Model& m, Index first_face) const {
       }
     }
   L.faces_counted = f.size();
-  L.stale = false;
 }
 
 double Engine::stableTimeStep(const Model& m, Index& node) const {
-  if (limit_.stale) extendStepLimit(m, 0);
-  if (limit_.faces_counted != surface_.faces().size()) extendStepLimit(m, limit_.faces_counted);
+  // Counted when asked: anew after setup or a load, then the faces that joined since.
+  if (limit_.faces_counted != surface_.faces().size())
+    extendStepLimit(m, surface_, limit_, limit_.faces_counted == kNone ? 0 : limit_.faces_counted);
   node = limit_.node;
   return limit_.dt;
 }
 
 double Engine::worstStableTimeStep(const Model& m, Index& node) const {
-  const std::size_t n = static_cast<std::size_t>(m.nodes.size()), n_vertices = vertexCount(m);
-  std::vector<double> length(n, 0.0), h(n, std::numeric_limits<double>::infinity());
-  std::vector<int> faces_at(n_vertices, 0);
-  forEachPotentialFace(m, [&](Index p, Index q, Index t) {
-    const double half = 0.5 * std::hypot(m.nodes.X[q] - m.nodes.X[p], m.nodes.Y[q] - m.nodes.Y[p]);
-    const double ht = referenceAltitude(m, t);
-    for (Index i : {p, q}) {
-      length[i] += half;
-      h[i] = std::min(h[i], ht);
-      ++faces_at[static_cast<std::size_t>(vertexOf(m, i))];
-    }
-  });
-  const double p = std::max(s_.normal_penalty, s_.tangential_penalty);
-  double best = std::numeric_limits<double>::infinity();
-  node = kNone;
-  if (p <= 0.0) return best;
-  std::vector<double> k_max(n_vertices, 0.0), m_min(n_vertices, std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
-    const auto v = static_cast<std::size_t>(vertexOf(m, static_cast<Index>(i)));
-    k_max[v] = std::max(k_max[v], p * length[i] / h[i]);
-    m_min[v] = std::min(m_min[v], m.nodes.mass[i]);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (length[i] <= 0.0 || m.nodes.mass[i] <= 0.0) continue;
-    const auto v = static_cast<std::size_t>(vertexOf(m, static_cast<Index>(i)));
-    const double dt = vertexStep(m_min[v], k_max[v], faces_at[v]);
-    if (dt < best) {
-      best = dt;
-      node = static_cast<Index>(i);
-    }
-  }
-  return best;
+  // The same count on a surface of every face that can exist, as if every crack element broke.
+  Index potential = 0;
+  forEachPotentialFace(m, [&](Index, Index, Index) { ++potential; });
+  Surface all;
+  all.reset(m, s_.max_depth, potential, std::min(m.nodes.size(), 2 * potential));
+  forEachPotentialFace(m, [&](Index p, Index q, Index t) { all.addFace(m, p, q, t); });
+  StepLimit worst;
+  extendStepLimit(m, all, worst, 0);
+  node = worst.node;
+  return worst.dt;
 }
 
 Index Engine::activeCount() const {
@@ -475,7 +450,7 @@ void Engine::save(StateWriter& w) const {
 void Engine::load(const StateReader& r) {
   surface_.load(r);
   stateFields(*this, LoadFields{r});
-  limit_.stale = true;
+  limit_ = StepLimit{};  // counted anew from the loaded faces and slaves
 }
 
 }  // namespace crackle::contact

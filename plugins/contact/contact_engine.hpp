@@ -71,8 +71,8 @@ class Engine {
   void accumulateWork(const Model& m);
   double work() const { return work_; }  // J per metre, since setup
   // Smallest stable step of the penalty springs of the faces present (pre-existing, broken,
-  // boundary); `node` is the node that sets it. Kept up to date as faces join, so O(1): it only
-  // shrinks, and the kernel asks again after each step in which elements broke.
+  // boundary); `node` is the node that sets it. Each call counts only the faces that joined
+  // since the last: it only shrinks, and the kernel asks again after each step with breakages.
   double stableTimeStep(const Model& m, Index& node) const;
   // The same over every face that can exist (every crack element broken): the bound a fixed
   // time.dt is checked against, computed anew on each call.
@@ -103,8 +103,6 @@ class Engine {
   void computePairForces(const Model& m);
   void assemble(Model& m) const;
   double power(const Model& m) const;  // sum of the pair forces times relative velocities
-  // The per-vertex terms of stableTimeStep for the faces from `first_face` on (all: anew).
-  void extendStepLimit(const Model& m, Index first_face) const;
 
   Settings s_;
   std::vector<Index> surface_edges_;  // boundary edges that take part, each once
@@ -120,16 +118,17 @@ class Engine {
   long searches_ = 0;
   double work_ = 0.0;
   bool forces_done_ = false;  // a step has been integrated since setup
-  // stableTimeStep's terms per mesh vertex over the faces present, from the surface's slaves
-  // (their lengths and sizes are checkpointed; these are rebuilt from them after a load).
+  // stableTimeStep's terms per mesh vertex over a surface's faces, from its slaves (their lengths
+  // and sizes are checkpointed; these are counted anew from them after a load).
   struct StepLimit {
     std::vector<int> faces_at;         // face ends at the vertex
     std::vector<double> k_max, m_min;  // its stiffest slave spring (/ penalty), lightest slave
-    Index faces_counted = 0;           // faces of the surface taken in so far
+    Index faces_counted = kNone;       // faces of the surface taken in so far (kNone: none yet)
     double dt = 0.0;                   // the smallest vertex limit, at `node`
     Index node = kNone;
-    bool stale = true;  // set by load(): rebuild before use
   };
+  // Takes the faces of `surface` from `first_face` on into L (0: anew).
+  void extendStepLimit(const Model& m, const Surface& surface, StepLimit& L, Index first_face) const;
   mutable StepLimit limit_;
 };
 

@@ -67,7 +67,8 @@ std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::stri
   for (auto& p : processes) sim->addProcess(p);
   RunContext ctx;
   sim->initialise(ctx);
-  sim->setAutomaticTimeStep(safety);
+  std::string who;
+  sim->setAutomaticTimeStep(safety, who);
   return sim;
 }
 

@@ -38,8 +38,9 @@ class Simulation {
   // the element or process that sets it.
   void setTimeStep(double dt, const Place& where = {});
   // The automatic step: safety x the stable limit of now, followed as it shrinks (after each
-  // step in which elements broke, the processes' limits are asked again).
-  void setAutomaticTimeStep(double safety);
+  // step in which elements broke, the processes' limits are asked again). Returns the limit of
+  // now, `who` what sets it.
+  double setAutomaticTimeStep(double safety, std::string& who);
   // One step: forces, velocity update, constraints, positions, detectors.
   // Throws InstabilityError on an inverted element or a non-finite velocity.
   void step(RunContext& ctx);
@@ -82,9 +83,11 @@ class Simulation {
   void orderByStage();                       // the processes in the data flow's order (initialise)
   void buildWorkLists();                     // the tiles' batches per colour, their slots (initialise)
   void prepareRates();                       // dt / m per node, when the step has changed
-  void followStableStep();                   // the automatic step after a step with breakages
-  void updateVelocities();                   // v += dt f / m (and the viscous work's partial sums); clears the forces
-  void sumViscousWork();                     // the partial sums into the viscous work, once a step
+  // stableTimeStep, and the bulk and crack parts' 1/dt^2 as summed there.
+  double stableTimeStep(std::string& who, bool worst, double& fixed_inverse_square) const;
+  void followStableStep();  // the automatic step after a step with breakages
+  void updateVelocities();  // v += dt f / m (and the viscous work's partial sums); clears the forces
+  void sumViscousWork();    // the partial sums into the viscous work, once a step
 
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
