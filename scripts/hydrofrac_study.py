@@ -48,6 +48,11 @@ def entries(summary, kind):
     return [(name, v) for name, v in post.items() if isinstance(v, dict) and v.get("type") == kind]
 
 
+def reason(error):
+    """An entry's error without the scene's place ('FILE:LINE:COL: error: ')."""
+    return str(error).split(" error: ", 1)[-1]
+
+
 def statistics(row):
     s = row["summary"]
     out = {"h_hole_mm": 1e3 * row["sizes"][0], "h_far_mm": 1e3 * row["sizes"][-1], "status": row["csv"]["status"]}
@@ -61,20 +66,28 @@ def statistics(row):
         pop = v.get("population", {})
         label = "%s (%s, %s)" % (name, pop.get("source", "raw"), pop.get("magnitude", "energy"))
         if "b" not in v:
-            out["b: " + label] = "(error: %s)" % v.get("error")
+            out["b: " + label] = "(error: %s)" % reason(v.get("error"))
         elif v.get("method") == "b_positive":  # insensitive to Mc: its differences, not Mc, count
-            out["b: " + label] = "%.2f +- %.2f (b+, dMc %.2f, %d differences)" % (
-                v["b"], v["sigma_b"], v["min_difference"], v["differences"])
+            out["b: " + label] = BPositive(v["b"], v["sigma_b"], v["min_difference"], v["differences"])
         else:
             out["b: " + label] = (v["b"], v["sigma_b"], v["mc"], v["n"])
     for name, v in entries(s, "d_value"):
-        out["D: " + name] = (v["D"], v["r_min"], v["r_max"], v["r2"]) if "D" in v else "(error: %s)" % v.get("error")
+        out["D: " + name] = (v["D"], v["r_min"], v["r_max"], v["r2"]) if "D" in v else "(error: %s)" % reason(v.get("error"))
     for name, v in entries(s, "equivalent_events"):
         out["speeds_m_s"] = v.get("speeds_m_s", [])
     return out
 
 
+class BPositive(tuple):
+    """b-positive's b, sigma_b, dMc and the number of differences it used."""
+
+    def __new__(cls, b, sigma, dmc, n):
+        return super().__new__(cls, (b, sigma, dmc, n))
+
+
 def cell(v):
+    if isinstance(v, BPositive):
+        return "%.2f +- %.2f (b+, dMc %.2f, %d differences)" % v
     if isinstance(v, tuple) and len(v) == 4 and isinstance(v[3], int):  # b, sigma_b, Mc, n
         return "%.2f +- %.2f (Mc %.1f, %d)" % v
     if isinstance(v, tuple):  # D, r_min, r_max, r^2
@@ -108,12 +121,20 @@ def figure(stats, path, title):
     for ax, (label, keys) in zip(axes.flat, panels):
         for key in keys:
             if key == "speeds_m_s":
-                for i in range(max(len(s.get(key, [])) for s in done)):
-                    ys = [s[key][i] if i < len(s.get(key, [])) else math.nan for s in done]
-                    ax.plot(h, ys, "o-", label="speed %d (in time order)" % (i + 1))
+                # The first burst, the median of the later ones, and the range of all: the
+                # number of equivalent events changes with h, so speed k is no series.
+                speeds = [s.get(key, []) for s in done]
+                ax.fill_between(h, [min(v) if v else math.nan for v in speeds],
+                                [max(v) if v else math.nan for v in speeds], color="C0", alpha=0.15,
+                                label="range of all")
+                ax.plot(h, [v[0] if v else math.nan for v in speeds], "o-", color="C3", label="first burst")
+                ax.plot(h, [sorted(v[1:])[len(v[1:]) // 2] if len(v) > 1 else math.nan for v in speeds], "s--",
+                        color="C0", label="median of the later ones")
                 continue
             ys = [s[key][0] if isinstance(s.get(key), tuple) else (s[key] if isinstance(s.get(key), float) else math.nan)
                   for s in done]
+            if key.startswith("b: ") and all(not isinstance(s.get(key), tuple) or s[key][3] < 10 for s in done):
+                continue  # b from fewer than 10 events (the equivalent events): in the table, not drawn
             errors = [s[key][1] if key.startswith("b: ") and isinstance(s.get(key), tuple) else 0.0 for s in done]
             ax.errorbar(h, ys, yerr=errors if key.startswith("b: ") else None, fmt="o-", capsize=3,
                         label=key[3:] if key[:3] in ("b: ", "D: ") else None)
@@ -121,7 +142,7 @@ def figure(stats, path, title):
         ax.set_ylabel(label)
         ax.invert_xaxis()  # finer to the right
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7)
+            ax.legend(fontsize=7, loc="best", framealpha=0.7)
         wall = ax.twinx()
         wall.plot(h, [s["wall_s"] for s in done], "s:", color="grey")
         wall.set_ylabel("wall time (s, grey)", color="grey")

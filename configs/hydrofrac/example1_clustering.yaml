@@ -95,7 +95,12 @@ post:
   - {name: fmd, type: fmd_figure, b_value: b_raw, title: "Example 1: FMD of the raw events"}
   - {name: density, type: density_figure, title: "Example 1: failure density of the main fracture and the fluid pressure"}
   - {name: map, type: fracture_map_figure, events: raw, title: "Example 1: raw events over sigma_1 (size ~ log energy)"}
+  # Issue 23's study (docs/hydrofrac.md, "Against resolution"): b of the source's moment magnitude,
+  # b-positive (insensitive to Mc) on both magnitudes, and b of the equivalent events (few: n shown).
   - {name: b_moment, type: b_value, events: raw, magnitude: moment}
+  - {name: b_plus, type: b_value, events: raw, method: b_positive}
+  - {name: b_plus_moment, type: b_value, events: raw, magnitude: moment, method: b_positive}
+  - {name: b_eq, type: b_value, events: clustered, min_events: 3}
   - {name: located, type: waveform_location, events: clustered}  # located_events.csv against the equivalent events
   - {name: seismograms, type: seismogram_figure, events: clustered, start: 1 ms,
      title: "Example 1: v_y at the geophones, equivalent events in red"}

@@ -107,6 +107,12 @@ post:
   - {name: b_raw, type: b_value, events: raw}
   - {name: D_raw, type: d_value, events: raw, min_pairs: 10}
   - {name: b_bedding, type: b_value, events: raw, filter: {interface: [bedding]}}
+  # Issue 23's study (docs/hydrofrac.md, "Against resolution"): b of the source's moment magnitude,
+  # b-positive (insensitive to Mc) on both magnitudes, and b of the equivalent events (few: n shown).
+  - {name: b_moment, type: b_value, events: raw, magnitude: moment}
+  - {name: b_plus, type: b_value, events: raw, method: b_positive}
+  - {name: b_plus_moment, type: b_value, events: raw, magnitude: moment, method: b_positive}
+  - {name: b_eq, type: b_value, events: clustered, min_events: 3}
   - {name: fmd, type: fmd_figure, b_value: b_raw, title: "Example 2: FMD of the raw events"}
   - {name: corr, type: correlation_figure, d_value: D_raw, title: "Example 2: correlation integral of the raw events"}
   - {name: density, type: density_figure, title: "Example 2: failure density of the main fracture and the fluid pressure"}

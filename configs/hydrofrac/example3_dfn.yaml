@@ -97,6 +97,12 @@ post:
   - {name: D_hf, type: d_value, events: raw, min_pairs: 10, filter: {interface: [intact_rock]}}
   - {name: D_all, type: d_value, events: raw, min_pairs: 10}
   - {name: D_main, type: d_value, events: raw, min_pairs: 10, filter: {fracture: [largest]}}
+  # Issue 23's study (docs/hydrofrac.md, "Against resolution"): b of the source's moment magnitude,
+  # b-positive (insensitive to Mc) on both magnitudes, and b of the equivalent events (few: n shown).
+  - {name: b_moment, type: b_value, events: raw, magnitude: moment}
+  - {name: b_plus, type: b_value, events: raw, method: b_positive}
+  - {name: b_plus_moment, type: b_value, events: raw, magnitude: moment, method: b_positive}
+  - {name: b_eq, type: b_value, events: clustered, min_events: 3}
   - {name: fmd_hf, type: fmd_figure, b_value: b_hf, title: "Example 3: FMD of the HF (intact rock) events"}
   - {name: fmd_dfn, type: fmd_figure, b_value: b_dfn, title: "Example 3: FMD of the DFN (reactivation) events"}
   - {name: density, type: density_figure, title: "Example 3: failure density of the main fracture and the fluid pressure"}
