@@ -29,6 +29,7 @@
 #include "crackle/scene.hpp"
 #include "crackle/simulation.hpp"
 #include "crackle/structured_mesh.hpp"
+#include "crackle/thread_adapter.hpp"
 #include "crackle/vector_loops.hpp"
 #include "errors.hpp"
 #include "parse.hpp"
@@ -131,6 +132,7 @@ struct Run {
   std::unique_ptr<EnergyBalance> guard;
   double guard_wall = 0.0;
   long done = 0;
+  std::unique_ptr<ThreadAdapter> adapter;  // the loaded case's third run: the count as `crackle run` adapts it
 };
 
 // Timed in kBlocks equal blocks as well: on a shared machine the fastest block is the speed the
@@ -274,13 +276,15 @@ std::unique_ptr<Run> setUp(const Case& c, Index target_triangles, bool with_guar
 
 // Block b of kBlocks: its share of the steps, then as many of the bare loop.
 void runBlock(Run& r, long b) {
-  setThreads(r.threads);
+  if (r.adapter) r.adapter->resume();
+  else setThreads(r.threads);
   setVectorLoops(!r.scalar);
   auto seconds = [](auto t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const long n_b = r.steps * (b + 1) / kBlocks - r.steps * b / kBlocks;
   auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < n_b; ++k) {
     r.sim.step(r.ctx);
+    if (r.adapter) r.adapter->afterStep();
     if (r.guard) {
       const auto g0 = std::chrono::steady_clock::now();
       r.guard->afterStep(r.steps - ++r.done);
@@ -465,7 +469,8 @@ bool parseBenchOptions(int argc, char** argv, BenchOptions& o) {
       "plugins' scalar loops) and intact_fdem_track_work run their blocks in turn, as do hydrofrac, "
       "hydrofrac_flow and hydrofrac_track_work, fragmenting_contact and fragmenting_contact_track_work, and "
       "elastic and elastic_geophones; "
-      "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads beside a process it keeps busy; example1 "
+      "loaded_machine runs intact_fdem at 1e4 on 1 and 2 threads, and 2 adapting as crackle run does, beside a process "
+      "it keeps busy; example1 "
       "(only when named) runs the seed's example 1 as committed to 2.5 ms, past its breakdown; catalogue_read "
       "reads a catalogue of 1e5, 1e6 or 1e7 events (small, default, large) and reports its peak memory")(
       "no-guards", "run without the energy balance guard, which a run keeps on (its cost is reported)");
@@ -510,8 +515,11 @@ void printCase(const nlohmann::json& r) {
   std::cout << r["name"].get<std::string>() << "  triangles " << r["triangles"] << "  crack elements "
             << r["crack_elements"] << "  threads " << r["threads"] << "  steps " << r["steps"] << "  wall "
             << r["wall_s"].get<double>() << " s  " << r["element_steps_per_s"].get<double>() / 1e6
-            << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle\n"
-            << std::flush;
+            << " M triangle-steps/s  " << r["bytes_per_triangle"].get<double>() << " B/triangle";
+  if (r.contains("whole_loop_vs_one_thread"))
+    std::cout << "  time vs one thread " << r["whole_loop_vs_one_thread"].get<double>();
+  if (r.contains("threads_used")) std::cout << "  (adaptive: steps at " << r["threads_used"]["steps_at"].dump() << ")";
+  std::cout << "\n" << std::flush;
 }
 
 // The group's reports, with each case's ratios to the others of its group: runs holds the chosen
@@ -538,6 +546,7 @@ void reportGroup(const std::vector<const Case*>& chosen, const std::vector<std::
     if (loaded)
       // Whole loops (what a user waits for), two threads against one, beside the same busy process.
       r["whole_loop_vs_one_thread"] = wholeCost(*runs[i]) / wholeCost(*runs[first]);
+    if (runs[i]->adapter) r["threads_used"] = runs[i]->adapter->summary();
     if (c.flow && chosen.front()->fluid && !chosen.front()->flow)
       // Against the lumped driver on the same scene, size and thread count, fastest blocks.
       r["cost_vs_injection"] = bestCost(*runs[i]) / bestCost(*runs[j]);
@@ -553,7 +562,8 @@ void benchGroup(const std::vector<const Case*>& chosen, const BenchOptions& o, c
                 nlohmann::json& out) {
   // The loaded case: one and two threads at 1e4 triangles, whatever was asked.
   const bool loaded = chosen.front()->loaded;
-  const std::vector<int> group_threads = loaded ? std::vector<int>{1, 2} : o.thread_counts;
+  // The third loaded run starts at two threads and adapts its count as `crackle run` does.
+  const std::vector<int> group_threads = loaded ? std::vector<int>{1, 2, 2} : o.thread_counts;
   const std::vector<Index> group_sizes = loaded ? std::vector<Index>{10000} : o.sizes;
   std::vector<std::unique_ptr<Run>> runs;  // case by case, then thread count, then size
   for (const Case* c : chosen)
@@ -562,6 +572,10 @@ void benchGroup(const std::vector<const Case*>& chosen, const BenchOptions& o, c
         const int threads = setThreads(requested);
         runs.push_back(setUp(*c, n, o.guards));
         runs.back()->threads = threads;
+        if (loaded && runs.size() % group_threads.size() == 0) {
+          ThreadAdapter::Settings s;  // the environment's CRACKLE_THREAD_ADAPT is for runs, not this case
+          runs.back()->adapter = std::make_unique<ThreadAdapter>(threads, threads, s);
+        }
       }
   {
     std::unique_ptr<BusyProcess> busy;

@@ -24,7 +24,10 @@ int cmdRun(int argc, char** argv) {
     po::options_description opts("crackle run SCENE.yaml [options]");
     opts.add_options()("help,h", "this help")("out,o", po::value(&out), "output folder (default out/<scene stem>)")(
         "set", po::value(&sets)->composing(), "override a key by its dotted path: --set fluid.rate=2e-4")(
-        "threads,t", po::value(&threads), "OpenMP threads (default: all cores)")("quiet,q", "no progress output")(
+        "threads,t", po::value(&threads),
+        "OpenMP threads at most (default: all cores; the cores other processes leave free at the start); fewer while "
+        "fewer step faster")("fixed-threads", "keep the thread count chosen at the start")("quiet,q",
+                                                                                           "no progress output")(
         "restart", po::value(&restart),
         "continue the stopped run in this folder (its checkpoint.h5), with the same scene and --set options; "
         "usually OUT.partial, which it then continues in place")(
@@ -61,6 +64,7 @@ int cmdRun(int argc, char** argv) {
     ro.out_dir = folder.path();
     ro.quiet = vm.count("quiet") > 0;
     ro.threads = threads;
+    ro.fixed_threads = vm.count("fixed-threads") > 0;
     ro.restart = !restart.empty();
     nlohmann::json summary;
     try {

@@ -1,4 +1,5 @@
 #include "crackle/runner.hpp"
+#include "crackle/thread_adapter.hpp"
 
 #include <fcntl.h>
 #include <omp.h>
@@ -62,17 +63,18 @@ ThreadChoice chooseThreads(int requested) {
   const long asked = requested > 0 ? requested : from_env;
   std::ostringstream note;
   if (asked > 0) {
-    c.threads = static_cast<int>(std::min<long>(asked, cores));
+    c.threads = c.most = static_cast<int>(std::min<long>(asked, cores));
     if (asked > cores)
       note << asked << " threads asked for (" << (requested > 0 ? "--threads" : "OMP_NUM_THREADS") << "), " << cores
            << " cores: " << c.threads << " threads";
   } else {
-    c.threads = cores;
+    c.threads = c.most = cores;
     const int others = otherRunnable();
     if (others > 0 && cores > 1) {
       c.threads = std::max(1, cores - others);
       note << others << " of " << cores << " cores busy with other processes: " << c.threads
-           << (c.threads == 1 ? " thread" : " threads") << " (--threads N to choose)";
+           << (c.threads == 1 ? " thread" : " threads") << " to start, up to " << cores
+           << " while more step faster (--threads N to choose)";
     }
   }
   c.note = note.str();
@@ -382,7 +384,10 @@ nlohmann::json interruption(const Model& m, const RunOptions& options, int stop)
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
   fs::create_directories(options.out_dir);
   const ThreadChoice choice = chooseThreads(options.threads);
-  const int threads = setThreads(choice.threads);
+  setThreads(choice.threads);
+  ThreadAdapter::Settings adapt = ThreadAdapter::fromEnvironment();
+  if (options.fixed_threads) adapt.hold_windows = 0, adapt.alternate = false;
+  ThreadAdapter adapter(options.fixed_threads ? choice.threads : choice.most, choice.threads, adapt);
   if (!choice.note.empty() && !options.quiet) std::cout << "crackle: " << choice.note << "\n";
   Simulation& sim = *S.sim;
   Model& m = sim.model();
@@ -415,6 +420,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
     double planned_dt = m.dt;
     for (long k = m.step; k < S.max_steps && !stop; ++k) {
       sim.step(S.ctx);
+      adapter.afterStep();
       if (m.dt != planned_dt) {
         replanSteps(S, m);
         planned_dt = m.dt;
@@ -433,7 +439,8 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   outputs.atEnd();
   progress.update(m.step, m.time, true);
 
-  nlohmann::json summary = runSummary(S, threads, choice, energy);
+  nlohmann::json summary = runSummary(S, choice.threads, choice, energy);
+  summary["threads_used"] = adapter.summary();
   finishRun(S, options, outputs, stop, summary);
   summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
   summary["stage_seconds"] = stageSummary(sim);

@@ -1,6 +1,7 @@
 crackle_add_test(test_kernel
   test_waves.cpp test_objectivity.cpp test_patch.cpp test_energy.cpp test_energy_balance.cpp test_in_situ.cpp
-  test_time_step.cpp test_damped_step.cpp test_discretise.cpp test_plugins.cpp test_determinism.cpp test_fracture_sets.cpp)
+  test_time_step.cpp test_damped_step.cpp test_discretise.cpp test_plugins.cpp test_determinism.cpp test_fracture_sets.cpp
+  test_thread_adapter.cpp)
 add_dependencies(test_kernel crackle_fracture)
 add_dependencies(test_kernel crackle_elastic crackle_loads crackle_seismicity)
 
@@ -154,8 +155,9 @@ set_tests_properties(cli_output_full_disk PROPERTIES SKIP_REGULAR_EXPRESSION "SK
 crackle_add_test(test_no_allocation test_no_allocation.cpp)
 add_dependencies(test_no_allocation crackle_elastic crackle_loads crackle_fracture)
 
-# A run is reproducible on any core count: identical events.csv for 1 and 2 threads.
-add_test(NAME cli_events_same_on_1_and_2_threads COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
+# A run is reproducible on any core count, and when it changes its count as it goes: identical
+# events.csv for 1 and 2 threads and for a run that switches between them.
+add_test(NAME cli_events_same_on_1_2_and_switching_threads COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crackle_exe}
   -DSCENE=${PROJECT_SOURCE_DIR}/configs/verification/pull_apart.yaml -DOUT=${PROJECT_BINARY_DIR}/tests/events_threads
   -P ${CMAKE_CURRENT_SOURCE_DIR}/same_events.cmake)
 

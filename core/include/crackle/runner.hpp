@@ -12,6 +12,9 @@ struct RunOptions {
   std::string out_dir;
   bool quiet = false;
   int threads = 0;  // 0: OpenMP's default
+  // Keep the count chosen at the start; otherwise the run takes fewer threads while fewer step
+  // faster (a core another process took: ThreadAdapter).
+  bool fixed_threads = false;
   // Checkpoints (checkpoint.hpp): every this many steps and/or minutes of wall time (0: never);
   // always on SIGINT or SIGTERM, which then end the run (Interrupted).
   long checkpoint_steps = 0;
@@ -74,6 +77,7 @@ inline constexpr const char* kDefaultSpinCount = "1000";
 // The OpenMP thread count for a run, and why, when it is not what was asked for.
 struct ThreadChoice {
   int threads = 1;
+  int most = 1;      // the count asked for, or every core: what the run may go back up to
   std::string note;  // empty: as asked (or every core, none busy)
 };
 // `requested` > 0: that many (at most the cores). 0: OMP_NUM_THREADS if set (at most the cores),
