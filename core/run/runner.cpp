@@ -285,7 +285,7 @@ class Checkpoints {
 };
 
 // What the run reports of itself (summary.json's run part); the processes add theirs.
-nlohmann::json runSummary(const Scene& S, int threads, const ThreadChoice& choice, const EnergyBalance& energy) {
+nlohmann::json runSummary(const Scene& S, const ThreadChoice& choice, const EnergyBalance& energy) {
   const Simulation& sim = *S.sim;
   const Model& m = sim.model();
   nlohmann::json summary;
@@ -295,7 +295,7 @@ nlohmann::json runSummary(const Scene& S, int threads, const ThreadChoice& choic
   summary["stable_dt_s"] = S.stable_dt;
   summary["dt_origin"] = S.user_dt ? "scene" : "automatic";
   summary["simulated_time_s"] = m.time;
-  summary["threads"] = threads;
+  summary["threads"] = choice.threads;
   if (!choice.note.empty()) summary["threads_note"] = choice.note;
   summary["openmp_wait"] = openmpWaitPolicy();
   long broken = 0;
@@ -384,9 +384,9 @@ nlohmann::json interruption(const Model& m, const RunOptions& options, int stop)
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
   fs::create_directories(options.out_dir);
   const ThreadChoice choice = chooseThreads(options.threads);
-  setThreads(choice.threads);
+  // The adapter sets OpenMP's count (after Gmsh, which sets it to 1 when it initialises).
   ThreadAdapter::Settings adapt = ThreadAdapter::fromEnvironment();
-  if (options.fixed_threads) adapt.hold_windows = 0, adapt.alternate = false;
+  if (options.fixed_threads) adapt.mode = ThreadAdapter::Mode::Fixed;
   ThreadAdapter adapter(options.fixed_threads ? choice.threads : choice.most, choice.threads, adapt);
   if (!choice.note.empty() && !options.quiet) std::cout << "crackle: " << choice.note << "\n";
   Simulation& sim = *S.sim;
@@ -439,7 +439,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   outputs.atEnd();
   progress.update(m.step, m.time, true);
 
-  nlohmann::json summary = runSummary(S, choice.threads, choice, energy);
+  nlohmann::json summary = runSummary(S, choice, energy);
   summary["threads_used"] = adapter.summary();
   finishRun(S, options, outputs, stop, summary);
   summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();

@@ -12,8 +12,8 @@ ThreadAdapter::Settings ThreadAdapter::fromEnvironment() {
   Settings s;
   if (const char* v = std::getenv("CRACKLE_THREAD_ADAPT")) {
     const std::string mode = v;
-    if (mode == "off") s.hold_windows = s.max_hold_windows = 0;
-    if (mode == "alternate") s.alternate = true, s.window_seconds = 0.0;  // every window_steps steps
+    if (mode == "off") s.mode = Mode::Fixed;
+    if (mode == "alternate") s.mode = Mode::Alternate, s.window_seconds = 0.0;  // every window_steps steps
   }
   return s;
 }
@@ -48,7 +48,7 @@ void ThreadAdapter::afterStep() {
   const double seconds = std::chrono::duration<double>(now - last_).count();
   last_ = now;
   ++steps_at_[static_cast<std::size_t>(phase_ == Phase::Probe ? probed_ : current_)];
-  if (most_ == 1 || (!s_.alternate && s_.hold_windows == 0)) return;
+  if (most_ == 1 || s_.mode == Mode::Fixed) return;
   if (first_) {
     first_ = false;
     return;
@@ -64,7 +64,7 @@ void ThreadAdapter::afterStep() {
 }
 
 void ThreadAdapter::endWindow(double per_step) {
-  if (s_.alternate) {
+  if (s_.mode == Mode::Alternate) {
     current_ = neighbour();
     probe_down_ = !probe_down_;
     ++switches_;

@@ -73,7 +73,7 @@ TEST_CASE("the thread adapter keeps its count when the other is no faster, and n
 TEST_CASE("with one thread at most, or adaptation off, the count stays where it started") {
   ThreadAdapter one(1, 1, quick());
   ThreadAdapter::Settings off = quick();
-  off.hold_windows = off.max_hold_windows = 0;
+  off.mode = ThreadAdapter::Mode::Fixed;
   ThreadAdapter fixed(2, 2, off);
   for (int k = 0; k < 50; ++k) {
     one.afterStep();

@@ -13,15 +13,18 @@ namespace crackle {
 
 class ThreadAdapter {
  public:
+  // Adapt: probe and keep the faster count. Fixed: keep `start`. Alternate (tests): change the
+  // count at every window, whatever the times.
+  enum class Mode { Adapt, Fixed, Alternate };
   struct Settings {
+    Mode mode = Mode::Adapt;
     double window_seconds = 0.05;  // a window lasts at least this long...
     long window_steps = 8;         // ...and this many steps
     int hold_windows = 16;         // windows at the chosen count before the next probe
     int max_hold_windows = 256;    // the hold doubles after each probe that loses, up to this
     double gain = 0.9;             // the probed count wins below this fraction of the time per step
-    bool alternate = false;        // tests: change the count at every window, whatever the times
   };
-  // Reads CRACKLE_THREAD_ADAPT from the environment: "off" (keep `start`) or "alternate".
+  // Reads CRACKLE_THREAD_ADAPT from the environment: "off" (Fixed) or "alternate".
   static Settings fromEnvironment();
 
   // `most` >= 1 threads at most, starting at `start` (clamped to 1..most); sets OpenMP's count.
