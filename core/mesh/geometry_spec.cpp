@@ -81,6 +81,26 @@ ParamSpec geometrySpec() {
   set.integer("seed", 1, "random seed of the traces' and segments' offsets").atLeast(0.0);
   set.realOptional("size", "m", "element size along the segments; default mesh.size").above(0.0);
 
+  ParamSpec cluster(
+      "A perforation cluster of the well: a straight notch through the well (a pre-existing fracture of its own "
+      "edge group, the cluster's name) that the well's fluid enters through the cluster's perforations.");
+  cluster.stringRequired("name", "edge group of the notch, and the cluster's name in the fluid's and events' outputs");
+  cluster.realRequired("at", "m", "distance along the well from the middle of its path (negative: towards its start)");
+  cluster.integer("perforations", 6, "number of perforations, whose friction sets the cluster's share").atLeast(1);
+  cluster.realRequired("diameter", "m", "diameter of each perforation").above(0.0);
+  cluster.real("direction", 90.0, "deg", "angle of the notch from the well's axis, counter-clockwise");
+  cluster.realRequired("length", "m", "length of the notch, centred on the well").above(0.0);
+  cluster.real("aperture", 1e-3, "m", "initial aperture of the notch, which holds the cluster's first fluid")
+      .above(0.0);
+
+  ParamSpec well(
+      "A well in plan view: a straight path (not meshed: its diameter is small against the stage) with perforation "
+      "clusters along it.");
+  well.stringRequired("name", "name a fluid driver's `source` gives to take all its clusters");
+  well.realListRequired("path", "m", "its two ends, [[x0, y0], [x1, y1]]").points().size(4);
+  well.blockList("clusters", cluster, "the perforation clusters of the stage");
+  well.realOptional("size", "m", "element size along the notches; default mesh.size").above(0.0);
+
   ParamSpec geometry(
       "The solid and its mesh: a domain with holes and polylines meshed by Gmsh, or a .msh "
       "file.");
@@ -92,6 +112,7 @@ ParamSpec geometrySpec() {
   geometry.blockList("holes", hole, "circular holes, e.g. a borehole with casing and cement");
   geometry.blockList("polylines", polyline, "interfaces (bedding planes, faults) to conform to");
   geometry.blockList("fracture_sets", set, "sets of pre-existing fractures by orientation, spacing and length");
+  geometry.blockList("wells", well, "wells in plan view with perforation clusters (a horizontal-well stage)");
   geometry.block("mesh", mesh, "element sizes and mesher options", true);
   return geometry;
 }

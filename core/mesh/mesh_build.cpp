@@ -405,7 +405,11 @@ MeshData buildMesh(const Params& geometry, const std::string& scene_dir, const s
   if (!geometry.has("domain"))
     throw InputError(geometry.where(), "geometry: give a `domain` (rectangle or disc) or a `file`");
   const Geometry geo = readGeometry(geometry);
-  return meshGeometry(geo, geometry.where().str() + ": geometry", save_msh);
+  MeshData mesh = meshGeometry(geo, geometry.where().str() + ": geometry", save_msh);
+  for (const Well& w : geo.wells)
+    for (const Cluster& c : w.clusters)
+      mesh.clusters.push_back({w.name, c.name, c.x, c.y, c.perforations, c.diameter, c.aperture});
+  return mesh;
 }
 
 }  // namespace crackle

@@ -113,6 +113,7 @@ class GeometryReader {
     if (g.has("holes")) readHoles();
     if (g.has("polylines")) readPolylines();
     if (g.has("fracture_sets")) readFractureSets();
+    if (g.has("wells")) readWells();
     checkTriangleCount();
     diags.throwIfAny();
     return geo;
@@ -286,6 +287,57 @@ class GeometryReader {
         sizeSource(f, "fracture set '" + name + "'", size);
         owner.insert(owner.end(), geo.polylines.size() - first - 1, owner.back());
       }
+    }
+  }
+
+  // Wells: each cluster's notch is a polyline named by the cluster, through its point on the
+  // well at `direction` from the well's axis. Clusters off the well, sharing a place, or whose
+  // notch leaves the solid are refused at their keys.
+  void readWells() {
+    const double tol = 1e-9 * std::max(geo.domain.scale(), 1e-3);
+    for (const Params& w : g.blocks("wells")) {
+      Well well{w.string("name"), {}};
+      claimName(well.name, w.where());
+      const auto& path = w.realList("path");
+      const double dx = path[2] - path[0], dy = path[3] - path[1], len = std::hypot(dx, dy);
+      if (!(len > tol)) {
+        diags.error(w.place("path"), "geometry.wells: the path of well '" + well.name + "' has no length");
+        continue;
+      }
+      const double size = w.has("size") ? w.real("size") : geo.mesh.size;
+      const double axis = std::atan2(dy, dx), mx = 0.5 * (path[0] + path[2]), my = 0.5 * (path[1] + path[3]);
+      std::vector<double> taken;  // `at` of the clusters read so far
+      for (const Params& c : w.has("clusters") ? w.blocks("clusters") : std::vector<Params>{}) {
+        const std::string name = c.string("name"),
+                          what = "geometry.wells: cluster '" + name + "' of well '" + well.name + "'";
+        claimName(name, c.where());
+        const double at = c.real("at"), half = 0.5 * c.real("length"), angle = axis + c.real("direction");
+        char text[256];
+        if (std::abs(at) > 0.5 * len + tol) {
+          std::snprintf(text, sizeof text,
+                        " at %g m is off the well: its path is %g m long, so `at` lies within %g m of its middle", at,
+                        len, 0.5 * len);
+          diags.error(c.place("at"), what + text);
+          continue;
+        }
+        for (std::size_t k = 0; k < taken.size(); ++k)
+          if (std::abs(taken[k] - at) < size) {
+            std::snprintf(text, sizeof text,
+                          " is %g m from cluster '%s', closer than the element size along the notches (%g m): two "
+                          "clusters need their own places",
+                          std::abs(taken[k] - at), well.clusters[k].name.c_str(), size);
+            diags.error(c.place("at"), what + text);
+          }
+        const double x = mx + at * dx / len, y = my + at * dy / len;
+        const double ex = half * std::cos(angle), ey = half * std::sin(angle);
+        if (!geo.domain.contains(x - ex, y - ey, -tol) || !geo.domain.contains(x + ex, y + ey, -tol))
+          diags.error(c.place("length"), what + ": the notch leaves the domain; its ends must lie strictly inside");
+        taken.push_back(at);
+        well.clusters.push_back({name, x, y, c.integer("perforations"), c.real("diameter"), c.real("aperture")});
+        geo.polylines.push_back(Polyline{name, {x - ex, y - ey, x + ex, y + ey}, size});
+        sizeSource(w, "well '" + well.name + "'", size);
+      }
+      geo.wells.push_back(std::move(well));
     }
   }
 

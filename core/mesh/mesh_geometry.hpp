@@ -85,6 +85,19 @@ struct Polyline {
   double size = 0;
 };
 
+// A well's perforation cluster; its notch is one of the geometry's polylines.
+struct Cluster {
+  std::string name;
+  double x = 0, y = 0;  // on the well
+  long perforations = 0;
+  double diameter = 0, aperture = 0;
+};
+
+struct Well {
+  std::string name;
+  std::vector<Cluster> clusters;
+};
+
 struct MeshOptions {
   double size = 0, near_distance = 0;
   int algorithm = 6;
@@ -96,6 +109,7 @@ struct Geometry {
   std::string region;
   std::vector<Hole> holes;
   std::vector<Polyline> polylines;
+  std::vector<Well> wells;
   MeshOptions mesh;
 };
 

@@ -80,6 +80,10 @@ ParamDecl& ParamDecl::size(int n) {
   list_size = n;
   return *this;
 }
+ParamDecl& ParamDecl::points() {
+  pairs = true;
+  return *this;
+}
 ParamDecl& ParamDecl::readsResult(std::vector<std::string> keys) {
   reads = std::move(keys);
   return *this;

@@ -180,9 +180,14 @@ bool Validator::readRealList(const ParamDecl& d, const YAML::Node& node, const s
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node item = node[i];
       const Place item_place = at(item, place);
+      if (d.pairs && item.IsSequence() && item.size() == 2 && item[0].IsScalar() && item[1].IsScalar()) {
+        for (std::size_t k = 0; k < 2; ++k) items.emplace_back(item[k].Scalar(), at(item[k], item_place));
+        continue;
+      }
       if (!item.IsScalar()) {
-        error(item_place,
-              quoted(qualified + "[" + std::to_string(i) + "]") + " expects a number, got " + describeNode(item));
+        error(item_place, quoted(qualified + "[" + std::to_string(i) + "]") +
+                              (d.pairs ? " expects an [x, y] point, got " : " expects a number, got ") +
+                              describeNode(item));
         return false;
       }
       items.emplace_back(item.Scalar(), item_place);

@@ -518,7 +518,13 @@ DiscretiseOptions mapMeshToLaws(const YAML::Node& R, const std::string& file, co
     if (indexIn(mesh.region_names, name) == kNone)
       diags.error(placeOf(R["materials"][name], file),
                   "no region of the mesh uses the material " + andKnown(name, mesh.region_names, "regions"));
-  if (!B.has_cracks) return opt;
+  if (!B.has_cracks) {
+    if (!mesh.clusters.empty())
+      diags.error(placeOf(R["geometry"]["wells"], file),
+                  "geometry.wells: a cluster's notch is a fracture of crack elements, and the scene has no `cracks` "
+                  "block: add one (with `bulk: true` for the fractures to grow from the notches)");
+    return opt;
+  }
   const Params& cracks = B.cracks;
   opt.crack_law_names = B.crack_law_names;
   opt.region_crack_law.assign(mesh.region_names.size(), kNone);
@@ -551,6 +557,15 @@ DiscretiseOptions mapMeshToLaws(const YAML::Node& R, const std::string& file, co
                   "cracks.interfaces: 'aperture' is for pre_existing fractures; a bedding "
                   "interface opens through its law");
     if (bedding) ++law;
+  }
+  // A cluster's notch is a pre-existing fracture of its initial aperture, unless the scene says
+  // otherwise under cracks.interfaces.
+  for (const PerforationCluster& c : mesh.clusters) {
+    const Index g = indexIn(mesh.edge_group_names, c.name);
+    if (g == kNone || opt.group_interface[g] != Interface::IntactRock) continue;
+    opt.group_crack_law[g] = kPreExistingLaw;
+    opt.group_interface[g] = Interface::PreExisting;
+    opt.group_aperture[g] = c.aperture;
   }
   return opt;
 }
@@ -725,6 +740,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   Model& model = S.sim->model();
   model.thickness = B.top.real("thickness");
   discretise(S.mesh, opt, model);
+  model.clusters = S.mesh.clusters;
   S.sim->setMaterials(B.bulk);
   S.sim->setCrackLaws(B.crack_laws);
   for (auto& p : B.processes) S.sim->addProcess(p);

@@ -82,7 +82,8 @@ void FlowNetwork::exchange() {
   }
 }
 
-long FlowNetwork::advance(double dt, double K, int source, double source_rate, double safety, long max_substeps) {
+long FlowNetwork::advance(double dt, double K, int source, double source_rate, double safety, long max_substeps,
+                          PerforationSplit* split, bool split_by_rate) {
   const double limit = safety * stableStep(K);
   // The count as a double first: dt / limit may exceed any integer (a tiny viscosity).
   needed_ = std::isfinite(limit) ? std::max(1.0, std::ceil(dt / limit)) : 1.0;
@@ -91,7 +92,8 @@ long FlowNetwork::advance(double dt, double K, int source, double source_rate, d
   const double h = dt / static_cast<double>(n);
   for (long s = 0; s < n; ++s) {
     exchange();
-    if (source >= 0) flux_[static_cast<std::size_t>(source)] += source_rate;
+    if (split) split->step(h, K, split_by_rate, source_rate, volume.data(), pressure.data(), flux_.data());
+    else if (source >= 0) flux_[static_cast<std::size_t>(source)] += source_rate;
     for (std::size_t i = 0; i < volume.size(); ++i) {
       if (fixed[i]) {
         boundary_inflow_ -= h * flux_[i];  // what it gave the network

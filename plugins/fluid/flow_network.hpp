@@ -11,6 +11,8 @@
 #include <limits>
 #include <vector>
 
+#include "perforation_split.hpp"
+
 namespace crackle::fluid {
 
 class FlowNetwork {
@@ -38,8 +40,11 @@ class FlowNetwork {
   // Advances the exchange by `dt` in as many equal sub-steps as the stable limit needs, with
   // `source_rate` (m^2/s) into cell `source` (if >= 0). Returns the sub-step count; where more
   // than `max_substeps` would be needed, -1 without advancing (neededSubsteps() says how many).
+  // With `split`, cells 0..k-1 are a well's clusters fed through their perforations instead
+  // (`source` unused; `source_rate` the well's rate under rate control, else its pressure).
   long advance(double dt, double bulk_modulus, int source, double source_rate, double safety = 0.9,
-               long max_substeps = std::numeric_limits<long>::max());
+               long max_substeps = std::numeric_limits<long>::max(), PerforationSplit* split = nullptr,
+               bool split_by_rate = true);
   double neededSubsteps() const { return needed_; }
   // Net volume that fixed cells have pushed into the network so far.
   double boundaryInflow() const { return boundary_inflow_; }

@@ -5,6 +5,7 @@
 // interval, at most end / 200) and whenever a driver forces one (a change of the wet set, the end).
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "crackle/model.hpp"
 #include "crackle/process.hpp"
@@ -26,13 +27,14 @@ class FluidRecord {
 
   // `every` <= 0: the default interval, settled at the first step (schedule()).
   void setEvery(double every) { every_ = every; }
-  // Adds the `fluid` series to the model and, with an output folder, opens fluid_pressure.csv.
-  void setup(Model& m, const RunContext& ctx);
+  // Adds the `fluid` series to the model and, with an output folder, opens fluid_pressure.csv;
+  // `extra` names further columns (a stage's per-cluster rates and pressures).
+  void setup(Model& m, const RunContext& ctx, const std::vector<std::string>& extra = {});
   // At each step before due(): at the first, the default interval from the run's end and outputs.
   void schedule(const RunContext& ctx);
   // Whether a row is due at `time` (or forced); if so the next one is scheduled.
   bool due(double time, bool force);
-  void write(Model& m, const Row& row);
+  void write(Model& m, const Row& row, const std::vector<double>& extra = {});
   // The time of the last row (-inf before any).
   double lastTime(const Model& m) const;
   void close();
@@ -47,7 +49,7 @@ class FluidRecord {
   static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   double every_ = 0.0, next_ = 0.0;
   long records_ = 0;
-  std::size_t series_ = 0;
+  std::size_t series_ = 0, columns_ = 6;
   std::FILE* file_ = nullptr;
   std::string path_;
 };

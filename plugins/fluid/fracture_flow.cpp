@@ -24,7 +24,9 @@ std::string FractureFlow::doc() {
 
 ParamSpec FractureFlow::validParams() {
   ParamSpec s(doc());
-  s.stringRequired("source", "edge group wetted from the start: a hole (with its perforations), or an interface group");
+  s.stringRequired("source",
+                   "edge group wetted from the start: a hole (with its perforations), or an interface group; or a "
+                   "well of geometry.wells, whose clusters share its flow through their perforations");
   s.realOptional("rate", "m^2/s",
                  "injected volume per metre of thickness per second (rate control); times `history`; at least 0 "
                  "(a driver injects: it has no fluid to withdraw)")
@@ -70,6 +72,17 @@ ParamSpec FractureFlow::validParams() {
                  "`crackle check` prints (rate control)")
       .above(0.0);
   s.string("material", "", "material whose E' enters K_m (default: the scene's first)");
+  s.realOptional("height", "m",
+                 "fracture height H that turns the per-metre rates of a well `source` into the well's, for its "
+                 "perforation friction (required with a well)")
+      .above(0.0);
+  ParamSpec perforation(
+      "Perforation friction of a well's clusters: p_well - p_i = 8 rho (Q_i H)^2 / (pi^2 C_d^2 n^2 d^4)");
+  perforation.real("discharge_coefficient", 0.8, "", "C_d of the perforations (about 0.6 sharp, 0.9 eroded)")
+      .above(0.0)
+      .atMost(1.0);
+  perforation.real("fluid_density", 1000.0, "kg/m^3", "density rho of the fluid").above(0.0);
+  s.block("perforation", perforation, "the perforations of a well `source`", true);
   s.realOptional("every", "s",
                  "time between rows of fluid_pressure.csv (default: the output interval, at most end / 200)")
       .above(0.0);
@@ -120,31 +133,99 @@ static void pushElement(Model& m, Index c, double p) {
   pushFace(m.nodes, b2, b1, p);
 }
 
-// The well's spring (physics as in `injection`): sum |dV/dx_i|^2 / m_i over its faces, and the
-// source's centre.
-void FractureFlow::measureWellSpring(Model& m) {
+// Each inlet's spring (physics as in `injection`): sum |dV/dx_i|^2 / m_i over its faces, and the
+// sources' centre.
+void FractureFlow::measureInletSprings(Model& m) {
   Nodes& N = m.nodes;
   std::vector<double> fx = N.fx, fy = N.fy;  // setup only: keep the accumulators as they were
-  std::fill(N.fx.begin(), N.fx.end(), 0.0);
-  std::fill(N.fy.begin(), N.fy.end(), 0.0);
-  cavity_.addSourceForces(m, 1.0);
-  for (Index k = 0; k < cavity_.sourceCracks(); ++k)
-    pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], 1.0);
-  double sum = 0.0, sx = 0.0, sy = 0.0, count = 0.0;
-  for (std::size_t n = 0; n < N.fx.size(); ++n) {
-    const double g2 = N.fx[n] * N.fx[n] + N.fy[n] * N.fy[n];
-    if (g2 > 0.0) {
-      sum += g2 / N.mass[n];
-      sx += N.X[n];
-      sy += N.Y[n];
-      count += 1.0;
+  double sx = 0.0, sy = 0.0, count = 0.0;
+  inlet_omega2_.assign(inlets_, 0.0);
+  for (std::size_t i = 0; i < inlets_; ++i) {
+    std::fill(N.fx.begin(), N.fx.end(), 0.0);
+    std::fill(N.fy.begin(), N.fy.end(), 0.0);
+    if (!well_mode_) cavity_.addSourceForces(m, 1.0);
+    for (Index k = inletBegin(i); k < inletEnd(i); ++k)
+      pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], 1.0);
+    for (std::size_t n = 0; n < N.fx.size(); ++n) {
+      const double g2 = N.fx[n] * N.fx[n] + N.fy[n] * N.fy[n];
+      if (g2 > 0.0) {
+        inlet_omega2_[i] += g2 / N.mass[n];
+        sx += N.X[n];
+        sy += N.Y[n];
+        count += 1.0;
+      }
     }
   }
   N.fx = fx;
   N.fy = fy;
-  well_omega2_ = sum;
   source_x_ = count > 0 ? sx / count : 0.0;
   source_y_ = count > 0 ? sy / count : 0.0;
+}
+
+// The source: a group, or a well's clusters (one inlet cell each, with its perforation friction).
+void FractureFlow::setupSource(Model& m, WetWhen when) {
+  const std::string& source = params_.string("source");
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < m.clusters.size(); ++i)
+    if (m.clusters[i].well == source) {
+      names.push_back(m.clusters[i].name);
+      cluster_index_.push_back(i);
+    }
+  well_mode_ = !names.empty();
+  if (!well_mode_) {
+    if (params_.has("height"))
+      throw InputError(params_.place("height"), "fluid.height is for a well source (geometry.wells), and '" + source +
+                                                    "' is no well with clusters");
+    cavity_.setup(m, source, when, params_.place("source"));
+    return;
+  }
+  if (!params_.has("height"))
+    throw InputError(params_.where(), "fluid: the source '" + source + "' is a well of " +
+                                          std::to_string(names.size()) +
+                                          " clusters: give `height`, the fracture height over which its per-metre "
+                                          "rates act, for the perforation friction");
+  if (system_volume_ > 0.0)
+    throw InputError(params_.place("system_volume"),
+                     "fluid.system_volume: a well with clusters keeps no volume of its own (its fluid is in the "
+                     "clusters' notches); give each cluster an `aperture` instead");
+  height_ = params_.real("height");
+  cavity_.setup(m, names, when, params_.place("source"));
+  inlets_ = names.size();
+  split_.resize(inlets_);
+  const Params& perf = params_.block("perforation");
+  for (std::size_t i = 0; i < inlets_; ++i) {
+    const PerforationCluster& c = m.clusters[cluster_index_[i]];
+    split_.coefficient[i] = PerforationSplit::friction(perf.real("fluid_density"), height_,
+                                                       perf.real("discharge_coefficient"), c.perforations, c.diameter);
+  }
+  m.crack_cluster.assign(static_cast<std::size_t>(m.cracks.size()), -1);
+}
+
+// What `crackle check` prints of a stage: each cluster's perforation friction at an even split.
+void FractureFlow::noteStage(Model& m) {
+  if (!well_mode_) return;
+  std::string text = "stage: well '" + params_.string("source") + "', " + std::to_string(inlets_) +
+                     " clusters; perforation friction at an even split" +
+                     (rate_control_ ? "" : " (under pressure control: of the rate per metre Q / k = 1e-3 m^2/s)") + ":";
+  const double q = rate_control_ ? value_ / static_cast<double>(inlets_) : 1e-3;
+  for (std::size_t i = 0; i < inlets_; ++i) {
+    char part[160];
+    std::snprintf(part, sizeof part, "%s %s %.3g MPa", i ? "," : "", m.clusters[cluster_index_[i]].name.c_str(),
+                  split_.coefficient[i] * q * q * 1e-6);
+    text += part;
+  }
+  m.notes.push_back(text);
+}
+
+// The cluster of each newly wet crack element, for the event detectors.
+void FractureFlow::syncClusters(Model& m) {
+  if (!well_mode_) return;
+  const auto& wet = cavity_.wetList();
+  for (; synced_ < wet.size(); ++synced_) {
+    const int k = cavity_.cluster(wet[synced_]);
+    m.crack_cluster[static_cast<std::size_t>(wet[synced_])] =
+        k >= 0 ? static_cast<std::int32_t>(cluster_index_[static_cast<std::size_t>(k)]) : -1;
+  }
 }
 
 // The regime (physics.md section 16) as a note `crackle check` prints, from the E' of the
@@ -209,7 +290,9 @@ void FractureFlow::addFields(Model& m) {
                         for (Index c = 0; c < m.cracks.size(); ++c) {
                           const int k = cell_of_crack_[static_cast<std::size_t>(c)];
                           out[static_cast<std::size_t>(c)] =
-                              k > 0 ? net_.volume[static_cast<std::size_t>(k)] / m.cracks.length0[c] : 0.0;
+                              k >= static_cast<int>(inlets_)
+                                  ? net_.volume[static_cast<std::size_t>(k)] / m.cracks.length0[c]
+                                  : 0.0;
                         }
                       }});
   // Fluid held by each element beyond the well (volume at zero pressure; the well's is not an
@@ -217,32 +300,38 @@ void FractureFlow::addFields(Model& m) {
   m.fields.push_back({FieldSource::On::Crack, "fluid_stored", 1, [this, &m](std::vector<double>& out) {
                         for (Index c = 0; c < m.cracks.size(); ++c) {
                           const int k = cell_of_crack_[static_cast<std::size_t>(c)];
-                          out[static_cast<std::size_t>(c)] = k > 0 ? net_.stored[static_cast<std::size_t>(k)] : 0.0;
+                          out[static_cast<std::size_t>(c)] =
+                              k >= static_cast<int>(inlets_) ? net_.stored[static_cast<std::size_t>(k)] : 0.0;
                         }
                       }});
 }
 
 bool FractureFlow::setup(Model& m, RunContext& ctx) {
   const WetWhen when = params_.string("wet") == "opened" ? WetWhen::Opened : WetWhen::Broken;
-  cavity_.setup(m, params_.string("source"), when, params_.place("source"));
+  setupSource(m, when);
   model_ = &m;
   cell_of_crack_.assign(static_cast<std::size_t>(m.cracks.size()), -1);
   Index n_vertices = 0;
   for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
   junction_of_vertex_.assign(static_cast<std::size_t>(n_vertices), -1);
-  crack_of_.assign(1, kNone);
-  net_.resize(1);
-  net_.fixed[0] = rate_control_ ? 0 : 1;
-  wet_since_.assign(1, 0.0);
+  crack_of_.assign(inlets_, kNone);
+  net_.resize(inlets_);
+  net_.fixed[0] = rate_control_ || well_mode_ ? 0 : 1;
+  wet_since_.assign(inlets_, 0.0);
   rebuildNetwork(m);
   measure(m);
-  if (rate_control_ && !(net_.volume[0] > 0.0))
+  for (std::size_t i = 1; i < inlets_; ++i)
+    if (!(net_.volume[i] > 0.0))
+      throw InputError(params_.place("source"), "fluid: the notch of cluster '" + m.clusters[cluster_index_[i]].name +
+                                                    "' starts with no volume: give it an `aperture`");
+  if ((rate_control_ || well_mode_) && !(net_.volume[0] > 0.0))
     throw InputError(params_.place("source"),
                      "fluid: the well of '" + params_.string("source") +
                          "' starts with no volume, so rate control has nothing to fill; give the interface an "
                          "'aperture', or the driver a 'system_volume'");
-  // What is wet at the start holds fluid at the start pressure (zero under rate control).
-  const double p0 = rate_control_ ? 0.0 : value_ * history_(m.time);
+  // What is wet at the start holds fluid at the start pressure (zero under rate control, and
+  // behind a well's perforations).
+  const double p0 = rate_control_ || well_mode_ ? 0.0 : value_ * history_(m.time);
   net_.pressure[0] = p0;
   for (std::size_t k = 0; k < net_.volume.size(); ++k) {
     net_.stored[k] = net_.volume[k] * (1.0 + p0 / bulk_modulus_);
@@ -251,13 +340,24 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
   net_.updatePressures(bulk_modulus_);
   stored0_ = storedTotal();
 
-  measureWellSpring(m);
-  start_omega2_ = rate_control_ ? (bulk_modulus_ / net_.volume[0]) * well_omega2_ : 0.0;
-  for (std::size_t k = 1; k < net_.volume.size(); ++k) start_omega2_ = std::max(start_omega2_, cellOmega2(m, k));
+  measureInletSprings(m);
+  start_omega2_ = 0.0;
+  if (rate_control_ || well_mode_)
+    for (std::size_t i = 0; i < inlets_; ++i)
+      start_omega2_ = std::max(start_omega2_, (bulk_modulus_ / net_.volume[i]) * inlet_omega2_[i]);
+  for (std::size_t k = inlets_; k < net_.volume.size(); ++k) start_omega2_ = std::max(start_omega2_, cellOmega2(m, k));
 
   noteRegime(m);
+  noteStage(m);
   addFields(m);
-  record_.setup(m, ctx);
+  syncClusters(m);
+  std::vector<std::string> columns;
+  for (std::size_t i = 0; well_mode_ && i < inlets_; ++i) {
+    const std::string& name = m.clusters[cluster_index_[i]].name;
+    columns.push_back("rate_" + name + "_m2_s");
+    columns.push_back("pressure_" + name + "_Pa");
+  }
+  record_.setup(m, ctx, columns);
   if (!ctx.out_dir.empty()) {
     profile_path_ = (std::filesystem::path(ctx.out_dir) / "fluid_profile.csv").string();
     profile_ = std::fopen(profile_path_.c_str(), "w");
@@ -272,21 +372,23 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
 // the mesh vertices they touch, the well a member where the vertex is the source's.
 void FractureFlow::rebuildNetwork(const Model& m) {
   const auto& wet = cavity_.wetList();
-  for (std::size_t w = static_cast<std::size_t>(cavity_.sourceCracks()) + crack_of_.size() - 1; w < wet.size(); ++w) {
+  for (std::size_t w = static_cast<std::size_t>(cavity_.sourceCracks()) + crack_of_.size() - inlets_; w < wet.size();
+       ++w) {
     const Index c = wet[w];
     cell_of_crack_[static_cast<std::size_t>(c)] = static_cast<int>(crack_of_.size());
     crack_of_.push_back(c);
     wet_since_.push_back(-1.0);
   }
-  for (Index k = 0; k < cavity_.sourceCracks(); ++k)
-    cell_of_crack_[static_cast<std::size_t>(wet[static_cast<std::size_t>(k)])] = 0;
+  for (std::size_t i = 0; i < inlets_; ++i)
+    for (Index k = inletBegin(i); k < inletEnd(i); ++k)
+      cell_of_crack_[static_cast<std::size_t>(wet[static_cast<std::size_t>(k)])] = static_cast<int>(i);
   net_.resize(crack_of_.size());
   geometric_.resize(crack_of_.size(), 0.0);
   last_geometric_.resize(crack_of_.size(), std::numeric_limits<double>::quiet_NaN());
   last_pressure_.resize(crack_of_.size(), 0.0);
   // Junctions: number the vertices the cells touch, then their members.
   std::vector<Index> vertices;
-  for (std::size_t k = 1; k < crack_of_.size(); ++k)
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k)
     for (Index v : m.cracks.vertex[crack_of_[k]]) {
       int& j = junction_of_vertex_[static_cast<std::size_t>(v)];
       if (j < 0) {
@@ -296,7 +398,7 @@ void FractureFlow::rebuildNetwork(const Model& m) {
     }
   std::vector<int>& start = net_.junction_start;
   start.assign(vertices.size() + 1, 0);
-  for (std::size_t k = 1; k < crack_of_.size(); ++k)
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k)
     for (Index v : m.cracks.vertex[crack_of_[k]])
       ++start[static_cast<std::size_t>(junction_of_vertex_[static_cast<std::size_t>(v)]) + 1];
   for (std::size_t j = 0; j < vertices.size(); ++j)
@@ -305,8 +407,9 @@ void FractureFlow::rebuildNetwork(const Model& m) {
   net_.member_cell.assign(static_cast<std::size_t>(start.back()), -1);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t j = 0; j < vertices.size(); ++j)
-    if (cavity_.isSourceVertex(vertices[j])) net_.member_cell[static_cast<std::size_t>(fill[j]++)] = 0;
-  for (std::size_t k = 1; k < crack_of_.size(); ++k)
+    if (cavity_.isSourceVertex(vertices[j]))
+      net_.member_cell[static_cast<std::size_t>(fill[j]++)] = well_mode_ ? cavity_.sourceOf(vertices[j]) : 0;
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k)
     for (Index v : m.cracks.vertex[crack_of_[k]]) {
       const std::size_t j = static_cast<std::size_t>(junction_of_vertex_[static_cast<std::size_t>(v)]);
       net_.member_cell[static_cast<std::size_t>(fill[j]++)] = static_cast<int>(k);
@@ -315,13 +418,15 @@ void FractureFlow::rebuildNetwork(const Model& m) {
 }
 
 void FractureFlow::measure(const Model& m) {
-  double well = cavity_.sourceArea(m) + system_volume_;
-  for (Index k = 0; k < cavity_.sourceCracks(); ++k)
-    well += elementVolume(m, cavity_.wetList()[static_cast<std::size_t>(k)]);
-  net_.volume[0] = std::max(well, 0.0);
-  geometric_[0] = well;
-  net_.half_conductance[0] = FlowNetwork::kInfinite;
-  for (std::size_t k = 1; k < crack_of_.size(); ++k) {
+  for (std::size_t i = 0; i < inlets_; ++i) {
+    double well = well_mode_ ? 0.0 : cavity_.sourceArea(m) + system_volume_;
+    for (Index k = inletBegin(i); k < inletEnd(i); ++k)
+      well += elementVolume(m, cavity_.wetList()[static_cast<std::size_t>(k)]);
+    net_.volume[i] = std::max(well, 0.0);
+    geometric_[i] = well;
+    net_.half_conductance[i] = FlowNetwork::kInfinite;
+  }
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k) {
     const Index c = crack_of_[k];
     const double L = m.cracks.length0[c];
     const double a = std::max(elementVolume(m, c) / L, min_aperture_);
@@ -363,13 +468,18 @@ double FractureFlow::stableTimeStep(const Model&, std::string& who) const {
 void FractureFlow::addForces(Model& m) {
   measure(m);
   const double factor = history_(m.time);
-  if (!rate_control_) net_.pressure[0] = value_ * factor;
+  if (!rate_control_ && !well_mode_) net_.pressure[0] = value_ * factor;
   net_.updatePressures(bulk_modulus_);  // the pressures of the fluid stored by t_n in the geometry of t_n
   const double pw = wellPressure();
-  cavity_.addSourceForces(m, pw);
-  for (Index k = 0; k < cavity_.sourceCracks(); ++k) pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], pw);
-  double omega2 = rate_control_ ? (bulk_modulus_ + pw) / net_.volume[0] * well_omega2_ : 0.0;
-  for (std::size_t k = 1; k < crack_of_.size(); ++k) {
+  if (!well_mode_) cavity_.addSourceForces(m, pw);
+  double omega2 = 0.0;
+  for (std::size_t i = 0; i < inlets_; ++i) {
+    const double p = net_.pressure[i];
+    for (Index k = inletBegin(i); k < inletEnd(i); ++k)
+      pushElement(m, cavity_.wetList()[static_cast<std::size_t>(k)], p);
+    if (rate_control_ || well_mode_) omega2 = std::max(omega2, (bulk_modulus_ + p) / net_.volume[i] * inlet_omega2_[i]);
+  }
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k) {
     pushElement(m, crack_of_[k], net_.pressure[k]);
     omega2 = std::max(omega2, cellOmega2(m, k));
   }
@@ -404,12 +514,20 @@ void FractureFlow::addForces(Model& m) {
 // enters the state of t_n+1. The kernel calls it right after addForces() (stage fluid_flow).
 void FractureFlow::advanceFlow(Model& m) {
   rate_ = rate_control_ ? value_ * history_(m.time) : 0.0;
-  const long n = net_.advance(m.dt, bulk_modulus_, rate_control_ ? 0 : -1, rate_, 0.9, max_substeps_allowed_);
+  const double drive = rate_control_ ? rate_ : value_ * history_(m.time);  // the well's rate or pressure
+  const long n = well_mode_
+                     ? net_.advance(m.dt, bulk_modulus_, -1, drive, 0.9, max_substeps_allowed_, &split_, rate_control_)
+                     : net_.advance(m.dt, bulk_modulus_, rate_control_ ? 0 : -1, rate_, 0.9, max_substeps_allowed_);
   if (n < 0) throw InstabilityError(substepMessage(m));
   substeps_ += n;
   max_substeps_ = std::max(max_substeps_, n);
   ++steps_;
-  if (rate_control_) {
+  if (well_mode_) {  // what the perforations passed, so that the balance closes exactly
+    const double before = injected_;
+    injected_ = 0.0;
+    for (double v : split_.injected) injected_ += v;
+    if (!rate_control_) rate_ = m.dt > 0 ? (injected_ - before) / m.dt : 0.0;
+  } else if (rate_control_) {
     injected_ += rate_ * m.dt;
   } else {
     const double before = injected_;
@@ -418,7 +536,7 @@ void FractureFlow::advanceFlow(Model& m) {
   }
   // Carter: each face of an element loses C_L / sqrt(t - t_0) from when fluid reached it; over
   // the step 2 C_L L * 2 (sqrt(t + dt - t_0) - sqrt(t - t_0)), at most what it holds.
-  for (std::size_t k = 1; k < crack_of_.size(); ++k) {
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k) {
     if (wet_since_[k] < 0.0) {
       if (net_.stored[k] > 0.0) wet_since_[k] = m.time;
       else continue;
@@ -438,7 +556,7 @@ void FractureFlow::advanceFlow(Model& m) {
 std::string FractureFlow::substepMessage(const Model& m) const {
   const std::size_t k = net_.limitingCell();
   char cell[256];
-  if (k == 0 || k >= crack_of_.size()) {
+  if (k < inlets_ || k >= crack_of_.size()) {
     std::snprintf(cell, sizeof cell, "the well of '%s' (volume %.3g m^2)", params_.string("source").c_str(),
                   net_.volume[0]);
   } else {
@@ -471,7 +589,10 @@ void FractureFlow::afterStep(Model& m, RunContext& ctx) {
   double joined_volume = 0.0;
   Index joined_broken = 0;
   const Index joined = cavity_.grow(m, joined_volume, joined_broken);
-  if (joined > 0) rebuildNetwork(m);
+  if (joined > 0) {
+    rebuildNetwork(m);
+    syncClusters(m);
+  }
   if (joined_broken > 0) grown_ = true;
   if (!grown_ && ctx.broke_this_step)
     for (Index e : *ctx.broke_this_step) grown_ = grown_ || cavity_.isWet(e);
@@ -493,11 +614,43 @@ void FractureFlow::record(Model& m, bool force) {
   if (injected_ != 0.0)
     balance_error_ =
         std::max(balance_error_, std::abs(injected_ - (storedTotal() - stored0_) - leaked_) / std::abs(injected_));
-  record_.write(m, {m.time, wellPressure(), rate_, injected_, v, cavity_.wetElements()});
+  record_.write(m, {m.time, wellPressure(), rate_, injected_, v, cavity_.wetElements()}, clusterColumns());
+}
+
+// Per cluster of a well: its rate in the last flow sub-step and the inlet pressure that rate
+// balanced (the inlet cell's at the sub-step's end; the mechanical step since moves it a little).
+std::vector<double> FractureFlow::clusterColumns() const {
+  std::vector<double> out;
+  for (std::size_t i = 0; well_mode_ && i < inlets_; ++i) {
+    out.push_back(split_.rate[i]);
+    out.push_back(split_.inlet_pressure[i]);
+  }
+  return out;
+}
+
+// fluid.clusters of summary.json: what each took, its largest rate, its inlet's pressure, and the
+// length of its wet fracture (its crack elements that its fluid reached first, the notch's too).
+nlohmann::json FractureFlow::clusterSummary(const Model& m) const {
+  std::vector<double> length(inlets_, 0.0);
+  for (Index c : cavity_.wetList())
+    if (const int k = cavity_.cluster(c); k >= 0) length[static_cast<std::size_t>(k)] += m.cracks.length0[c];
+  double total = 0.0;
+  for (double v : split_.injected) total += v;
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < inlets_; ++i)
+    list.push_back({{"name", m.clusters[cluster_index_[i]].name},
+                    {"volume_m2", split_.injected[i]},
+                    {"share", total != 0.0 ? split_.injected[i] / total : 0.0},
+                    {"max_rate_m2_s", split_.max_rate[i]},
+                    {"final_rate_m2_s", split_.rate[i]},
+                    {"final_pressure_Pa", net_.pressure[i]},
+                    {"perforation_friction_Pa_s2_m4", split_.coefficient[i]},
+                    {"fracture_length_m", length[i]}});
+  return list;
 }
 
 void FractureFlow::writeProfile(const Model& m) {
-  for (std::size_t k = 1; k < crack_of_.size(); ++k) {
+  for (std::size_t k = inlets_; k < crack_of_.size(); ++k) {
     const Index c = crack_of_[k];
     const auto [a1, a2, b1, b2] = m.cracks.nodes[c];
     (void)b1;
@@ -542,6 +695,10 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
       {"profiles", profiles_}};
   if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
   if (profiles_ > 0) f["profile_file"] = "fluid_profile.csv";
+  if (well_mode_) {
+    f["height_m"] = height_;
+    f["clusters"] = clusterSummary(m);
+  }
   if (injected_ == 0.0) f["volume_balance_note"] = "nothing was injected: no balance to measure";
   summary["fluid"] = f;
 }
@@ -569,6 +726,14 @@ void FractureFlow::stateFields(Self& self, Visit&& visit) {
   visit("profiles", self.profiles_);
   visit("grown", self.grown_);
   visit("profile_scheduled", self.profile_scheduled_);
+  if (self.well_mode_) {
+    const long k = static_cast<long>(self.inlets_);
+    visit("well_pressure", self.split_.well_pressure);
+    visit("cluster_rate", self.split_.rate, k);
+    visit("cluster_inlet_pressure", self.split_.inlet_pressure, k);
+    visit("cluster_injected", self.split_.injected, k);
+    visit("cluster_max_rate", self.split_.max_rate, k);
+  }
   visit.file("fluid_profile_csv", self.profile_, self.profile_path_);
 }
 
@@ -581,13 +746,15 @@ void FractureFlow::saveState(StateWriter& w) const {
 void FractureFlow::loadState(StateReader& r) {
   cavity_.load(r);
   // The cells again, in the wet list's (joining) order: the same numbering as when saved.
-  crack_of_.assign(1, kNone);
-  wet_since_.assign(1, 0.0);
+  crack_of_.assign(inlets_, kNone);
+  wet_since_.assign(inlets_, 0.0);
   std::fill(cell_of_crack_.begin(), cell_of_crack_.end(), -1);
   geometric_.clear();
   last_geometric_.clear();
   last_pressure_.clear();
   rebuildNetwork(*model_);
+  synced_ = 0;
+  syncClusters(*model_);
   stateFields(*this, LoadFields{r});
   record_.load(r);
 }

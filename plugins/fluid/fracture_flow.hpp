@@ -40,12 +40,22 @@ class FractureFlow final : public FluidDriver {
  private:
   template <class Self, class Visit>
   static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
-  void measureWellSpring(Model& m);
+  void setupSource(Model& m, WetWhen when);
+  void measureInletSprings(Model& m);
+  void pushInlets(Model& m);
+  void noteStage(Model& m);
+  void syncClusters(Model& m);
+  std::vector<double> clusterColumns() const;
+  nlohmann::json clusterSummary(const Model& m) const;
   void noteRegime(Model& m);
   void addFields(Model& m);
   void rebuildNetwork(const Model& m);
   void measure(const Model& m);  // volumes and conductances from the current geometry
-  double wellPressure() const { return net_.pressure[0]; }
+  // The well's pressure: the inlet cell's, or with clusters the wellbore's behind their perforations.
+  double wellPressure() const { return well_mode_ ? split_.well_pressure : net_.pressure[0]; }
+  // Cell k's crack elements among the wet list: an inlet's are its source's.
+  Index inletBegin(std::size_t i) const { return cavity_.sourceStart(well_mode_ ? i : 0); }
+  Index inletEnd(std::size_t i) const { return well_mode_ ? cavity_.sourceStart(i + 1) : cavity_.sourceCracks(); }
   double storedTotal() const;
   double cellOmega2(const Model& m, std::size_t cell) const;
   void record(Model& m, bool force);
@@ -60,11 +70,20 @@ class FractureFlow final : public FluidDriver {
   loads::TimeHistory history_;
   WetCavity cavity_;
   FlowNetwork net_;
-  // Cell 0 is the well; cell k >= 1 is crack element crack_of_[k] (crack_of_[0] = kNone).
+  // Cells 0 .. inlets_ - 1 are the well (one, or one per cluster of a well `source`: then fed
+  // through the perforations by split_); cell k >= inlets_ is crack element crack_of_[k]
+  // (kNone for the inlets).
+  std::size_t inlets_ = 1;
+  bool well_mode_ = false;
+  double height_ = 0.0;
+  PerforationSplit split_;
+  std::vector<std::size_t> cluster_index_;  // per inlet, into Model::clusters (well mode)
+  std::size_t synced_ = 0;                  // wet-list entries copied into Model::crack_cluster
   std::vector<Index> crack_of_, cell_of_crack_;
   std::vector<double> wet_since_;  // time fluid first reached each cell (-1: not yet), for Carter
   std::vector<int> junction_of_vertex_;
-  double well_omega2_ = 0.0, start_omega2_ = 0.0;
+  std::vector<double> inlet_omega2_;  // sum |dV/dx|^2 / m over each inlet's faces
+  double start_omega2_ = 0.0;
   double injected_ = 0.0, leaked_ = 0.0, stored0_ = 0.0, rate_ = 0.0, work_ = 0.0;
   double breakdown_p_ = 0.0, breakdown_t_ = 0.0, max_p_ = 0.0, balance_error_ = 0.0;
   std::vector<double> geometric_, last_geometric_, last_pressure_;  // per cell, for the work
@@ -78,7 +97,7 @@ class FractureFlow final : public FluidDriver {
   double source_x_ = 0.0, source_y_ = 0.0;
   std::FILE* profile_ = nullptr;
   std::string profile_path_;
-  const Model* model_ = nullptr;  // for loadState's rebuild of the network
+  Model* model_ = nullptr;  // for loadState's rebuild of the network
 };
 
 }  // namespace crackle::fluid

@@ -8,33 +8,47 @@
 
 namespace crackle::fluid {
 
-void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, const Place& where) {
+void WetCavity::start(const Model& m, WetWhen when) {
   when_ = when;
   const Index nc = m.cracks.size();
   Index n_vertices = 0;
   for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
   wet_.assign(static_cast<std::size_t>(nc), 0);
   wet_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
+  cluster_.assign(static_cast<std::size_t>(nc), -1);
+  vertex_cluster_.assign(static_cast<std::size_t>(n_vertices), -1);
+  source_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
   slot_.assign(static_cast<std::size_t>(m.nodes.size()), kNone);
   indexCracksByVertex(m, n_vertices);
+}
 
-  // The source: boundary edges of that group (a hole, its perforations) and/or crack
-  // elements of an interface of that name (a pre-existing crack to pressurise).
-  std::vector<Index> vertices;
-  addSourceEdges(m, m.boundaryGroup(source), n_vertices, vertices);
+// Wets the crack elements of the interface group `source` as source k; their vertices are k's.
+Index WetCavity::addSourceCracks(const Model& m, const std::string& source, int k, std::vector<Index>& vertices) {
   Index igroup = kNone;
   for (std::size_t g = 0; g < m.interface_names.size(); ++g)
     if (m.interface_names[g] == source) igroup = static_cast<Index>(g);
-  Index source_cracks = 0;
+  Index count = 0;
+  const std::size_t first = vertices.size();
   if (igroup != kNone)
-    for (Index c = 0; c < nc; ++c)
+    for (Index c = 0; c < m.cracks.size(); ++c)
       if (m.cracks.group[c] == igroup) {
-        wet(m, c, vertices);
-        ++source_cracks;
+        wet(m, c, k, vertices);
+        ++count;
       }
-  source_cracks_ = source_cracks;
-  source_vertex_.assign(static_cast<std::size_t>(n_vertices), 0);
+  for (std::size_t i = first; i < vertices.size(); ++i) source_vertex_[static_cast<std::size_t>(vertices[i])] = k + 1;
+  source_start_.push_back(source_start_.back() + count);
+  return count;
+}
+
+void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, const Place& where) {
+  start(m, when);
+  // The source: boundary edges of that group (a hole, its perforations) and/or crack
+  // elements of an interface of that name (a pre-existing crack to pressurise).
+  std::vector<Index> vertices;
+  Index n_vertices = static_cast<Index>(wet_vertex_.size());
+  addSourceEdges(m, m.boundaryGroup(source), n_vertices, vertices);
   for (Index v : vertices) source_vertex_[static_cast<std::size_t>(v)] = 1;
+  const Index source_cracks = addSourceCracks(m, source, 0, vertices);
   if (source_edges_.empty() && source_cracks == 0) refuseSource(m, source, where);
   if (!source_edges_.empty()) {
     double area = 0.0;  // the solid is on the left of each edge: a cavity's area comes out negative
@@ -43,6 +57,21 @@ void WetCavity::setup(const Model& m, const std::string& source, WetWhen when, c
       throw InputError(where,
                        "the free edges of '" + source +
                            "' enclose no cavity (a fluid source is a hole or an interface, not the outer boundary)");
+  }
+  for (Index v : vertices) vertex_cluster_[static_cast<std::size_t>(v)] = 0;
+  double unused = 0.0;
+  Index joined = 0;
+  visit(m, vertices, joined, unused);
+}
+
+void WetCavity::setup(const Model& m, const std::vector<std::string>& sources, WetWhen when, const Place& where) {
+  start(m, when);
+  std::vector<Index> vertices;
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const std::size_t first = vertices.size();
+    if (addSourceCracks(m, sources[k], static_cast<int>(k), vertices) == 0) refuseSource(m, sources[k], where);
+    for (std::size_t i = first; i < vertices.size(); ++i)
+      vertex_cluster_[static_cast<std::size_t>(vertices[i])] = static_cast<int>(k);
   }
   double unused = 0.0;
   Index joined = 0;
@@ -117,11 +146,16 @@ void WetCavity::addNode(Index n) {
   gy_.push_back(0.0);
 }
 
-void WetCavity::wet(const Model& m, Index c, std::vector<Index>& vertices) {
+void WetCavity::wet(const Model& m, Index c, int cluster, std::vector<Index>& vertices) {
   wet_[static_cast<std::size_t>(c)] = 1;
+  cluster_[static_cast<std::size_t>(c)] = cluster;
   wet_list_.push_back(c);
   for (Index n : m.cracks.nodes[c]) addNode(n);
-  for (Index v : m.cracks.vertex[c]) vertices.push_back(v);
+  for (Index v : m.cracks.vertex[c]) {
+    vertices.push_back(v);
+    std::int32_t& vc = vertex_cluster_[static_cast<std::size_t>(v)];
+    if (vc < 0) vc = cluster;  // the first fluid to reach a vertex names it
+  }
 }
 
 // Marks `vertices` wet and wets every open element reachable from them; the dry ones seen
@@ -139,7 +173,7 @@ void WetCavity::visit(const Model& m, std::vector<Index>& vertices, Index& joine
       std::uint8_t& state = wet_[static_cast<std::size_t>(c)];
       if (state == 1) continue;
       if (open(m, c)) {  // dry, or on the frontier (grow() drops it from there)
-        wet(m, c, vertices);
+        wet(m, c, vertex_cluster_[static_cast<std::size_t>(v)], vertices);
         ++joined;
         joined_volume += elementVolume(m, c);
         joined_broken_ += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
@@ -163,7 +197,12 @@ Index WetCavity::grow(const Model& m, double& joined_volume, Index& joined_broke
       frontier_[k] = frontier_.back();
       frontier_.pop_back();
       if (wetted) continue;
-      wet(m, c, vertices);
+      // It joins through a wet vertex: the first of its vertices the fluid reached names it.
+      int cluster = -1;
+      for (Index v : m.cracks.vertex[c])
+        if (cluster < 0 && wet_vertex_[static_cast<std::size_t>(v)])
+          cluster = vertex_cluster_[static_cast<std::size_t>(v)];
+      wet(m, c, cluster, vertices);
       ++joined;
       joined_volume += elementVolume(m, c);
       joined_broken_ += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
@@ -263,6 +302,8 @@ void WetCavity::stateFields(Self& self, Visit&& visit) {
   visit("slot", self.slot_, static_cast<long>(self.slot_.size()));
   visit("gx", self.gx_, static_cast<long>(self.cavity_nodes_.size()));
   visit("gy", self.gy_, static_cast<long>(self.cavity_nodes_.size()));
+  visit("cluster", self.cluster_, static_cast<long>(self.cluster_.size()));
+  visit("vertex_cluster", self.vertex_cluster_, static_cast<long>(self.vertex_cluster_.size()));
 }
 
 void WetCavity::save(StateWriter& w) const { stateFields(*this, SaveFields{w}); }

@@ -22,6 +22,10 @@ class WetCavity {
   // then every open crack element connected to it. Throws InputError at `where` for an unknown
   // group (with did-you-mean) or a source that encloses nothing.
   void setup(const Model& m, const std::string& source, WetWhen when, const Place& where);
+  // Several sources (a well's clusters), each the crack elements of an interface group: source k
+  // wets its own, and every element wetted after carries the source whose fluid reached it
+  // first (cluster()).
+  void setup(const Model& m, const std::vector<std::string>& sources, WetWhen when, const Place& where);
 
   // Wets the open crack elements connected to the cavity (a chain of them in one call).
   // Returns how many joined; `joined_volume` gets their volume at joining, `joined_broken` how
@@ -43,7 +47,14 @@ class WetCavity {
   // For a driver with a pressure per element (fracture_flow): the source's own part. The wet
   // list starts with the source's crack elements (sourceCracks() of them); the source's mesh
   // vertices are where the network meets the well.
-  Index sourceCracks() const { return source_cracks_; }
+  Index sourceCracks() const { return source_start_.back(); }
+  // Source k's crack elements are wetList()[sourceStart(k) .. sourceStart(k + 1)).
+  Index sourceStart(std::size_t k) const { return source_start_[k]; }
+  std::size_t sources() const { return source_start_.size() - 1; }
+  // The source a mesh vertex of a source belongs to, or -1.
+  int sourceOf(Index v) const { return source_vertex_[static_cast<std::size_t>(v)] - 1; }
+  // The source whose fluid reached a wet crack element first, -1 for a dry one.
+  int cluster(Index crack) const { return cluster_[static_cast<std::size_t>(crack)]; }
   double sourceArea(const Model& m) const;         // the area the source's free edges enclose
   void addSourceForces(Model& m, double p) const;  // p on the source's free edges (and mouths)
   bool isSourceVertex(Index v) const { return source_vertex_[static_cast<std::size_t>(v)] != 0; }
@@ -60,26 +71,29 @@ class WetCavity {
   static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   // setup()'s phases.
   void indexCracksByVertex(const Model& m, Index n_vertices);
+  void start(const Model& m, WetWhen when);
+  Index addSourceCracks(const Model& m, const std::string& source, int k, std::vector<Index>& vertices);
   void addSourceEdges(const Model& m, Index bgroup, Index n_vertices, std::vector<Index>& vertices);
   [[noreturn]] static void refuseSource(const Model& m, const std::string& source, const Place& where);
   bool open(const Model& m, Index c) const;
-  void wet(const Model& m, Index c, std::vector<Index>& frontier_vertices);
+  void wet(const Model& m, Index c, int cluster, std::vector<Index>& frontier_vertices);
   void addNode(Index n);
   void visit(const Model& m, std::vector<Index>& vertices, Index& joined, double& joined_volume);
   double elementVolume(const Model& m, Index c) const;
 
   WetWhen when_ = WetWhen::Broken;
-  std::vector<std::array<Index, 2>> source_edges_;   // boundary node pairs, solid on the left
-  std::vector<std::array<Index, 2>> mouths_;         // from one wall edge's end to the next one's start
-  std::vector<Index> wet_list_;                      // wet crack elements, in joining order
-  std::vector<std::uint8_t> wet_, wet_vertex_;       // per crack element, per mesh vertex
-  std::vector<Index> vertex_start_, vertex_cracks_;  // mesh vertex -> crack elements (CSR)
-  std::vector<Index> frontier_;                      // dry crack elements on a wet vertex
-  std::vector<Index> cavity_nodes_, slot_;           // nodes the fluid presses; node -> slot or kNone
-  std::vector<double> gx_, gy_;                      // dV/dx per slot
-  Index joined_broken_ = 0;                          // within the current grow()
-  Index source_cracks_ = 0;
-  std::vector<std::uint8_t> source_vertex_;  // per mesh vertex
+  std::vector<std::array<Index, 2>> source_edges_;      // boundary node pairs, solid on the left
+  std::vector<std::array<Index, 2>> mouths_;            // from one wall edge's end to the next one's start
+  std::vector<Index> wet_list_;                         // wet crack elements, in joining order
+  std::vector<std::uint8_t> wet_, wet_vertex_;          // per crack element, per mesh vertex
+  std::vector<Index> vertex_start_, vertex_cracks_;     // mesh vertex -> crack elements (CSR)
+  std::vector<Index> frontier_;                         // dry crack elements on a wet vertex
+  std::vector<Index> cavity_nodes_, slot_;              // nodes the fluid presses; node -> slot or kNone
+  std::vector<double> gx_, gy_;                         // dV/dx per slot
+  Index joined_broken_ = 0;                             // within the current grow()
+  std::vector<Index> source_start_{0};                  // each source's first entry in wet_list_
+  std::vector<std::int32_t> source_vertex_;             // per mesh vertex: 1 + its source, 0 none
+  std::vector<std::int32_t> cluster_, vertex_cluster_;  // per crack element, per mesh vertex: -1 dry
 };
 
 }  // namespace crackle::fluid

@@ -58,6 +58,7 @@ CrackBreak::~CrackBreak() {
 
 bool CrackBreak::setup(Model& model, RunContext& ctx) {
   if (model.cracks.size() == 0) return false;  // nothing can break
+  for (const PerforationCluster& c : model.clusters) cluster_names_.push_back(c.name);
   if (!(thickness_ > 0.0)) thickness_ = model.thickness;
   buffer_.reserve(1 << 16);
   pending_.reserve(1024);
@@ -66,7 +67,7 @@ bool CrackBreak::setup(Model& model, RunContext& ctx) {
   path_ = (std::filesystem::path(ctx.out_dir) / "events.csv").string();
   file_ = std::fopen(path_.c_str(), "w");
   if (!file_) throw std::runtime_error(path_ + ": cannot write");
-  const std::string header = eventsCsvHeader();
+  const std::string header = eventsCsvHeader(false, false, !cluster_names_.empty());
   std::fwrite(header.data(), 1, header.size(), file_);
   std::fflush(file_);
   return true;
@@ -93,7 +94,11 @@ void CrackBreak::emit(Pending& p, const Model& model, bool truncated) {
     ++mode_table_[static_cast<int>(ev.mode)][static_cast<int>(sourceMode(ev.dc))];
     if (truncated) ++truncated_;
   }
-  appendEventsCsvRow(buffer_, ev);
+  // The cluster whose fluid reached it first, by the end of its window (a fracture's tip breaks
+  // just ahead of the fluid, which reaches it steps later).
+  if (static_cast<std::size_t>(ev.element) < model.crack_cluster.size())
+    ev.cluster = model.crack_cluster[static_cast<std::size_t>(ev.element)];
+  appendEventsCsvRow(buffer_, ev, false, false, cluster_names_.empty() ? nullptr : &cluster_names_);
 }
 
 void CrackBreak::writeBuffer() {

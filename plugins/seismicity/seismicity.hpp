@@ -52,8 +52,9 @@ class CrackBreak final : public EventDetector {
   void writeBuffer();
 
   double thickness_;
-  double window_ = -1.0, width_ = -1.0;  // given source window (s), extent (m); < 0: default
-  std::vector<Pending> pending_;         // in id order
+  double window_ = -1.0, width_ = -1.0;     // given source window (s), extent (m); < 0: default
+  std::vector<Pending> pending_;            // in id order
+  std::vector<std::string> cluster_names_;  // the model's perforation clusters, for the cluster column
   long truncated_ = 0, with_source_ = 0;
   long mode_table_[4][4] = {};  // [law mode][source mode]
   std::string path_;

@@ -183,3 +183,25 @@ hostile_case(sweep_million_variants --expect-exit 2 --nothing-written out
 hostile_case(sweep_billion_values --expect-exit 2 --nothing-written out
   --expect "billion_values.yaml:4:[0-9]+: error: 'time.safety.count' = 1000000000 values: more than the limit of 1000 variants"
   -- sweep ${scenes}/billion_values.yaml --out {work}/out)
+
+# A horizontal-well stage (docs/multicluster.md): a cluster off its well, without perforations,
+# with a negative diameter, two at one place, a notch leaving the solid, a height without a well.
+set(stage ${PROJECT_SOURCE_DIR}/tests/stage/scenes/two_clusters.yaml)
+hostile_case(stage_cluster_off_the_well --expect-exit 2
+  --expect "cluster_off_the_well.yaml:12:[0-9]+: error: geometry.wells: cluster 'east' of well 'well' at 5 m is off the well: its path is 8 m long"
+  -- check ${PROJECT_SOURCE_DIR}/tests/stage/scenes/cluster_off_the_well.yaml)
+hostile_case(stage_zero_perforations --expect-exit 2
+  --expect "error: 'geometry.wells\\[0\\].clusters\\[1\\].perforations' = 0 is out of range: must be >= 1"
+  -- check ${stage} "--set=geometry.wells.0.clusters.1.perforations=0")
+hostile_case(stage_negative_diameter --expect-exit 2
+  --expect "error: 'geometry.wells\\[0\\].clusters\\[1\\].diameter' = -1 mm \\(-0.001 m\\) is out of range: must be > 0 m"
+  -- check ${stage} "--set=geometry.wells.0.clusters.1.diameter=-1 mm")
+hostile_case(stage_two_clusters_at_one_place --expect-exit 2
+  --expect "error: geometry.wells: cluster 'east' of well 'well' is 0 m from cluster 'west', closer than the element size"
+  -- check ${stage} "--set=geometry.wells.0.clusters.1.at=-2 m")
+hostile_case(stage_notch_leaves_the_domain --expect-exit 2
+  --expect "error: geometry.wells: cluster 'east' of well 'well': the notch leaves the domain"
+  -- check ${stage} "--set=geometry.wells.0.clusters.1.length=20 m")
+hostile_case(stage_height_without_a_well --expect-exit 2
+  --expect "error: fluid.height is for a well source \\(geometry.wells\\), and 'notch' is no well with clusters"
+  -- check ${flow} "--set=fluid.height=20 m")

@@ -21,6 +21,8 @@ struct MeshData {
   std::vector<std::array<Index, 2>> edges;
   std::vector<Index> edge_group;  // index into edge_group_names
   std::vector<std::string> edge_group_names;
+  // The wells' perforation clusters (geometry.wells), each notch an edge group of its name.
+  std::vector<PerforationCluster> clusters;
 };
 
 // The `geometry:` block's declaration (rectangle domain, circular holes with optional rings,

@@ -129,6 +129,16 @@ struct TimeSeries {
   std::vector<double> rows;  // row-major
 };
 
+// A perforation cluster of a well (geometry.wells): its notch, the edge group `name`, is a
+// pre-existing fracture through which the well's fluid enters the rock (docs/multicluster.md).
+struct PerforationCluster {
+  std::string well, name;
+  double x = 0, y = 0;  // where it meets the well (m)
+  long perforations = 0;
+  double diameter = 0;  // of each perforation (m)
+  double aperture = 0;  // the notch's initial aperture (m)
+};
+
 // Everything the time loop advances. Arrays are ordered so that each tile's triangles and
 // crack elements are contiguous ranges, and each colour a contiguous run of tiles: forces are
 // added without atomics and the result does not depend on the thread count.
@@ -164,6 +174,11 @@ struct Model {
   // Lines a plugin's setup adds for `crackle check` to print (a fluid driver's regime, say).
   // Last, so that adding it moved no member a plugin built before reads.
   std::vector<std::string> notes;
+  // The wells' perforation clusters, and per crack element the cluster whose fluid reached it
+  // first (index into `clusters`, -1: none), kept by a fluid driver fed by a well (empty
+  // otherwise) and read by event detectors.
+  std::vector<PerforationCluster> clusters;
+  std::vector<std::int32_t> crack_cluster;
 };
 
 }  // namespace crackle

@@ -38,6 +38,7 @@ struct ParamDecl {
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> choices;      // Choice
   int list_size = -1;                    // RealList/StringList: required length, -1 any
+  bool pairs = false;                    // RealList: may be written as [[x, y], ...] (read flat)
   std::shared_ptr<const ParamSpec> sub;  // Block/BlockList
   // A String naming another entry (of a pipeline) whose result this type reads: the keys it
   // reads, checked against what that entry's type declares it gives (ParamSpec::gives).
@@ -49,6 +50,7 @@ struct ParamDecl {
   ParamDecl& atMost(double v);   // x <= v
   ParamDecl& below(double v);    // x <  v
   ParamDecl& size(int n);        // lists
+  ParamDecl& points();           // a RealList of points: [[x0, y0], [x1, y1], ...] or flat
   ParamDecl& readsResult(std::vector<std::string> keys);
   std::string defaultText() const;  // "30 deg", "[0, 0] m", "" when none
   std::string rangeText() const;    // "> 0", "[0, 0.5)", ""

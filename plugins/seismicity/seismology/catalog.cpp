@@ -48,7 +48,8 @@ namespace {
 template <class C, class F>
 void eachColumn(C& c, F&& f) {
   f(c.id), f(c.time), f(c.x), f(c.y), f(c.z), f(c.energy), f(c.magnitude), f(c.mode), f(c.damage_I);
-  f(c.damage_II), f(c.interface), f(c.element), f(c.vertex_1), f(c.vertex_2), f(c.length), f(c.fracture_id);
+  f(c.damage_II), f(c.interface), f(c.element), f(c.vertex_1), f(c.vertex_2), f(c.length), f(c.fracture_id),
+      f(c.cluster);
   f(c.m_xx), f(c.m_yy), f(c.m_xy), f(c.m_zz), f(c.m0), f(c.mw), f(c.iso), f(c.dc), f(c.clvd), f(c.stress_drop);
 }
 }  // namespace
@@ -89,6 +90,7 @@ void Catalog::push(const Event& e) {
   vertex_2.push_back(e.vertex_2);
   length.push_back(e.length);
   fracture_id.push_back(e.fracture_id);
+  cluster.push_back(e.cluster);
   m_xx.push_back(e.m_xx);
   m_yy.push_back(e.m_yy);
   m_xy.push_back(e.m_xy);
@@ -119,6 +121,7 @@ Event Catalog::row(std::size_t i) const {
   e.vertex_2 = vertex_2[i];
   e.length = length[i];
   e.fracture_id = fracture_id[i];
+  e.cluster = cluster[i];
   e.m_xx = m_xx[i];
   e.m_yy = m_yy[i];
   e.m_xy = m_xy[i];
@@ -136,6 +139,7 @@ Catalog Catalog::subset(const std::vector<std::size_t>& rows) const {
   Catalog out;
   out.dimensions = dimensions;
   out.has_mesh = has_mesh;
+  out.cluster_names = cluster_names;
   out.reserve(rows.size());
   for (std::size_t r : rows) out.push(row(r));
   return out;

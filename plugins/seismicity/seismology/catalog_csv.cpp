@@ -263,7 +263,7 @@ namespace {
 struct Columns {
   std::vector<std::size_t> datetime;
   std::optional<std::size_t> time, z, magnitude, energy, id, mode, iface, damage_I, damage_II, element, vertex_1,
-      vertex_2, length, fracture;
+      vertex_2, length, fracture, cluster;
   std::size_t x = 0, y = 0;
   std::optional<std::size_t> source[10];
 
@@ -291,6 +291,7 @@ struct Columns {
     vertex_2 = r.find("vertex_2");
     length = r.find("length_m");
     fracture = r.find("fracture_id");
+    cluster = r.find("cluster");
     for (int k = 0; k < 10; ++k) source[k] = r.find(kSourceColumns[k]);
   }
 };
@@ -353,6 +354,15 @@ bool readRow(const Reader& r, const Columns& c, const CatalogMapping& m, const s
 
 }  // namespace
 
+// A cluster's name as an index into `names` (added when new); "none" or empty: -1.
+static std::int32_t clusterIndex(std::vector<std::string>& names, const std::string& name) {
+  if (name.empty() || name == "none") return -1;
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return static_cast<std::int32_t>(it - names.begin());
+  names.push_back(name);
+  return static_cast<std::int32_t>(names.size() - 1);
+}
+
 Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, CatalogReport& report) {
   report = CatalogReport{};
   report.file = path;
@@ -392,6 +402,7 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& m, Catalog
       ++report.skipped_rows;
       continue;
     }
+    if (columns.cluster) e.cluster = clusterIndex(cat.cluster_names, row[*columns.cluster].text);
     cat.push(e);
     lines.push_back(line_no);
   }
@@ -427,16 +438,18 @@ void appendInteger(std::string& out, long v) {
 }
 }  // namespace
 
-std::string eventsCsvHeader(bool with_z, bool with_fracture) {
+std::string eventsCsvHeader(bool with_z, bool with_fracture, bool with_cluster) {
   std::string h =
       "id,time_s,x_m,y_m,mode,energy_J,magnitude,damage_I,damage_II,interface,element,vertex_1,vertex_2,length_m";
   for (const char* c : kSourceColumns) h = h + ',' + c;
   if (with_z) h += ",z_m";
   if (with_fracture) h += ",fracture_id";
+  if (with_cluster) h += ",cluster";
   return h + "\n";
 }
 
-void appendEventsCsvRow(std::string& out, const Event& e, bool with_z, bool with_fracture) {
+void appendEventsCsvRow(std::string& out, const Event& e, bool with_z, bool with_fracture,
+                        const std::vector<std::string>* clusters) {
   appendInteger(out, e.id);
   for (double v : {e.time, e.x, e.y}) {
     out += ',';
@@ -468,6 +481,12 @@ void appendEventsCsvRow(std::string& out, const Event& e, bool with_z, bool with
     out += ',';
     appendInteger(out, e.fracture_id);
   }
+  if (clusters) {
+    out += ',';
+    out += e.cluster >= 0 && static_cast<std::size_t>(e.cluster) < clusters->size()
+               ? (*clusters)[static_cast<std::size_t>(e.cluster)]
+               : "none";
+  }
   out += '\n';
 }
 
@@ -476,8 +495,10 @@ void writeEventsCsv(const std::string& path, const Catalog& cat) {
   if (!out) throw std::runtime_error(path + ": cannot write");
   const bool with_z = cat.dimensions == 3;
   const bool with_fracture = std::any_of(cat.fracture_id.begin(), cat.fracture_id.end(), [](long f) { return f >= 0; });
-  std::string text = eventsCsvHeader(with_z, with_fracture);
-  for (std::size_t i = 0; i < cat.size(); ++i) appendEventsCsvRow(text, cat.row(i), with_z, with_fracture);
+  const bool with_cluster = !cat.cluster_names.empty();
+  std::string text = eventsCsvHeader(with_z, with_fracture, with_cluster);
+  for (std::size_t i = 0; i < cat.size(); ++i)
+    appendEventsCsvRow(text, cat.row(i), with_z, with_fracture, with_cluster ? &cat.cluster_names : nullptr);
   out << text;
   if (!out) throw std::runtime_error(path + ": write failed");
 }

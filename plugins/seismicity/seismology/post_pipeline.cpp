@@ -29,6 +29,9 @@ ParamSpec filterSpec() {
   s.stringList("fracture", {},
                "fractures kept (of an earlier spatial_clustering): their ids, or largest, the fracture with the most "
                "raw events (the main hydraulic fracture, as the seed's example 3 takes D)");
+  s.stringList("cluster", {},
+               "perforation clusters kept (a stage's events.csv): their names, or none for the events no cluster's "
+               "fluid reached");
   return s;
 }
 
@@ -37,8 +40,9 @@ struct Filter {
   std::vector<FailureMode> modes;
   double t_min = -std::numeric_limits<double>::infinity(), t_max = std::numeric_limits<double>::infinity();
   double m_min = -std::numeric_limits<double>::infinity(), m_max = std::numeric_limits<double>::infinity();
-  std::vector<long> fractures;    // spatial_clustering's ids kept (empty: all)
-  bool largest_fracture = false;  // and the one with the most raw events, found when the entry runs
+  std::vector<long> fractures;        // spatial_clustering's ids kept (empty: all)
+  bool largest_fracture = false;      // and the one with the most raw events, found when the entry runs
+  std::vector<std::string> clusters;  // cluster names kept (empty: all)
   nlohmann::json describe = nlohmann::json::object();
   bool byFracture() const { return largest_fracture || !fractures.empty(); }
 };
@@ -67,6 +71,8 @@ Filter readFilter(const Params& entry, Diagnostics& diags) {
                   "'" + s + "' is no fracture: give largest or an id of spatial_clustering's (0, 1, ...)");
   }
   if (f.byFracture()) f.describe["fracture"] = p.stringList("fracture");
+  f.clusters = p.stringList("cluster");
+  if (!f.clusters.empty()) f.describe["cluster"] = f.clusters;
   if (!f.interfaces.empty()) f.describe["interface"] = p.stringList("interface");
   if (!f.modes.empty()) f.describe["mode"] = p.stringList("mode");
   for (auto [key, slot] : {std::pair{"t_min", &f.t_min}, {"t_max", &f.t_max}, {"m_min", &f.m_min}, {"m_max", &f.m_max}})
@@ -80,7 +86,16 @@ Filter readFilter(const Params& entry, Diagnostics& diags) {
 // `magnitude`: the column m_min and m_max act on (the energy magnitude or Mw).
 std::vector<std::size_t> select(const Catalog& c, const Filter& f, const std::vector<double>& magnitude) {
   std::vector<std::size_t> rows;
+  // The kept clusters as the catalogue's indices (-1: none); a name it lacks keeps nothing.
+  std::vector<std::int32_t> clusters;
+  for (const std::string& name : f.clusters) {
+    const auto it = std::find(c.cluster_names.begin(), c.cluster_names.end(), name);
+    clusters.push_back(name == "none"                ? -1
+                       : it != c.cluster_names.end() ? static_cast<std::int32_t>(it - c.cluster_names.begin())
+                                                     : -2);
+  }
   for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!clusters.empty() && std::find(clusters.begin(), clusters.end(), c.cluster[i]) == clusters.end()) continue;
     if (!f.interfaces.empty() &&
         std::find(f.interfaces.begin(), f.interfaces.end(), c.interface[i]) == f.interfaces.end())
       continue;

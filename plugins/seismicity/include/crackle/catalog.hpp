@@ -40,6 +40,9 @@ struct Event {
   Index element = kNone, vertex_1 = kNone, vertex_2 = kNone;
   double length = kNaN;
   long fracture_id = -1;
+  // The perforation cluster whose fluid reached it first: an index into the catalogue's
+  // cluster_names (the model's clusters for a detector), -1 for none (dry, or outside a stage).
+  std::int32_t cluster = -1;
   // Source parameters (crackle/moment_tensor.hpp): the moment tensor per metre of
   // thickness (N m / m), scalar moment, moment magnitude, ISO/DC/CLVD fractions, stress drop.
   double m_xx = kNaN, m_yy = kNaN, m_xy = kNaN, m_zz = kNaN;
@@ -56,9 +59,11 @@ struct Catalog {
   std::vector<Index> element, vertex_1, vertex_2;
   std::vector<double> length;
   std::vector<long> fracture_id;
+  std::vector<std::int32_t> cluster;
   std::vector<double> m_xx, m_yy, m_xy, m_zz, m0, mw, iso, dc, clvd, stress_drop;
-  int dimensions = 2;     // 3 when z is known
-  bool has_mesh = false;  // vertex_1/vertex_2 known (simulated events)
+  std::vector<std::string> cluster_names;  // a stage's clusters (empty: no cluster column)
+  int dimensions = 2;                      // 3 when z is known
+  bool has_mesh = false;                   // vertex_1/vertex_2 known (simulated events)
 
   std::size_t size() const { return time.size(); }
   bool empty() const { return time.empty(); }
@@ -104,10 +109,13 @@ Catalog readCatalogCsv(const std::string& path, const CatalogMapping& mapping, C
 
 // The events.csv layout: id,time_s,x_m,y_m,mode,energy_J,magnitude,damage_I,damage_II,
 // interface,element,vertex_1,vertex_2,length_m,m0_Nm,mw,iso,dc,clvd,stress_drop_Pa,mxx_N,myy_N,
-// mxy_N,mzz_N, then z_m and fracture_id when asked for.
+// mxy_N,mzz_N, then z_m, fracture_id and cluster (a stage's events) when asked for.
 // Numbers are written shortest-exact; unknown values as empty fields.
-std::string eventsCsvHeader(bool with_z = false, bool with_fracture = false);
-void appendEventsCsvRow(std::string& out, const Event& e, bool with_z = false, bool with_fracture = false);
+// `clusters`: the names the events' cluster indices refer to, for the cluster column ("none"
+// for -1); null: no such column.
+std::string eventsCsvHeader(bool with_z = false, bool with_fracture = false, bool with_cluster = false);
+void appendEventsCsvRow(std::string& out, const Event& e, bool with_z = false, bool with_fracture = false,
+                        const std::vector<std::string>* clusters = nullptr);
 // Writes the events.csv columns (id,time_s,x_m,y_m,mode,energy_J,magnitude,...).
 void writeEventsCsv(const std::string& path, const Catalog& catalog);
 // Adds an /events group (one dataset per column) to an existing results.h5.

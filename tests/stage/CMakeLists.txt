@@ -1,0 +1,33 @@
+# A horizontal-well stage (docs/multicluster.md): the split between perforation clusters
+# through the kernel, against the perforation-friction balance, and each cluster's events. Each
+# case is a small scene of two clusters (tests/stage/scenes/two_clusters.yaml), a few seconds.
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_stage.py)
+set(two ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_clusters.yaml)
+function(stage_case name)
+  add_test(NAME stage_${name} COMMAND /usr/bin/python3 ${check} ${PROJECT_BINARY_DIR}/tests/stage/${name}
+    --run $<TARGET_FILE:crackle> ${ARGN})
+  set_tests_properties(stage_${name} PROPERTIES ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300)
+endfunction()
+
+# Two clusters placed symmetrically split evenly (the mesh is Gmsh's, not mirror-symmetric:
+# 0.3 % apart), with the volume kept.
+stage_case(two_symmetric_clusters_split_evenly ${two} --even 0.01 --balance 1e-3)
+# Unequal perforations (4 against 16): every recorded rate is the balance solved by hand from
+# the pressures written beside it, within 2 %.
+stage_case(split_matches_perforation_balance_by_hand ${two}
+  "--set=geometry.wells.0.clusters.1.perforations=4" --hand 0.02 --uneven 0.05 --balance 1e-3)
+# Unequal notches (1.2 m against 0.4 m, a stiffer one): at a low friction the split follows the
+# notches; with two 6 mm perforations each (a friction about 250 times higher) it tends to even.
+stage_case(unequal_notches_split_unevenly_at_low_friction ${two}
+  "--set=geometry.wells.0.clusters.1.length=0.4 m" --uneven 0.1 --hand 0.02)
+stage_case(high_perforation_friction_evens_the_split ${two}
+  "--set=geometry.wells.0.clusters.1.length=0.4 m"
+  "--set=geometry.wells.0.clusters.0.perforations=2" "--set=geometry.wells.0.clusters.1.perforations=2"
+  "--set=geometry.wells.0.clusters.0.diameter=6 mm" "--set=geometry.wells.0.clusters.1.diameter=6 mm"
+  --even 0.05 --hand 0.02)
+# Pumped past breakdown (a tenth of the height, ten times the rate): events carry their
+# cluster, the post pipeline keeps each cluster's by the filter `cluster`, and the stage's
+# volume stays balanced.
+stage_case(events_carry_their_cluster ${two} "--set=fluid.rate=0.2 m^2/s" "--set=fluid.height=2 m"
+  "--set=time.end=80 ms" --events --balance 1e-3
+  --post $<TARGET_FILE:crackle> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/per_cluster_post.yaml)
