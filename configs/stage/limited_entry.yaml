@@ -28,14 +28,14 @@ loads:
 fluid:
   type: fracture_flow
   source: well
-  rate: 0.05 m^2/s
-  height: 20 m
+  rate: 0.1667 m^2/s
+  height: 6 m
   perforation: {discharge_coefficient: 0.8, fluid_density: 1000 kg/m^3}
   viscosity: 1 mPa s
   min_aperture: 0.2 mm
   G_I: 300 J/m^2
 events: {type: crack_break}
-time: {end: 0.5 s, safety: 0.5}
+time: {end: 0.3 s, safety: 0.5}
 output: {every: 50 ms, fields: [displacement, sigma_1, damage, broken, mode, wet, fluid_pressure]}
 post:
   - {name: b_stage, type: b_value, events: raw}

@@ -25,9 +25,14 @@ stage_case(high_perforation_friction_evens_the_split ${two}
   "--set=geometry.wells.0.clusters.0.perforations=2" "--set=geometry.wells.0.clusters.1.perforations=2"
   "--set=geometry.wells.0.clusters.0.diameter=6 mm" "--set=geometry.wells.0.clusters.1.diameter=6 mm"
   --even 0.05 --hand 0.02)
-# Pumped past breakdown (a tenth of the height, ten times the rate): events carry their
-# cluster, the post pipeline keeps each cluster's by the filter `cluster`, and the stage's
-# volume stays balanced.
-stage_case(events_carry_their_cluster ${two} "--set=fluid.rate=0.2 m^2/s" "--set=fluid.height=2 m"
-  "--set=time.end=80 ms" --events --balance 1e-3
+# Pumped past breakdown (scenes/two_clusters_breakdown.yaml): events carry their cluster, the
+# post pipeline keeps each cluster's by the filter `cluster`, the stage's volume stays balanced,
+# and a run stopped twice restarts bit for bit (the split's state travels in the checkpoint).
+set(breakdown ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_clusters_breakdown.yaml)
+stage_case(events_carry_their_cluster ${breakdown} --events --balance 1e-3
   --post $<TARGET_FILE:crackle> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/per_cluster_post.yaml)
+add_test(NAME stage_stopped_twice_restarts_bit_for_bit
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/restart/restart_check.py $<TARGET_FILE:crackle> ${breakdown}
+          ${PROJECT_BINARY_DIR}/tests/stage/restart fracture_flow)
+set_tests_properties(stage_stopped_twice_restarts_bit_for_bit PROPERTIES
+  ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300)
