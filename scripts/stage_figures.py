@@ -45,7 +45,8 @@ for n in names + ["none"]:
     if ev:
         ax[1][0].scatter([float(e["x_m"]) for e in ev], [float(e["y_m"]) for e in ev], s=8,
                          color=colour.get(n, (0.6, 0.6, 0.6, 1)), label="%s (%d)" % (n, len(ev)))
-ax[1][0].set(xlabel="x (m)", ylabel="y (m)", title="events by cluster (%d)" % len(events), aspect="equal")
+ax[1][0].set(xlabel="x (m)", ylabel="y (m)", title="events by cluster (%d)" % len(events))
+ax[1][0].set_aspect("equal", adjustable="datalim")
 ax[1][0].legend(fontsize=7)
 x = range(len(names))
 ax[1][1].bar([i - 0.2 for i in x], [c["share"] for c in clusters], 0.4, label="share of the volume")

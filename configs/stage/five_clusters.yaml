@@ -1,7 +1,8 @@
-# A horizontal-well stage in plan view (docs/multicluster.md): five perforation clusters 5 m
-# apart pumped together, as three_clusters.yaml at half the spacing and the same rate per
-# cluster: the inner clusters stand in the outer ones' stress shadow.
-description: "Stage of five clusters 5 m apart: flow split, stress shadow, each cluster's events"
+# A horizontal-well stage in plan view (docs/multicluster.md): five perforation clusters 3 m
+# apart pumped together, closer than the half-length their fractures reach; as
+# three_clusters.yaml otherwise, at the same rate per cluster: the inner clusters stand in the
+# outer ones' stress shadow.
+description: "Stage of five clusters 3 m apart: flow split, stress shadow, each cluster's events"
 geometry:
   domain: {rectangle: {min: [-25 m, -20 m], max: [25 m, 20 m]}}
   region: rock
@@ -10,11 +11,11 @@ geometry:
       path: [[-20 m, 0], [20 m, 0]]
       size: 0.1 m
       clusters:
-        - {name: c1, at: -10 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
-        - {name: c2, at: -5 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
+        - {name: c1, at: -6 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
+        - {name: c2, at: -3 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
         - {name: c3, at: 0 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
-        - {name: c4, at: 5 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
-        - {name: c5, at: 10 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
+        - {name: c4, at: 3 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
+        - {name: c5, at: 6 m, perforations: 16, diameter: 12 mm, length: 1.2 m}
   mesh: {size: 0.4 m, near_distance: 1 m}
 materials:
   rock: {type: neo_hookean, E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}
@@ -35,7 +36,7 @@ fluid:
   min_aperture: 0.2 mm
   G_I: 300 J/m^2
 events: {type: crack_break}
-time: {end: 0.3 s, safety: 0.5}
+time: {end: 0.8 s, safety: 0.5}
 output: {every: 50 ms, fields: [displacement, sigma_1, damage, broken, mode, wet, fluid_pressure]}
 post:
   - {name: b_stage, type: b_value, events: raw}

@@ -1,7 +1,7 @@
 # Limited entry (docs/multicluster.md): five_clusters.yaml with ten 12 mm perforations a
 # cluster instead of sixteen, a perforation friction of 24 MPa at an even split (against 9.5
 # MPa): the friction outweighs the clusters' differences and evens the split.
-description: "Limited entry: five clusters 5 m apart, ten perforations each: flow split, stress shadow, each cluster's events"
+description: "Limited entry: five clusters 3 m apart, ten perforations each: flow split, stress shadow, each cluster's events"
 geometry:
   domain: {rectangle: {min: [-25 m, -20 m], max: [25 m, 20 m]}}
   region: rock
@@ -10,11 +10,11 @@ geometry:
       path: [[-20 m, 0], [20 m, 0]]
       size: 0.1 m
       clusters:
-        - {name: c1, at: -10 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
-        - {name: c2, at: -5 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
+        - {name: c1, at: -6 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
+        - {name: c2, at: -3 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
         - {name: c3, at: 0 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
-        - {name: c4, at: 5 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
-        - {name: c5, at: 10 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
+        - {name: c4, at: 3 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
+        - {name: c5, at: 6 m, perforations: 10, diameter: 12 mm, length: 1.2 m}
   mesh: {size: 0.4 m, near_distance: 1 m}
 materials:
   rock: {type: neo_hookean, E: 30 GPa, nu: 0.25, density: 2700 kg/m^3, damping: 0.1}
@@ -35,7 +35,7 @@ fluid:
   min_aperture: 0.2 mm
   G_I: 300 J/m^2
 events: {type: crack_break}
-time: {end: 0.3 s, safety: 0.5}
+time: {end: 0.8 s, safety: 0.5}
 output: {every: 50 ms, fields: [displacement, sigma_1, damage, broken, mode, wet, fluid_pressure]}
 post:
   - {name: b_stage, type: b_value, events: raw}

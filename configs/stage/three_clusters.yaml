@@ -6,7 +6,7 @@
 # (f_t 2 MPa, G_I 300 J/m^2), the mesh 0.4 m (0.1 m along the notches): why, and what the mesh
 # does to breakdown, in docs/multicluster.md. The pumping is faster and the height lower than a
 # field stage's (per cluster 1/30 m^2/s over 6 m, 0.2 m^3/s; a field cluster takes about a quarter
-# of that over tens of metres) so that breakdown and growth fit in 0.3 s of pumping: the
+# of that over tens of metres) so that breakdown and growth fit in 0.8 s of pumping: the
 # perforation friction, which goes with the rate times the height, is a field stage's.
 description: "Stage of three clusters 10 m apart: flow split, stress shadow, each cluster's events"
 geometry:
@@ -40,7 +40,7 @@ fluid:
   min_aperture: 0.2 mm
   G_I: 300 J/m^2
 events: {type: crack_break}
-time: {end: 0.3 s, safety: 0.5}
+time: {end: 0.8 s, safety: 0.5}
 output: {every: 50 ms, fields: [displacement, sigma_1, damage, broken, mode, wet, fluid_pressure]}
 post:
   - {name: b_stage, type: b_value, events: raw}

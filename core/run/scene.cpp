@@ -614,6 +614,24 @@ void checkRunLength(const Scene& S, double steps, const SceneLimits& limits) {
 // Post-processors that read what a monitor records: a `waveform_location` entry reads the
 // geophone traces (results.h5 /series/geophones), which only a geophones monitor writes; without
 // one it would fail after the run, as a warning.
+// A post entry's `filter.cluster` names the scene's perforation clusters (or none): a name it
+// lacks would keep no events, as silently as a cluster that took no fluid.
+void checkClusterFilters(const YAML::Node& R, const std::string& file, const Model& model, Diagnostics& diags) {
+  std::vector<std::string> known{"none"};
+  for (const PerforationCluster& c : model.clusters) known.push_back(c.name);
+  for (const auto& entry : R["post"]) {
+    if (!(entry.IsMap() && entry["filter"] && entry["filter"].IsMap() && entry["filter"]["cluster"] &&
+          entry["filter"]["cluster"].IsSequence()))
+      continue;
+    const std::string name = entry["name"] && entry["name"].IsScalar() ? entry["name"].Scalar() : "entry";
+    for (const auto& c : entry["filter"]["cluster"]) {
+      if (!c.IsScalar() || indexIn(known, c.Scalar()) != kNone) continue;
+      diags.error(placeOf(c, file), "post." + name + ".filter.cluster: no perforation cluster " +
+                                        andKnown(c.Scalar(), known, "clusters (geometry.wells) and none"));
+    }
+  }
+}
+
 void checkPostSources(const YAML::Node& R, const std::string& file, const Model& model, Diagnostics& diags) {
   if (!(R["post"] && R["post"].IsSequence())) return;
   bool traces = false;
@@ -627,6 +645,7 @@ void checkPostSources(const YAML::Node& R, const std::string& file, const Model&
                     ": waveform_location locates events on the geophone traces, but the scene records none: add "
                     "a geophones monitor (monitors: [{type: geophones, receivers: [...], every: ...}])");
   }
+  checkClusterFilters(R, file, model, diags);
   diags.throwIfAny();
 }
 

@@ -205,3 +205,6 @@ hostile_case(stage_notch_leaves_the_domain --expect-exit 2
 hostile_case(stage_height_without_a_well --expect-exit 2
   --expect "error: fluid.height is for a well source \\(geometry.wells\\), and 'notch' is no well with clusters"
   -- check ${flow} "--set=fluid.height=20 m")
+hostile_case(stage_filter_names_no_cluster --expect-exit 2
+  --expect "error: post.b_x.filter.cluster: no perforation cluster 'wset' \\(did you mean 'west'\\?\\). clusters \\(geometry.wells\\) and none: none, west, east"
+  -- check ${stage} "--set=post=[{name: b_x, type: b_value, events: raw, filter: {cluster: [wset]}}]")

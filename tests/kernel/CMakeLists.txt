@@ -87,9 +87,9 @@ crackle_cli_test(cli_plugins_unknown_names_folders 2
 file(GLOB_RECURSE committed_yaml RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/configs/*.yaml ${PROJECT_SOURCE_DIR}/sdk/examples/*.yaml)
 set(committed_scenes 0)
-set(expected_scenes 17)  # in configs/; and the 2 of sdk/examples when built: a glob that stops finding them fails
+set(expected_scenes 20)  # in configs/; and the 2 of sdk/examples when built: a glob that stops finding them fails
 if(CRACKLE_BUILD_SDK_EXAMPLES)
-  set(expected_scenes 19)
+  set(expected_scenes 22)
 endif()
 foreach(yaml ${committed_yaml})
   file(STRINGS ${PROJECT_SOURCE_DIR}/${yaml} geometry REGEX "^geometry:")

@@ -36,3 +36,8 @@ add_test(NAME stage_stopped_twice_restarts_bit_for_bit
           ${PROJECT_BINARY_DIR}/tests/stage/restart fracture_flow)
 set_tests_properties(stage_stopped_twice_restarts_bit_for_bit PROPERTIES
   ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 300)
+# Stress shadow: three clusters 1 m apart, closer than the half-length their fractures reach;
+# the middle one takes less fluid than each outer one and grows the shortest fracture (measured:
+# shares 0.38, 0.24, 0.38; wet lengths 6.6, 2.0, 4.7 m).
+stage_case(middle_of_three_close_clusters_is_shadowed ${CMAKE_CURRENT_SOURCE_DIR}/scenes/three_close_clusters.yaml
+  --shadowed middle --balance 1e-3)

@@ -12,7 +12,8 @@ shares differ by at least MIN (what the --hand case must show to test anything).
 the volume balance error at most TOL. --events: events.csv has a cluster column naming a
 cluster or none on every row, and at least one event of a cluster. --post CRACKLE PIPELINE: `crackle
 post` with a pipeline whose entries filter by cluster: each entry's population is the number of
-rows of events.csv of its clusters."""
+rows of events.csv of its clusters. --shadowed CLUSTER: that cluster took less fluid than each
+other one and its fracture is the shortest (the others' stress shadow)."""
 import argparse
 import csv
 import json
@@ -30,6 +31,7 @@ ap.add_argument("--hand", type=float)
 ap.add_argument("--uneven", type=float)
 ap.add_argument("--balance", type=float)
 ap.add_argument("--events", action="store_true")
+ap.add_argument("--shadowed", metavar="CLUSTER")
 ap.add_argument("--post", nargs=2, metavar=("CRACKLE", "PIPELINE"))
 a = ap.parse_args()
 
@@ -92,6 +94,18 @@ if a.events:
             failures.append("events of unknown clusters: %s" % sorted(unknown))
         if not any(n in seen for n in names):
             failures.append("no event of any cluster")
+if a.shadowed:
+    lengths = {c["name"]: c["fracture_length_m"] for c in clusters}
+    print("fracture lengths:", ", ".join("%s %.2f m" % (n, lengths[n]) for n in names))
+    mine = next(c for c in clusters if c["name"] == a.shadowed)
+    for c in clusters:
+        if c is mine:
+            continue
+        if not mine["share"] < c["share"]:
+            failures.append("%s takes %.4f, not less than %s's %.4f" % (a.shadowed, mine["share"], c["name"], c["share"]))
+        if not mine["fracture_length_m"] < c["fracture_length_m"]:
+            failures.append("%s's fracture (%.2f m) is not shorter than %s's (%.2f m)" % (
+                a.shadowed, mine["fracture_length_m"], c["name"], c["fracture_length_m"]))
 if a.post:
     post_dir = os.path.join(a.out, "post")
     if subprocess.run([a.post[0], "post", a.out, "--pipeline", a.post[1], "--out", post_dir]).returncode != 0:
