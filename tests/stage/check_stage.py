@@ -111,14 +111,22 @@ if a.post:
     if subprocess.run([a.post[0], "post", a.out, "--pipeline", a.post[1], "--out", post_dir]).returncode != 0:
         failures.append("crackle post failed")
     else:
-        with open(os.path.join(a.out, "events.csv")) as f:
-            clusters_of_rows = [r["cluster"] for r in csv.DictReader(f)]
+        def clusters_in(path):
+            with open(path) as f:
+                return [r["cluster"] for r in csv.DictReader(f)]
+        raw = clusters_in(os.path.join(a.out, "events.csv"))
         entries = json.load(open(os.path.join(post_dir, "summary.json")))["post"]
         for name, entry in entries.items():
+            if "population" not in entry or "cluster" not in entry["population"].get("filter", {}):
+                continue
             kept = entry["population"]["filter"]["cluster"]
+            # Equivalent events carry the cluster most of their raw events carry.
+            rows = clusters_in(os.path.join(post_dir, "clustered_events.csv")) \
+                if entry["population"]["source"] == "clustered" else raw
+            clusters_of_rows = rows
             want = sum(1 for c in clusters_of_rows if c in kept)
             got = entry["population"]["events"]
-            print("%s: %d events of %s (events.csv: %d)" % (name, got, kept, want))
+            print("%s: %d events of %s (rows of its catalogue: %d)" % (name, got, kept, want))
             if got != want or want == 0:
                 failures.append("%s keeps %d events of %s, events.csv has %d" % (name, got, kept, want))
 for f in failures:

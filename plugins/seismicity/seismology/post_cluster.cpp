@@ -78,6 +78,16 @@ std::vector<long> temporalClusters(std::span<const double> times, const Temporal
   return id;
 }
 
+// The perforation cluster most of a group's raw events carry (ties: the one its first carries).
+static std::int32_t majorityCluster(const std::vector<std::int32_t>& cluster, const std::vector<std::size_t>& rows) {
+  std::map<std::int32_t, std::size_t> count;
+  for (std::size_t r : rows) ++count[cluster[r]];
+  std::int32_t best = cluster[rows.front()];
+  for (const auto& [c, n] : count)
+    if (n > count[best]) best = c;
+  return best;
+}
+
 EquivalentEvents equivalentEvents(const Catalog& raw, std::span<const long> fracture, std::span<const long> segment) {
   if (fracture.size() != raw.size() || segment.size() != raw.size())
     throw std::invalid_argument("equivalentEvents: labels and catalogue differ in length");
@@ -92,6 +102,7 @@ EquivalentEvents equivalentEvents(const Catalog& raw, std::span<const long> frac
   EquivalentEvents out;
   out.events.dimensions = raw.dimensions;
   out.events.has_mesh = false;
+  out.events.cluster_names = raw.cluster_names;
   long next_id = 1;
   for (const auto* rows : ordered) {
     const std::size_t first = rows->front(), last = rows->back();
@@ -99,6 +110,7 @@ EquivalentEvents equivalentEvents(const Catalog& raw, std::span<const long> frac
     e.id = next_id++;
     e.element = e.vertex_1 = e.vertex_2 = kNone;
     e.fracture_id = fracture[first];
+    e.cluster = majorityCluster(raw.cluster, *rows);
     double energy = 0.0, wI = 0.0, wII = 0.0, w = 0.0, length = 0.0;
     bool length_known = true, damage_known = true;
     for (std::size_t r : *rows) {
@@ -139,11 +151,12 @@ void writeClusteredCsv(const std::string& path, const EquivalentEvents& c) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
   const bool with_z = c.events.dimensions == 3;
-  std::string header = eventsCsvHeader(with_z, true);
+  const bool with_cluster = !c.events.cluster_names.empty();
+  std::string header = eventsCsvHeader(with_z, true, with_cluster);
   header.pop_back();
   std::string text = header + ",n_elements,t_end_s,speed_m_s\n";
   for (std::size_t i = 0; i < c.events.size(); ++i) {
-    appendEventsCsvRow(text, c.events.row(i), with_z, true);
+    appendEventsCsvRow(text, c.events.row(i), with_z, true, with_cluster ? &c.events.cluster_names : nullptr);
     text.pop_back();
     text += ',' + std::to_string(c.n_elements[i]) + ',';
     char buf[32];
