@@ -16,11 +16,21 @@ double PerforationSplit::friction(double rho, double H, double cd, long n, doubl
 // b = a_i / sqrt(c_i), in the form without cancellation.
 double PerforationSplit::clusterRate(std::size_t i, double well, const double* p, const double* a, const double* F,
                                      double& slope) const {
-  const double r = well - p[i] - a[i] * F[i], rc = std::sqrt(coefficient[i]), b = a[i] / rc;
+  const double r = well - p[i] - a[i] * F[i], rc = root_[i], b = b_[i];
   const double root = std::sqrt(b * b + 4.0 * std::abs(r));
   const double s = 2.0 * std::abs(r) / (b + root);
   slope = 1.0 / (rc * root);  // ds/d|r| = 1 / (2 s + b) = 1 / root
   return std::copysign(s / rc, r);
+}
+
+// sqrt(c_i) and b_i for the solve's iterations (c and a are fixed within a solve).
+void PerforationSplit::prepare(const double* a) {
+  root_.resize(coefficient.size());
+  b_.resize(coefficient.size());
+  for (std::size_t i = 0; i < coefficient.size(); ++i) {
+    root_[i] = std::sqrt(coefficient[i]);
+    b_[i] = a[i] / root_[i];
+  }
 }
 
 void PerforationSplit::resize(std::size_t k) {
@@ -48,6 +58,7 @@ void PerforationSplit::step(double h, double K, bool rate_control, double value,
 
 void PerforationSplit::solvePressure(double well, const double* p, const double* a, const double* F) {
   rate.resize(coefficient.size());
+  prepare(a);
   well_pressure = well;
   double slope = 0.0;
   for (std::size_t i = 0; i < coefficient.size(); ++i) rate[i] = clusterRate(i, well, p, a, F, slope);
@@ -56,6 +67,7 @@ void PerforationSplit::solvePressure(double well, const double* p, const double*
 void PerforationSplit::solveRate(double total, const double* p, const double* a, const double* F) {
   const std::size_t k = coefficient.size();
   rate.resize(k);
+  prepare(a);
   // A bracket: below every cluster's own level all rates are <= 0; above it by c_i Q^2 + a_i Q
   // each takes at least Q.
   double lo = p[0] - a[0] * F[0], hi = lo, margin = 0.0;

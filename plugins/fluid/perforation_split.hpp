@@ -23,7 +23,9 @@ class PerforationSplit {
   std::vector<double> rate, inlet_pressure;
   // Over the run: the volume each cluster took, its largest rate (m^2, m^2/s).
   std::vector<double> injected, max_rate;
-  std::vector<double> gain;  // a_i of the sub-step (scratch)
+  std::vector<double> gain;   // a_i of the sub-step (scratch)
+  std::vector<double> root_;  // sqrt(c_i), and b_i = a_i / sqrt(c_i), per solve (scratch)
+  std::vector<double> b_;
 
   void resize(std::size_t clusters);
   // One flow sub-step of length h into inlet cells 0..k-1 of volume V_i at pressure p_i that
@@ -39,6 +41,7 @@ class PerforationSplit {
   void solvePressure(double well, const double* pressure, const double* gain, const double* network);
 
  private:
+  void prepare(const double* gain);
   double clusterRate(std::size_t i, double well, const double* pressure, const double* gain, const double* network,
                      double& slope) const;
 };
