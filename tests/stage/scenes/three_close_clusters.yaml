@@ -1,6 +1,6 @@
 # Three clusters 1 m apart, closer than the half-length their fractures reach (about 2 m):
 # the outer ones shadow the middle one, which takes the least fluid and grows the shortest
-# fracture (tests/stage). Otherwise as two_clusters_breakdown.yaml.
+# fracture (tests/stage). Otherwise as two_clusters_breakdown.yaml, pumped for 80 ms.
 description: "Three clusters 1 m apart pumped past breakdown: the stress shadow"
 geometry:
   domain: {rectangle: {min: [-6 m, -5 m], max: [6 m, 5 m]}}

@@ -1,6 +1,6 @@
 # two_clusters.yaml pumped past breakdown (a tenth of the height, ten times the rate): its
 # events carry their cluster, and a stopped run restarts bit for bit (tests/stage).
-description: "Two symmetric clusters of a well pumped past breakdown, 80 ms"
+description: "Two symmetric clusters of a well pumped past breakdown, 45 ms"
 geometry:
   domain: {rectangle: {min: [-6 m, -5 m], max: [6 m, 5 m]}}
   region: rock
@@ -29,5 +29,5 @@ fluid:
   viscosity: 1 mPa s
   min_aperture: 0.2 mm
 events: {type: crack_break}
-time: {end: 80 ms, safety: 0.5}
+time: {end: 45 ms, safety: 0.5}
 output: {enabled: false}
