@@ -227,9 +227,18 @@ KdeResult diffusionKde(std::span<const double> data, int grid_power, double min_
 
   std::vector<double> prop(n, 0.0), a(n), smooth(n);
   binProportions(data, out.grid_min, dx, prop);
-  forwardDct(prop, a);
-  chooseBandwidth(data, a, R, out);
-  smoothDensity(a, smooth, R, dx, out);
+  {
+    // FFTW keeps its twiddle tables after a plan is destroyed, until fftw_cleanup(): a plugin
+    // library unloaded at exit would leave them unreachable (LeakSanitizer reports them). Both
+    // plans here are destroyed before the cleanup, which frees the tables; the next KDE builds
+    // them again (FFTW_ESTIMATE: microseconds).
+    struct Cleanup {
+      ~Cleanup() { fftw_cleanup(); }
+    } cleanup;
+    forwardDct(prop, a);
+    chooseBandwidth(data, a, R, out);
+    smoothDensity(a, smooth, R, dx, out);
+  }
   out.minima = dividingMinima(deepMinima(out.density, min_depth), out.density, prop);
   return out;
 }
