@@ -16,7 +16,7 @@ double PerforationSplit::friction(double rho, double H, double cd, long n, doubl
 // b = a_i / sqrt(c_i), in the form without cancellation.
 double PerforationSplit::clusterRate(std::size_t i, double well, const double* p, const double* a, const double* F,
                                      double& slope) const {
-  const double r = well - p[i] - a[i] * F[i], rc = root_[i], b = b_[i];
+  const double r = well - p[i] - a[i] * F[i], rc = root_c_[i], b = b_[i];
   const double root = std::sqrt(b * b + 4.0 * std::abs(r));
   const double s = 2.0 * std::abs(r) / (b + root);
   slope = 1.0 / (rc * root);  // ds/d|r| = 1 / (2 s + b) = 1 / root
@@ -25,11 +25,11 @@ double PerforationSplit::clusterRate(std::size_t i, double well, const double* p
 
 // sqrt(c_i) and b_i for the solve's iterations (c and a are fixed within a solve).
 void PerforationSplit::prepare(const double* a) {
-  root_.resize(coefficient.size());
+  root_c_.resize(coefficient.size());
   b_.resize(coefficient.size());
   for (std::size_t i = 0; i < coefficient.size(); ++i) {
-    root_[i] = std::sqrt(coefficient[i]);
-    b_[i] = a[i] / root_[i];
+    root_c_[i] = std::sqrt(coefficient[i]);
+    b_[i] = a[i] / root_c_[i];
   }
 }
 
@@ -39,15 +39,15 @@ void PerforationSplit::resize(std::size_t k) {
   inlet_pressure.resize(k, 0.0);
   injected.resize(k, 0.0);
   max_rate.resize(k, 0.0);
-  gain.resize(k, 0.0);
+  gain_.resize(k, 0.0);
 }
 
 void PerforationSplit::step(double h, double K, bool rate_control, double value, const double* volume,
                             const double* pressure, double* flux) {
   const std::size_t k = coefficient.size();
-  for (std::size_t i = 0; i < k; ++i) gain[i] = K * h / volume[i];
-  if (rate_control) solveRate(value, pressure, gain.data(), flux);
-  else solvePressure(value, pressure, gain.data(), flux);
+  for (std::size_t i = 0; i < k; ++i) gain_[i] = K * h / volume[i];
+  if (rate_control) solveRate(value, pressure, gain_.data(), flux);
+  else solvePressure(value, pressure, gain_.data(), flux);
   for (std::size_t i = 0; i < k; ++i) {
     flux[i] += rate[i];
     inlet_pressure[i] = well_pressure - coefficient[i] * rate[i] * std::abs(rate[i]);

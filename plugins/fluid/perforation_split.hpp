@@ -17,15 +17,12 @@ class PerforationSplit {
   static double friction(double density, double height, double discharge, long perforations, double diameter);
 
   std::vector<double> coefficient;  // c_i
-  // From the last solve: the wellbore pressure and each cluster's rate.
-  // The inlet pressures it balanced, p_i' = p_w - c_i Q_i |Q_i| (each inlet's at the sub-step's end).
+  // From the last solve: the wellbore pressure, each cluster's rate, and the inlet pressures it
+  // balanced, p_i' = p_w - c_i Q_i |Q_i| (each inlet's at the sub-step's end).
   double well_pressure = 0.0;
   std::vector<double> rate, inlet_pressure;
   // Over the run: the volume each cluster took, its largest rate (m^2, m^2/s).
   std::vector<double> injected, max_rate;
-  std::vector<double> gain;   // a_i of the sub-step (scratch)
-  std::vector<double> root_;  // sqrt(c_i), and b_i = a_i / sqrt(c_i), per solve (scratch)
-  std::vector<double> b_;
 
   void resize(std::size_t clusters);
   // One flow sub-step of length h into inlet cells 0..k-1 of volume V_i at pressure p_i that
@@ -41,6 +38,8 @@ class PerforationSplit {
   void solvePressure(double well, const double* pressure, const double* gain, const double* network);
 
  private:
+  std::vector<double> gain_;        // a_i of the sub-step
+  std::vector<double> root_c_, b_;  // sqrt(c_i) and b_i = a_i / sqrt(c_i), per solve
   void prepare(const double* gain);
   double clusterRate(std::size_t i, double well, const double* pressure, const double* gain, const double* network,
                      double& slope) const;
