@@ -1,5 +1,6 @@
 #pragma once
 // Loads and boundary conditions: each a `load` type acting on named boundary groups.
+#include <array>
 #include <vector>
 
 #include "boundary_set.hpp"
@@ -52,10 +53,14 @@ class InSituStress final : public ForceLoad {
   explicit InSituStress(const Params& p);
   bool setup(Model& m, RunContext&) override;
   void addForces(Model& m) override;
+  std::array<double, 3> stressAt(double x, double y) const;  // sigma_0 there: xx, yy, xy
 
  private:
   Params p_;
   double sxx_, syy_, sxy_, excavation_time_;
+  std::array<double, 6> grad_{};  // d/dx and d/dy of xx, yy, xy
+  std::array<double, 2> origin_{};
+  bool varies_ = false;
   std::vector<Index> nodes_, dug_nodes_;
   std::vector<double> fx_, fy_, dug_fx_, dug_fy_;  // per node: sigma_0 n of its edges
 };

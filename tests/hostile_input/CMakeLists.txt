@@ -208,3 +208,7 @@ hostile_case(stage_height_without_a_well --expect-exit 2
 hostile_case(stage_filter_names_no_cluster --expect-exit 2
   --expect "error: post.b_x.filter.cluster: no perforation cluster 'wset' \\(did you mean 'west'\\?\\). clusters \\(geometry.wells\\) and none: none, west, east"
   -- check ${stage} "--set=post=[{name: b_x, type: b_value, events: raw, filter: {cluster: [wset]}}]")
+# A linear in-situ stress that would need a body force is refused at check with the divergence.
+hostile_case(in_situ_stress_gradient_not_in_equilibrium --expect-exit 2
+  --expect "error: in_situ_stress: this stress is not in equilibrium without a body force: d sigma_xx/dx \\+ d sigma_xy/dy = 250000 Pa/m"
+  -- check ${stage} "--set=loads.0.gradient_xx=[0.25 MPa/m, 0]")

@@ -41,3 +41,13 @@ set_tests_properties(stage_stopped_twice_restarts_bit_for_bit PROPERTIES
 # shares 0.38, 0.24, 0.38; wet lengths 6.6, 2.0, 4.7 m).
 stage_case(middle_of_three_close_clusters_is_shadowed ${CMAKE_CURRENT_SOURCE_DIR}/scenes/three_close_clusters.yaml
   --shadowed middle --balance 1e-3)
+# Different in-situ stresses (scenes/two_clusters_stress_gradient.yaml: closure 22 MPa at the
+# west cluster, 18 MPa at the east one, 16 m apart): the east one takes more, every recorded
+# rate the balance by hand within 2 %; with two 6 mm perforations each the split tends to even
+# (within 5 %).
+set(gradient ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_clusters_stress_gradient.yaml)
+stage_case(clusters_under_different_stresses_split_by_the_balance ${gradient} --uneven 0.05 --hand 0.02 --balance 1e-3)
+stage_case(clusters_under_different_stresses_even_at_high_friction ${gradient}
+  "--set=geometry.wells.0.clusters.0.perforations=2" "--set=geometry.wells.0.clusters.1.perforations=2"
+  "--set=geometry.wells.0.clusters.0.diameter=6 mm" "--set=geometry.wells.0.clusters.1.diameter=6 mm"
+  --even 0.05 --hand 0.02)
