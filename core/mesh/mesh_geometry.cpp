@@ -335,7 +335,9 @@ class GeometryReader {
         taken.push_back(at);
         well.clusters.push_back({name, x, y, c.integer("perforations"), c.real("diameter"), c.real("aperture")});
         geo.polylines.push_back(Polyline{name, {x - ex, y - ey, x + ex, y + ey}, size});
-        sizeSource(w, "well '" + well.name + "'", size);
+        // The well's size key is one source of triangles, whatever the clusters it sizes.
+        if (well.clusters.size() == 1) sizeSource(w, "well '" + well.name + "'", size);
+        else owner.push_back(owner.back());
       }
       geo.wells.push_back(std::move(well));
     }

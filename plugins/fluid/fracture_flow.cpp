@@ -402,13 +402,13 @@ void FractureFlow::rebuildNetwork(const Model& m) {
     for (Index v : m.cracks.vertex[crack_of_[k]])
       ++start[static_cast<std::size_t>(junction_of_vertex_[static_cast<std::size_t>(v)]) + 1];
   for (std::size_t j = 0; j < vertices.size(); ++j)
-    if (cavity_.isSourceVertex(vertices[j])) ++start[j + 1];
+    if (cavity_.sourceOf(vertices[j]) >= 0) ++start[j + 1];
   for (std::size_t j = 0; j < vertices.size(); ++j) start[j + 1] += start[j];
   net_.member_cell.assign(static_cast<std::size_t>(start.back()), -1);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t j = 0; j < vertices.size(); ++j)
-    if (cavity_.isSourceVertex(vertices[j]))
-      net_.member_cell[static_cast<std::size_t>(fill[j]++)] = well_mode_ ? cavity_.sourceOf(vertices[j]) : 0;
+    if (const int inlet = cavity_.sourceOf(vertices[j]); inlet >= 0)
+      net_.member_cell[static_cast<std::size_t>(fill[j]++)] = inlet;
   for (std::size_t k = inlets_; k < crack_of_.size(); ++k)
     for (Index v : m.cracks.vertex[crack_of_[k]]) {
       const std::size_t j = static_cast<std::size_t>(junction_of_vertex_[static_cast<std::size_t>(v)]);

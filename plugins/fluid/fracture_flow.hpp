@@ -53,9 +53,9 @@ class FractureFlow final : public FluidDriver {
   void measure(const Model& m);  // volumes and conductances from the current geometry
   // The well's pressure: the inlet cell's, or with clusters the wellbore's behind their perforations.
   double wellPressure() const { return well_mode_ ? split_.well_pressure : net_.pressure[0]; }
-  // Cell k's crack elements among the wet list: an inlet's are its source's.
-  Index inletBegin(std::size_t i) const { return cavity_.sourceStart(well_mode_ ? i : 0); }
-  Index inletEnd(std::size_t i) const { return well_mode_ ? cavity_.sourceStart(i + 1) : cavity_.sourceCracks(); }
+  // Inlet i's crack elements among the wet list: its source's (one source without a well).
+  Index inletBegin(std::size_t i) const { return cavity_.sourceStart(i); }
+  Index inletEnd(std::size_t i) const { return cavity_.sourceStart(i + 1); }
   double storedTotal() const;
   double cellOmega2(const Model& m, std::size_t cell) const;
   void record(Model& m, bool force);

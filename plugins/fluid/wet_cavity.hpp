@@ -50,14 +50,13 @@ class WetCavity {
   Index sourceCracks() const { return source_start_.back(); }
   // Source k's crack elements are wetList()[sourceStart(k) .. sourceStart(k + 1)).
   Index sourceStart(std::size_t k) const { return source_start_[k]; }
-  std::size_t sources() const { return source_start_.size() - 1; }
-  // The source a mesh vertex of a source belongs to, or -1.
+  // The source a mesh vertex of a source belongs to (0 with one source), or -1: where the
+  // network meets that source's inlet.
   int sourceOf(Index v) const { return source_vertex_[static_cast<std::size_t>(v)] - 1; }
   // The source whose fluid reached a wet crack element first, -1 for a dry one.
   int cluster(Index crack) const { return cluster_[static_cast<std::size_t>(crack)]; }
   double sourceArea(const Model& m) const;         // the area the source's free edges enclose
   void addSourceForces(Model& m, double p) const;  // p on the source's free edges (and mouths)
-  bool isSourceVertex(Index v) const { return source_vertex_[static_cast<std::size_t>(v)] != 0; }
 
   Index wetElements() const { return static_cast<Index>(wet_list_.size()); }
   bool isWet(Index crack) const { return wet_[static_cast<std::size_t>(crack)] == 1; }  // 2: on the frontier

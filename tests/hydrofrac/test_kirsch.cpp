@@ -69,11 +69,7 @@ WallReading wallHoop(const crackle::Model& m, const std::vector<double>& s, doub
   std::array<double, 4> atb{};
   WallReading w;
   for (crackle::Index t = 0; t < m.triangles.size(); ++t) {
-    double cx = 0, cy = 0;
-    for (crackle::Index n : m.triangles.nodes[t]) {
-      cx += m.nodes.X[n] / 3;
-      cy += m.nodes.Y[n] / 3;
-    }
+    const auto [cx, cy] = hydrofrac::centroid(m, t);
     const double r = std::hypot(cx, cy), theta = std::atan2(cy, cx);
     const double d = std::remainder(theta - axis, std::numbers::pi);
     if (r > 1.3 * kR || std::abs(d) > 0.15) continue;
@@ -158,11 +154,7 @@ TEST_CASE(
   std::array<double, 3> mean{};
   double area = 0.0;
   for (crackle::Index t = 0; t < m.triangles.size(); ++t) {
-    double cx = 0, cy = 0;
-    for (crackle::Index n : m.triangles.nodes[t]) {
-      cx += m.nodes.X[n] / 3;
-      cy += m.nodes.Y[n] / 3;
-    }
+    const auto [cx, cy] = hydrofrac::centroid(m, t);
     if (std::max(std::abs(cx), std::abs(cy)) < 1.5) continue;
     const double a = m.triangles.area0[t];
     for (int k = 0; k < 3; ++k) mean[k] += a * s[4 * t + k];

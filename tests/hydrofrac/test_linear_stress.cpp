@@ -26,11 +26,7 @@ TEST_CASE("a linear in-situ stress without divergence holds a plate still, each 
   crackle::triangleStress(m, s);
   double worst = 0.0;
   for (crackle::Index t = 0; t < m.triangles.size(); ++t) {
-    double cx = 0, cy = 0;
-    for (crackle::Index n : m.triangles.nodes[t]) {
-      cx += m.nodes.X[n] / 3;
-      cy += m.nodes.Y[n] / 3;
-    }
+    const auto [cx, cy] = hydrofrac::centroid(m, t);
     const double expect[3] = {-20e6 + 4e6 * (cx - 0.5), -25e6, 1e6 - 4e6 * cy};
     for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(s[4 * t + k] - expect[k]));
   }
