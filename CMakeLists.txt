@@ -14,6 +14,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CRACKLE_BUILD_TESTS "Build the doctest suite" ON)
 option(CRACKLE_NATIVE "Tune for this CPU (-march=native)" OFF)
+# One scene across MPI ranks (docs/mpi.md): `mpirun -np N crackle run SCENE`. Off: no MPI at all.
+option(CRACKLE_MPI "Build with MPI (Open MPI from Debian: libopenmpi-dev)" OFF)
 # The plugins of sdk/examples built in the tree too, from their own CMakeLists.txt, into
 # lib/crackle beside the tree's plugins (and not installed): the build tree's crackle then checks
 # and runs the examples' committed scenes. On with the tests, which check every committed scene.
@@ -40,6 +42,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 # Google Highway: the vectorised loops, dispatched at run time to the processor's instruction set.
 find_package(hwy REQUIRED)
+if(CRACKLE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 find_package(PkgConfig REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)

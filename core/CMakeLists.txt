@@ -59,6 +59,10 @@ crackle_role_sources(run_sources run)
 add_library(crackle_run SHARED ${run_sources})
 target_compile_options(crackle_run PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
 target_link_libraries(crackle_run PUBLIC crackle_mesh crackle_core PRIVATE Boost::boost HDF5::HDF5)
+if(CRACKLE_MPI)  # only run/mpi_ranks.cpp speaks MPI; the rest sees crackle::Communicator
+  target_link_libraries(crackle_run PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(crackle_run PRIVATE CRACKLE_WITH_MPI)
+endif()
 # Not for plugins: installed for the executable, not exported with the SDK.
 install(TARGETS crackle_mesh crackle_run LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

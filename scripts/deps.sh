@@ -12,6 +12,8 @@ if [ "${1:-}" = "--test" ]; then
   pkgs+=(clang libclang-rt-14-dev libomp-14-dev llvm-14)  # llvm-14: llvm-symbolizer, for readable reports
   pkgs+=(python3-paraview xvfb xauth)                      # xauth: xvfb-run needs it
   pkgs+=(python3-yaml)                                     # tests/gold/gold.py reads the gold files
+  pkgs+=(slurm-wlm munge)                                  # tests/verification/slurm_real.py: a real Slurm
+  pkgs+=(libopenmpi-dev openmpi-bin)                       # the test build is the MPI build (tests/mpi)
   pkgs+=(clang-format)                                     # tests/style: the tree matches .clang-format
 fi
 missing=()

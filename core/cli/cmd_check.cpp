@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "crackle/runner.hpp"
+#include "crackle/split_run.hpp"
 #include "errors.hpp"
 #include "limit_options.hpp"
 #include "parse.hpp"
@@ -15,16 +16,26 @@ int cmdCheck(int argc, char** argv) {
   return guarded([&] {
     std::string scene_file;
     std::vector<std::string> sets;
+    int ranks = 1;
     po::options_description opts("crackle check SCENE.yaml [--set KEY=VALUE]...");
     LimitOptions limit_options;
-    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key");
+    opts.add_options()("help,h", "this help")("set", po::value(&sets)->composing(), "override a key")(
+        "ranks", po::value(&ranks),
+        "check the scene for a run across this many MPI ranks (mpirun -np N): what does not run split is refused, "
+        "and how the split cuts the model is reported");
     limit_options.addTo(opts, "a run");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle check", vm)) return 0;
     if (scene_file.empty()) throw InputError(Place{"crackle check"}, "no scene file given");
+    if (ranks < 1) throw InputError(Place{"--ranks"}, "the number of ranks must be at least 1");
     PluginLoader loader;
     auto scene = loadScene(scene_file, sets, "", loader, limit_options.parsed());
     const Model& m = scene->sim->model();
+    if (ranks > 1) {
+      Diagnostics diags;
+      refuseUnsplittable(scene->root, scene_file, scene->sim->processes(), diags);
+      diags.throwIfAny();
+    }
     std::cout << "scene " << scene_file << ": ok\n";
     std::cout << "pipeline:";
     for (const auto& s : scene->sim->activeStages()) std::cout << " " << s;
@@ -46,6 +57,13 @@ int cmdCheck(int argc, char** argv) {
     if (!complete)
       std::cout << "energy balance: reported, not checked: a crack law keeps no work (track_work: false; "
                    "its cost in docs/stability.md)\n";
+    if (ranks > 1) {
+      const PartitionStats split = partitionStats(m, partitionAlongCurve(m, ranks), ranks);
+      std::cout << "split across " << ranks << " ranks (along the space-filling curve): work imbalance "
+                << split.imbalance << " (largest rank / mean), " << split.ghost_nodes << " ghost nodes ("
+                << split.ghost_nodes * 32 / 1024 << " KiB received a step), " << split.shared_cracks
+                << " crack elements computed on two ranks\n";
+    }
     std::cout << "memory estimate: " << modelBytes(m) / 1024 << " KiB ("
               << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)";
     if (scene->record_bytes > 0.0) std::cout << ", geophone records " << formatBytes(scene->record_bytes);

@@ -1,9 +1,12 @@
 #include <boost/program_options.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "crackle/checkpoint.hpp"
+#include "crackle/mpi_ranks.hpp"
 #include "crackle/runner.hpp"
 #include "errors.hpp"
 #include "limit_options.hpp"
@@ -13,7 +16,52 @@ namespace po = boost::program_options;
 
 namespace crackle::cli {
 
+namespace {
+
+// A split run's failure on one rank (docs/mpi.md): the others may wait for it in a collective
+// call, so after its message every rank's process ends with the failure's exit status.
+[[noreturn]] void abortRanks(const Communicator& comm, int status) {
+  std::cerr.flush();
+  comm.abort(status);
+  std::_Exit(status);  // abort() does not return; the compiler cannot see that through the virtual call
+}
+
+// A split run's rank other than 0: its part of the scene, no output folder (rank 0 writes).
+int runOtherRank(const std::string& scene_file, const std::vector<std::string>& sets, const SceneLimits& limits,
+                 bool quiet, int threads, const Communicator& comm) {
+  if (comm.any(false)) return 2;  // rank 0 could not make the output folder: it says why
+  PluginLoader loader;
+  std::unique_ptr<Scene> scene;
+  try {
+    scene = loadScene(scene_file, sets, "", loader, limits, &comm);
+  } catch (const InputError&) {
+    return 2;  // the same input fails the same way on every rank: rank 0 says why
+  }
+  RunOptions ro;
+  ro.quiet = quiet;
+  ro.threads = threads;
+  ro.fixed_threads = true;  // every rank steps in lockstep: one rank's count is not another's
+  try {
+    runScene(*scene, ro);
+  } catch (const std::exception& e) {
+    const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
+    std::cerr << "crackle: rank " << comm.rank() << ": error: " << (unstable ? "numerically unstable: " : "")
+              << e.what() << "\n";
+    abortRanks(comm, unstable ? 3 : 1);
+  }
+  return 0;
+}
+
+}  // namespace
+
 int cmdRun(int argc, char** argv) {
+  // MPI for the command's life when an MPI launcher started it (mpirun -np N crackle run ...):
+  // each rank runs its part of the scene, rank 0 writes (docs/mpi.md).
+  const MpiRanks ranks;
+  const Communicator* comm = ranks.comm();
+  if (launchedByMpi() && !builtWithMpi())
+    std::cerr << "crackle: warning: started by an MPI launcher, but this crackle was built without MPI "
+                 "(-DCRACKLE_MPI=ON): every rank runs the whole scene\n";
   return guarded([&] {
     std::string scene_file, out, restart;
     std::vector<std::string> sets;
@@ -45,6 +93,15 @@ int cmdRun(int argc, char** argv) {
                        "--checkpoint-steps, --checkpoint-minutes and --stop-after-steps take "
                        "a number >= 0");
     const SceneLimits& limits = limit_options.parsed();
+    if (comm) {
+      if (!restart.empty() || ro.checkpoint_steps > 0 || ro.stop_after_steps > 0 ||
+          (vm.count("checkpoint-minutes") && !vm["checkpoint-minutes"].defaulted() && ro.checkpoint_minutes > 0))
+        throw InputError(Place{"crackle run"},
+                         "--restart, --checkpoint-steps, --checkpoint-minutes and --stop-after-steps do not work "
+                         "across MPI ranks yet (docs/mpi.md): run on one process for checkpoints");
+      ro.checkpoint_minutes = 0.0;
+      if (comm->rank() != 0) return runOtherRank(scene_file, sets, limits, vm.count("quiet") > 0, threads, *comm);
+    }
     if (out.empty()) out = (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string();
     if (!restart.empty() && !std::filesystem::is_directory(restart))
       throw InputError(Place{restart},
@@ -57,14 +114,24 @@ int cmdRun(int argc, char** argv) {
     const bool in_place = !restart.empty() && std::filesystem::equivalent(restart, out + ".partial", ec);
     std::vector<std::string> inputs{scene_file};
     if (!restart.empty() && !in_place) inputs.push_back(restart);
-    OutputFolder folder(out, inputs, in_place);
+    // A split run's other ranks wait to hear whether rank 0 has its folder before they begin.
+    std::optional<OutputFolder> made;
+    try {
+      made.emplace(out, inputs, in_place);
+    } catch (...) {
+      if (comm) comm->any(true);
+      throw;
+    }
+    if (comm) comm->any(false);
+    OutputFolder& folder = *made;
     if (!restart.empty()) stageRestart(restart, folder.path());
     PluginLoader loader;
-    auto scene = loadScene(scene_file, sets, folder.path(), loader, limits);  // every check, before the first step
+    auto scene =
+        loadScene(scene_file, sets, folder.path(), loader, limits, comm);  // every check, before the first step
     ro.out_dir = folder.path();
     ro.quiet = vm.count("quiet") > 0;
     ro.threads = threads;
-    ro.fixed_threads = vm.count("fixed-threads") > 0;
+    ro.fixed_threads = vm.count("fixed-threads") > 0 || comm != nullptr;  // ranks step in lockstep: no probing
     ro.restart = !restart.empty();
     nlohmann::json summary;
     try {
@@ -77,10 +144,15 @@ int cmdRun(int argc, char** argv) {
       std::cerr << "crackle: " << e.what() << "\ncrackle: continue with: crackle run " << scene_file << " --out " << out
                 << " --restart " << folder.path() << " (and the same --set options)\n";
       return e.exitCode();
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
       folder.keep();  // what the run wrote, for a look
       std::cerr << "crackle: the run stopped: what it wrote is in " << folder.path()
                 << (std::filesystem::exists(folder.target()) ? " (" + folder.target() + " is as it was)" : "") << "\n";
+      if (comm) {
+        const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
+        std::cerr << "crackle: error: " << (unstable ? "numerically unstable: " : "") << e.what() << "\n";
+        abortRanks(*comm, unstable ? 3 : 1);
+      }
       throw;
     }
     if (!ro.quiet)

@@ -1,5 +1,7 @@
 #include "crackle/energy_balance.hpp"
 
+#include "crackle/communicator.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -65,6 +67,8 @@ void EnergyBalance::begin() {
   potential_n_ = sim_.strainEnergy() + sim_.prestressEnergy();
   work_before_.clear();
   for (const auto& p : sim_.processes()) work_before_.push_back(p->externalWork());
+  if (const Communicator* comm = sim_.communicator(); comm && !work_before_.empty())
+    comm->sum(work_before_.data(), static_cast<int>(work_before_.size()));
   damping_before_ = -sim_.viscousWork();
   begun_at_ = sim_.model().step;
   phase_ = 1;
@@ -74,13 +78,19 @@ void EnergyBalance::measure() {
   const Nodes& N = sim_.model().nodes;
   pending_.by_process.clear();
   pending_.external = 0.0;
+  // The owned nodes' (all, unless split), then the processes' work, summed over the ranks at once.
+  const Model& m = sim_.model();
+  const Index owned = m.partition.split() ? m.partition.owned_nodes : N.size();
   double shadow = 0.0, half = 0.0;
-  for (Index i = 0; i < N.size(); ++i) {
+  for (Index i = 0; i < owned; ++i) {
     shadow += N.mass[i] * (v0x_[i] * N.vx[i] + v0y_[i] * N.vy[i]);
     half += N.mass[i] * (N.vx[i] * N.vx[i] + N.vy[i] * N.vy[i]);
   }
-  pending_.kinetic = 0.5 * shadow;
-  half_kinetic_ = 0.5 * half;
+  sums_.assign({shadow, half});
+  for (const auto& p : sim_.processes()) sums_.push_back(p->externalWork());
+  if (const Communicator* comm = sim_.communicator()) comm->sum(sums_.data(), static_cast<int>(sums_.size()));
+  pending_.kinetic = 0.5 * sums_[0];
+  half_kinetic_ = 0.5 * sums_[1];
   pending_.strain = potential_n_;
   potential_next_ = sim_.strainEnergy() + sim_.prestressEnergy();
   bool complete = true;
@@ -96,7 +106,7 @@ void EnergyBalance::measure() {
   step_work_ = damping_before_ - damping;
   const auto& procs = sim_.processes();
   for (size_t i = 0; i < procs.size(); ++i) {
-    const double w = procs[i]->externalWork(), before = i < work_before_.size() ? work_before_[i] : w;
+    const double w = sums_[2 + i], before = i < work_before_.size() ? work_before_[i] : w;
     pending_.by_process.push_back(0.5 * (before + w));
     pending_.external += pending_.by_process.back();
     step_work_ += w - before;

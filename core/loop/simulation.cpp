@@ -1,5 +1,6 @@
 #include "crackle/simulation.hpp"
 
+#include "crackle/communicator.hpp"
 #include "stage_clock.hpp"
 
 #include <algorithm>
@@ -48,16 +49,30 @@ double chunkedSum(Index n, F f) {
   return total;
 }
 
-// An energy of the bulk laws (strainEnergy, prestressEnergy) summed over every material's
-// triangles, chunk by chunk in a fixed order.
+// An energy of the bulk laws (strainEnergy, prestressEnergy) summed over the triangles each
+// material counts (`batches(i)`), chunk by chunk in a fixed order.
+template <class Batches>
 double overBulk(const Model& m, const std::vector<std::shared_ptr<BulkLaw>>& bulk,
-                double (BulkLaw::*energy)(const Model&, Range) const) {
+                double (BulkLaw::*energy)(const Model&, Range) const, Batches batches) {
   double total = 0;
   for (size_t i = 0; i < m.materials.size(); ++i)
-    for (const Range& r : m.materials[i].batches)
+    for (const Range& r : batches(i))
       for (Index s = r.begin; s < r.end; s += kChunk)
         total += (bulk[i].get()->*energy)(m, {s, std::min<Index>(s + kChunk, r.end)});
   return total;
+}
+
+// The runs of `batches` whose elements are flagged in `owned`.
+std::vector<Range> ownedRuns(const std::vector<Range>& batches, const std::vector<std::uint8_t>& owned) {
+  std::vector<Range> out;
+  for (const Range& b : batches)
+    for (Index i = b.begin; i < b.end;) {
+      while (i < b.end && !owned[i]) ++i;
+      const Index start = i;
+      while (i < b.end && owned[i]) ++i;
+      if (i > start) out.push_back({start, i});
+    }
+  return out;
 }
 
 }  // namespace
@@ -97,6 +112,17 @@ void Simulation::initialise(RunContext& ctx) {
     const double share = bulk_[T.material[t]]->density() * T.area0[t] / 3.0;
     for (Index n : T.nodes[t]) m.nodes.mass[n] += share;
   }
+  const Partition& part = m.partition;
+  updated_nodes_ = part.split() ? part.owned_nodes : m.nodes.size();
+  if (part.split()) {
+    if (!comm_) throw std::logic_error("a split model needs its ranks (Simulation::setCommunicator)");
+    exchangeMasses();  // a ghost's triangles are not all here
+    counted_bulk_.clear();
+    for (const auto& g : m.materials) counted_bulk_.push_back(ownedRuns(g.batches, part.triangle_owned));
+    counted_cracks_.clear();
+    for (const auto& g : m.crack_laws) counted_cracks_.push_back(ownedRuns(g.batches, part.crack_owned));
+  }
+  ctx.comm = part.split() ? comm_ : nullptr;
 
   buildWorkLists();
 
@@ -104,14 +130,20 @@ void Simulation::initialise(RunContext& ctx) {
     for (const Range& r : m.crack_laws[l].batches) crack_[l]->setup(m, r);
 
   // A process with nothing to do in this scene is dropped: the scene pays nothing for it.
+  // On a split model each rank sets up on its part: a process is kept if any rank keeps it, so
+  // that every rank runs the same processes (their collective calls pair up).
   std::vector<std::shared_ptr<Process>> kept;
-  for (auto& p : processes_)
-    if (p->setup(m, ctx)) kept.push_back(p);
+  for (auto& p : processes_) {
+    const bool keep = p->setup(m, ctx);
+    if (ctx.comm ? ctx.comm->any(keep) : keep) kept.push_back(p);
+  }
   processes_ = std::move(kept);
+  process_dts_.reserve(processes_.size());
   // After the processes' setup, which fills the initial stress.
   T.has_initial_stress = false;
   for (Index t = 0; t < T.size() && !T.has_initial_stress; ++t)
     T.has_initial_stress = T.s0xx[t] != 0.0 || T.s0yy[t] != 0.0 || T.s0xy[t] != 0.0;
+  if (ctx.comm) T.has_initial_stress = ctx.comm->any(T.has_initial_stress);  // the same loop everywhere
   orderByStage();
   flow_of_.assign(processes_.size(), nullptr);
   for (std::size_t i = 0; i < processes_.size(); ++i)
@@ -203,16 +235,27 @@ double Simulation::stableTimeStep(std::string& who, bool worst, double& fixed_in
     parts.push_back(part);
   };
   scan(m.materials, bulk_, [&](std::ostream& s, Index t, const std::string& name) {
-    s << "triangle " << t << " of material '" << name << "' (size h = " << m.triangles.h[t] << " m)";
+    s << globalName("triangle", t) << " of material '" << name << "' (size h = " << m.triangles.h[t] << " m)";
   });
-  scan(m.crack_laws, crack_, [](std::ostream& s, Index c, const std::string& name) {
-    s << "crack element " << c << " (penalty spring of crack law '" << name << "')";
+  scan(m.crack_laws, crack_, [&](std::ostream& s, Index c, const std::string& name) {
+    s << globalName("crack element", c) << " (penalty spring of crack law '" << name << "')";
   });
   for (const auto& p : processes_) {
     Limit part;
     part.dt = worst ? p->worstStableTimeStep(m, part.who) : p->stableTimeStep(m, part.who);
     part.who = p->typeName() + ": " + part.who;
     parts.push_back(part);
+  }
+  if (m.partition.split()) {
+    // Each part's limit over every rank, named by the rank that holds it.
+    std::vector<double> dts;
+    for (const Limit& part : parts) dts.push_back(part.dt);
+    comm_->min(dts.data(), static_cast<int>(dts.size()));
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const int holder = comm_->rankOfMin(parts[i].dt);
+      comm_->broadcast(parts[i].who, holder);
+      parts[i].dt = dts[i];
+    }
   }
   double inverse_square = 0.0;
   const Limit* dominant = nullptr;
@@ -259,7 +302,11 @@ double Simulation::setAutomaticTimeStep(double safety, std::string& who) {
 void Simulation::followStableStep() {
   double inverse_square = fixed_inverse_square_;
   std::string who;
-  for (const auto& p : processes_) inverse_square = addInverseSquare(inverse_square, p->stableTimeStep(model_, who));
+  std::vector<double>& dts = process_dts_;  // reserved in initialise(): no allocation in the step
+  dts.clear();
+  for (const auto& p : processes_) dts.push_back(p->stableTimeStep(model_, who));
+  if (model_.partition.split() && !dts.empty()) comm_->min(dts.data(), static_cast<int>(dts.size()));
+  for (double dt : dts) inverse_square = addInverseSquare(inverse_square, dt);
   if (inverse_square > 0.0) model_.dt = std::min(model_.dt, automatic_safety_ / std::sqrt(inverse_square));
 }
 
@@ -282,7 +329,10 @@ void Simulation::step(RunContext& ctx) {
     p->afterStep(model_, ctx);  // detectors and records: events, probes
     clock.lap(p->stage());
   }
-  if (automatic_safety_ > 0.0 && !broke_.empty()) followStableStep();  // new faces may touch
+  if (automatic_safety_ > 0.0 && !processes_.empty()) {
+    const bool broke = !broke_.empty();
+    if (model_.partition.split() ? comm_->any(broke) : broke) followStableStep();  // new faces may touch
+  }
 }
 
 void Simulation::addProcessForces(StageClock& clock) {
@@ -326,8 +376,9 @@ void Simulation::integrate(StageClock& clock) {
       const double* vy = m.nodes.vy.data();
       double* ux = m.nodes.ux.data();
       double* uy = m.nodes.uy.data();
+      const Index nn = updated_nodes_;
 #pragma omp for schedule(static) reduction(| : bad)
-      for (Index i = 0; i < m.nodes.size(); ++i) {
+      for (Index i = 0; i < nn; ++i) {
         ux[i] += dt * vx[i];
         uy[i] += dt * vy[i];
         bad |= !std::isfinite(vx[i] + vy[i]);
@@ -338,6 +389,7 @@ void Simulation::integrate(StageClock& clock) {
   m.time += m.dt;
   ++m.step;
   clock.lap(Stage::Other);
+  if (m.partition.split()) exchangeHalo(clock);
   if (bad) {
     std::ostringstream s;
     s << "non-finite velocity at step " << m.step << ", t = " << m.time << " s";
@@ -393,7 +445,11 @@ void Simulation::addTileForces(StageClock& clock) {
   }
   if (!broke_.empty()) {
     std::sort(broke_.begin(), broke_.end());
-    broken_count_ += static_cast<long>(broke_.size());
+    if (!m.partition.split()) {
+      broken_count_ += static_cast<long>(broke_.size());
+    } else {
+      for (Index c : broke_) broken_count_ += m.partition.crack_owned[c];  // once, on its owner
+    }
   }
   if (has_crack_tasks_) {
     // The pass's wall time is shared between the bulk and crack stages in proportion to the
@@ -425,7 +481,7 @@ void Simulation::prepareRates() {
 void Simulation::updateVelocities() {
   // Orphaned worksharing: called by every thread of step()'s region (or by one, outside any).
   Nodes& N = model_.nodes;
-  const Index nn = N.size();
+  const Index nn = updated_nodes_;
   double* fx = N.fx.data();
   double* fy = N.fy.data();
   // Central differences: v(n+1/2) = v(n-1/2) + dt f/m.
@@ -485,30 +541,126 @@ void Simulation::sumViscousWork() {
 
 double Simulation::kineticEnergy() const {
   const Nodes& N = model_.nodes;
-  return chunkedSum(N.size(), [&](Index i) { return 0.5 * N.mass[i] * (N.vx[i] * N.vx[i] + N.vy[i] * N.vy[i]); });
+  const Index owned = model_.partition.split() ? model_.partition.owned_nodes : N.size();
+  return sumOver(comm_,
+                 chunkedSum(owned, [&](Index i) { return 0.5 * N.mass[i] * (N.vx[i] * N.vx[i] + N.vy[i] * N.vy[i]); }));
 }
 
-double Simulation::strainEnergy() const { return overBulk(model_, bulk_, &BulkLaw::strainEnergy); }
+const std::vector<Range>& Simulation::countedBulk(size_t i) const {
+  return model_.partition.split() ? counted_bulk_[i] : model_.materials[i].batches;
+}
+const std::vector<Range>& Simulation::countedCracks(size_t i) const {
+  return model_.partition.split() ? counted_cracks_[i] : model_.crack_laws[i].batches;
+}
+
+double Simulation::strainEnergy() const {
+  return sumOver(comm_,
+                 overBulk(
+                     model_, bulk_, &BulkLaw::strainEnergy, [&](size_t i) -> const auto& { return countedBulk(i); }));
+}
 
 double Simulation::prestressEnergy() const {
-  return model_.triangles.has_initial_stress ? overBulk(model_, bulk_, &BulkLaw::prestressEnergy) : 0.0;
+  if (!model_.triangles.has_initial_stress) return 0.0;
+  return sumOver(
+      comm_, overBulk(
+                 model_, bulk_, &BulkLaw::prestressEnergy, [&](size_t i) -> const auto& { return countedBulk(i); }));
 }
 
 double Simulation::crackWork(bool& complete) const {
-  complete = true;
-  double total = 0;
+  double total = 0, incomplete = 0;
   for (size_t i = 0; i < model_.crack_laws.size(); ++i)
-    for (const Range& r : model_.crack_laws[i].batches) {
+    for (const Range& r : countedCracks(i)) {
       double w = 0.0;
       if (crack_[i]->absorbedWork(model_, r, w)) total += w;
-      else if (!r.empty()) complete = false;
+      else if (!r.empty()) incomplete = 1;
     }
+  if (model_.partition.split()) {
+    double both[2] = {total, incomplete};
+    comm_->sum(both, 2);
+    total = both[0];
+    incomplete = both[1];
+  }
+  complete = incomplete == 0;
   return total;
+}
+
+double Simulation::viscousWork() const {
+  return model_.partition.split() ? sumOver(comm_, viscous_work_) : viscous_work_;
+}
+double Simulation::viscousPairing() const {
+  return model_.partition.split() ? sumOver(comm_, viscous_pairing_) : viscous_pairing_;
+}
+
+long Simulation::brokenCount() const {
+  long n = broken_count_;
+  if (model_.partition.split()) comm_->sum(&n, 1);
+  return n;
+}
+
+std::string Simulation::globalName(const char* what, Index local) const {
+  const Partition& p = model_.partition;
+  Index i = local;
+  if (p.split() && local != kNone) {
+    const auto& map = std::string(what) == "triangle" ? p.triangle_global : p.crack_global;
+    i = map[static_cast<size_t>(local)];
+  }
+  return std::string(what) + " " + std::to_string(i);
+}
+
+void Simulation::exchangeHalo(StageClock& clock) {
+  // Each owned node the ghosts of other ranks follow: displacement and velocity. A ghost's
+  // force, made here by the elements it shares with owned nodes, is its owner's business: cleared.
+  const Partition& p = model_.partition;
+  Nodes& N = model_.nodes;
+  for (size_t k = 0; k < p.peers.size(); ++k) {
+    double* out = halo_send_[k].data();
+    for (Index i : p.send[k]) {
+      *out++ = N.ux[i];
+      *out++ = N.uy[i];
+      *out++ = N.vx[i];
+      *out++ = N.vy[i];
+    }
+  }
+  comm_->exchange(p.peers, halo_send_, halo_receive_);
+  const bool viscous = !N.vfx.empty();
+  for (size_t k = 0; k < p.peers.size(); ++k) {
+    const double* in = halo_receive_[k].data();
+    for (Index i : p.receive[k]) {
+      N.ux[i] = *in++;
+      N.uy[i] = *in++;
+      N.vx[i] = *in++;
+      N.vy[i] = *in++;
+      N.fx[i] = N.fy[i] = 0.0;
+      if (viscous) N.vfx[i] = N.vfy[i] = 0.0;
+    }
+  }
+  clock.lap(Stage::Halo);
+}
+
+void Simulation::exchangeMasses() {
+  const Partition& p = model_.partition;
+  Nodes& N = model_.nodes;
+  std::vector<std::vector<double>> send(p.peers.size()), receive(p.peers.size());
+  for (size_t k = 0; k < p.peers.size(); ++k) {
+    for (Index i : p.send[k]) send[k].push_back(N.mass[i]);
+    receive[k].resize(p.receive[k].size());
+  }
+  comm_->exchange(p.peers, send, receive);
+  for (size_t k = 0; k < p.peers.size(); ++k)
+    for (size_t j = 0; j < p.receive[k].size(); ++j) N.mass[p.receive[k][j]] = receive[k][j];
+  // The motion's buffers, sized once: no allocation in the step.
+  halo_send_.assign(p.peers.size(), {});
+  halo_receive_.assign(p.peers.size(), {});
+  for (size_t k = 0; k < p.peers.size(); ++k) {
+    halo_send_[k].resize(4 * p.send[k].size());
+    halo_receive_[k].resize(4 * p.receive[k].size());
+  }
 }
 
 std::vector<std::string> Simulation::activeStages() const {
   std::vector<std::string> out{"bulk"};
   if (has_crack_tasks_) out.push_back("cracks");
+  if (model_.partition.split()) out.push_back("halo");
   for (std::size_t i = 0; i < processes_.size(); ++i) {
     out.push_back(std::string(toString(processes_[i]->stage())) + ":" + processes_[i]->typeName());
     if (flow_of_.size() == processes_.size() && flow_of_[i])
@@ -527,6 +679,7 @@ const char* toString(Stage s) {
     case Stage::Events: return "events";
     case Stage::Output: return "output";
     case Stage::Other: return "other";
+    case Stage::Halo: return "halo";
     case Stage::Count: break;
   }
   return "?";

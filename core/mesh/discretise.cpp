@@ -363,6 +363,8 @@ class Discretiser {
     const std::vector<Range> tri_ranges = rangesOf(sorted_tile, ntiles), crack_ranges = rangesOf(ctile_sorted, ntiles);
     model.tiles.resize(ntiles);
     for (Index k = 0; k < ntiles; ++k) model.tiles[k] = {tri_ranges[k], crack_ranges[k]};
+    model.tile_curve.resize(ntiles);
+    for (Index k = 0; k < ntiles; ++k) model.tile_curve[new_tile[k]] = k;
     model.tile_colours.clear();
     for (Index k = 0; k < ntiles;) {
       Index j = k;

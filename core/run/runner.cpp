@@ -1,4 +1,6 @@
 #include "crackle/runner.hpp"
+
+#include "crackle/split_run.hpp"
 #include "crackle/thread_adapter.hpp"
 
 #include <fcntl.h>
@@ -7,6 +9,7 @@
 #include <stdio.h>  // renameat2, RENAME_EXCHANGE
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -17,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -214,42 +218,69 @@ class StopSignals {
 namespace {
 
 // The field outputs: one at the start and at every output.every (their clock the output stage's).
+// A split run (docs/mpi.md) gathers the fields to rank 0, which writes them over the whole mesh.
 class FieldOutputs {
  public:
   FieldOutputs(const Scene& S, const RunOptions& options, const RunnerState& resumed)
-      : sim_(*S.sim), every_(S.output_every), last_(resumed.last_output), next_(resumed.next_output) {
+      : sim_(*S.sim),
+        whole_(S.whole.get()),
+        every_(S.output_every),
+        last_(resumed.last_output),
+        next_(resumed.next_output) {
     const Model& m = sim_.model();
     if (every_ <= 0) return;
-    writer_ = options.restart ? std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields, resumed.outputs)
-                              : std::make_unique<ResultsWriter>(options.out_dir, m, S.output_fields);
+    on_ = true;
+    if (S.comm) {
+      gathered_ = std::make_unique<GatheredFields>(m, whole_, S.output_fields, *S.comm);
+      gathered_->gather();  // the constant fields, which the writer writes with the mesh
+    }
+    const Model& written = whole_ ? *whole_ : m;
+    if (!S.comm || S.comm->rank() == 0)
+      writer_ = options.restart
+                    ? std::make_unique<ResultsWriter>(options.out_dir, written, S.output_fields, resumed.outputs)
+                    : std::make_unique<ResultsWriter>(options.out_dir, written, S.output_fields);
     if (options.restart) return;
-    write();
+    write(false);
     next_ = every_;
   }
   void atStep() {
-    if (!writer_ || sim_.model().time < next_ - 1e-12 * every_) return;
+    if (!on_ || sim_.model().time < next_ - 1e-12 * every_) return;
     write();
     next_ += every_;
   }
   void atEnd() {  // the final state, unless just written
-    if (writer_ && sim_.model().time > last_) write();
+    if (on_ && sim_.model().time > last_) write();
   }
   // The series the processes added in finish(), then results.h5 closed.
   void close() {
-    if (writer_) writer_->writeSeries(sim_.model());
+    if (writer_) writer_->writeSeries(written());
     writer_.reset();
   }
   RunnerState state() const { return {next_, last_, writer_ ? writer_->outputs() : 0L}; }
 
  private:
-  void write() {
+  // The model results.h5 is written from: rank 0's whole model, brought up to the part's time.
+  const Model& written() {
+    if (!whole_) return sim_.model();
+    const Model& m = sim_.model();
+    whole_->time = m.time;
+    whole_->step = m.step;
+    whole_->dt = m.dt;
+    whole_->series = m.series;
+    return *whole_;
+  }
+  void write(bool gather = true) {
     const auto t0 = Clock::now();
-    writer_->write(sim_.model());
+    if (gathered_ && gather) gathered_->gather();
+    if (writer_) writer_->write(written());
     last_ = sim_.model().time;
     sim_.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
   }
   Simulation& sim_;
+  Model* whole_;
   double every_, last_, next_;
+  bool on_ = false;
+  std::unique_ptr<GatheredFields> gathered_;
   std::unique_ptr<ResultsWriter> writer_;
 };
 
@@ -298,13 +329,26 @@ nlohmann::json runSummary(const Scene& S, const ThreadChoice& choice, const Ener
   summary["threads"] = choice.threads;
   if (!choice.note.empty()) summary["threads_note"] = choice.note;
   summary["openmp_wait"] = openmpWaitPolicy();
-  long broken = 0;
-  for (Index c = 0; c < m.cracks.size(); ++c)
-    broken += m.cracks.broken[c] && m.cracks.interface[c] != Interface::PreExisting;
-  summary["counts"] = {{"nodes", m.nodes.size()},
-                       {"triangles", m.triangles.size()},
-                       {"crack_elements", m.cracks.size()},
-                       {"broken_crack_elements", broken}};
+  const Partition& part = m.partition;
+  long broken[2] = {0, 0};  // all, and (split) those whose nodes two ranks own
+  for (Index c = 0; c < m.cracks.size(); ++c) {
+    if (!m.cracks.broken[c] || m.cracks.interface[c] == Interface::PreExisting) continue;
+    if (part.split() && !part.crack_owned[c]) continue;
+    ++broken[0];
+    const auto& n = m.cracks.nodes[c];
+    broken[1] += part.split() && std::any_of(n.begin(), n.end(), [&](Index i) { return !m.owns(i); });
+  }
+  if (S.comm) S.comm->sum(broken, 2);
+  summary["counts"] = {{"nodes", part.split() ? part.global_nodes : m.nodes.size()},
+                       {"triangles", part.split() ? part.global_triangles : m.triangles.size()},
+                       {"crack_elements", part.split() ? part.global_cracks : m.cracks.size()},
+                       {"broken_crack_elements", broken[0]}};
+  if (S.comm)
+    summary["ranks"] = {{"count", S.comm->size()},
+                        {"ghost_nodes", S.partition.ghost_nodes},
+                        {"crack_elements_on_two_ranks", S.partition.shared_cracks},
+                        {"broken_on_borders", broken[1]},
+                        {"work_imbalance", S.partition.imbalance}};
   summary["energy_J_per_m"] = {{"kinetic", sim.kineticEnergy()}, {"strain", sim.strainEnergy()}};
   summary["energy_balance"] = energy.summary();
   summary["stages"] = sim.activeStages();
@@ -352,10 +396,12 @@ void finishRun(Scene& S, const RunOptions& options, FieldOutputs& outputs, int s
     has_detector |= p->stage() == Stage::Events;
   }
   outputs.close();
+  const long raw = sim.brokenCount();  // collective on a split run
+  summary["events"] = {{"raw", has_detector ? raw : 0}, {"clustered", 0}};
+  summary["post"] = nlohmann::json::object();
+  if (options.out_dir.empty()) return;  // a split run's other ranks: rank 0 writes
   const fs::path events_csv = fs::path(options.out_dir) / "events.csv";
   checkEventsFile(summary, events_csv);
-  summary["events"] = {{"raw", has_detector ? sim.brokenCount() : 0}, {"clustered", 0}};
-  summary["post"] = nlohmann::json::object();
   const auto t_post = Clock::now();
   if (!stop) postProcess(S, options, events_csv, summary);  // a stopped run is post-processed when it ends
   sim.stageSeconds()[static_cast<size_t>(Stage::Events)] +=
@@ -382,7 +428,11 @@ nlohmann::json interruption(const Model& m, const RunOptions& options, int stop)
 }  // namespace
 
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
-  fs::create_directories(options.out_dir);
+  if (S.comm && (options.restart || options.checkpoint_steps > 0 || options.checkpoint_minutes > 0 ||
+                 options.stop_after_steps > 0))
+    throw InputError(Place{"crackle run"}, "checkpoints and --restart do not work across MPI ranks yet (docs/mpi.md)");
+  const bool writes = !options.out_dir.empty();  // not a split run's other ranks
+  if (writes) fs::create_directories(options.out_dir);
   const ThreadChoice choice = chooseThreads(options.threads);
   // The adapter sets OpenMP's count (after Gmsh, which sets it to 1 when it initialises).
   ThreadAdapter::Settings adapt = ThreadAdapter::fromEnvironment();
@@ -409,8 +459,10 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   EnergyBalance energy(sim, {S.guards.real("energy_tolerance"), energy_every});
   if (options.restart) readCheckpointBalance(checkpoint.string(), S, energy);
   const fs::path energy_csv = fs::path(options.out_dir) / "energy.csv";
-  Progress progress(options.quiet, S.max_steps);
-  const StopSignals signals;
+  Progress progress(options.quiet || !writes, S.max_steps);
+  // A split run stops where a signal finds it: mpirun passes SIGTERM to every rank.
+  std::optional<StopSignals> signals;
+  if (!S.comm) signals.emplace();
   Checkpoints checkpoints(S, options, energy, energy_every);
 
   // The loop: a step (forces, velocities, positions, detectors: Simulation::step), the energy
@@ -433,7 +485,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   } catch (const InstabilityError&) {
     // The balance up to the stop is part of the diagnosis (the fields' last frame is the last
     // state written before it).
-    writeFileChecked(energy_csv.string(), energy.csv());
+    if (writes) writeFileChecked(energy_csv.string(), energy.csv());
     throw;
   }
   outputs.atEnd();
@@ -446,6 +498,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   summary["stage_seconds"] = stageSummary(sim);
   summary["bytes"] = modelBytes(m);
   if (stop) summary["interrupted"] = interruption(m, options, stop);
+  if (!writes) return summary;
   writeFileChecked(energy_csv.string(), energy.csv());
   writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
   if (stop) {

@@ -14,6 +14,7 @@
 #include "crackle/discretise.hpp"
 #include "crackle/output.hpp"
 #include "crackle/runner.hpp"
+#include "crackle/split_run.hpp"
 
 namespace crackle {
 namespace fs = std::filesystem;
@@ -722,7 +723,8 @@ void setTimeAndOutput(Scene& S, const SceneLimits& limits) {
 }  // namespace
 
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
-                                 const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits) {
+                                 const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits,
+                                 const Communicator* comm) {
   if (limits.max_steps < 1) throw InputError(Place{"--max-steps"}, "the step limit must be at least 1");
   auto scene = std::make_unique<Scene>();
   Scene& S = *scene;
@@ -751,6 +753,9 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
     diags.insert(before_plugin_blocks, missing_plugin_paths);
   diags.throwIfAny();
 
+  if (comm) refuseUnsplittable(R, file, B.processes, diags);
+  diags.throwIfAny();
+
   S.mesh = buildMesh(B.geometry, S.dir);
   const DiscretiseOptions opt = mapMeshToLaws(R, file, S.mesh, B, diags);
   diags.throwIfAny();
@@ -760,12 +765,13 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   model.thickness = B.top.real("thickness");
   discretise(S.mesh, opt, model);
   model.clusters = S.mesh.clusters;
+  if (comm) splitAcrossRanks(S, *comm);
   S.sim->setMaterials(B.bulk);
   S.sim->setCrackLaws(B.crack_laws);
   for (auto& p : B.processes) S.sim->addProcess(p);
   addStandardFields(model);
 
-  S.ctx.out_dir = out_dir;
+  S.ctx.out_dir = comm && comm->rank() != 0 ? std::string() : out_dir;
   S.ctx.scene_file = file;
   if (!out_dir.empty()) fs::create_directories(out_dir);  // detectors open their files in setup
   // The run's end where the scene gives it, for processes that reserve their records in setup

@@ -46,7 +46,8 @@ bool Gravity::setup(Model& m, RunContext&) {
 double Gravity::power(const Model& m) const {
   double s = 0.0;
   for (size_t k = 0; k < nodes_.size(); ++k)
-    s += mass_[k] * (gx_ * m.nodes.vx[nodes_[k]] + gy_ * m.nodes.vy[nodes_[k]]);
+    if (m.owns(nodes_[k]))  // a ghost's power counts on its owner
+      s += mass_[k] * (gx_ * m.nodes.vx[nodes_[k]] + gy_ * m.nodes.vy[nodes_[k]]);
   return s;
 }
 

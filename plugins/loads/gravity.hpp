@@ -17,6 +17,7 @@ class Gravity final : public Load {
   void addForces(Model& m) override;
   void afterStep(Model& m, RunContext&) override;
   double externalWork() const override { return work_; }
+  bool runsAcrossRanks() const override { return true; }
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
 

@@ -2,6 +2,7 @@
 #include <limits>
 #include <string>
 
+#include "crackle/communicator.hpp"
 #include "loads.hpp"
 
 namespace crackle::loads {
@@ -27,7 +28,7 @@ InitialVelocity::InitialVelocity(const Params& p) : p_(p), vx_(p.real("vx")), vy
       throw InputError(p.place(key), std::string("initial_velocity: '") + key + "' is a point [x, y]");
 }
 
-bool InitialVelocity::setup(Model& m, RunContext&) {
+bool InitialVelocity::setup(Model& m, RunContext& ctx) {
   const std::vector<char> use = materialSet(m, p_);
   constexpr double kFar = std::numeric_limits<double>::max();
   const auto bound = [&](const char* key, int k, double none) {
@@ -36,7 +37,7 @@ bool InitialVelocity::setup(Model& m, RunContext&) {
   const double lo[2] = {bound("min", 0, -kFar), bound("min", 1, -kFar)};
   const double hi[2] = {bound("max", 0, kFar), bound("max", 1, kFar)};
   const Triangles& T = m.triangles;
-  Index moved = 0;
+  long moved = 0;
   for (Index t = 0; t < T.size(); ++t) {
     if (!use[T.material[t]]) continue;
     double cx = 0, cy = 0;
@@ -51,6 +52,7 @@ bool InitialVelocity::setup(Model& m, RunContext&) {
     }
     ++moved;
   }
+  if (ctx.comm) ctx.comm->sum(&moved, 1);  // the box may hold none of this rank's part
   if (moved == 0) throw InputError(p_.where(), "initial_velocity: no triangle has its centroid in the box");
   return false;  // done: nothing to do in the time loop
 }

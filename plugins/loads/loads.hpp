@@ -16,6 +16,8 @@ namespace crackle::loads {
 class WorkingLoad : public Load {
  public:
   double externalWork() const override { return work_.work(); }
+  // Its forces and constraints act on the part's nodes; NodalWork counts the owned ones.
+  bool runsAcrossRanks() const override { return true; }
   void saveState(StateWriter& w) const override { w.value("work", work_.work()); }
   void loadState(StateReader& r) override {
     double v = 0.0;
@@ -73,6 +75,7 @@ class InitialVelocity final : public Load {
   static ParamSpec validParams();
   explicit InitialVelocity(const Params& p);
   bool setup(Model& m, RunContext&) override;
+  bool runsAcrossRanks() const override { return true; }
 
  private:
   Params p_;

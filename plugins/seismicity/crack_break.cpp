@@ -2,11 +2,13 @@
 // its seismic source once the jump across it has settled (moment_tensor.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "crackle/bulk_law.hpp"
+#include "crackle/communicator.hpp"
 #include "crackle/moment_tensor.hpp"
 #include "crackle/state.hpp"
 #include "seismicity.hpp"
@@ -57,12 +59,15 @@ CrackBreak::~CrackBreak() {
 }
 
 bool CrackBreak::setup(Model& model, RunContext& ctx) {
-  if (model.cracks.size() == 0) return false;  // nothing can break
+  comm_ = ctx.comm;
+  // Nothing can break; on a split model another rank's part may hold crack elements, and rank 0
+  // writes everyone's events.
+  if (model.cracks.size() == 0 && !comm_) return false;
   for (const PerforationCluster& c : model.clusters) cluster_names_.push_back(c.name);
   if (!(thickness_ > 0.0)) thickness_ = model.thickness;
   buffer_.reserve(1 << 16);
   pending_.reserve(1024);
-  if (ctx.out_dir.empty()) return true;
+  if (ctx.out_dir.empty() || (comm_ && comm_->rank() != 0)) return model.cracks.size() > 0;
   std::filesystem::create_directories(ctx.out_dir);  // setup may run before the kernel's writer
   path_ = (std::filesystem::path(ctx.out_dir) / "events.csv").string();
   file_ = std::fopen(path_.c_str(), "w");
@@ -70,7 +75,7 @@ bool CrackBreak::setup(Model& model, RunContext& ctx) {
   const std::string header = eventsCsvHeader(false, false, !cluster_names_.empty());
   std::fwrite(header.data(), 1, header.size(), file_);
   std::fflush(file_);
-  return true;
+  return model.cracks.size() > 0;
 }
 
 void CrackBreak::emit(Pending& p, const Model& model, bool truncated) {
@@ -94,11 +99,19 @@ void CrackBreak::emit(Pending& p, const Model& model, bool truncated) {
     ++mode_table_[static_cast<int>(ev.mode)][static_cast<int>(sourceMode(ev.dc))];
     if (truncated) ++truncated_;
   }
-  // The cluster whose fluid reached it first, by the end of its window (a fracture's tip breaks
-  // just ahead of the fluid, which reaches it steps later).
-  if (static_cast<std::size_t>(ev.element) < model.crack_cluster.size())
-    ev.cluster = model.crack_cluster[static_cast<std::size_t>(ev.element)];
+  if (comm_) {  // events.csv is written at the end, every rank's in the serial run's order
+    ev.element = model.partition.crack_global[static_cast<std::size_t>(ev.element)];
+    split_events_.push_back(ev);
+    return;
+  }
   appendEventsCsvRow(buffer_, ev, false, false, cluster_names_.empty() ? nullptr : &cluster_names_);
+}
+
+// The cluster whose fluid reached it first, by the end of its window (a fracture's tip breaks
+// just ahead of the fluid, which reaches it steps later).
+void CrackBreak::takeCluster(Pending& p, const Model& model) {
+  const auto e = static_cast<std::size_t>(p.event.element);
+  if (e < model.crack_cluster.size()) p.event.cluster = model.crack_cluster[e];
 }
 
 void CrackBreak::writeBuffer() {
@@ -114,6 +127,7 @@ void CrackBreak::afterStep(Model& model, RunContext& ctx) {
   const CrackElements& c = model.cracks;
   if (ctx.broke_this_step)
     for (const Index e : *ctx.broke_this_step) {
+      if (comm_ && !model.partition.crack_owned[static_cast<std::size_t>(e)]) continue;  // its owner's event
       Pending p;
       Event& ev = p.event;
       ev.id = ++count_;
@@ -136,6 +150,7 @@ void CrackBreak::afterStep(Model& model, RunContext& ctx) {
       ev.vertex_1 = c.vertex[e][0];
       ev.vertex_2 = c.vertex[e][1];
       ev.length = c.length0[e];
+      p.t_end = model.time;  // no source: its window ends now
       energy_sum_ += ev.energy;
       if (std::isfinite(ev.magnitude)) {
         magnitude_min_ = std::min(magnitude_min_, ev.magnitude);
@@ -167,9 +182,12 @@ void CrackBreak::afterStep(Model& model, RunContext& ctx) {
       }
       pending_.push_back(p);
     }
-  // Sample the jumps of the pending events, and write those whose window has passed, in id order.
+  // Sample the jumps of the pending events over their windows (the step that reaches a window's
+  // end is its last), and write those whose window has passed, in id order: an event waiting
+  // behind an earlier one with a longer window takes nothing more.
   std::size_t done = 0;
   for (Pending& p : pending_) {
+    if (!(model.time - model.dt < p.t_end)) continue;
     if (p.mu > 0.0 && model.time >= p.t_half) {
       double jx, jy;
       jumpOf(model, p.event.element, jx, jy);
@@ -177,6 +195,7 @@ void CrackBreak::afterStep(Model& model, RunContext& ctx) {
       p.sum_y += jy;
       ++p.samples;
     }
+    if (model.time >= p.t_end) takeCluster(p, model);
   }
   while (done < pending_.size() && model.time >= pending_[done].t_end) emit(pending_[done++], model, false);
   if (done > 0) pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
@@ -184,8 +203,12 @@ void CrackBreak::afterStep(Model& model, RunContext& ctx) {
 }
 
 void CrackBreak::finish(Model& model, RunContext&, nlohmann::json& summary) {
-  for (Pending& p : pending_) emit(p, model, true);  // the run ended inside their windows
+  for (Pending& p : pending_) {  // the run ended inside their windows
+    if (model.time < p.t_end) takeCluster(p, model);
+    emit(p, model, true);
+  }
   pending_.clear();
+  if (comm_) gatherEvents();
   writeBuffer();
   if (file_) {
     std::fclose(file_);
@@ -215,6 +238,43 @@ void CrackBreak::finish(Model& model, RunContext&, nlohmann::json& summary) {
                     {"agreement", classified > 0 ? static_cast<double>(agree) / static_cast<double>(classified) : 0.0}};
   }
   summary["event_detector"] = d;
+}
+
+void CrackBreak::gatherEvents() {
+  // Each rank detected its own crack elements' events; in the serial run's order (by step, then
+  // crack element) they are the serial run's, numbered anew. The sums follow that order too.
+  std::string mine(reinterpret_cast<const char*>(split_events_.data()), split_events_.size() * sizeof(Event));
+  const std::vector<std::string> all = comm_->gather(mine, 0);
+  long counts[2 + 16] = {truncated_, with_source_};
+  for (int i = 0; i < 16; ++i) counts[2 + i] = mode_table_[i / 4][i % 4];
+  comm_->sum(counts, 18);
+  truncated_ = counts[0];
+  with_source_ = counts[1];
+  for (int i = 0; i < 16; ++i) mode_table_[i / 4][i % 4] = counts[2 + i];
+  split_events_.clear();
+  for (const std::string& part : all) {
+    const std::size_t n = part.size() / sizeof(Event);
+    const std::size_t at = split_events_.size();
+    split_events_.resize(at + n);
+    std::memcpy(static_cast<void*>(split_events_.data() + at), part.data(), n * sizeof(Event));
+  }
+  std::sort(split_events_.begin(), split_events_.end(),
+            [](const Event& a, const Event& b) { return a.time != b.time ? a.time < b.time : a.element < b.element; });
+  count_ = static_cast<long>(split_events_.size());
+  energy_sum_ = 0.0;
+  magnitude_min_ = std::numeric_limits<double>::infinity();
+  magnitude_max_ = -std::numeric_limits<double>::infinity();
+  long id = 0;
+  for (Event& ev : split_events_) {
+    ev.id = ++id;
+    energy_sum_ += ev.energy;
+    if (std::isfinite(ev.magnitude)) {
+      magnitude_min_ = std::min(magnitude_min_, ev.magnitude);
+      magnitude_max_ = std::max(magnitude_max_, ev.magnitude);
+    }
+    if (file_) appendEventsCsvRow(buffer_, ev, false, false, cluster_names_.empty() ? nullptr : &cluster_names_);
+  }
+  split_events_.clear();
 }
 
 template <class Self, class Visit>

@@ -35,6 +35,7 @@ class CrackBreak final : public EventDetector {
   // The counters, and events.csv's length: a restart cuts off the rows written after it.
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
+  bool runsAcrossRanks() const override { return true; }
 
  private:
   template <class Self, class Visit>
@@ -49,7 +50,9 @@ class CrackBreak final : public EventDetector {
     double nx = 0, ny = 0, lambda = 0, mu = 0;
   };
   void emit(Pending& p, const Model& model, bool truncated);
+  static void takeCluster(Pending& p, const Model& model);
   void writeBuffer();
+  void gatherEvents();  // a split run: every rank's events to rank 0, in the serial run's order
 
   double thickness_;
   double window_ = -1.0, width_ = -1.0;     // given source window (s), extent (m); < 0: default
@@ -62,6 +65,8 @@ class CrackBreak final : public EventDetector {
   std::string buffer_;  // one step's rows; its capacity is kept between steps
   long count_ = 0;
   double energy_sum_ = 0.0, magnitude_min_, magnitude_max_;
+  const Communicator* comm_ = nullptr;  // a split run's ranks
+  std::vector<Event> split_events_;     // a split run's: written at the end
 };
 
 // A post-processor type with no state but its parameters.

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "crackle/communicator.hpp"
 #include "crackle/state.hpp"
 #include "verification_block.hpp"
 
@@ -31,7 +32,8 @@ BrazilianStrengthProbe::BrazilianStrengthProbe(const Params& p)
     throw InputError(p.place("arcs"), "'arcs' names two boundary groups: the upper and the lower loading arc");
 }
 
-bool BrazilianStrengthProbe::setup(Model& m, RunContext&) {
+bool BrazilianStrengthProbe::setup(Model& m, RunContext& ctx) {
+  comm_ = ctx.comm;
   for (int k = 0; k < 2; ++k) {
     const std::string& name = p_.stringList("arcs")[static_cast<size_t>(k)];
     const Index g = m.boundaryGroup(name);
@@ -51,10 +53,12 @@ bool BrazilianStrengthProbe::setup(Model& m, RunContext&) {
 }
 
 void BrazilianStrengthProbe::addForces(Model& m) {
-  double top = 0.0, bottom = 0.0;
-  for (Index n : nodes_[0]) top += m.nodes.fy[n];
-  for (Index n : nodes_[1]) bottom += m.nodes.fy[n];
-  last_ = 0.5 * (top - bottom);  // the disc pushes the upper arc up and the lower one down
+  double sums[2] = {0.0, 0.0};  // top, bottom
+  for (int k = 0; k < 2; ++k)
+    for (Index n : nodes_[static_cast<size_t>(k)])
+      if (m.owns(n)) sums[k] += m.nodes.fy[n];
+  if (comm_) comm_->sum(sums, 2);     // a split run: the arcs' nodes over every rank
+  last_ = 0.5 * (sums[0] - sums[1]);  // the disc pushes the upper arc up and the lower one down
   if (last_ > peak_) {
     peak_ = last_;
     t_peak_ = m.time;

@@ -22,6 +22,7 @@ class BrazilianStrengthProbe final : public Monitor {
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
+  bool runsAcrossRanks() const override { return true; }
 
  private:
   template <class Self, class Visit>
@@ -30,6 +31,7 @@ class BrazilianStrengthProbe final : public Monitor {
   double diameter_, tensile_strength_;
   std::array<std::vector<Index>, 2> nodes_;  // of the top and the bottom arc
   double peak_ = 0.0, t_peak_ = 0.0, last_ = 0.0;
+  const Communicator* comm_ = nullptr;  // a split run's ranks
 };
 
 }  // namespace crackle::verification

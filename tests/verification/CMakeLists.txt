@@ -21,6 +21,13 @@ add_test(NAME cli_sweep_log_range_zip COMMAND ${CMAKE_COMMAND} -DCRACKLE=${crack
 # local sweep but for the wall time, --emit list, a missing and a failed variant named.
 add_test(NAME cli_sweep_emit_slurm_then_collect_equals_local COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/sweep_batch.py ${crackle_exe} ${sweeps} ${PROJECT_BINARY_DIR}/tests/sweep_batch)
+# The same job array submitted for real: sbatch to a one-node Slurm the test starts (its own
+# munged, slurmctld and slurmd, files and ports), --collect equal to the local sweep. Skipped
+# (exit 77) without slurm-wlm and munge, or not as root. Its daemons clash with nothing (ports
+# chosen free, all else in its folder), so it runs beside other tests.
+add_test(NAME sweep_slurm_job_array_on_a_real_slurm COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/slurm_real.py ${crackle_exe} ${sweeps} ${PROJECT_BINARY_DIR}/tests/slurm_real)
+set_tests_properties(sweep_slurm_job_array_on_a_real_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
 set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
 function(crackle_sweep_refusal name regex sweep)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCODE=2 "-DREGEX=${regex}"

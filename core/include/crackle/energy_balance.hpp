@@ -68,6 +68,7 @@ class EnergyBalance {
   double potential_n_ = 0.0, potential_next_ = 0.0;  // strain and initial-stress energy at u(n), u(n+1)
   double half_kinetic_ = 0.0;                        // (1/2) M v(n+1/2)^2
   std::vector<double> work_before_;                  // each process's work through step n - 1
+  std::vector<double> sums_;                         // measure()'s, summed over the ranks at once
   double damping_before_ = 0.0, step_work_ = 0.0;    // damping then; all work of step n
   double last_residual_ = 0.0, last_relative_ = 0.0, last_rayleigh_ = 0.0;
 };

@@ -93,6 +93,26 @@ struct BoundaryEdges {
 class BulkLaw;
 class CrackLaw;
 
+// This rank's part of a model split across MPI ranks (crackle/partition.hpp, docs/mpi.md). A
+// rank holds the triangles and crack elements that touch a node it owns, and the nodes of those
+// (its own first, then ghosts): every force on an owned node is computed here, in the order the
+// whole model adds it, so that a split run moves exactly as the serial one. A ghost's motion is
+// its owner's, received each step. A model that is not split has ranks 1 and none of the arrays.
+struct Partition {
+  int rank = 0, ranks = 1;
+  Index owned_nodes = 0;  // local nodes [0, owned_nodes) are this rank's; the rest are ghosts
+  Index global_nodes = 0, global_triangles = 0, global_cracks = 0;
+  std::vector<Index> node_global, triangle_global, crack_global;  // local index -> the whole model's
+  // Each triangle and crack element counts (energies, outputs, events) on one rank: the owner of
+  // its first node.
+  std::vector<std::uint8_t> triangle_owned, crack_owned;
+  // The halo: per peer rank, the owned nodes sent to it and the ghosts received from it each
+  // step, both in the whole model's node order.
+  std::vector<int> peers;
+  std::vector<std::vector<Index>> send, receive;
+  bool split() const { return ranks > 1; }
+};
+
 struct MaterialGroup {
   std::string name;
   BulkLaw* law = nullptr;      // owned by the simulation
@@ -179,6 +199,12 @@ struct Model {
   // otherwise) and read by event detectors.
   std::vector<PerforationCluster> clusters;
   std::vector<std::int32_t> crack_cluster;
+  // Per tile, its position along the space-filling curve (tiles are numbered by colour): what a
+  // split across ranks cuts into contiguous runs. Empty for a model built by hand.
+  std::vector<Index> tile_curve;
+  Partition partition;
+  // Whether node n is this rank's (always, unless the model is split).
+  bool owns(Index n) const { return !partition.split() || n < partition.owned_nodes; }
 };
 
 }  // namespace crackle

@@ -15,6 +15,7 @@ class NodalWork {
   // is f(n) . (u(n+1) - u(n-1)) / 2 = f(n) . (v(n-1/2) + v(n+1/2)) dt / 2: the half with the
   // velocity the node has now is added here, the other half in close().
   void force(const Model& m, Index n, double fx, double fy) {
+    if (!m.owns(n)) return;  // a ghost's force counts on its owner
     open_ += fx * m.nodes.vx[n] + fy * m.nodes.vy[n];
     forces_.push_back({n, fx, fy});
   }
@@ -39,6 +40,7 @@ class NodalWork {
   // rule is J . (v(n-1/2) + v) / 2: a fixed node does none, a driven one its reaction's, a
   // dashpot the loss.
   void constraint(const Model& m, size_t k, Index n, double vx0, double vy0) {
+    if (!m.owns(n)) return;
     const double vx = m.nodes.vx[n], vy = m.nodes.vy[n], mass = m.nodes.mass[n];
     work_ += 0.5 * mass * ((vx - vx0) * (old_[k][0] + vx) + (vy - vy0) * (old_[k][1] + vy));
   }

@@ -11,10 +11,12 @@
 
 namespace crackle {
 
+class Communicator;
+
 // Timing buckets of summary.json's stage_seconds, and the order of the force stages.
 // FluidFlow is no process's stage: the kernel clocks a fluid driver's advanceFlow() into it, apart
-// from the rest of the driver's work (Fluid).
-enum class Stage { Bulk = 0, Cracks, Contact, Fluid, FluidFlow, Events, Output, Other, Count };
+// from the rest of the driver's work (Fluid). Halo: a split run's exchange between ranks.
+enum class Stage { Bulk = 0, Cracks, Contact, Fluid, FluidFlow, Events, Output, Other, Halo, Count };
 const char* toString(Stage);
 
 // What a process may use while it sets up and at the end of a run.
@@ -25,6 +27,9 @@ struct RunContext {
   double output_every = 0.0;  // simulated time between field outputs (0: none); set before the first step
   // Crack elements that broke in the current step, in index order (filled by the kernel).
   const std::vector<Index>* broke_this_step = nullptr;
+  // A run split across ranks (docs/mpi.md): its ranks; null when not split. A process that
+  // declares runsAcrossRanks() uses it for what it sums or writes over the whole model.
+  const Communicator* comm = nullptr;
 };
 
 class Process : public Object {
@@ -52,6 +57,11 @@ class Process : public Object {
   virtual void finish(Model&, RunContext&, nlohmann::json& /*summary*/) {}
   // Work done on the model by this process so far (J per metre), for the energy balance.
   virtual double externalWork() const { return 0.0; }
+  // Whether it works on one rank's part of a split model (Model::partition, docs/mpi.md): its
+  // forces and constraints on the nodes the part holds, its sums and records over the nodes and
+  // elements the rank owns (NodalWork counts only those), anything over the whole model through
+  // RunContext::comm. A process that does not say so is refused in a split run.
+  virtual bool runsAcrossRanks() const { return false; }
 };
 
 class Load : public Process {

@@ -8,6 +8,7 @@
 
 #include "crackle/mesh_data.hpp"
 #include "crackle/params.hpp"
+#include "crackle/partition.hpp"
 #include "crackle/plugin.hpp"
 #include "crackle/simulation.hpp"
 
@@ -30,6 +31,11 @@ struct Scene {
   std::string stable_who;
   bool user_dt = false;
   std::vector<std::string> plugin_libraries;
+  // A run split across MPI ranks (docs/mpi.md): its ranks, how the split cuts the model, and on
+  // rank 0 the whole model, whose mesh results.h5 is written over.
+  const Communicator* comm = nullptr;
+  PartitionStats partition;
+  std::unique_ptr<Model> whole;
 };
 
 // Applies a `--set key.path=value` override (value parsed as YAML) to `root`, read from `file`.
@@ -81,8 +87,12 @@ std::string formatDuration(double seconds);
 // Loads plugins (default places plus the scene's plugins.paths), validates every block,
 // meshes the geometry and builds the simulation, with `out_dir` as the run's folder.
 // Throws InputError with all of the file's diagnostics.
+// With `comm` (two ranks or more), each rank builds its part of the model (partition.hpp); a
+// process that does not run across ranks is refused at its block. Only rank 0 writes: the other
+// ranks' processes get no output folder.
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
-                                 const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits = {});
+                                 const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits = {},
+                                 const Communicator* comm = nullptr);
 
 // The core blocks' declarations, for validation and docs.
 ParamSpec timeSpec();

@@ -13,6 +13,7 @@
 
 namespace crackle {
 
+class Communicator;
 class StageClock;
 using StageSeconds = std::array<double, static_cast<size_t>(Stage::Count)>;
 
@@ -27,6 +28,11 @@ class Simulation {
   void setMaterials(std::vector<std::shared_ptr<BulkLaw>> laws);
   void setCrackLaws(std::vector<std::shared_ptr<CrackLaw>> laws);
   void addProcess(std::shared_ptr<Process> p);
+  // A model split across ranks (Model::partition): the ranks, before initialise(). The
+  // energies, counts and the stable step are then over every rank (collective calls), and each
+  // step ends with the halo exchange (Stage::Halo).
+  void setCommunicator(const Communicator* comm) { comm_ = comm; }
+  const Communicator* communicator() const { return comm_; }
 
   // Masses, crack-law setup, process setup (processes with nothing to do are dropped),
   // work lists. Call once after the model's registries are filled.
@@ -53,17 +59,17 @@ class Simulation {
   // `complete` is false when a law does not keep it (its elements are then left out).
   double crackWork(bool& complete) const;
   // The work of the bulk laws' viscous forces so far (<= 0: minus what damping dissipated).
-  double viscousWork() const { return viscous_work_; }
+  double viscousWork() const;
   void setViscousWork(double w) { viscous_work_ = w; }  // for a restart
   // dt/4 f_v . (v(n+1/2) - v(n-1/2)) of the last step's viscous forces: what the energy balance's
   // E(n) misses of their work, which matters near a damped step's limit (energy_balance.cpp).
-  double viscousPairing() const { return viscous_pairing_; }
+  double viscousPairing() const;
   const StageSeconds& stageSeconds() const { return stage_seconds_; }
   StageSeconds& stageSeconds() { return stage_seconds_; }
   // Names of the stages that run in this scene, in order.
   std::vector<std::string> activeStages() const;
   const std::vector<std::shared_ptr<Process>>& processes() const { return processes_; }
-  long brokenCount() const { return broken_count_; }
+  long brokenCount() const;
   void setBrokenCount(long n) { broken_count_ = n; }  // a restart (checkpoint.hpp)
 
  private:
@@ -88,6 +94,15 @@ class Simulation {
   void followStableStep();  // the automatic step after a step with breakages
   void updateVelocities();  // v += dt f / m (and the viscous work's partial sums); clears the forces
   void sumViscousWork();    // the partial sums into the viscous work, once a step
+  // A split model: the owned nodes' motion to the ranks that hold them as ghosts (after the
+  // position update), or the masses (once, in initialise()).
+  void exchangeHalo(StageClock& clock);
+  void exchangeMasses();
+  // The triangles (crack elements) of law i whose energies this rank counts: its batches, or
+  // on a split model the owned runs of them.
+  const std::vector<Range>& countedBulk(size_t i) const;
+  const std::vector<Range>& countedCracks(size_t i) const;
+  std::string globalName(const char* what, Index local) const;  // "triangle 12", by the whole model's index
 
   Model model_;
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
@@ -111,6 +126,11 @@ class Simulation {
   StageSeconds stage_seconds_{};
   long broken_count_ = 0;
   bool initialised_ = false;
+  const Communicator* comm_ = nullptr;
+  Index updated_nodes_ = 0;  // the nodes the velocity and position updates move: all, or the owned
+  std::vector<std::vector<Range>> counted_bulk_, counted_cracks_;  // split model: per law, owned runs
+  std::vector<std::vector<double>> halo_send_, halo_receive_;
+  std::vector<double> process_dts_;  // followStableStep's
 };
 
 // Chunk size of every parallel loop: fixed, so that partial sums and work splits do not depend

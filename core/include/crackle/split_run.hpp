@@ -1,0 +1,40 @@
+#pragma once
+// A scene split across MPI ranks (docs/mpi.md): the split made when the scene loads, and the
+// field outputs gathered to rank 0, which writes results.h5 over the whole mesh.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crackle/communicator.hpp"
+#include "crackle/scene.hpp"
+
+namespace crackle {
+
+// Each process that does not run across ranks (Process::runsAcrossRanks), as an error at its
+// block ("loads[2]", "contact", ...) of the scene `root` read from `file`.
+void refuseUnsplittable(const YAML::Node& root, const std::string& file,
+                        const std::vector<std::shared_ptr<Process>>& processes, Diagnostics& diags);
+
+// After the mesh is discretised, before any plugin's setup: the simulation's model becomes this
+// rank's part (rank 0 keeps the whole in S.whole, for the output's mesh).
+void splitAcrossRanks(Scene& S, const Communicator& comm);
+
+// Every selected field of the parts, each value from the rank that owns its node, triangle or
+// crack element, into rank 0's whole model, whose field sources then give the gathered values.
+class GatheredFields {
+ public:
+  // `selected`: output.fields (empty: all). Rank 0 fills `whole`'s field list.
+  GatheredFields(const Model& part, Model* whole, const std::vector<std::string>& selected, const Communicator& comm);
+  // Collective: before each write of results.h5 (and before the writer is made: the constant fields).
+  void gather();
+
+ private:
+  const Model& part_;
+  Model* whole_;
+  const Communicator& comm_;
+  std::vector<const FieldSource*> fields_;     // the part's selected fields
+  std::vector<std::vector<double>> gathered_;  // rank 0: per field, the whole model's values
+  std::vector<double> buffer_;
+};
+
+}  // namespace crackle

@@ -1,0 +1,40 @@
+# One scene across MPI ranks (docs/mpi.md): the same events, fields and summary as the serial run,
+# bit for bit, on 2 and 3 ranks (oversubscribed on a 2-core machine), and what does not run split
+# refused at its block.
+set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
+set(crackle_exe $<TARGET_FILE:crackle>)
+# In any build: check --ranks refuses what does not run split, at its block.
+add_test(NAME mpi_check_ranks_refuses_the_fluid_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=example1_clustering.yaml:[0-9]+:[0-9]+: error: 'fluid' \\([a-z_]+\\) does not run across MPI ranks yet"
+  "-DCOMMAND=${crackle_exe};check;${PROJECT_SOURCE_DIR}/configs/hydrofrac/example1_clustering.yaml;--ranks;2"
+  -P ${expect})
+
+if(NOT CRACKLE_MPI)  # the rest needs mpirun and the MPI build
+  return()
+endif()
+find_program(MPIRUN NAMES mpirun REQUIRED)
+set(mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+set(same ${CMAKE_CURRENT_SOURCE_DIR}/same_as_serial.py)
+# FDEM through its failure: crack elements that two ranks compute break (a border through a
+# breaking crack), events.csv and every output field the serial run's.
+add_test(NAME mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_brazilian 2 3
+  --border --set output.enabled=true --set output.every=0.2ms)
+# Plain FEM (nodes shared by triangles of two ranks), in-situ stress with an excavation,
+# absorbing boundaries and damping.
+add_test(NAME mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/configs/verification/kirsch.yaml ${PROJECT_BINARY_DIR}/tests/mpi_kirsch 2 3)
+set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
+  PROPERTIES ENVIRONMENT "${mpi_env}" RUN_SERIAL TRUE)
+# What does not run across ranks yet is refused at its block, exit 2, by mpirun and by check --ranks.
+add_test(NAME mpi_refuses_contact_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=two_blocks_collision.yaml:[0-9]+:[0-9]+: error: 'contact' \\(penalty_contact\\) does not run across MPI ranks yet"
+  "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/configs/verification/two_blocks_collision.yaml;--out;${PROJECT_BINARY_DIR}/tests/mpi_refused"
+  -P ${expect})
+set_tests_properties(mpi_refuses_contact_at_its_block PROPERTIES ENVIRONMENT "${mpi_env}")
+# A rank that fails alone (a triangle inverts in its part) ends every rank, exit 3, saying why.
+add_test(NAME mpi_instability_on_one_rank_exits_3 COMMAND ${CMAKE_COMMAND} -DCODE=3
+  "-DREGEX=numerically unstable: [0-9]+ triangle\\(s\\) inverted"
+  "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/tests/stability/scenes/graded_borehole.yaml;--set;loads.0.pressure=100 GPa;--quiet;--out;${PROJECT_BINARY_DIR}/tests/mpi_unstable"
+  -P ${expect})
+set_tests_properties(mpi_instability_on_one_rank_exits_3 PROPERTIES ENVIRONMENT "${mpi_env}")

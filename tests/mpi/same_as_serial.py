@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""A scene split across MPI ranks moves exactly as the serial run (docs/mpi.md): run serially and
+under `mpirun -np N` for each N given, then compare byte for byte events.csv, and bit for bit every
+field of every output in results.h5 and the mesh; the summary's steps, step, counts, events and
+verification block exactly; the energies to 1e-12 relative (their sums run in another order).
+With --border, the split must break crack elements that two ranks compute (a partition border
+through a crack that breaks).
+
+usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--set KEY=VALUE ...]"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+args = sys.argv[1:]
+border = "--border" in args
+args = [a for a in args if a != "--border"]
+sets = []
+while "--set" in args:
+    i = args.index("--set")
+    sets += ["--set", args[i + 1]]
+    del args[i:i + 2]
+crackle, scene, work = args[:3]
+ranks = [int(n) for n in args[3:]]
+failures = 0
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+def check(ok, what):
+    global failures
+    print(("ok: " if ok else "FAILED: ") + what)
+    failures += not ok
+
+
+def run(out, np_=None):
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [crackle, "run", scene, "--out", out, "--quiet", "--threads", "1"] + sets
+    if np_:
+        cmd = ["mpirun", "--oversubscribe", "-np", str(np_)] + cmd
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        sys.exit(f"FAILED: {' '.join(cmd)} exited {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def same_h5(a, b, what):
+    with h5py.File(a) as fa, h5py.File(b) as fb:
+        names = []
+        fa.visit(names.append)
+        for name in names:
+            if not isinstance(fa[name], h5py.Dataset) or name.startswith("series/"):
+                continue
+            if name not in fb:
+                check(False, f"{what}: {name} missing")
+                continue
+            x, y = fa[name][()], fb[name][()]
+            if x.shape != y.shape or not np.array_equal(x, y):
+                diff = np.abs(x - y).max() if x.shape == y.shape and x.dtype.kind == "f" else "shape"
+                check(False, f"{what}: {name} differs ({diff})")
+                return
+        check(True, f"{what}: {len(names)} objects of results.h5 bit for bit")
+
+
+serial_dir = os.path.join(work, "serial")
+serial = run(serial_dir)
+for n in ranks:
+    out = os.path.join(work, f"ranks_{n}")
+    split = run(out, n)
+    if os.path.exists(os.path.join(serial_dir, "events.csv")):
+        with open(os.path.join(serial_dir, "events.csv")) as f:
+            ev_serial = f.read()
+        with open(os.path.join(out, "events.csv")) as f:
+            ev_split = f.read()
+        rows = ev_serial.count("\n") - 1
+        check(ev_serial == ev_split, f"{n} ranks: events.csv byte for byte ({rows} events)")
+    else:  # nothing can break
+        check(not os.path.exists(os.path.join(out, "events.csv")), f"{n} ranks: no events.csv, as the serial run")
+    for key in ["steps", "dt_s", "stable_dt_s", "counts", "events", "verification", "simulated_time_s"]:
+        check(serial.get(key) == split.get(key), f"{n} ranks: summary {key} {split.get(key)}")
+    for key in ["kinetic", "strain"]:
+        a, b = serial["energy_J_per_m"][key], split["energy_J_per_m"][key]
+        check(abs(a - b) <= 1e-12 * max(abs(a), 1e-300), f"{n} ranks: {key} energy {b} against {a} within 1e-12")
+    r = split.get("ranks", {})
+    check(r.get("count") == n, f"{n} ranks: summary ranks.count {r.get('count')}")
+    if border:
+        k = r.get("broken_on_borders", 0)
+        check(k > 0, f"{n} ranks: {k} broken crack elements computed on two ranks")
+    if os.path.exists(os.path.join(serial_dir, "results.h5")):
+        same_h5(os.path.join(serial_dir, "results.h5"), os.path.join(out, "results.h5"), f"{n} ranks")
+sys.exit(1 if failures else 0)
