@@ -59,6 +59,8 @@ crackle_role_sources(run_sources run)
 add_library(crackle_run SHARED ${run_sources})
 target_compile_options(crackle_run PRIVATE ${CRACKLE_WARNINGS} ${CRACKLE_OPT})
 target_link_libraries(crackle_run PUBLIC crackle_mesh crackle_core PRIVATE Boost::boost HDF5::HDF5)
+find_library(METIS_LIBRARY metis REQUIRED)  # check --ranks: METIS's split beside the curve's (libmetis-dev)
+target_link_libraries(crackle_run PRIVATE ${METIS_LIBRARY})
 if(CRACKLE_MPI)  # only run/mpi_ranks.cpp speaks MPI; the rest sees crackle::Communicator
   target_link_libraries(crackle_run PRIVATE MPI::MPI_CXX)
   target_compile_definitions(crackle_run PRIVATE CRACKLE_WITH_MPI)

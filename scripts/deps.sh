@@ -7,7 +7,7 @@
 set -euo pipefail
 pkgs=(g++ cmake ninja-build pkg-config libboost-dev libboost-program-options-dev
       libboost-filesystem-dev libyaml-cpp-dev libhdf5-dev doctest-dev libgmsh-dev nlohmann-json3-dev
-      libfftw3-dev libmseed-dev libhwy-dev python3-numpy python3-matplotlib python3-h5py ffmpeg)
+      libfftw3-dev libmseed-dev libhwy-dev libmetis-dev python3-numpy python3-matplotlib python3-h5py ffmpeg)
 if [ "${1:-}" = "--test" ]; then
   pkgs+=(clang libclang-rt-14-dev libomp-14-dev llvm-14)  # llvm-14: llvm-symbolizer, for readable reports
   pkgs+=(python3-paraview xvfb xauth)                      # xauth: xvfb-run needs it

@@ -58,11 +58,16 @@ int cmdCheck(int argc, char** argv) {
       std::cout << "energy balance: reported, not checked: a crack law keeps no work (track_work: false; "
                    "its cost in docs/stability.md)\n";
     if (ranks > 1) {
-      const PartitionStats split = partitionStats(m, partitionAlongCurve(m, ranks), ranks);
-      std::cout << "split across " << ranks << " ranks (along the space-filling curve): work imbalance "
-                << split.imbalance << " (largest rank / mean), " << split.ghost_nodes << " ghost nodes ("
-                << split.ghost_nodes * 32 / 1024 << " KiB received a step), " << split.shared_cracks
-                << " crack elements computed on two ranks\n";
+      // The split a run makes, and METIS's for comparison (docs/mpi.md, "The split").
+      for (const bool curve : {true, false}) {
+        const PartitionStats split =
+            partitionStats(m, curve ? partitionAlongCurve(m, ranks) : partitionWithMetis(m, ranks), ranks);
+        std::cout << (curve ? "split across " + std::to_string(ranks) + " ranks along the space-filling curve"
+                            : "  (METIS would make")
+                  << ": work imbalance " << split.imbalance << ", " << split.ghost_nodes << " ghost nodes ("
+                  << split.ghost_nodes * 32 / 1024 << " KiB received a step), " << split.shared_cracks
+                  << " crack elements computed on two ranks" << (curve ? "\n" : ")\n");
+      }
     }
     std::cout << "memory estimate: " << modelBytes(m) / 1024 << " KiB ("
               << static_cast<double>(modelBytes(m)) / std::max<Index>(1, m.triangles.size()) << " bytes per triangle)";

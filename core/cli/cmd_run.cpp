@@ -28,12 +28,12 @@ namespace {
 
 // A split run's rank other than 0: its part of the scene, no output folder (rank 0 writes).
 int runOtherRank(const std::string& scene_file, const std::vector<std::string>& sets, const SceneLimits& limits,
-                 bool quiet, int threads, const Communicator& comm) {
+                 bool quiet, int threads, bool metis, const Communicator& comm) {
   if (comm.any(false)) return 2;  // rank 0 could not make the output folder: it says why
   PluginLoader loader;
   std::unique_ptr<Scene> scene;
   try {
-    scene = loadScene(scene_file, sets, "", loader, limits, &comm);
+    scene = loadScene(scene_file, sets, "", loader, limits, {&comm, metis});
   } catch (const InputError&) {
     return 2;  // the same input fails the same way on every rank: rank 0 says why
   }
@@ -63,7 +63,7 @@ int cmdRun(int argc, char** argv) {
     std::cerr << "crackle: warning: started by an MPI launcher, but this crackle was built without MPI "
                  "(-DCRACKLE_MPI=ON): every rank runs the whole scene\n";
   return guarded([&] {
-    std::string scene_file, out, restart;
+    std::string scene_file, out, restart, partition = "curve";
     std::vector<std::string> sets;
     int threads = 0;
     RunOptions ro;
@@ -83,7 +83,10 @@ int cmdRun(int argc, char** argv) {
         "checkpoint-minutes", po::value(&ro.checkpoint_minutes),
         "write checkpoint.h5 every this many minutes of wall time (default 30; 0: never)")(
         "stop-after-steps", po::value(&ro.stop_after_steps),
-        "stop as on SIGTERM at this step (rounded up to the energy check's interval), for tests");
+        "stop as on SIGTERM at this step (rounded up to the energy check's interval), for tests")(
+        "partition", po::value(&partition),
+        "under mpirun: how the triangles go to the ranks, 'curve' (runs along the space-filling curve, the "
+        "default) or 'metis' (METIS's split of their graph: fewer ghosts at many ranks; docs/mpi.md)");
     limit_options.addTo(opts, "a run");
     po::variables_map vm;
     if (!parseCommandLine(argc, argv, opts, scene_file, "crackle run", vm)) return 0;
@@ -93,6 +96,9 @@ int cmdRun(int argc, char** argv) {
                        "--checkpoint-steps, --checkpoint-minutes and --stop-after-steps take "
                        "a number >= 0");
     const SceneLimits& limits = limit_options.parsed();
+    if (partition != "curve" && partition != "metis")
+      throw InputError(Place{"--partition"}, "'" + partition + "' is not a split: 'curve' or 'metis'");
+    const bool metis = partition == "metis";
     if (comm) {
       if (!restart.empty() || ro.checkpoint_steps > 0 || ro.stop_after_steps > 0 ||
           (vm.count("checkpoint-minutes") && !vm["checkpoint-minutes"].defaulted() && ro.checkpoint_minutes > 0))
@@ -100,7 +106,8 @@ int cmdRun(int argc, char** argv) {
                          "--restart, --checkpoint-steps, --checkpoint-minutes and --stop-after-steps do not work "
                          "across MPI ranks yet (docs/mpi.md): run on one process for checkpoints");
       ro.checkpoint_minutes = 0.0;
-      if (comm->rank() != 0) return runOtherRank(scene_file, sets, limits, vm.count("quiet") > 0, threads, *comm);
+      if (comm->rank() != 0)
+        return runOtherRank(scene_file, sets, limits, vm.count("quiet") > 0, threads, metis, *comm);
     }
     if (out.empty()) out = (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string();
     if (!restart.empty() && !std::filesystem::is_directory(restart))
@@ -126,8 +133,8 @@ int cmdRun(int argc, char** argv) {
     OutputFolder& folder = *made;
     if (!restart.empty()) stageRestart(restart, folder.path());
     PluginLoader loader;
-    auto scene =
-        loadScene(scene_file, sets, folder.path(), loader, limits, comm);  // every check, before the first step
+    auto scene = loadScene(scene_file, sets, folder.path(), loader, limits,
+                           {comm, metis});  // every check, before the first step
     ro.out_dir = folder.path();
     ro.quiet = vm.count("quiet") > 0;
     ro.threads = threads;

@@ -496,6 +496,15 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   finishRun(S, options, outputs, stop, summary);
   summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
   summary["stage_seconds"] = stageSummary(sim);
+  if (S.comm) {
+    // Each rank's time in the exchange: the least is about what the messages cost, the rest of
+    // the most is waiting for a slower rank.
+    double halo[2] = {sim.stageSeconds()[static_cast<size_t>(Stage::Halo)], 0.0};
+    halo[1] = -halo[0];
+    S.comm->min(halo, 2);
+    summary["ranks"]["halo_seconds_least"] = halo[0];
+    summary["ranks"]["halo_seconds_most"] = -halo[1];
+  }
   summary["bytes"] = modelBytes(m);
   if (stop) summary["interrupted"] = interruption(m, options, stop);
   if (!writes) return summary;

@@ -724,7 +724,8 @@ void setTimeAndOutput(Scene& S, const SceneLimits& limits) {
 
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
                                  const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits,
-                                 const Communicator* comm) {
+                                 const RankSplit& split) {
+  const Communicator* comm = split.comm;
   if (limits.max_steps < 1) throw InputError(Place{"--max-steps"}, "the step limit must be at least 1");
   auto scene = std::make_unique<Scene>();
   Scene& S = *scene;
@@ -765,7 +766,7 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   model.thickness = B.top.real("thickness");
   discretise(S.mesh, opt, model);
   model.clusters = S.mesh.clusters;
-  if (comm) splitAcrossRanks(S, *comm);
+  if (comm) splitAcrossRanks(S, *comm, split.metis);
   S.sim->setMaterials(B.bulk);
   S.sim->setCrackLaws(B.crack_laws);
   for (auto& p : B.processes) S.sim->addProcess(p);

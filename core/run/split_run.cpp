@@ -26,9 +26,10 @@ void refuseUnsplittable(const YAML::Node& R, const std::string& file,
   }
 }
 
-void splitAcrossRanks(Scene& S, const Communicator& comm) {
+void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis) {
   Model& model = S.sim->model();
-  const std::vector<int> triangle_rank = partitionAlongCurve(model, comm.size());
+  const std::vector<int> triangle_rank =
+      metis ? partitionWithMetis(model, comm.size()) : partitionAlongCurve(model, comm.size());
   S.partition = partitionStats(model, triangle_rank, comm.size());
   Model whole = std::move(model);
   model = Model{};

@@ -3,10 +3,11 @@
 under `mpirun -np N` for each N given, then compare byte for byte events.csv, and bit for bit every
 field of every output in results.h5 and the mesh; the summary's steps, step, counts, events and
 verification block exactly; the energies to 1e-12 relative (their sums run in another order).
-With --border, the split must break crack elements that two ranks compute (a partition border
-through a crack that breaks).
+With --border, a split along the curve must break crack elements that two ranks compute (a
+partition border through a crack that breaks).
 
-usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--set KEY=VALUE ...]"""
+usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--set KEY=VALUE ...]
+  RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS"""
 import json
 import os
 import shutil
@@ -25,7 +26,7 @@ while "--set" in args:
     sets += ["--set", args[i + 1]]
     del args[i:i + 2]
 crackle, scene, work = args[:3]
-ranks = [int(n) for n in args[3:]]
+ranks = args[3:]
 failures = 0
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
@@ -37,11 +38,13 @@ def check(ok, what):
     failures += not ok
 
 
-def run(out, np_=None):
+def run(out, ranks_=None):
     shutil.rmtree(out, ignore_errors=True)
     cmd = [crackle, "run", scene, "--out", out, "--quiet", "--threads", "1"] + sets
-    if np_:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np_)] + cmd
+    if ranks_:
+        cmd = ["mpirun", "--oversubscribe", "-np", ranks_.rstrip("m")] + cmd
+        if ranks_.endswith("m"):
+            cmd += ["--partition", "metis"]
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if p.returncode != 0:
         sys.exit(f"FAILED: {' '.join(cmd)} exited {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
@@ -87,9 +90,9 @@ for n in ranks:
         a, b = serial["energy_J_per_m"][key], split["energy_J_per_m"][key]
         check(abs(a - b) <= 1e-12 * max(abs(a), 1e-300), f"{n} ranks: {key} energy {b} against {a} within 1e-12")
     r = split.get("ranks", {})
-    check(r.get("count") == n, f"{n} ranks: summary ranks.count {r.get('count')}")
-    if border:
-        k = r.get("broken_on_borders", 0)
+    check(r.get("count") == int(n.rstrip("m")), f"{n} ranks: summary ranks.count {r.get('count')}")
+    k = r.get("broken_on_borders", 0)
+    if border and not n.endswith("m"):  # the curve's borders, which the scene was chosen for
         check(k > 0, f"{n} ranks: {k} broken crack elements computed on two ranks")
     if os.path.exists(os.path.join(serial_dir, "results.h5")):
         same_h5(os.path.join(serial_dir, "results.h5"), os.path.join(out, "results.h5"), f"{n} ranks")

@@ -87,12 +87,18 @@ std::string formatDuration(double seconds);
 // Loads plugins (default places plus the scene's plugins.paths), validates every block,
 // meshes the geometry and builds the simulation, with `out_dir` as the run's folder.
 // Throws InputError with all of the file's diagnostics.
-// With `comm` (two ranks or more), each rank builds its part of the model (partition.hpp); a
-// process that does not run across ranks is refused at its block. Only rank 0 writes: the other
-// ranks' processes get no output folder.
+// How a run is split across MPI ranks (docs/mpi.md).
+struct RankSplit {
+  const Communicator* comm = nullptr;  // two ranks or more; null: not split
+  bool metis = false;                  // METIS's split of the triangles' graph, not the curve's
+};
+
+// With split.comm, each rank builds its part of the model (partition.hpp); a process that does
+// not run across ranks is refused at its block. Only rank 0 writes: the other ranks' processes
+// get no output folder.
 std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std::string>& overrides,
                                  const std::string& out_dir, PluginLoader& loader, const SceneLimits& limits = {},
-                                 const Communicator* comm = nullptr);
+                                 const RankSplit& split = {});
 
 // The core blocks' declarations, for validation and docs.
 ParamSpec timeSpec();

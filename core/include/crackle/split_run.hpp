@@ -15,9 +15,14 @@ namespace crackle {
 void refuseUnsplittable(const YAML::Node& root, const std::string& file,
                         const std::vector<std::shared_ptr<Process>>& processes, Diagnostics& diags);
 
+// METIS's k-way split of the triangles' graph (neighbours through crack elements and shared
+// nodes, weighted by work): what `crackle check --ranks` sets beside the curve's split.
+std::vector<int> partitionWithMetis(const Model& whole, int ranks);
+
 // After the mesh is discretised, before any plugin's setup: the simulation's model becomes this
 // rank's part (rank 0 keeps the whole in S.whole, for the output's mesh).
-void splitAcrossRanks(Scene& S, const Communicator& comm);
+// The triangles go to the ranks along the space-filling curve, or by METIS.
+void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis = false);
 
 // Every selected field of the parts, each value from the rank that owns its node, triangle or
 // crack element, into rank 0's whole model, whose field sources then give the gathered values.
