@@ -26,10 +26,12 @@ namespace {
   std::_Exit(status);  // abort() does not return; the compiler cannot see that through the virtual call
 }
 
-// A split run's rank other than 0: its part of the scene, no output folder (rank 0 writes).
+// A split run's rank other than 0: its part of the scene, in the run folder rank 0 made (its
+// checkpoints go there; rank 0 writes every other file).
 int runOtherRank(const std::string& scene_file, const std::vector<std::string>& sets, const SceneLimits& limits,
-                 bool quiet, int threads, bool metis, const Communicator& comm) {
+                 bool metis, RunOptions ro, const Communicator& comm) {
   if (comm.any(false)) return 2;  // rank 0 could not make the output folder: it says why
+  comm.broadcast(ro.out_dir, 0);
   PluginLoader loader;
   std::unique_ptr<Scene> scene;
   try {
@@ -37,12 +39,15 @@ int runOtherRank(const std::string& scene_file, const std::vector<std::string>& 
   } catch (const InputError&) {
     return 2;  // the same input fails the same way on every rank: rank 0 says why
   }
-  RunOptions ro;
-  ro.quiet = quiet;
-  ro.threads = threads;
-  ro.fixed_threads = true;  // every rank steps in lockstep: one rank's count is not another's
   try {
     runScene(*scene, ro);
+  } catch (const Interrupted& e) {
+    return e.exitCode();  // every rank stopped at the same step, each after writing its checkpoint
+  } catch (const InputError& e) {
+    // Its own checkpoint refused; every rank has agreed to stop (runScene).
+    std::cerr << "crackle: rank " << comm.rank() << ": "
+              << (e.diagnostics().empty() ? std::string("error: ") + e.what() : e.diagnostics().front().str()) << "\n";
+    return 2;
   } catch (const std::exception& e) {
     const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
     std::cerr << "crackle: rank " << comm.rank() << ": error: " << (unstable ? "numerically unstable: " : "")
@@ -99,47 +104,42 @@ int cmdRun(int argc, char** argv) {
     if (partition != "curve" && partition != "metis")
       throw InputError(Place{"--partition"}, "'" + partition + "' is not a split: 'curve' or 'metis'");
     const bool metis = partition == "metis";
-    if (comm) {
-      if (!restart.empty() || ro.checkpoint_steps > 0 || ro.stop_after_steps > 0 ||
-          (vm.count("checkpoint-minutes") && !vm["checkpoint-minutes"].defaulted() && ro.checkpoint_minutes > 0))
-        throw InputError(Place{"crackle run"},
-                         "--restart, --checkpoint-steps, --checkpoint-minutes and --stop-after-steps do not work "
-                         "across MPI ranks yet (docs/mpi.md): run on one process for checkpoints");
-      ro.checkpoint_minutes = 0.0;
-      if (comm->rank() != 0)
-        return runOtherRank(scene_file, sets, limits, vm.count("quiet") > 0, threads, metis, *comm);
-    }
-    if (out.empty()) out = (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string();
-    if (!restart.empty() && !std::filesystem::is_directory(restart))
-      throw InputError(Place{restart},
-                       "--restart: not a folder (give the stopped run's folder, e.g. " + out + ".partial)");
-    if (!restart.empty()) requireCheckpoint(restart);  // before OUT.partial is touched
-    // The run writes into OUT.partial and replaces OUT with it at the end: a run that fails
-    // leaves an earlier OUT as it was (docs/geometry-and-output.md, "The output folder"). A
-    // restart of OUT.partial itself continues it in place.
-    std::error_code ec;
-    const bool in_place = !restart.empty() && std::filesystem::equivalent(restart, out + ".partial", ec);
-    std::vector<std::string> inputs{scene_file};
-    if (!restart.empty() && !in_place) inputs.push_back(restart);
-    // A split run's other ranks wait to hear whether rank 0 has its folder before they begin.
-    std::optional<OutputFolder> made;
-    try {
-      made.emplace(out, inputs, in_place);
-    } catch (...) {
-      if (comm) comm->any(true);
-      throw;
-    }
-    if (comm) comm->any(false);
-    OutputFolder& folder = *made;
-    if (!restart.empty()) stageRestart(restart, folder.path());
-    PluginLoader loader;
-    auto scene = loadScene(scene_file, sets, folder.path(), loader, limits,
-                           {comm, metis});  // every check, before the first step
-    ro.out_dir = folder.path();
     ro.quiet = vm.count("quiet") > 0;
     ro.threads = threads;
     ro.fixed_threads = vm.count("fixed-threads") > 0 || comm != nullptr;  // ranks step in lockstep: no probing
     ro.restart = !restart.empty();
+    if (comm && comm->rank() != 0) return runOtherRank(scene_file, sets, limits, metis, ro, *comm);
+    if (out.empty()) out = (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string();
+    // A split run's other ranks wait to hear whether rank 0 has its folder (and the stopped run's
+    // files in it) before they begin.
+    std::optional<OutputFolder> made;
+    try {
+      if (!restart.empty() && !std::filesystem::is_directory(restart))
+        throw InputError(Place{restart},
+                         "--restart: not a folder (give the stopped run's folder, e.g. " + out + ".partial)");
+      if (!restart.empty()) requireCheckpoint(restart);  // before OUT.partial is touched
+      // The run writes into OUT.partial and replaces OUT with it at the end: a run that fails
+      // leaves an earlier OUT as it was (docs/geometry-and-output.md, "The output folder"). A
+      // restart of OUT.partial itself continues it in place.
+      std::error_code ec;
+      const bool in_place = !restart.empty() && std::filesystem::equivalent(restart, out + ".partial", ec);
+      std::vector<std::string> inputs{scene_file};
+      if (!restart.empty() && !in_place) inputs.push_back(restart);
+      made.emplace(out, inputs, in_place);
+      if (!restart.empty()) stageRestart(restart, made->path());
+    } catch (...) {
+      if (comm) comm->any(true);
+      throw;
+    }
+    OutputFolder& folder = *made;
+    ro.out_dir = folder.path();
+    if (comm) {
+      comm->any(false);
+      comm->broadcast(ro.out_dir, 0);
+    }
+    PluginLoader loader;
+    auto scene = loadScene(scene_file, sets, folder.path(), loader, limits,
+                           {comm, metis});  // every check, before the first step
     nlohmann::json summary;
     try {
       summary = runScene(*scene, ro);
@@ -148,9 +148,13 @@ int cmdRun(int argc, char** argv) {
     } catch (const Interrupted& e) {
       scene.reset();
       folder.keep();
-      std::cerr << "crackle: " << e.what() << "\ncrackle: continue with: crackle run " << scene_file << " --out " << out
-                << " --restart " << folder.path() << " (and the same --set options)\n";
+      const std::string launcher = comm ? "mpirun -np " + std::to_string(comm->size()) + " " : "";
+      std::cerr << "crackle: " << e.what() << "\ncrackle: continue with: " << launcher << "crackle run " << scene_file
+                << " --out " << out << " --restart " << folder.path() << " (and the same --set options)\n";
       return e.exitCode();
+    } catch (const InputError&) {
+      folder.keep();  // a refused restart: every rank refuses together (runScene), none waits
+      throw;
     } catch (const std::exception& e) {
       folder.keep();  // what the run wrote, for a look
       std::cerr << "crackle: the run stopped: what it wrote is in " << folder.path()

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -187,20 +188,25 @@ void EnergyBalance::warnOfOverlaps() {
   for (const auto& p : sim_.processes())
     if (dynamic_cast<const Contact*>(p.get())) return;
   const CrackElements& C = m.cracks;
-  Index deep = 0, first = kNone;
+  const Partition& part = m.partition;
+  long deep = 0;
+  double first = std::numeric_limits<double>::infinity();  // the first's index in the whole model
   for (Index e = 0; e < C.size(); ++e)
-    if (C.broken[e] && measureCrack(m, e).opening < -0.5 * C.h[e]) {
-      if (first == kNone) first = e;
-      ++deep;
+    if (C.broken[e] && (!part.split() || part.crack_owned[e]) && measureCrack(m, e).opening < -0.5 * C.h[e]) {
+      if (deep++ == 0) first = part.split() ? part.crack_global[e] : e;
     }
+  if (const Communicator* comm = sim_.communicator()) {
+    comm->sum(&deep, 1);
+    comm->min(&first, 1);
+  }
   if (deep == 0) return;
   state_.overlap_warned = true;
   std::ostringstream s;
-  s << deep << " broken crack element(s) have faces overlapping by more than half their size (first: element " << first
-    << ", step " << m.step << ", t = " << m.time
+  s << deep << " broken crack element(s) have faces overlapping by more than half their size (first: element "
+    << static_cast<Index>(first) << ", step " << m.step << ", t = " << m.time
     << " s), and the scene has no 'contact' block: contact is off, so broken faces pass through each other";
   state_.warnings.push_back(s.str());
-  std::cerr << "warning: " << s.str() << "\n";
+  if (!sim_.communicator() || sim_.communicator()->rank() == 0) std::cerr << "warning: " << s.str() << "\n";
 }
 
 nlohmann::json EnergyBalance::summary() const {

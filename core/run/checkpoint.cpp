@@ -1,6 +1,8 @@
 // checkpoint.h5: the kernel's and every plugin object's state, for `crackle run --restart`.
 #include "crackle/checkpoint.hpp"
 
+#include "crackle/communicator.hpp"
+
 #include <H5Cpp.h>
 
 #include <algorithm>
@@ -355,6 +357,7 @@ void writeScene(H5::H5File& file, const Scene& S, const std::string& where) {
   w.value("nodes", static_cast<long>(m.nodes.size()));
   w.value("triangles", static_cast<long>(m.triangles.size()));
   w.value("crack_elements", static_cast<long>(m.cracks.size()));
+  w.value("ranks", static_cast<long>(S.comm ? S.comm->size() : 1));  // a split run's: a part each
   w.array("X", m.nodes.X);
   w.array("Y", m.nodes.Y);
 }
@@ -368,8 +371,8 @@ void writeKernel(H5::H5File& file, const Scene& S, const RunnerState& runner, co
   RunnerState planned = runner;
   planned.steps = S.max_steps;
   kernelFields(m, planned, SaveFields{w});
-  w.value("broken_count", S.sim->brokenCount());
-  w.value("viscous_work", S.sim->viscousWork());
+  w.value("broken_count", S.sim->ownBrokenCount());
+  w.value("viscous_work", S.sim->ownViscousWork());
   energyFields(energy.state(), [&](const char* key, const auto& field) { put(w, key, field); });
   for (const TimeSeries& series : m.series) w.array("series/" + series.name, series.rows);
 }
@@ -401,9 +404,14 @@ void writeCheckpointFile(const fs::path& temp, hsize_t userblock, const Scene& S
 
 }  // namespace
 
+std::string checkpointName(const Scene& S) {
+  if (!S.comm || S.comm->rank() == 0) return kCheckpointName;
+  return "checkpoint.rank" + std::to_string(S.comm->rank()) + ".h5";
+}
+
 void writeCheckpoint(const std::string& dir, const Scene& S, const RunnerState& runner, const EnergyBalance& energy) {
-  const fs::path target = fs::path(dir) / kCheckpointName;
-  const fs::path temp = fs::path(dir) / (std::string(kCheckpointName) + ".tmp");
+  const fs::path target = fs::path(dir) / checkpointName(S);
+  const fs::path temp = fs::path(dir) / (checkpointName(S) + ".tmp");
   auto failed = [&](const std::string& why) {
     std::error_code ec;
     fs::remove(temp, ec);
@@ -452,6 +460,12 @@ void checkCheckpointScene(const std::string& path, const Scene& S) {
     const std::string d = firstDifference(YAML::Load(readText(scene, "yaml")), S.root, "");
     if (!d.empty()) refuse(d);
     StateReader r(&scene, path + " /scene");
+    long ranks = 1;
+    r.value("ranks", ranks);
+    if (const long here = S.comm ? S.comm->size() : 1; ranks != here)
+      throw InputError(Place{path}, "this checkpoint is of a run on " + std::to_string(ranks) +
+                                        " rank(s), this one has " + std::to_string(here) + ": restart it " +
+                                        (ranks > 1 ? "with mpirun -np " + std::to_string(ranks) : "without mpirun"));
     auto count = [&](const char* key, long here) {
       long there = 0;
       r.value(key, there);

@@ -297,9 +297,17 @@ class Checkpoints {
     int stop = 0;
     if (options_.stop_after_steps > 0 && step >= options_.stop_after_steps) stop = SIGTERM;
     if (StopSignals::received()) stop = StopSignals::received();
-    const bool due = (options_.checkpoint_steps > 0 && step % options_.checkpoint_steps < every_) ||
-                     (options_.checkpoint_minutes > 0 && std::chrono::duration<double>(Clock::now() - last_).count() >=
-                                                             60.0 * options_.checkpoint_minutes);
+    bool due = (options_.checkpoint_steps > 0 && step % options_.checkpoint_steps < every_) ||
+               (options_.checkpoint_minutes > 0 &&
+                std::chrono::duration<double>(Clock::now() - last_).count() >= 60.0 * options_.checkpoint_minutes);
+    if (S_.comm) {
+      // Every rank writes its part's checkpoint at the same step, and stops there: a signal or
+      // the clock that one rank saw counts for all (a signal that two ranks saw, rank 0's).
+      due = S_.comm->any(due);
+      double signal[1] = {static_cast<double>(stop ? stop : 1000)};
+      S_.comm->min(signal, 1);
+      stop = signal[0] < 1000 ? static_cast<int>(signal[0]) : 0;
+    }
     if (stop || due) {
       writeCheckpoint(options_.out_dir, S_, outputs.state(), energy_);
       last_ = Clock::now();
@@ -314,6 +322,23 @@ class Checkpoints {
   long every_;
   Clock::time_point last_;
 };
+
+// A check each rank makes of its own part (its checkpoint): when one refuses, every rank does,
+// so that none waits for the others in the run. A rank says why it refused; the others, that
+// another did.
+template <class Check>
+void agreeAcrossRanks(const Scene& S, Check check) {
+  if (!S.comm) return check();
+  std::optional<InputError> mine;
+  try {
+    check();
+  } catch (const InputError& e) {
+    mine = e;
+  }
+  if (!S.comm->any(mine.has_value())) return;
+  if (mine) throw *mine;
+  throw InputError(Place{S.file}, "another rank refused its checkpoint (it says why)");
+}
 
 // What the run reports of itself (summary.json's run part); the processes add theirs.
 nlohmann::json runSummary(const Scene& S, const ThreadChoice& choice, const EnergyBalance& energy) {
@@ -399,7 +424,7 @@ void finishRun(Scene& S, const RunOptions& options, FieldOutputs& outputs, int s
   const long raw = sim.brokenCount();  // collective on a split run
   summary["events"] = {{"raw", has_detector ? raw : 0}, {"clustered", 0}};
   summary["post"] = nlohmann::json::object();
-  if (options.out_dir.empty()) return;  // a split run's other ranks: rank 0 writes
+  if (S.comm && S.comm->rank() != 0) return;  // a split run's other ranks: rank 0 writes
   const fs::path events_csv = fs::path(options.out_dir) / "events.csv";
   checkEventsFile(summary, events_csv);
   const auto t_post = Clock::now();
@@ -428,10 +453,7 @@ nlohmann::json interruption(const Model& m, const RunOptions& options, int stop)
 }  // namespace
 
 nlohmann::json runScene(Scene& S, const RunOptions& options) {
-  if (S.comm && (options.restart || options.checkpoint_steps > 0 || options.checkpoint_minutes > 0 ||
-                 options.stop_after_steps > 0))
-    throw InputError(Place{"crackle run"}, "checkpoints and --restart do not work across MPI ranks yet (docs/mpi.md)");
-  const bool writes = !options.out_dir.empty();  // not a split run's other ranks
+  const bool writes = !S.comm || S.comm->rank() == 0;  // a split run's rank 0 writes the run's files
   if (writes) fs::create_directories(options.out_dir);
   const ThreadChoice choice = chooseThreads(options.threads);
   // The adapter sets OpenMP's count (after Gmsh, which sets it to 1 when it initialises).
@@ -445,11 +467,17 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
 
   // A restart: the stopped run's files are back in the run folder, and its checkpoint is
   // checked against this scene before anything is read.
-  const fs::path checkpoint = fs::path(options.out_dir) / kCheckpointName;
+  const fs::path checkpoint = fs::path(options.out_dir) / checkpointName(S);
   RunnerState resumed;
   if (options.restart) {
-    unstageRestart(options.out_dir);
-    checkCheckpointScene(checkpoint.string(), S);
+    if (writes) unstageRestart(options.out_dir);
+    if (S.comm) S.comm->any(false);  // the other ranks read their checkpoints once rank 0 has put them back
+    agreeAcrossRanks(S, [&] {
+      if (!fs::exists(checkpoint))
+        throw InputError(Place{checkpoint.string()},
+                         "no checkpoint of this rank: the stopped run had fewer ranks; restart on as many as it had");
+      checkCheckpointScene(checkpoint.string(), S);
+    });
     resumed = readCheckpoint(checkpoint.string(), S);
   }
   FieldOutputs outputs(S, options, resumed);
@@ -460,9 +488,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   if (options.restart) readCheckpointBalance(checkpoint.string(), S, energy);
   const fs::path energy_csv = fs::path(options.out_dir) / "energy.csv";
   Progress progress(options.quiet || !writes, S.max_steps);
-  // A split run stops where a signal finds it: mpirun passes SIGTERM to every rank.
-  std::optional<StopSignals> signals;
-  if (!S.comm) signals.emplace();
+  const StopSignals signals;  // mpirun passes SIGINT and SIGTERM to every rank
   Checkpoints checkpoints(S, options, energy, energy_every);
 
   // The loop: a step (forces, velocities, positions, detectors: Simulation::step), the energy
@@ -507,9 +533,10 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   }
   summary["bytes"] = modelBytes(m);
   if (stop) summary["interrupted"] = interruption(m, options, stop);
-  if (!writes) return summary;
-  writeFileChecked(energy_csv.string(), energy.csv());
-  writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  if (writes) {
+    writeFileChecked(energy_csv.string(), energy.csv());
+    writeFileChecked((fs::path(options.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  }
   if (stop) {
     std::ostringstream s;
     s << "interrupted (" << summary["interrupted"]["signal"].get<std::string>() << ") at step " << m.step
@@ -519,6 +546,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   // A finished run has no use for its last checkpoint.
   std::error_code ec;
   fs::remove(checkpoint, ec);
+  if (S.comm) S.comm->any(false);  // every rank's is gone before rank 0 renames the folder
   return summary;
 }
 

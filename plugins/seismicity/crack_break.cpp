@@ -288,6 +288,7 @@ void CrackBreak::stateFields(Self& self, Visit&& visit) {
   visit("truncated", self.truncated_);
   visit("with_source", self.with_source_);
   visit("mode_table", self.mode_table_);
+  visit("split_events", self.split_events_);  // a split run's, written at the end
 }
 
 void CrackBreak::saveState(StateWriter& w) const { stateFields(*this, SaveFields{w}); }

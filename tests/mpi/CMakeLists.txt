@@ -39,3 +39,9 @@ add_test(NAME mpi_instability_on_one_rank_exits_3 COMMAND ${CMAKE_COMMAND} -DCOD
   "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/tests/stability/scenes/graded_borehole.yaml;--set;loads.0.pressure=100 GPa;--quiet;--out;${PROJECT_BINARY_DIR}/tests/mpi_unstable"
   -P ${expect})
 set_tests_properties(mpi_instability_on_one_rank_exits_3 PROPERTIES ENVIRONMENT "${mpi_env}")
+# A checkpoint written on 2 ranks restarts on 2 ranks bit for bit; on 3 it is refused.
+add_test(NAME mpi_checkpoint_on_2_ranks_restarts_bit_for_bit COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/restart_on_ranks.py ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_restart 2 12000
+  --set output.enabled=true --set output.every=0.2ms --set monitors=[])
+set_tests_properties(mpi_checkpoint_on_2_ranks_restarts_bit_for_bit PROPERTIES ENVIRONMENT "${mpi_env}" RUN_SERIAL TRUE)

@@ -16,6 +16,9 @@
 namespace crackle {
 
 inline constexpr const char* kCheckpointName = "checkpoint.h5";
+// A rank's checkpoint in the run folder: kCheckpointName (rank 0, or a run not split), and
+// checkpoint.rank<k>.h5 for rank k of a split run (docs/mpi.md), each of its own part.
+std::string checkpointName(const Scene& scene);
 
 // What the runner itself carries from step to step.
 struct RunnerState {

@@ -70,6 +70,10 @@ class Simulation {
   std::vector<std::string> activeStages() const;
   const std::vector<std::shared_ptr<Process>>& processes() const { return processes_; }
   long brokenCount() const;
+  // This rank's share of brokenCount() and viscousWork() (all of them, unless split): what its
+  // checkpoint keeps.
+  long ownBrokenCount() const { return broken_count_; }
+  double ownViscousWork() const { return viscous_work_; }
   void setBrokenCount(long n) { broken_count_ = n; }  // a restart (checkpoint.hpp)
 
  private:
