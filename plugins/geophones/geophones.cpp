@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "crackle/bulk_law.hpp"
 #include "crackle/catalog.hpp"
+#include "crackle/communicator.hpp"
 #include "crackle/error.hpp"
 #include "crackle/state.hpp"
 #include "miniseed.hpp"
@@ -104,10 +106,16 @@ Geophones::Geophones(const Params& p)
 }
 
 bool Geophones::setup(Model& m, RunContext& ctx) {
+  comm_ = ctx.comm;
   const Nodes& n = m.nodes;
+  const Partition& part = m.partition;
   for (Receiver& r : receivers_) {
-    bool found = false;
-    for (Index t = 0; t < m.triangles.size() && !found; ++t) {
+    // The first triangle (in the whole model's order) that holds the receiver; on a split run the
+    // rank that owns it samples it.
+    double first = std::numeric_limits<double>::infinity();
+    for (Index t = 0; t < m.triangles.size(); ++t) {
+      const double whole = part.split() ? part.triangle_global[t] : t;
+      if (whole >= first) continue;
       const auto& tri = m.triangles.nodes[t];
       const double x0 = n.X[tri[0]], y0 = n.Y[tri[0]];
       const double ax = n.X[tri[1]] - x0, ay = n.Y[tri[1]] - y0, bx = n.X[tri[2]] - x0, by = n.Y[tri[2]] - y0;
@@ -119,15 +127,18 @@ bool Geophones::setup(Model& m, RunContext& ctx) {
         r.nodes = tri;
         r.triangle = t;
         r.weights = {l0, l1, l2};
-        found = true;
+        first = whole;
       }
     }
-    if (!found) {
+    double everywhere = first;
+    if (comm_) comm_->min(&everywhere, 1);
+    if (!std::isfinite(everywhere)) {
       std::ostringstream s;
       s << "geophones: receiver " << r.station << " at (" << r.x << ", " << r.y
         << ") m lies in no triangle of the mesh";
       throw InputError(p_.where(), s.str());
     }
+    if (first != everywhere || (part.split() && !part.triangle_owned[r.triangle])) r.triangle = kNone;
   }
   std::vector<std::string> columns{"time_s"};
   for (const Receiver& r : receivers_) {
@@ -145,11 +156,15 @@ bool Geophones::setup(Model& m, RunContext& ctx) {
   // Where the receivers are and the P-wave speed of the rock around each, for locating sources
   // from the traces (waveform_location).
   TimeSeries where{"geophone_receivers", {"x_m", "y_m", "p_wave_speed_m_s"}, {}};
-  for (const Receiver& r : receivers_) {
-    const Index t = r.triangle;
-    const BulkLaw* law = m.materials.empty() ? nullptr : m.materials[m.triangles.material[t]].law;
-    where.rows.insert(where.rows.end(), {r.x, r.y, law ? law->pWaveSpeed() : kNaN});
+  std::vector<double> speed(receivers_.size(), -0.0);  // summed over the ranks: exact
+  for (std::size_t i = 0; i < receivers_.size(); ++i) {
+    const Index t = receivers_[i].triangle;
+    const BulkLaw* law = m.materials.empty() || t == kNone ? nullptr : m.materials[m.triangles.material[t]].law;
+    if (t != kNone) speed[i] = law ? law->pWaveSpeed() : kNaN;
   }
+  if (comm_ && !speed.empty()) comm_->sum(speed.data(), static_cast<int>(speed.size()));
+  for (std::size_t i = 0; i < receivers_.size(); ++i)
+    where.rows.insert(where.rows.end(), {receivers_[i].x, receivers_[i].y, speed[i]});
   m.series.push_back(std::move(where));
   const std::size_t k = 2 * receivers_.size();
   now_.assign(k, 0.0);
@@ -167,14 +182,18 @@ void Geophones::sample(const Model& m, std::vector<double>& out) const {
   const double* vy = m.nodes.vy.data();
   for (std::size_t i = 0; i < receivers_.size(); ++i) {
     const Receiver& r = receivers_[i];
-    double sx = 0.0, sy = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      sx += r.weights[k] * vx[r.nodes[k]];
-      sy += r.weights[k] * vy[r.nodes[k]];
+    double sx = -0.0, sy = -0.0;  // another rank's receiver: -0, which adds nothing, not even a sign
+    if (r.triangle != kNone) {
+      sx = sy = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        sx += r.weights[k] * vx[r.nodes[k]];
+        sy += r.weights[k] * vy[r.nodes[k]];
+      }
     }
     out[2 * i] = sx;
     out[2 * i + 1] = sy;
   }
+  if (comm_ && !out.empty()) comm_->sum(out.data(), static_cast<int>(out.size()));
 }
 
 void Geophones::afterStep(Model& m, RunContext&) {

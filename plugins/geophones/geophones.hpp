@@ -23,6 +23,9 @@ class Geophones final : public Monitor {
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
+  // On a split run each receiver is sampled by the rank that owns its triangle, and every rank
+  // gets every sample (a sum over the ranks, the others adding -0: exact).
+  bool runsAcrossRanks() const override { return true; }
 
  private:
   template <class Self, class Visit>
@@ -32,7 +35,7 @@ class Geophones final : public Monitor {
     std::string station;
     std::array<Index, 3> nodes{};
     std::array<double, 3> weights{};
-    Index triangle = kNone;
+    Index triangle = kNone;  // of the part (kNone: another rank's receiver)
   };
   // The receivers' current values (2 per receiver) into `out`, at the time they hold.
   void sample(const Model& m, std::vector<double>& out) const;
@@ -47,6 +50,7 @@ class Geophones final : public Monitor {
   std::vector<double> now_, last_, velocity_last_;
   double t_last_ = 0.0;
   long next_sample_ = 0;
+  const Communicator* comm_ = nullptr;  // a split run's ranks
 };
 
 }  // namespace crackle::geophones

@@ -25,8 +25,13 @@ add_test(NAME mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks COMMAND /usr/bi
 # absorbing boundaries and damping.
 add_test(NAME mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
   ${PROJECT_SOURCE_DIR}/configs/verification/kirsch.yaml ${PROJECT_BINARY_DIR}/tests/mpi_kirsch 2 3)
+# Geophones (acceleration) along a strip: each receiver sampled by its triangle's owner; the
+# series in results.h5 and the miniSEED traces the serial run's.
+add_test(NAME mpi_geophones_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/tests/geophones/scenes/strip_geophones.yaml ${PROJECT_BINARY_DIR}/tests/mpi_geophones 2 3
+  --set output.enabled=true --set output.every=0.1ms)
 set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
-  PROPERTIES ENVIRONMENT "${mpi_env}" RUN_SERIAL TRUE)
+  mpi_geophones_same_as_serial_on_2_and_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}" RUN_SERIAL TRUE)
 # What does not run across ranks yet is refused at its block, exit 2, by mpirun and by check --ranks.
 add_test(NAME mpi_refuses_contact_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
   "-DREGEX=two_blocks_collision.yaml:[0-9]+:[0-9]+: error: 'contact' \\(penalty_contact\\) does not run across MPI ranks yet"

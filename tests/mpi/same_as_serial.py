@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """A scene split across MPI ranks moves exactly as the serial run (docs/mpi.md): run serially and
 under `mpirun -np N` for each N given, then compare byte for byte events.csv, and bit for bit every
-field of every output in results.h5 and the mesh; the summary's steps, step, counts, events and
-verification block exactly; the energies to 1e-12 relative (their sums run in another order).
+field of every output in results.h5, the mesh and every series but the energies', and the
+geophones' miniSEED traces; the summary's steps, step, counts, events and verification block
+exactly; the energies to 1e-12 relative (their sums run in another order).
 With --border, a split along the curve must break crack elements that two ranks compute (a
 partition border through a crack that breaks).
 
@@ -57,7 +58,8 @@ def same_h5(a, b, what):
         names = []
         fa.visit(names.append)
         for name in names:
-            if not isinstance(fa[name], h5py.Dataset) or name.startswith("series/"):
+            # The energies are sums over the ranks (to rounding); every other series is exact.
+            if not isinstance(fa[name], h5py.Dataset) or name == "series/energy":
                 continue
             if name not in fb:
                 check(False, f"{what}: {name} missing")
@@ -94,6 +96,10 @@ for n in ranks:
     k = r.get("broken_on_borders", 0)
     if border and not n.endswith("m"):  # the curve's borders, which the scene was chosen for
         check(k > 0, f"{n} ranks: {k} broken crack elements computed on two ranks")
+    seeds = os.path.join(serial_dir, "geophones")
+    for trace in sorted(os.listdir(seeds)) if os.path.isdir(seeds) else []:
+        a, b = (os.path.join(d, "geophones", trace) for d in (serial_dir, out))
+        check(os.path.exists(b) and open(a, "rb").read() == open(b, "rb").read(), f"{n} ranks: {trace} byte for byte")
     if os.path.exists(os.path.join(serial_dir, "results.h5")):
         same_h5(os.path.join(serial_dir, "results.h5"), os.path.join(out, "results.h5"), f"{n} ranks")
 sys.exit(1 if failures else 0)
