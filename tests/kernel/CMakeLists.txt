@@ -1,7 +1,7 @@
 crackle_add_test(test_kernel
   test_waves.cpp test_objectivity.cpp test_patch.cpp test_energy.cpp test_energy_balance.cpp test_in_situ.cpp
   test_time_step.cpp test_damped_step.cpp test_discretise.cpp test_plugins.cpp test_determinism.cpp test_fracture_sets.cpp
-  test_thread_adapter.cpp)
+  test_thread_adapter.cpp test_partition.cpp)
 add_dependencies(test_kernel crackle_fracture)
 add_dependencies(test_kernel crackle_elastic crackle_loads crackle_seismicity)
 
