@@ -216,7 +216,10 @@ TEST_CASE("impossible dates and times are refused at their field; leap days are 
                         {"2016,4,1,0,0,61", ":3:14: error: column 's': 61 is not a second"},
                         {"2016,4,1,0,0,-1", ":3:14: error: column 's': -1 is not a second"},
                         {"2016,2.5,1,0,0,0", ":3:6: error: column 'Mo': 2.5 is not a whole month"},
-                        {"0,4,1,0,0,0", ":3:1: error: column 'Y': 0 is not a year from 1 to 9999"}};
+                        {"0,4,1,0,0,0", ":3:1: error: column 'Y': 0 is not a year from 1 to 9999"},
+                        // Beyond any integer (fuzz_catalog found the cast's undefined behaviour).
+                        {"2016,1e49,1,0,0,0", ":3:6: error: column 'Mo': 1e49 is not a month (1 to 12)"},
+                        {"1e300,1,1,0,0,0", ":3:1: error: column 'Y': 1e300 is not a year from 1 to 9999"}};
   for (const Case& c : cases) {
     const std::string p = writeFile("dates.csv", header + c.date + ",0,0,-1\n");
     CHECK_MESSAGE(refusal(p, m).find(p + c.where) != std::string::npos, refusal(p, m));

@@ -167,9 +167,10 @@ double checkedDateTime(const double part[6], const std::vector<std::size_t>& col
   static const char* const kWhat[5] = {"year", "month", "day", "hour", "minute"};
   for (int k = 0; k < 5; ++k)
     if (part[k] != std::floor(part[k])) refuse(k, std::string("is not a whole ") + kWhat[k]);
-  const long year = static_cast<long>(std::clamp(part[0], -1e6, 1e6)), month = static_cast<long>(part[1]);
-  if (year < 1 || year > 9999) refuse(0, "is not a year from 1 to 9999");
-  if (month < 1 || month > 12) refuse(1, "is not a month (1 to 12)");
+  // In range before they become integers: a month of 1e49 has no long.
+  if (!(part[0] >= 1 && part[0] <= 9999)) refuse(0, "is not a year from 1 to 9999");
+  if (!(part[1] >= 1 && part[1] <= 12)) refuse(1, "is not a month (1 to 12)");
+  const long year = static_cast<long>(part[0]), month = static_cast<long>(part[1]);
   static const int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   const int days = kDays[month - 1] + (month == 2 && leapYear(year) ? 1 : 0);
   if (part[2] < 1 || part[2] > days)
