@@ -32,6 +32,7 @@ int runOtherRank(const std::string& scene_file, const std::vector<std::string>& 
                  bool metis, RunOptions ro, const Communicator& comm) {
   if (comm.any(false)) return 2;  // rank 0 could not make the output folder: it says why
   comm.broadcast(ro.out_dir, 0);
+  ro.quiet = true;  // rank 0 tells the run's progress and notes
   PluginLoader loader;
   std::unique_ptr<Scene> scene;
   try {

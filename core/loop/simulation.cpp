@@ -329,7 +329,7 @@ void Simulation::step(RunContext& ctx) {
     p->afterStep(model_, ctx);  // detectors and records: events, probes
     clock.lap(p->stage());
   }
-  if (automatic_safety_ > 0.0 && !processes_.empty()) {
+  if (automatic_safety_ > 0.0) {
     const bool broke = !broke_.empty();
     if (model_.partition.split() ? comm_->any(broke) : broke) followStableStep();  // new faces may touch
   }

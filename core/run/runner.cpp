@@ -253,26 +253,32 @@ class FieldOutputs {
   }
   // The series the processes added in finish(), then results.h5 closed.
   void close() {
-    if (writer_) writer_->writeSeries(written());
+    if (writer_) withWritten([&](const Model& w) { writer_->writeSeries(w); });
     writer_.reset();
   }
   RunnerState state() const { return {next_, last_, writer_ ? writer_->outputs() : 0L}; }
 
  private:
-  // The model results.h5 is written from: rank 0's whole model, brought up to the part's time.
-  const Model& written() {
-    if (!whole_) return sim_.model();
-    const Model& m = sim_.model();
+  // Calls f with the model results.h5 is written from: the run's, or on a split run rank 0's
+  // whole model at the part's time, lent the part's series (every rank records them whole).
+  template <class F>
+  void withWritten(F f) {
+    Model& m = sim_.model();
+    if (!whole_) return f(m);
     whole_->time = m.time;
     whole_->step = m.step;
     whole_->dt = m.dt;
-    whole_->series = m.series;
-    return *whole_;
+    struct Lent {  // given back however f ends (a failed write stops the run, which reads them)
+      Model &from, &to;
+      ~Lent() { std::swap(from.series, to.series); }
+    } lent{m, *whole_};
+    std::swap(m.series, whole_->series);
+    f(*whole_);
   }
   void write(bool gather = true) {
     const auto t0 = Clock::now();
     if (gathered_ && gather) gathered_->gather();
-    if (writer_) writer_->write(written());
+    if (writer_) withWritten([&](const Model& w) { writer_->write(w); });
     last_ = sim_.model().time;
     sim_.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
   }

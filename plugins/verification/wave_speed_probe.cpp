@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "crackle/bulk_law.hpp"
+#include "crackle/communicator.hpp"
 #include "crackle/state.hpp"
 #include "probe_material.hpp"
 #include "verification_block.hpp"
@@ -40,14 +41,17 @@ WaveSpeedProbe::WaveSpeedProbe(const Params& p)
   probes_[1].x = x[1];
 }
 
-bool WaveSpeedProbe::setup(Model& m, RunContext&) {
+bool WaveSpeedProbe::setup(Model& m, RunContext& ctx) {
+  comm_ = ctx.comm;
   const BulkLaw& law = probedMaterial(m, p_);
   expected_ = p_wave_ ? law.pWaveSpeed() : law.sWaveSpeed();
   for (auto& probe : probes_) {
     probe.nodes.clear();
     for (Index i = 0; i < m.nodes.size(); ++i)
-      if (std::abs(m.nodes.X[i] - probe.x) < tolerance_) probe.nodes.push_back(i);
-    if (probe.nodes.empty()) {
+      if (m.owns(i) && std::abs(m.nodes.X[i] - probe.x) < tolerance_) probe.nodes.push_back(i);
+    probe.count = static_cast<long>(probe.nodes.size());
+    if (comm_) comm_->sum(&probe.count, 1);
+    if (probe.count == 0) {
       std::ostringstream s;
       s << "no node within " << tolerance_ << " m of the probe line x = " << probe.x
         << " m (embed a polyline there so that the mesh has nodes on it, or widen 'tolerance')";
@@ -57,17 +61,22 @@ bool WaveSpeedProbe::setup(Model& m, RunContext&) {
   return true;
 }
 
-double WaveSpeedProbe::meanVelocity(const Model& m, const Probe& p) const {
+std::array<double, 2> WaveSpeedProbe::meanVelocities(const Model& m) const {
   const double* v = x_component_ ? m.nodes.vx.data() : m.nodes.vy.data();
-  double sum = 0.0;
-  for (Index i : p.nodes) sum += v[i];
-  return std::abs(sum) / static_cast<double>(p.nodes.size());
+  std::array<double, 2> sums{0.0, 0.0};
+  for (size_t k = 0; k < 2; ++k)
+    for (Index i : probes_[k].nodes) sums[k] += v[i];
+  if (comm_) comm_->sum(sums.data(), 2);
+  for (size_t k = 0; k < 2; ++k) sums[k] = std::abs(sums[k]) / static_cast<double>(probes_[k].count);
+  return sums;
 }
 
 void WaveSpeedProbe::afterStep(Model& m, RunContext&) {
   const double t = m.time - 0.5 * m.dt;  // velocities live at half steps
-  for (auto& p : probes_) {
-    const double v = meanVelocity(m, p);
+  const std::array<double, 2> means = meanVelocities(m);
+  for (size_t k = 0; k < 2; ++k) {
+    Probe& p = probes_[k];
+    const double v = means[k];
     if (p.samples >= 2 && p.prev > p.prev2 && p.prev >= v && p.prev > p.peak) {
       // Vertex of the parabola through (t - 2dt, prev2), (t - dt, prev), (t, v).
       const double curvature = p.prev2 - 2.0 * p.prev + v;
@@ -91,7 +100,7 @@ void WaveSpeedProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
     }
   const double measured = (probes_[1].x - probes_[0].x) / (probes_[1].t_peak - probes_[0].t_peak);
   summary["verification"] = verificationBlock(p_wave_ ? "p_wave_speed" : "s_wave_speed", measured, expected_, "m/s",
-                                              {{"probe_nodes", {probes_[0].nodes.size(), probes_[1].nodes.size()}},
+                                              {{"probe_nodes", {probes_[0].count, probes_[1].count}},
                                                {"peak_times_s", {probes_[0].t_peak, probes_[1].t_peak}}});
 }
 

@@ -19,6 +19,8 @@ class WaveSpeedProbe final : public Monitor {
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
+  // On a split run each probe line's mean is over the ranks' owned nodes on it: to rounding.
+  bool runsAcrossRanks() const override { return true; }
 
  private:
   template <class Self, class Visit>
@@ -27,19 +29,22 @@ class WaveSpeedProbe final : public Monitor {
   // last two samples that a parabola through three needs.
   struct Probe {
     double x = 0.0;
-    std::vector<Index> nodes;
+    std::vector<Index> nodes;  // this rank's
+    long count = 0;            // on every rank
     double prev = 0.0, prev2 = 0.0, t_prev = 0.0;
     double peak = 0.0, t_peak = 0.0;
     long samples = 0;
     bool found = false;
   };
-  double meanVelocity(const Model& m, const Probe& p) const;
+  // Both lines' |mean velocity| now.
+  std::array<double, 2> meanVelocities(const Model& m) const;
 
   Params p_;
   bool p_wave_, x_component_;
   double tolerance_;
   double expected_ = 0.0;
   std::array<Probe, 2> probes_;
+  const Communicator* comm_ = nullptr;  // a split run's ranks
 };
 
 }  // namespace crackle::verification

@@ -7,7 +7,7 @@ exactly; the energies to 1e-12 relative (their sums run in another order).
 With --border, a split along the curve must break crack elements that two ranks compute (a
 partition border through a crack that breaks).
 
-usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--set KEY=VALUE ...]
+usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--verification-rel TOL] [--set KEY=VALUE ...]
   RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS"""
 import json
 import os
@@ -21,6 +21,13 @@ import numpy as np
 args = sys.argv[1:]
 border = "--border" in args
 args = [a for a in args if a != "--border"]
+# A monitor whose measure is a sum over the ranks' nodes (wave_speed_probe): its verification
+# block to this relative tolerance, not exactly.
+verification_rel = None
+if "--verification-rel" in args:
+    i = args.index("--verification-rel")
+    verification_rel = float(args[i + 1])
+    del args[i:i + 2]
 sets = []
 while "--set" in args:
     i = args.index("--set")
@@ -87,6 +94,11 @@ for n in ranks:
     else:  # nothing can break
         check(not os.path.exists(os.path.join(out, "events.csv")), f"{n} ranks: no events.csv, as the serial run")
     for key in ["steps", "dt_s", "stable_dt_s", "counts", "events", "verification", "simulated_time_s"]:
+        if key == "verification" and verification_rel is not None:
+            a, b = serial[key]["measured"], split[key]["measured"]
+            check(abs(a - b) <= verification_rel * abs(a), f"{n} ranks: verification {b} against {a} within "
+                  f"{verification_rel} (a sum over the ranks)")
+            continue
         check(serial.get(key) == split.get(key), f"{n} ranks: summary {key} {split.get(key)}")
     for key in ["kinetic", "strain"]:
         a, b = serial["energy_J_per_m"][key], split["energy_J_per_m"][key]
