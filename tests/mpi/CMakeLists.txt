@@ -37,7 +37,7 @@ add_test(NAME mpi_p_wave_same_as_serial_on_2_ranks COMMAND /usr/bin/python3 ${sa
   --verification-rel 1e-9 --set output.enabled=true)
 set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
   mpi_geophones_same_as_serial_on_2_and_3_ranks mpi_p_wave_same_as_serial_on_2_ranks
-  PROPERTIES ENVIRONMENT "${mpi_env}" RUN_SERIAL TRUE)
+  PROPERTIES ENVIRONMENT "${mpi_env}")
 # What does not run across ranks yet is refused at its block, exit 2, by mpirun and by check --ranks.
 add_test(NAME mpi_refuses_contact_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
   "-DREGEX=two_blocks_collision.yaml:[0-9]+:[0-9]+: error: 'contact' \\(penalty_contact\\) does not run across MPI ranks yet"
@@ -55,4 +55,4 @@ add_test(NAME mpi_checkpoint_on_2_ranks_restarts_bit_for_bit COMMAND /usr/bin/py
   ${CMAKE_CURRENT_SOURCE_DIR}/restart_on_ranks.py ${crackle_exe}
   ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_restart 2 12000
   --set output.enabled=true --set output.every=0.2ms --set monitors=[])
-set_tests_properties(mpi_checkpoint_on_2_ranks_restarts_bit_for_bit PROPERTIES ENVIRONMENT "${mpi_env}" RUN_SERIAL TRUE)
+set_tests_properties(mpi_checkpoint_on_2_ranks_restarts_bit_for_bit PROPERTIES ENVIRONMENT "${mpi_env}")

@@ -101,7 +101,12 @@ check(p.returncode == 0, f"the longer run on {ranks} ranks exits 0 ({p.stderr.st
 cmd = ["mpirun", "--oversubscribe", "-np", ranks, crackle, "run", scene, "--out", signalled, "--quiet", "--threads",
        "1"] + sets
 job = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-time.sleep(3.0)
+# Once the ranks step (the first frame is written as the loop begins), however loaded the machine.
+first_frame = os.path.join(signalled + ".partial", "results.h5")
+end = time.monotonic() + 120
+while not os.path.exists(first_frame) and time.monotonic() < end and job.poll() is None:
+    time.sleep(0.1)
+time.sleep(1.5)
 job.send_signal(signal.SIGTERM)
 _, err = job.communicate(timeout=120)
 wait_for_folder(signalled + ".partial")
