@@ -17,9 +17,9 @@ set(mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_r
 set(same ${CMAKE_CURRENT_SOURCE_DIR}/same_as_serial.py)
 # FDEM through its failure: crack elements that two ranks compute break (a border through a
 # breaking crack), events.csv and every output field the serial run's.
-# 3m: the same on 3 ranks split by METIS.
+# 3m: the same on 3 ranks split by METIS; 2t2: on 2 ranks of 2 OpenMP threads each.
 add_test(NAME mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
-  ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_brazilian 2 3 3m
+  ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_brazilian 2 3 3m 2t2
   --border --set output.enabled=true --set output.every=0.2ms)
 # Plain FEM (nodes shared by triangles of two ranks), in-situ stress with an excavation,
 # absorbing boundaries and damping.

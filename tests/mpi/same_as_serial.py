@@ -8,9 +8,11 @@ With --border, a split along the curve must break crack elements that two ranks 
 partition border through a crack that breaks).
 
 usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--verification-rel TOL] [--set KEY=VALUE ...]
-  RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS"""
+  RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS; with t and a
+  count (2t2), that many OpenMP threads a rank"""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -46,12 +48,21 @@ def check(ok, what):
     failures += not ok
 
 
+def parse(spec):
+    """RANKS: a count, 'm' for METIS's split, 't' and a count of OpenMP threads a rank (3m, 2t2)."""
+    m = re.fullmatch(r"(\d+)(m?)(?:t(\d+))?", spec)
+    return int(m.group(1)), m.group(2) == "m", int(m.group(3) or 1)
+
+
 def run(out, ranks_=None):
     shutil.rmtree(out, ignore_errors=True)
     cmd = [crackle, "run", scene, "--out", out, "--quiet", "--threads", "1"] + sets
     if ranks_:
-        cmd = ["mpirun", "--oversubscribe", "-np", ranks_.rstrip("m")] + cmd
-        if ranks_.endswith("m"):
+        n, metis, threads = parse(ranks_)
+        # Open MPI binds a rank to one core unless told not to: threads need the others.
+        cmd = ["mpirun", "--oversubscribe"] + (["--bind-to", "none"] if threads > 1 else []) + ["-np", str(n)] + cmd
+        cmd[cmd.index("--threads") + 1] = str(threads)
+        if metis:
             cmd += ["--partition", "metis"]
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if p.returncode != 0:
@@ -104,9 +115,9 @@ for n in ranks:
         a, b = serial["energy_J_per_m"][key], split["energy_J_per_m"][key]
         check(abs(a - b) <= 1e-12 * max(abs(a), 1e-300), f"{n} ranks: {key} energy {b} against {a} within 1e-12")
     r = split.get("ranks", {})
-    check(r.get("count") == int(n.rstrip("m")), f"{n} ranks: summary ranks.count {r.get('count')}")
+    check(r.get("count") == parse(n)[0], f"{n} ranks: summary ranks.count {r.get('count')}")
     k = r.get("broken_on_borders", 0)
-    if border and not n.endswith("m"):  # the curve's borders, which the scene was chosen for
+    if border and not parse(n)[1]:  # the curve's borders, which the scene was chosen for
         check(k > 0, f"{n} ranks: {k} broken crack elements computed on two ranks")
     seeds = os.path.join(serial_dir, "geophones")
     for trace in sorted(os.listdir(seeds)) if os.path.isdir(seeds) else []:
