@@ -38,17 +38,16 @@ int runOtherRank(const std::string& scene_file, const std::vector<std::string>& 
   try {
     scene = loadScene(scene_file, sets, "", loader, limits, {&comm, metis});
   } catch (const InputError&) {
-    return 2;  // the same input fails the same way on every rank: rank 0 says why
+    // The same input fails the same way on every rank, and rank 0 says why; what a rank refused
+    // of its own part (its memory) it has said itself.
+    return 2;
   }
   try {
     runScene(*scene, ro);
   } catch (const Interrupted& e) {
     return e.exitCode();  // every rank stopped at the same step, each after writing its checkpoint
-  } catch (const InputError& e) {
-    // Its own checkpoint refused; every rank has agreed to stop (runScene).
-    std::cerr << "crackle: rank " << comm.rank() << ": "
-              << (e.diagnostics().empty() ? std::string("error: ") + e.what() : e.diagnostics().front().str()) << "\n";
-    return 2;
+  } catch (const InputError&) {
+    return 2;  // its checkpoint refused, said by agreeAcrossRanks; every rank has agreed to stop
   } catch (const std::exception& e) {
     const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
     std::cerr << "crackle: rank " << comm.rank() << ": error: " << (unstable ? "numerically unstable: " : "")

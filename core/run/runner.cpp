@@ -329,23 +329,6 @@ class Checkpoints {
   Clock::time_point last_;
 };
 
-// A check each rank makes of its own part (its checkpoint): when one refuses, every rank does,
-// so that none waits for the others in the run. A rank says why it refused; the others, that
-// another did.
-template <class Check>
-void agreeAcrossRanks(const Scene& S, Check check) {
-  if (!S.comm) return check();
-  std::optional<InputError> mine;
-  try {
-    check();
-  } catch (const InputError& e) {
-    mine = e;
-  }
-  if (!S.comm->any(mine.has_value())) return;
-  if (mine) throw *mine;
-  throw InputError(Place{S.file}, "another rank refused its checkpoint (it says why)");
-}
-
 // What the run reports of itself (summary.json's run part); the processes add theirs.
 nlohmann::json runSummary(const Scene& S, const ThreadChoice& choice, const EnergyBalance& energy) {
   const Simulation& sim = *S.sim;
@@ -478,7 +461,7 @@ nlohmann::json runScene(Scene& S, const RunOptions& options) {
   if (options.restart) {
     if (writes) unstageRestart(options.out_dir);
     if (S.comm) S.comm->any(false);  // the other ranks read their checkpoints once rank 0 has put them back
-    agreeAcrossRanks(S, [&] {
+    agreeAcrossRanks(S.comm, S.file, [&] {
       if (!fs::exists(checkpoint))
         throw InputError(Place{checkpoint.string()},
                          "no checkpoint of this rank: the stopped run had fewer ranks; restart on as many as it had");

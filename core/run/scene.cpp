@@ -782,8 +782,11 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   checkOutputFields(R, file, model, diags);
   checkPostSources(R, file, model, diags);
   setTimeAndOutput(S, limits);
-  checkRunMemory(R, file, S, limits);
-  checkRunDisk(S, limits, out_dir);
+  // Each rank's own part: the ranks agree before one refuses (split_run.hpp).
+  agreeAcrossRanks(comm, file, [&] {
+    checkRunMemory(R, file, S, limits);
+    checkRunDisk(S, limits, out_dir);
+  });
   return scene;
 }
 

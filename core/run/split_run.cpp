@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iostream>
+#include <optional>
 
 #include "crackle/output.hpp"
 
@@ -24,6 +26,23 @@ void refuseUnsplittable(const YAML::Node& R, const std::string& file,
                     ") does not run across MPI ranks yet (docs/mpi.md): run this scene on one process, without "
                     "mpirun");
   }
+}
+
+void agreeAcrossRanks(const Communicator* comm, const std::string& file, const std::function<void()>& check) {
+  if (!comm) return check();
+  std::optional<InputError> mine;
+  try {
+    check();
+  } catch (const InputError& e) {
+    mine = e;
+    if (comm->rank() != 0)
+      for (const Diagnostic& d : e.diagnostics())
+        std::cerr << "crackle: rank " << comm->rank() << ": " << d.str() << "\n";
+  }
+  const int refused = comm->rankOfMin(mine ? 0.0 : 1.0);
+  if (!comm->any(mine.has_value())) return;
+  if (mine) throw *mine;
+  throw InputError(Place{file}, "rank " + std::to_string(refused) + " refused the run (its message above)");
 }
 
 void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis) {

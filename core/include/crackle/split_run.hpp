@@ -1,6 +1,7 @@
 #pragma once
 // A scene split across MPI ranks (docs/mpi.md): the split made when the scene loads, and the
 // field outputs gathered to rank 0, which writes results.h5 over the whole mesh.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,12 @@ void refuseUnsplittable(const YAML::Node& root, const std::string& file,
 // METIS's k-way split of the triangles' graph (neighbours through crack elements and shared
 // nodes, weighted by work): what `crackle check --ranks` sets beside the curve's split.
 std::vector<int> partitionWithMetis(const Model& whole, int ranks);
+
+// A check each rank makes of its own part (its memory, its checkpoint): when one refuses, every
+// rank does (InputError), so that none waits for the others in the run. A rank other than 0
+// says why it refused on stderr (rank 0's message is the command's); rank 0, when it did not
+// refuse itself, names the rank that did.
+void agreeAcrossRanks(const Communicator* comm, const std::string& file, const std::function<void()>& check);
 
 // After the mesh is discretised, before any plugin's setup: the simulation's model becomes this
 // rank's part (rank 0 keeps the whole in S.whole, for the output's mesh).
