@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "crackle/communicator.hpp"
 #include "crackle/crack_law.hpp"
 #include "verification_block.hpp"
 
@@ -38,26 +39,38 @@ bool FractureEnergyProbe::setup(Model& m, RunContext&) {
   }
   double probe = 0.0;
   const auto& g = m.crack_laws[static_cast<size_t>(group_)];
-  if (!g.batches.empty() && !g.law->fractureWork(m, g.batches.front(), probe))
+  // Asked of no element: a law keeps its work or not wherever its elements are (a split run's
+  // rank may hold none of them, and every rank must answer alike).
+  if (!g.law->fractureWork(m, Range{}, probe))
     throw InputError(p_.place("law"), "fracture_energy_probe: crack law '" + law +
                                           "' does not keep the work of its tractions; give it track_work: true");
   return true;
 }
 
-void FractureEnergyProbe::finish(Model& m, RunContext&, nlohmann::json& summary) {
+void FractureEnergyProbe::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
   const auto& g = m.crack_laws[static_cast<size_t>(group_)];
-  double work = 0.0, length = 0.0;
-  long broken = 0;
+  const Partition& part = m.partition;
+  double sums[3] = {0.0, 0.0, 0.0};  // work, broken length, broken elements
   for (const Range& r : g.batches) {
     double w = 0.0;
-    g.law->fractureWork(m, r, w);
-    work += w;
+    if (!part.split()) {
+      g.law->fractureWork(m, r, w);
+    } else {  // the owned elements only: a border element is held by two ranks
+      for (Index e = r.begin; e < r.end; ++e) {
+        double one = 0.0;
+        if (part.crack_owned[static_cast<size_t>(e)] && g.law->fractureWork(m, {e, e + 1}, one)) w += one;
+      }
+    }
+    sums[0] += w;
     for (Index e = r.begin; e < r.end; ++e)
-      if (m.cracks.broken[e]) {
-        length += m.cracks.length0[e];
-        ++broken;
+      if (m.cracks.broken[e] && (!part.split() || part.crack_owned[static_cast<size_t>(e)])) {
+        sums[1] += m.cracks.length0[e];
+        sums[2] += 1.0;
       }
   }
+  if (ctx.comm) ctx.comm->sum(sums, 3);
+  const double work = sums[0], length = sums[1];
+  const auto broken = static_cast<long>(sums[2]);
   if (broken == 0)
     throw std::runtime_error("fracture_energy_probe: no crack element of law '" + g.name +
                              "' broke (lengthen time.end, or load harder)");

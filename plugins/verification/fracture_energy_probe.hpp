@@ -15,6 +15,8 @@ class FractureEnergyProbe final : public Monitor {
   explicit FractureEnergyProbe(const Params& p);
   bool setup(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
+  // On a split run each element counts on the rank that owns it (to rounding: another order).
+  bool runsAcrossRanks() const override { return true; }
 
  private:
   Params p_;

@@ -35,9 +35,14 @@ add_test(NAME mpi_geophones_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/pyt
 add_test(NAME mpi_p_wave_same_as_serial_on_2_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
   ${PROJECT_SOURCE_DIR}/configs/verification/p_wave.yaml ${PROJECT_BINARY_DIR}/tests/mpi_p_wave 2
   --verification-rel 1e-9 --set output.enabled=true)
+# A bar broken across a weak bedding plane (two crack laws, fracture_energy_probe: the dissipated
+# work summed over each element's owner): the motion and events bit for bit, G_I to 1e-9.
+add_test(NAME mpi_bedding_tension_same_as_serial_on_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/configs/verification/fracture_bedding_tension.yaml ${PROJECT_BINARY_DIR}/tests/mpi_bedding 3
+  --verification-rel 1e-9)
 set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
   mpi_geophones_same_as_serial_on_2_and_3_ranks mpi_p_wave_same_as_serial_on_2_ranks
-  PROPERTIES ENVIRONMENT "${mpi_env}")
+  mpi_bedding_tension_same_as_serial_on_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
 # What does not run across ranks yet is refused at its block, exit 2, by mpirun and by check --ranks.
 add_test(NAME mpi_refuses_contact_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
   "-DREGEX=two_blocks_collision.yaml:[0-9]+:[0-9]+: error: 'contact' \\(penalty_contact\\) does not run across MPI ranks yet"
