@@ -49,7 +49,7 @@ void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis) {
   Model& model = S.sim->model();
   const std::vector<int> triangle_rank =
       metis ? partitionWithMetis(model, comm.size()) : partitionAlongCurve(model, comm.size());
-  S.partition = partitionStats(model, triangle_rank, comm.size());
+  if (comm.rank() == 0) S.partition = partitionStats(model, triangle_rank, comm.size());  // rank 0's summary
   Model whole = std::move(model);
   model = Model{};
   extractPart(whole, triangle_rank, comm.size(), comm.rank(), model);

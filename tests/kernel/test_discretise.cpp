@@ -6,23 +6,11 @@
 
 #include "crackle/discretise.hpp"
 #include "crackle/structured_mesh.hpp"
+#include "crackle_test.hpp"
 
 using namespace crackle;
 
 namespace {
-
-DiscretiseOptions options(const MeshData& mesh, bool cracks) {
-  DiscretiseOptions o;
-  o.material_names = {"rock"};
-  o.region_material.assign(mesh.region_names.size(), 0);
-  if (cracks) {
-    o.crack_law_names = {"rock"};
-    o.region_crack_law.assign(mesh.region_names.size(), 0);
-    o.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
-    o.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
-  }
-  return o;
-}
 
 // Tiles cover the triangles and the crack elements that have a law in order, the colours cover
 // the tiles in order, no two tiles of a colour share a node (within a tile, one thread runs the
@@ -75,7 +63,7 @@ TEST_CASE("plain FEM: shared nodes, no crack elements, colours without shared no
   const Index nx = 7, ny = 5;
   MeshData mesh = structuredRectangle(nx, ny, 0, 0, 1, 1);
   Model m;
-  discretise(mesh, options(mesh, false), m);
+  discretise(mesh, test::oneMaterialOptions(mesh, false), m);
   CHECK(m.nodes.size() == (nx + 1) * (ny + 1));
   CHECK(m.triangles.size() == 2 * nx * ny);
   CHECK(m.cracks.size() == 0);
@@ -93,7 +81,7 @@ TEST_CASE("a mesh of many tiles: tiles of one colour share no node, batches stay
   for (bool cracks : {false, true}) {
     MeshData mesh = structuredRectangle(60, 45, 0, 0, 1.2, 0.9);  // 5400 triangles, 3 tiles or more
     Model m;
-    discretise(mesh, options(mesh, cracks), m);
+    discretise(mesh, test::oneMaterialOptions(mesh, cracks), m);
     CHECK(m.tiles.size() >= 3);
     checkTiles(m);
     CHECK(m.tile_colours.size() >= 2);  // neighbouring tiles share nodes (FEM) or crack elements' nodes
@@ -108,7 +96,7 @@ TEST_CASE("FDEM: three nodes per triangle, one crack element per interior edge, 
   const Index nx = 6, ny = 4;
   MeshData mesh = structuredRectangle(nx, ny, 0, 0, 1.2, 0.8);
   Model m;
-  discretise(mesh, options(mesh, true), m);
+  discretise(mesh, test::oneMaterialOptions(mesh, true), m);
   const Index nt = 2 * nx * ny;
   CHECK(m.nodes.size() == 3 * nt);
   const Index interior_edges = (3 * nt - 2 * (nx + ny)) / 2;

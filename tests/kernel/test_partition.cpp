@@ -8,6 +8,7 @@
 #include "crackle/discretise.hpp"
 #include "crackle/partition.hpp"
 #include "crackle/structured_mesh.hpp"
+#include "crackle_test.hpp"
 
 using namespace crackle;
 
@@ -16,17 +17,8 @@ namespace {
 Model discretised(bool cracks) {
   // 40 x 30 cells: 2400 triangles, several tiles, so that a split cuts through tiles too.
   const MeshData mesh = structuredRectangle(40, 30, 0.0, 0.0, 4.0, 3.0);
-  DiscretiseOptions o;
-  o.material_names = {"rock"};
-  o.region_material.assign(mesh.region_names.size(), 0);
-  if (cracks) {
-    o.crack_law_names = {"rock"};
-    o.region_crack_law.assign(mesh.region_names.size(), 0);
-    o.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
-    o.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
-  }
   Model m;
-  discretise(mesh, o, m);
+  discretise(mesh, test::oneMaterialOptions(mesh, cracks), m);
   return m;
 }
 

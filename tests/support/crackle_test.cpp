@@ -48,18 +48,23 @@ MeshData meshOf(const std::string& geometry_yaml) {
   return buildMesh(g, ".");
 }
 
-std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::string& material_yaml,
-                                           std::vector<std::shared_ptr<Process>> processes, double safety,
-                                           const std::string& crack_type, const std::string& crack_yaml) {
+DiscretiseOptions oneMaterialOptions(const MeshData& mesh, bool cracks) {
   DiscretiseOptions opt;
   opt.material_names = {"rock"};
   opt.region_material.assign(mesh.region_names.size(), 0);
-  if (!crack_type.empty()) {
+  if (cracks) {
     opt.crack_law_names = {"rock"};
     opt.region_crack_law.assign(mesh.region_names.size(), 0);
     opt.group_crack_law.assign(mesh.edge_group_names.size(), kNone);
     opt.group_interface.assign(mesh.edge_group_names.size(), Interface::IntactRock);
   }
+  return opt;
+}
+
+std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::string& material_yaml,
+                                           std::vector<std::shared_ptr<Process>> processes, double safety,
+                                           const std::string& crack_type, const std::string& crack_yaml) {
+  const DiscretiseOptions opt = oneMaterialOptions(mesh, !crack_type.empty());
   auto sim = std::make_unique<Simulation>();
   discretise(mesh, opt, sim->model());
   sim->setMaterials({make<BulkLaw>("neo_hookean", material_yaml)});

@@ -39,6 +39,10 @@ std::shared_ptr<Base> make(const std::string& type, const std::string& yaml) {
   return std::static_pointer_cast<Base>(makeObject(Base::kKind, type, yaml));
 }
 
+// One material "rock" on every region of `mesh`, and with `cracks` one crack law "rock" on every
+// interior edge (no interface groups).
+DiscretiseOptions oneMaterialOptions(const MeshData& mesh, bool cracks);
+
 // A simulation over `mesh` with one material (and crack elements everywhere when `crack_law`
 // is given), initialised, with the automatic step safety * stable limit.
 std::unique_ptr<Simulation> makeSimulation(const MeshData& mesh, const std::string& material_yaml,

@@ -90,12 +90,12 @@ def below():
         except OSError:
             continue  # gone meanwhile
         state[int(pid)], parent[int(pid)] = fields[0], int(fields[1])
-    found, todo = {}, [os.getpid()]
-    while todo:
-        p = todo.pop()
+    found, unvisited = {}, [os.getpid()]
+    while unvisited:
+        p = unvisited.pop()
         for c in [c for c, pp in parent.items() if pp == p]:
             found[c] = state[c], p
-            todo.append(c)
+            unvisited.append(c)
     return found
 
 

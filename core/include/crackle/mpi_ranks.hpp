@@ -23,7 +23,6 @@ class MpiRanks {
   MpiRanks(const MpiRanks&) = delete;
   MpiRanks& operator=(const MpiRanks&) = delete;
   const Communicator* comm() const { return comm_.get(); }
-  int rank() const { return comm_ ? comm_->rank() : 0; }
 
  private:
   bool initialised_ = false;

@@ -31,8 +31,8 @@ struct Scene {
   std::string stable_who;
   bool user_dt = false;
   std::vector<std::string> plugin_libraries;
-  // A run split across MPI ranks (docs/mpi.md): its ranks, how the split cuts the model, and on
-  // rank 0 the whole model, whose mesh results.h5 is written over.
+  // A run split across MPI ranks (docs/mpi.md): its ranks, and on rank 0 how the split cuts the
+  // model (for the summary) and the whole model, whose mesh results.h5 is written over.
   const Communicator* comm = nullptr;
   PartitionStats partition;
   std::unique_ptr<Model> whole;
