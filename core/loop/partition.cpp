@@ -11,17 +11,23 @@ namespace crackle {
 
 Communicator::~Communicator() = default;
 
+namespace {}  // namespace
+
+std::vector<int> nodeOwners(const Model& w, const std::vector<int>& triangle_rank) {
+  std::vector<int> node(static_cast<size_t>(w.nodes.size()), -1);
+  for (Index t = 0; t < w.triangles.size(); ++t)
+    for (Index n : w.triangles.nodes[t])
+      if (node[n] < 0) node[n] = triangle_rank[t];
+  return node;
+}
+
 namespace {
 
 // Who owns what: a node is the rank of the first triangle (in the model's order) that holds it;
 // a triangle and a crack element count on the rank of their first node.
 struct Owners {
   std::vector<int> node;
-  Owners(const Model& w, const std::vector<int>& triangle_rank) : node(static_cast<size_t>(w.nodes.size()), -1) {
-    for (Index t = 0; t < w.triangles.size(); ++t)
-      for (Index n : w.triangles.nodes[t])
-        if (node[n] < 0) node[n] = triangle_rank[t];
-  }
+  Owners(const Model& w, const std::vector<int>& triangle_rank) : node(nodeOwners(w, triangle_rank)) {}
 };
 
 // What rank r holds: the triangles and crack elements touching a node it owns, and the triangles

@@ -123,6 +123,7 @@ void Simulation::initialise(RunContext& ctx) {
     for (const auto& g : m.crack_laws) counted_cracks_.push_back(ownedRuns(g.batches, part.crack_owned));
   }
   ctx.comm = part.split() ? comm_ : nullptr;
+  ctx.replica = part.split() ? replica_ : nullptr;
 
   buildWorkLists();
 

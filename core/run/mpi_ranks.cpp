@@ -83,6 +83,20 @@ class MpiCommunicator final : public Communicator {
     }
     MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   }
+  void allGather(const std::vector<double>& mine, std::vector<double>& all, std::vector<int>& counts) const override {
+    const int n = static_cast<int>(mine.size());
+    counts.resize(static_cast<std::size_t>(size_));
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    offsets_.resize(static_cast<std::size_t>(size_));
+    long total = 0;
+    for (int r = 0; r < size_; ++r) {
+      offsets_[static_cast<std::size_t>(r)] = static_cast<int>(total);
+      total += counts[static_cast<std::size_t>(r)];
+    }
+    if (total > 2147483647L) throw std::runtime_error("MPI all-gather of more than 2^31 values");
+    all.resize(static_cast<std::size_t>(total));
+    MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets_.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  }
   [[noreturn]] void abort(int code) const override {
     MPI_Abort(MPI_COMM_WORLD, code);
     std::_Exit(code);
@@ -92,6 +106,7 @@ class MpiCommunicator final : public Communicator {
   static constexpr int kHaloTag = 17;
   int rank_ = 0, size_ = 1;
   mutable std::vector<MPI_Request> requests_;
+  mutable std::vector<int> offsets_;
 };
 
 }  // namespace

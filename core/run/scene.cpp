@@ -655,7 +655,10 @@ void checkPostSources(const YAML::Node& R, const std::string& file, const Model&
 // miniSEED traces there: twice that. Refused beyond the limit, at the key that costs the most.
 void checkRunMemory(const YAML::Node& R, const std::string& file, Scene& S, const SceneLimits& limits) {
   const double limit = limits.max_memory_bytes > 0.0 ? limits.max_memory_bytes : defaultMemoryLimit();
-  const double model = static_cast<double>(modelBytes(S.sim->model()));
+  // A split run's part, and the whole model where the rank keeps it (rank 0 for the output's mesh,
+  // every rank for a process replicated on it).
+  const double model =
+      static_cast<double>(modelBytes(S.sim->model())) + (S.whole ? static_cast<double>(modelBytes(*S.whole)) : 0.0);
   double records = 0.0, worst = 0.0;
   Place worst_place{file};
   std::string worst_text;
@@ -766,7 +769,10 @@ std::unique_ptr<Scene> loadScene(const std::string& file, const std::vector<std:
   model.thickness = B.top.real("thickness");
   discretise(S.mesh, opt, model);
   model.clusters = S.mesh.clusters;
-  if (comm) splitAcrossRanks(S, *comm, split.metis);
+  if (comm)
+    splitAcrossRanks(S, *comm, split.metis, std::any_of(B.processes.begin(), B.processes.end(), [](const auto& p) {
+                       return p && p->runsOnWholeModel();
+                     }));
   S.sim->setMaterials(B.bulk);
   S.sim->setCrackLaws(B.crack_laws);
   for (auto& p : B.processes) S.sim->addProcess(p);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "crackle/output.hpp"
+#include "crackle/whole_replica.hpp"
 
 namespace crackle {
 
@@ -45,7 +46,7 @@ void agreeAcrossRanks(const Communicator* comm, const std::string& file, const s
   throw InputError(Place{file}, "rank " + std::to_string(refused) + " refused the run (its message above)");
 }
 
-void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis) {
+void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis, bool replicate) {
   Model& model = S.sim->model();
   const std::vector<int> triangle_rank =
       metis ? partitionWithMetis(model, comm.size()) : partitionAlongCurve(model, comm.size());
@@ -53,7 +54,11 @@ void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis) {
   Model whole = std::move(model);
   model = Model{};
   extractPart(whole, triangle_rank, comm.size(), comm.rank(), model);
-  if (comm.rank() == 0) S.whole = std::make_unique<Model>(std::move(whole));
+  if (comm.rank() == 0 || replicate) S.whole = std::make_unique<Model>(std::move(whole));
+  if (replicate) {
+    S.replica = std::make_unique<WholeReplica>(*S.whole, model, comm, nodeOwners(*S.whole, triangle_rank));
+    S.sim->setReplica(S.replica.get());
+  }
   S.sim->setCommunicator(&comm);
   S.comm = &comm;
   // Which rank counts each triangle: the split, to look at in ParaView.

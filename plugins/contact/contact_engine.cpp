@@ -306,6 +306,7 @@ void Engine::addForces(Model& m) {
 }
 
 double Engine::power(const Model& m) const {
+  if (replica_) return ownedPower();
   const Faces& f = surface_.faces();
   const Slaves& sl = surface_.slaves();
   const auto& nd = m.nodes;
@@ -315,6 +316,24 @@ double Engine::power(const Model& m) const {
     const Index node = sl.node[pairs_.slave[k]], a = f.n0[pairs_.face[k]], b = f.n1[pairs_.face[k]];
     w += pairs_.fx[k] * nd.vx[node] + pairs_.fy[k] * nd.vy[node] + pairs_.f0x[k] * nd.vx[a] + pairs_.f0y[k] * nd.vy[a] +
          pairs_.f1x[k] * nd.vx[b] + pairs_.f1y[k] * nd.vy[b];
+  }
+  return w;
+}
+
+double Engine::ownedPower() const {
+  const Faces& f = surface_.faces();
+  const Slaves& sl = surface_.slaves();
+  const Nodes& part = replica_->part().nodes;
+  const auto term = [&](Index i, double fx, double fy) {
+    const Index l = replica_->owns(i) ? replica_->localOf(i) : kNone;
+    return l == kNone ? 0.0 : fx * part.vx[static_cast<std::size_t>(l)] + fy * part.vy[static_cast<std::size_t>(l)];
+  };
+  double w = 0.0;
+  for (Index k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.active[k]) continue;
+    const Index e = pairs_.face[k];
+    w += term(sl.node[pairs_.slave[k]], pairs_.fx[k], pairs_.fy[k]) + term(f.n0[e], pairs_.f0x[k], pairs_.f0y[k]) +
+         term(f.n1[e], pairs_.f1x[k], pairs_.f1y[k]);
   }
   return w;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "contact_surface.hpp"
+#include "crackle/whole_replica.hpp"
 #include "face_grid.hpp"
 
 namespace crackle::contact {
@@ -70,6 +71,10 @@ class Engine {
   // (the trapezoidal rule; the next addForces adds the other half with the new forces).
   void accumulateWork(const Model& m);
   double work() const { return work_; }  // J per metre, since setup
+  // On a split run the engine works on the whole model on every rank alike (WholeReplica): its
+  // work then counts the terms at this rank's own nodes, with the part's velocities, so that
+  // the ranks' works add up to the serial one.
+  void countWorkOn(const WholeReplica* replica) { replica_ = replica; }
   // Smallest stable step of the penalty springs of the faces present (pre-existing, broken,
   // boundary); `node` is the node that sets it. Each call counts only the faces that joined
   // since the last: it only shrinks, and the kernel asks again after each step with breakages.
@@ -103,6 +108,7 @@ class Engine {
   void computePairForces(const Model& m);
   void assemble(Model& m) const;
   double power(const Model& m) const;  // sum of the pair forces times relative velocities
+  double ownedPower() const;           // its terms at this rank's nodes (countWorkOn)
 
   Settings s_;
   std::vector<Index> surface_edges_;  // boundary edges that take part, each once
@@ -118,6 +124,7 @@ class Engine {
   long searches_ = 0;
   double work_ = 0.0;
   bool forces_done_ = false;  // a step has been integrated since setup
+  const WholeReplica* replica_ = nullptr;
   // stableTimeStep's terms per mesh vertex over a surface's faces, from its slaves (their lengths
   // and sizes are checkpointed; these are counted anew from them after a load).
   struct StepLimit {

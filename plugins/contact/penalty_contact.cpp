@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crackle/bulk_law.hpp"
+#include "crackle/communicator.hpp"
 #include "crackle/error.hpp"
 
 namespace crackle::contact {
@@ -51,7 +52,7 @@ PenaltyContact::PenaltyContact(const Params& p) {
   block_place_ = p.where();
 }
 
-bool PenaltyContact::setup(Model& m, RunContext&) {
+bool PenaltyContact::setup(Model& m, RunContext& ctx) {
   std::vector<Index> groups;
   for (const std::string& name : surfaces_) {
     const auto it = std::find(m.boundary_names.begin(), m.boundary_names.end(), name);
@@ -74,33 +75,75 @@ bool PenaltyContact::setup(Model& m, RunContext&) {
   }
   if (!tangential_given_) settings_.tangential_penalty = settings_.normal_penalty;
   engine_ = Engine(settings_);
-  engine_.setup(m, groups);
-  return engine_.canTouch(m);
+  // Split: the whole model's surface, pairs and forces on every rank alike (the part's nodes get
+  // their forces in the serial order); the whole model's node numbers in messages.
+  replica_ = ctx.replica;
+  Model& scope = replica_ ? replica_->prepare() : m;
+  engine_.setup(scope, groups);
+  engine_.countWorkOn(replica_);
+  return engine_.canTouch(scope);
+}
+
+void PenaltyContact::addForces(Model& m) {
+  if (!replica_) return engine_.addForces(m);
+  if (engine_.surface().faces().size() == 0) return;                  // the same on every rank
+  const std::vector<Index>& nodes = engine_.surface().slaves().node;  // every node a pair reads
+  replica_->pullDisplacements(nodes);
+  replica_->lendForces(nodes);
+  engine_.addForces(replica_->model());
+  replica_->returnForces(nodes);
 }
 
 double PenaltyContact::stableTimeStep(const Model& m, std::string& who) const {
   Index node = kNone;
-  const double dt = engine_.stableTimeStep(m, node);
+  const double dt = engine_.stableTimeStep(replica_ ? replica_->model() : m, node);
   if (node != kNone) who = "contact penalty at node " + std::to_string(node);
   return dt;
 }
 
 double PenaltyContact::worstStableTimeStep(const Model& m, std::string& who) const {
   Index node = kNone;
-  const double dt = engine_.worstStableTimeStep(m, node);
+  const double dt = engine_.worstStableTimeStep(replica_ ? replica_->model() : m, node);
   if (node != kNone) who = "contact penalty at node " + std::to_string(node) + ", every crack element broken";
   return dt;
 }
 
 void PenaltyContact::afterStep(Model& m, RunContext& ctx) {
+  if (replica_) {
+    Model& whole = replica_->model();
+    engine_.accumulateWork(whole);
+    static const std::vector<Index> none;
+    const std::vector<Index>& broke = replica_->brokenThisStep(ctx.broke_this_step ? *ctx.broke_this_step : none);
+    if (!broke.empty()) engine_.addBroken(whole, broke);
+    return;
+  }
   engine_.accumulateWork(m);
   if (ctx.broke_this_step && !ctx.broke_this_step->empty()) engine_.addBroken(m, *ctx.broke_this_step);
 }
 
-void PenaltyContact::finish(Model&, RunContext&, nlohmann::json& summary) {
-  summary["contact"] = {{"faces", engine_.surface().faces().size()},     {"candidate_pairs", engine_.pairs().size()},
-                        {"active_pairs", engine_.activeCount()},         {"searches", engine_.searches()},
-                        {"normal_penalty_Pa", settings_.normal_penalty}, {"work_J_per_m", engine_.work()}};
+// Active pairs whose slave is one rank's and a node of whose face is another's: contact across a
+// border of the split.
+Index PenaltyContact::activePairsAcrossRanks() const {
+  const Pairs& P = engine_.pairs();
+  const Faces& f = engine_.surface().faces();
+  const std::vector<Index>& slave_node = engine_.surface().slaves().node;
+  const std::vector<int>& rank = replica_->nodeRanks();
+  Index across = 0;
+  for (Index k = 0; k < P.size(); ++k) {
+    if (!P.active[k]) continue;
+    const int r = rank[static_cast<std::size_t>(slave_node[static_cast<std::size_t>(P.slave[k])])];
+    const Index e = P.face[k];
+    across += rank[static_cast<std::size_t>(f.n0[e])] != r || rank[static_cast<std::size_t>(f.n1[e])] != r;
+  }
+  return across;
+}
+
+void PenaltyContact::finish(Model&, RunContext& ctx, nlohmann::json& summary) {
+  summary["contact"] = {
+      {"faces", engine_.surface().faces().size()},     {"candidate_pairs", engine_.pairs().size()},
+      {"active_pairs", engine_.activeCount()},         {"searches", engine_.searches()},
+      {"normal_penalty_Pa", settings_.normal_penalty}, {"work_J_per_m", sumOver(ctx.comm, engine_.work())}};
+  if (replica_) summary["contact"]["active_pairs_across_ranks"] = activePairsAcrossRanks();
 }
 
 }  // namespace crackle::contact

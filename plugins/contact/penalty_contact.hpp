@@ -18,21 +18,26 @@ class PenaltyContact final : public Contact {
   bool setup(Model& m, RunContext& ctx) override;
   double stableTimeStep(const Model& m, std::string& who) const override;
   double worstStableTimeStep(const Model& m, std::string& who) const override;
-  void addForces(Model& m) override { engine_.addForces(m); }
+  void addForces(Model& m) override;
   void afterStep(Model& m, RunContext& ctx) override;
   void finish(Model& m, RunContext& ctx, nlohmann::json& summary) override;
   double externalWork() const override { return engine_.work(); }
   void saveState(StateWriter& w) const override { engine_.save(w); }
   void loadState(StateReader& r) override { engine_.load(r); }
+  // Split, every rank runs the whole model's contact alike (docs/mpi.md, "Contact across ranks").
+  bool runsAcrossRanks() const override { return true; }
+  bool runsOnWholeModel() const override { return true; }
 
   const Engine& engine() const { return engine_; }
 
  private:
+  Index activePairsAcrossRanks() const;
   Settings settings_;
   bool normal_given_ = false, tangential_given_ = false;
   std::vector<std::string> surfaces_;
   Place surfaces_place_, block_place_;
   Engine engine_{Settings{}};
+  WholeReplica* replica_ = nullptr;  // split: the whole model the engine works on
 };
 
 }  // namespace crackle::contact

@@ -40,24 +40,36 @@ add_test(NAME mpi_p_wave_same_as_serial_on_2_ranks COMMAND /usr/bin/python3 ${sa
 add_test(NAME mpi_bedding_tension_same_as_serial_on_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
   ${PROJECT_SOURCE_DIR}/configs/verification/fracture_bedding_tension.yaml ${PROJECT_BINARY_DIR}/tests/mpi_bedding 3
   --verification-rel 1e-9)
+# Contact (the whole model's, on every rank alike): the disc's fragments pressing on one another,
+# active pairs whose two sides are on two ranks (a border through a contact between fragments).
+add_test(NAME mpi_brazilian_disc_with_contact_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same}
+  ${crackle_exe} ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_brazilian_contact
+  2 3 3m --border --contact-border --set "contact={type: penalty_contact}" --set output.enabled=true --set output.every=0.2ms)
+# Blocks settling under gravity on a floor and on one another: contact and nothing that breaks.
+add_test(NAME mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/tests/stability/scenes/gravity_settling.yaml ${PROJECT_BINARY_DIR}/tests/mpi_settling 2 3
+  --contact-border --set output.enabled=true)
+set_tests_properties(mpi_brazilian_disc_with_contact_same_as_serial_on_2_and_3_ranks
+  mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
 set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
   mpi_geophones_same_as_serial_on_2_and_3_ranks mpi_p_wave_same_as_serial_on_2_ranks
   mpi_bedding_tension_same_as_serial_on_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
 # What does not run across ranks yet is refused at its block, exit 2, by mpirun and by check --ranks.
-add_test(NAME mpi_refuses_contact_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
-  "-DREGEX=two_blocks_collision.yaml:[0-9]+:[0-9]+: error: 'contact' \\(penalty_contact\\) does not run across MPI ranks yet"
-  "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/configs/verification/two_blocks_collision.yaml;--out;${PROJECT_BINARY_DIR}/tests/mpi_refused"
+add_test(NAME mpi_refuses_the_fluid_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=sneddon.yaml:[0-9]+:[0-9]+: error: 'fluid' \\([a-z_]+\\) does not run across MPI ranks yet"
+  "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/configs/verification/sneddon.yaml;--out;${PROJECT_BINARY_DIR}/tests/mpi_refused"
   -P ${expect})
-set_tests_properties(mpi_refuses_contact_at_its_block PROPERTIES ENVIRONMENT "${mpi_env}")
+set_tests_properties(mpi_refuses_the_fluid_at_its_block PROPERTIES ENVIRONMENT "${mpi_env}")
 # A rank that fails alone (a triangle inverts in its part) ends every rank, exit 3, saying why.
 add_test(NAME mpi_instability_on_one_rank_exits_3 COMMAND ${CMAKE_COMMAND} -DCODE=3
   "-DREGEX=numerically unstable: [0-9]+ triangle\\(s\\) inverted"
   "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/tests/stability/scenes/graded_borehole.yaml;--set;loads.0.pressure=100 GPa;--quiet;--out;${PROJECT_BINARY_DIR}/tests/mpi_unstable"
   -P ${expect})
 set_tests_properties(mpi_instability_on_one_rank_exits_3 PROPERTIES ENVIRONMENT "${mpi_env}")
-# A checkpoint written on 2 ranks restarts on 2 ranks bit for bit; on 3 it is refused.
+# A checkpoint written on 2 ranks restarts on 2 ranks bit for bit (contact's state among it, each
+# rank's copy); on 3 it is refused.
 add_test(NAME mpi_checkpoint_on_2_ranks_restarts_bit_for_bit COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/restart_on_ranks.py ${crackle_exe}
   ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_restart 2 12000
-  --set output.enabled=true --set output.every=0.2ms --set monitors=[])
+  --set output.enabled=true --set output.every=0.2ms --set monitors=[] --set "contact={type: penalty_contact}")
 set_tests_properties(mpi_checkpoint_on_2_ranks_restarts_bit_for_bit PROPERTIES ENVIRONMENT "${mpi_env}")

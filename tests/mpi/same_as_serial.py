@@ -5,9 +5,11 @@ field of every output in results.h5, the mesh and every series but the energies'
 geophones' miniSEED traces; the summary's steps, step, counts, events and verification block
 exactly; the energies to 1e-12 relative (their sums run in another order).
 With --border, a split along the curve must break crack elements that two ranks compute (a
-partition border through a crack that breaks).
+partition border through a crack that breaks); with --contact-border, it must end with active
+contact pairs whose slave and face are on two ranks (a border through a contact). A scene with
+contact: the summary's contact block the same, its work to 1e-12.
 
-usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--verification-rel TOL] [--set KEY=VALUE ...]
+usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--contact-border] [--verification-rel TOL] [--set KEY=VALUE ...]
   RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS; with t and a
   count (2t2), that many OpenMP threads a rank"""
 import json
@@ -22,7 +24,8 @@ import numpy as np
 
 args = sys.argv[1:]
 border = "--border" in args
-args = [a for a in args if a != "--border"]
+contact_border = "--contact-border" in args
+args = [a for a in args if a not in ("--border", "--contact-border")]
 # A monitor whose measure is a sum over the ranks' nodes (wave_speed_probe): its verification
 # block to this relative tolerance, not exactly.
 verification_rel = None
@@ -114,6 +117,17 @@ for n in ranks:
     for key in ["kinetic", "strain"]:
         a, b = serial["energy_J_per_m"][key], split["energy_J_per_m"][key]
         check(abs(a - b) <= 1e-12 * max(abs(a), 1e-300), f"{n} ranks: {key} energy {b} against {a} within 1e-12")
+    if "contact" in serial:  # the whole model's contact on every rank alike: the same pairs
+        a, b = serial["contact"], split.get("contact", {})
+        check(all(a[k] == b.get(k) for k in a if k != "work_J_per_m"), f"{n} ranks: summary contact {b}")
+        # A sum over the ranks' nodes, and a difference of large terms once faces part: to 1e-12
+        # of the energies at play.
+        scale = max(abs(a["work_J_per_m"]), serial["energy_J_per_m"]["kinetic"] + serial["energy_J_per_m"]["strain"])
+        check(abs(a["work_J_per_m"] - b["work_J_per_m"]) <= 1e-12 * scale,
+              f"{n} ranks: contact work {b['work_J_per_m']} against {a['work_J_per_m']} within 1e-12 of {scale:.3g} J/m")
+        if contact_border and not parse(n)[1]:
+            across = b.get("active_pairs_across_ranks", 0)
+            check(across > 0, f"{n} ranks: {across} active contact pairs across a border")
     r = split.get("ranks", {})
     check(r.get("count") == parse(n)[0], f"{n} ranks: summary ranks.count {r.get('count')}")
     k = r.get("broken_on_borders", 0)

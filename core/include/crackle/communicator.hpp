@@ -25,6 +25,10 @@ class Communicator {
   // Sends send[k] to peers[k] and receives receive[k] (already of the agreed size) from it.
   virtual void exchange(const std::vector<int>& peers, const std::vector<std::vector<double>>& send,
                         std::vector<std::vector<double>>& receive) const = 0;
+  // Every rank's `mine` (its own count of values), in rank order, into `all` on every rank;
+  // counts[r] gets rank r's count. Both keep their capacity: no allocation once they are large
+  // enough.
+  virtual void allGather(const std::vector<double>& mine, std::vector<double>& all, std::vector<int>& counts) const = 0;
   // Ends every rank's process with `code`: the way out when one rank fails alone.
   [[noreturn]] virtual void abort(int code) const = 0;
 };

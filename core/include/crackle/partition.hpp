@@ -12,6 +12,9 @@ namespace crackle {
 // crack elements of its tile, shared out over the tile's triangles).
 std::vector<int> partitionAlongCurve(const Model& whole, int ranks);
 
+// The rank that owns each node: the rank of the first triangle (in the model's order) that holds it.
+std::vector<int> nodeOwners(const Model& whole, const std::vector<int>& triangle_rank);
+
 // How a split cuts the model: what the halo carries and how even the work is.
 struct PartitionStats {
   long ghost_nodes = 0;    // summed over ranks: nodes received each step

@@ -16,7 +16,7 @@ class StateReader;
 
 // Bumped whenever an interface in core/include/crackle changes layout or virtual order (the
 // history: docs/architecture.md, "The plugin ABI").
-inline constexpr int kAbiVersion = 9;
+inline constexpr int kAbiVersion = 10;
 const char* version();     // crackle's version, "0.1.0"
 const char* compilerId();  // compiler and standard library the core was built with
 

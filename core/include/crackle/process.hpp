@@ -12,6 +12,7 @@
 namespace crackle {
 
 class Communicator;
+class WholeReplica;
 
 // Timing buckets of summary.json's stage_seconds, and the order of the force stages.
 // FluidFlow is no process's stage: the kernel clocks a fluid driver's advanceFlow() into it, apart
@@ -30,6 +31,8 @@ struct RunContext {
   // A run split across ranks (docs/mpi.md): its ranks; null when not split. A process that
   // declares runsAcrossRanks() uses it for what it sums or writes over the whole model.
   const Communicator* comm = nullptr;
+  // On a split run with a process that runsOnWholeModel(): the whole model on this rank.
+  WholeReplica* replica = nullptr;
 };
 
 class Process : public Object {
@@ -62,6 +65,9 @@ class Process : public Object {
   // elements the rank owns (NodalWork counts only those), anything over the whole model through
   // RunContext::comm. A process that does not say so is refused in a split run.
   virtual bool runsAcrossRanks() const { return false; }
+  // Whether, split, it computes over the whole model on every rank alike (RunContext::replica,
+  // crackle/whole_replica.hpp): contact, whose surface any two ranks' fragments share.
+  virtual bool runsOnWholeModel() const { return false; }
 };
 
 class Load : public Process {

@@ -11,6 +11,7 @@
 #include "crackle/partition.hpp"
 #include "crackle/plugin.hpp"
 #include "crackle/simulation.hpp"
+#include "crackle/whole_replica.hpp"
 
 namespace crackle {
 
@@ -36,6 +37,8 @@ struct Scene {
   const Communicator* comm = nullptr;
   PartitionStats partition;
   std::unique_ptr<Model> whole;
+  // With a process that runsOnWholeModel(), every rank keeps the whole model, lent to it here.
+  std::unique_ptr<WholeReplica> replica;
 };
 
 // Applies a `--set key.path=value` override (value parsed as YAML) to `root`, read from `file`.

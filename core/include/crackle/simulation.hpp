@@ -33,6 +33,8 @@ class Simulation {
   // step ends with the halo exchange (Stage::Halo).
   void setCommunicator(const Communicator* comm) { comm_ = comm; }
   const Communicator* communicator() const { return comm_; }
+  // The whole model on this rank, for the processes that runsOnWholeModel() (null: none).
+  void setReplica(WholeReplica* replica) { replica_ = replica; }
 
   // Masses, crack-law setup, process setup (processes with nothing to do are dropped),
   // work lists. Call once after the model's registries are filled.
@@ -131,6 +133,7 @@ class Simulation {
   long broken_count_ = 0;
   bool initialised_ = false;
   const Communicator* comm_ = nullptr;
+  WholeReplica* replica_ = nullptr;
   Index updated_nodes_ = 0;  // the nodes the velocity and position updates move: all, or the owned
   std::vector<std::vector<Range>> counted_bulk_, counted_cracks_;  // split model: per law, owned runs
   std::vector<std::vector<double>> halo_send_, halo_receive_;

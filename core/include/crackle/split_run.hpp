@@ -27,9 +27,10 @@ std::vector<int> partitionWithMetis(const Model& whole, int ranks);
 void agreeAcrossRanks(const Communicator* comm, const std::string& file, const std::function<void()>& check);
 
 // After the mesh is discretised, before any plugin's setup: the simulation's model becomes this
-// rank's part (rank 0 keeps the whole in S.whole, for the output's mesh).
+// rank's part (rank 0 keeps the whole in S.whole, for the output's mesh; every rank does, with
+// S.replica, when `replicate`: a process runs on the whole model).
 // The triangles go to the ranks along the space-filling curve, or by METIS.
-void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis = false);
+void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis = false, bool replicate = false);
 
 // Every selected field of the parts, each value from the rank that owns its node, triangle or
 // crack element, into rank 0's whole model, whose field sources then give the gathered values.
