@@ -56,7 +56,7 @@ crackle_cli_test(cli_bad_set 2 "did you mean 'density'"
 crackle_cli_test(cli_missing_scene 2 "no_such_scene.yaml: error: no such scene file"
   ${crackle_exe} check ${scenes}/no_such_scene.yaml)
 add_test(NAME cli_other_abi COMMAND ${CMAKE_COMMAND} -DCODE=2
-  "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI 9"
+  "-DREGEX=libcrackle_test_bad_abi.so: error: plugin 'bad_abi' was built for plugin ABI 999.*has ABI [0-9]+"
   "-DCOMMAND=${crackle_exe};plugins" -DENV=CRACKLE_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/bad_abi_plugins -P ${expect})
 crackle_cli_test(cli_plugins_json 0 "\"name\": \"neo_hookean\"" ${crackle_exe} plugins --json)
 # The SDK's rough edges: an empty registration is named, an unoptimised build warned
