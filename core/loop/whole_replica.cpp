@@ -70,6 +70,8 @@ void WholeReplica::returnForces(const std::vector<Index>& nodes) {
 }
 
 const std::vector<Index>& WholeReplica::brokenThisStep(const std::vector<Index>& broke) {
+  if (broken_step_ == part_.step) return broken_;  // every rank asks as often: the same answer
+  broken_step_ = part_.step;
   broken_.clear();
   mine_.clear();
   const Partition& p = part_.partition;
@@ -80,7 +82,19 @@ const std::vector<Index>& WholeReplica::brokenThisStep(const std::vector<Index>&
   comm_.allGather(mine_, all_, counts_);
   for (double c : all_) broken_.push_back(static_cast<Index>(c));
   std::sort(broken_.begin(), broken_.end());
+  for (Index c : broken_) whole_.cracks.broken[static_cast<std::size_t>(c)] = 1;
   return broken_;
+}
+
+void WholeReplica::pullBroken() {
+  // A crack element counts on its owner (Partition::crack_owned), the rank of its first node.
+  mine_.clear();
+  const Partition& p = part_.partition;
+  for (std::size_t l = 0; l < p.crack_global.size(); ++l)
+    if (p.crack_owned[l] && part_.cracks.broken[l]) mine_.push_back(static_cast<double>(p.crack_global[l]));
+  comm_.allGather(mine_, all_, counts_);
+  std::fill(whole_.cracks.broken.begin(), whole_.cracks.broken.end(), std::uint8_t{0});
+  for (double c : all_) whole_.cracks.broken[static_cast<std::size_t>(c)] = 1;
 }
 
 }  // namespace crackle

@@ -61,6 +61,9 @@ class WetCavity {
   Index wetElements() const { return static_cast<Index>(wet_list_.size()); }
   bool isWet(Index crack) const { return wet_[static_cast<std::size_t>(crack)] == 1; }  // 2: on the frontier
   const std::vector<Index>& wetList() const { return wet_list_; }
+  // The nodes the cavity presses (the source's and the wet elements'): whose positions volume()
+  // reads and whose forces addForces() adds.
+  const std::vector<Index>& cavityNodes() const { return cavity_nodes_; }
   // A checkpoint: what grow() changes (the source and the vertex map come from setup()).
   void save(StateWriter& w) const;
   void load(const StateReader& r);

@@ -4,9 +4,9 @@
 set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
 set(crackle_exe $<TARGET_FILE:crackle>)
 # In any build: check --ranks refuses what does not run split, at its block.
-add_test(NAME mpi_check_ranks_refuses_the_fluid_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
-  "-DREGEX=example1_clustering.yaml:[0-9]+:[0-9]+: error: 'fluid' \\([a-z_]+\\) does not run across MPI ranks yet"
-  "-DCOMMAND=${crackle_exe};check;${PROJECT_SOURCE_DIR}/configs/hydrofrac/example1_clustering.yaml;--ranks;2"
+add_test(NAME mpi_check_ranks_refuses_fracture_flow_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=kgd_viscosity.yaml:[0-9]+:[0-9]+: error: 'fluid' \\(fracture_flow\\) does not run across MPI ranks yet"
+  "-DCOMMAND=${crackle_exe};check;${PROJECT_SOURCE_DIR}/configs/verification/kgd_viscosity.yaml;--ranks;2"
   -P ${expect})
 
 if(NOT CRACKLE_MPI)  # the rest needs mpirun and the MPI build
@@ -49,27 +49,35 @@ add_test(NAME mpi_brazilian_disc_with_contact_same_as_serial_on_2_and_3_ranks CO
 add_test(NAME mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
   ${PROJECT_SOURCE_DIR}/tests/stability/scenes/gravity_settling.yaml ${PROJECT_BINARY_DIR}/tests/mpi_settling 2 3
   --contact-border --set output.enabled=true)
+# Hydraulic fracturing with the lumped driver (`injection`, the whole model's cavity on every rank
+# alike) and contact: a hole's breakdown, wet elements owned by two ranks (a border through the
+# wet fracture); the summary's fluid block and fluid_pressure.csv exactly.
+add_test(NAME mpi_hole_breakdown_injection_contact_same_as_serial_on_2_and_4_ranks COMMAND /usr/bin/python3 ${same}
+  ${crackle_exe} ${PROJECT_SOURCE_DIR}/tests/fluid/scenes/hole_breakdown.yaml ${PROJECT_BINARY_DIR}/tests/mpi_hole_breakdown
+  2 4 3m --wet-border --set "contact={type: penalty_contact}" --set output.enabled=true --set output.every=0.2ms)
 set_tests_properties(mpi_brazilian_disc_with_contact_same_as_serial_on_2_and_3_ranks
-  mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
+  mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks
+  mpi_hole_breakdown_injection_contact_same_as_serial_on_2_and_4_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
 set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
   mpi_geophones_same_as_serial_on_2_and_3_ranks mpi_p_wave_same_as_serial_on_2_ranks
   mpi_bedding_tension_same_as_serial_on_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
 # What does not run across ranks yet is refused at its block, exit 2, by mpirun and by check --ranks.
-add_test(NAME mpi_refuses_the_fluid_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
-  "-DREGEX=sneddon.yaml:[0-9]+:[0-9]+: error: 'fluid' \\([a-z_]+\\) does not run across MPI ranks yet"
+add_test(NAME mpi_refuses_the_sneddon_probe_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=sneddon.yaml:[0-9]+:[0-9]+: error: 'monitors\\[0\\]' \\(sneddon_probe\\) does not run across MPI ranks yet"
   "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/configs/verification/sneddon.yaml;--out;${PROJECT_BINARY_DIR}/tests/mpi_refused"
   -P ${expect})
-set_tests_properties(mpi_refuses_the_fluid_at_its_block PROPERTIES ENVIRONMENT "${mpi_env}")
+set_tests_properties(mpi_refuses_the_sneddon_probe_at_its_block PROPERTIES ENVIRONMENT "${mpi_env}")
 # A rank that fails alone (a triangle inverts in its part) ends every rank, exit 3, saying why.
 add_test(NAME mpi_instability_on_one_rank_exits_3 COMMAND ${CMAKE_COMMAND} -DCODE=3
   "-DREGEX=numerically unstable: [0-9]+ triangle\\(s\\) inverted"
   "-DCOMMAND=${MPIRUN};-np;2;${crackle_exe};run;${PROJECT_SOURCE_DIR}/tests/stability/scenes/graded_borehole.yaml;--set;loads.0.pressure=100 GPa;--quiet;--out;${PROJECT_BINARY_DIR}/tests/mpi_unstable"
   -P ${expect})
 set_tests_properties(mpi_instability_on_one_rank_exits_3 PROPERTIES ENVIRONMENT "${mpi_env}")
-# A checkpoint written on 2 ranks restarts on 2 ranks bit for bit (contact's state among it, each
-# rank's copy); on 3 it is refused.
+# A checkpoint written on 2 ranks restarts on 2 ranks bit for bit (the hole's breakdown with
+# contact and the lumped fluid: their state each rank's copy, the broken elements gathered anew);
+# on 3 it is refused.
 add_test(NAME mpi_checkpoint_on_2_ranks_restarts_bit_for_bit COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/restart_on_ranks.py ${crackle_exe}
-  ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/mpi_restart 2 12000
-  --set output.enabled=true --set output.every=0.2ms --set monitors=[] --set "contact={type: penalty_contact}")
+  ${PROJECT_SOURCE_DIR}/tests/fluid/scenes/hole_breakdown.yaml ${PROJECT_BINARY_DIR}/tests/mpi_restart 2 17000
+  --long-end 5ms --set output.enabled=true --set output.every=0.2ms --set "contact={type: penalty_contact}")
 set_tests_properties(mpi_checkpoint_on_2_ranks_restarts_bit_for_bit PROPERTIES ENVIRONMENT "${mpi_env}")

@@ -7,7 +7,9 @@ restart on another number of ranks is refused, exit 2, each rank saying why. SIG
 which passes it to every rank, stops them all at one step, each writing its checkpoint, and the
 restart is again the run left alone's.
 
-usage: restart_on_ranks.py CRACKLE SCENE WORK_DIR RANKS STOP_STEP [--set KEY=VALUE ...]"""
+usage: restart_on_ranks.py CRACKLE SCENE WORK_DIR RANKS STOP_STEP [--long-end TIME] [--set KEY=VALUE ...]
+  --long-end: the end of the run that SIGTERM stops (default 2 ms): long enough that the signal
+  finds it stepping"""
 import os
 import shutil
 import signal
@@ -20,6 +22,11 @@ import numpy as np
 
 crackle, scene, work, ranks, stop = sys.argv[1:6]
 sets = sys.argv[6:]
+long_end = "2 ms"
+if "--long-end" in sets:
+    i = sets.index("--long-end")
+    long_end = sets[i + 1]
+    del sets[i:i + 2]
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 failures = 0
@@ -92,7 +99,7 @@ with h5py.File(os.path.join(whole, "results.h5")) as fa, h5py.File(os.path.join(
     check(not bad, f"results.h5: {len(sets_)} datasets bit for bit the run left alone's ({bad[:3]})")
 
 # SIGTERM: on a longer run (so that the signal finds it stepping), against that run left alone.
-sets += ["--set", "time.end=2 ms"]
+sets += ["--set", f"time.end={long_end}"]
 for d in ["whole_long", "signalled", "signalled.partial"]:
     shutil.rmtree(os.path.join(work, d), ignore_errors=True)
 whole_long, signalled = os.path.join(work, "whole_long"), os.path.join(work, "signalled")
@@ -111,7 +118,7 @@ job.send_signal(signal.SIGTERM)
 _, err = job.communicate(timeout=120)
 wait_for_folder(signalled + ".partial")
 interrupted = [line for line in err.splitlines() if "interrupted (SIGTERM) at step" in line]
-check(len(interrupted) == 1, f"SIGTERM: stopped, saying where ({interrupted})")
+check(len(interrupted) == 1, f"SIGTERM: stopped, saying where ({interrupted or err.strip()[-600:]})")
 names = sorted(f for f in os.listdir(signalled + ".partial") if f.startswith("checkpoint"))
 check(names == sorted(expected), f"SIGTERM: one checkpoint per rank: {names}")
 p = run(signalled, ranks, "--restart", signalled + ".partial")

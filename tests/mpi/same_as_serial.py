@@ -6,10 +6,12 @@ geophones' miniSEED traces; the summary's steps, step, counts, events and verifi
 exactly; the energies to 1e-12 relative (their sums run in another order).
 With --border, a split along the curve must break crack elements that two ranks compute (a
 partition border through a crack that breaks); with --contact-border, it must end with active
-contact pairs whose slave and face are on two ranks (a border through a contact). A scene with
-contact: the summary's contact block the same, its work to 1e-12.
+contact pairs whose slave and face are on two ranks (a border through a contact); with
+--wet-border, wet crack elements owned by two ranks or more (a border through the wet fracture).
+A scene with contact: the summary's contact block the same, its work to 1e-12; with a fluid: the
+summary's fluid block and fluid_pressure.csv exactly.
 
-usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--contact-border] [--verification-rel TOL] [--set KEY=VALUE ...]
+usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--contact-border] [--wet-border] [--verification-rel TOL] [--set KEY=VALUE ...]
   RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS; with t and a
   count (2t2), that many OpenMP threads a rank"""
 import json
@@ -25,7 +27,8 @@ import numpy as np
 args = sys.argv[1:]
 border = "--border" in args
 contact_border = "--contact-border" in args
-args = [a for a in args if a not in ("--border", "--contact-border")]
+wet_border = "--wet-border" in args
+args = [a for a in args if a not in ("--border", "--contact-border", "--wet-border")]
 # A monitor whose measure is a sum over the ranks' nodes (wave_speed_probe): its verification
 # block to this relative tolerance, not exactly.
 verification_rel = None
@@ -128,6 +131,16 @@ for n in ranks:
         if contact_border and not parse(n)[1]:
             across = b.get("active_pairs_across_ranks", 0)
             check(across > 0, f"{n} ranks: {across} active contact pairs across a border")
+    if "fluid" in serial:  # the whole model's cavity on every rank alike: the same fluid
+        a, b = serial["fluid"], split.get("fluid", {})
+        check(all(a[k] == b.get(k) for k in a), f"{n} ranks: summary fluid block exactly ({len(a)} keys)")
+        if wet_border:
+            by_rank = b.get("wet_elements_by_rank", [])
+            check(sum(1 for w in by_rank if w > 0) >= 2, f"{n} ranks: wet elements by rank {by_rank}")
+    for name in ["fluid_pressure.csv"]:
+        if os.path.exists(os.path.join(serial_dir, name)):
+            a, b = (os.path.join(d, name) for d in (serial_dir, out))
+            check(os.path.exists(b) and open(a, "rb").read() == open(b, "rb").read(), f"{n} ranks: {name} byte for byte")
     r = split.get("ranks", {})
     check(r.get("count") == parse(n)[0], f"{n} ranks: summary ranks.count {r.get('count')}")
     k = r.get("broken_on_borders", 0)

@@ -42,8 +42,12 @@ class WholeReplica {
   void lendForces(const std::vector<Index>& nodes);
   void returnForces(const std::vector<Index>& nodes);
   // Collective: the crack elements (whole-model indices, ascending) that broke on any rank in
-  // this step, from each rank's `broke` (its part's indices), each counted by its owner.
+  // this step, from each rank's `broke` (its part's indices), each counted by its owner; marked
+  // broken in model(). Asked again in the same step (a second process), the same list.
   const std::vector<Index>& brokenThisStep(const std::vector<Index>& broke);
+  // Collective: every crack element's broken flag from its owner into model() (after a restart,
+  // whose checkpoint holds the parts').
+  void pullBroken();
 
  private:
   // Each array's values at `nodes` from the part of their owner into the whole model's.
@@ -53,12 +57,13 @@ class WholeReplica {
   Model& part_;
   const Communicator& comm_;
   std::vector<int> node_rank_;
-  std::vector<Index> local_of_;
+  std::vector<Index> local_of_;  // whole model -> part (kNone: not held)
   bool masses_ = false;
   // Scratch, kept between steps: no allocation once large enough.
   std::vector<double> mine_, all_;
   std::vector<int> counts_, cursor_;
   std::vector<Index> broken_;
+  long broken_step_ = -1;  // the step broken_ is of
 };
 
 }  // namespace crackle
