@@ -11,8 +11,6 @@ namespace crackle {
 
 Communicator::~Communicator() = default;
 
-namespace {}  // namespace
-
 std::vector<int> nodeOwners(const Model& w, const std::vector<int>& triangle_rank) {
   std::vector<int> node(static_cast<size_t>(w.nodes.size()), -1);
   for (Index t = 0; t < w.triangles.size(); ++t)

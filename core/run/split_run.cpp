@@ -13,7 +13,14 @@ namespace crackle {
 void refuseUnsplittable(const YAML::Node& R, const std::string& file,
                         const std::vector<std::shared_ptr<Process>>& processes, Diagnostics& diags) {
   for (const auto& p : processes) {
-    if (!p || p->runsAcrossRanks()) continue;
+    if (!p) continue;
+    Place where;
+    std::string why;
+    if (p->runsAcrossRanks() && p->refusesAcrossRanks(where, why)) {
+      diags.error(where, "'" + p->name() + "' (" + p->typeName() + "): " + why + " (docs/mpi.md)");
+      continue;
+    }
+    if (p->runsAcrossRanks()) continue;
     // Its block: a list entry "loads[2]" or a block of its own ("contact", "fluid", "events").
     const std::string& name = p->name();
     YAML::Node node;

@@ -24,7 +24,7 @@ class PenaltyContact final : public Contact {
   double externalWork() const override { return engine_.work(); }
   void saveState(StateWriter& w) const override { engine_.save(w); }
   void loadState(StateReader& r) override { engine_.load(r); }
-  // Split, every rank runs the whole model's contact alike (docs/mpi.md, "Contact across ranks").
+  // Split, every rank runs the whole model's contact alike (docs/mpi.md, "Contact and the fluid across ranks").
   bool runsAcrossRanks() const override { return true; }
   bool runsOnWholeModel() const override { return true; }
 

@@ -223,8 +223,12 @@ void FractureFlow::syncClusters(Model& m) {
   const auto& wet = cavity_.wetList();
   for (; synced_ < wet.size(); ++synced_) {
     const int k = cavity_.cluster(wet[synced_]);
-    m.crack_cluster[static_cast<std::size_t>(wet[synced_])] =
-        k >= 0 ? static_cast<std::int32_t>(cluster_index_[static_cast<std::size_t>(k)]) : -1;
+    const std::int32_t cluster = k >= 0 ? static_cast<std::int32_t>(cluster_index_[static_cast<std::size_t>(k)]) : -1;
+    m.crack_cluster[static_cast<std::size_t>(wet[synced_])] = cluster;
+    // Split: the part's detectors read the clusters of its own crack elements.
+    if (ranks_.split())
+      if (const Index l = ranks_.localCrack(wet[synced_]); l != kNone)
+        part_->crack_cluster[static_cast<std::size_t>(l)] = cluster;
   }
 }
 
@@ -277,18 +281,21 @@ void FractureFlow::noteRegime(Model& m) {
 
 // The crack fields the driver writes: wet, its pressure, its aperture and the fluid it holds.
 void FractureFlow::addFields(Model& m) {
+  // The part's crack elements; split, the cells are the whole model's.
+  const auto cell = [this, &m](Index c) { return cell_of_crack_[static_cast<std::size_t>(ranks_.crackOf(m, c))]; };
   m.fields.push_back({FieldSource::On::Crack, "wet", 1, [this, &m](std::vector<double>& out) {
-                        for (Index c = 0; c < m.cracks.size(); ++c) out[static_cast<std::size_t>(c)] = cavity_.isWet(c);
+                        for (Index c = 0; c < m.cracks.size(); ++c)
+                          out[static_cast<std::size_t>(c)] = cavity_.isWet(ranks_.crackOf(m, c));
                       }});
-  m.fields.push_back({FieldSource::On::Crack, "fluid_pressure", 1, [this, &m](std::vector<double>& out) {
+  m.fields.push_back({FieldSource::On::Crack, "fluid_pressure", 1, [this, cell, &m](std::vector<double>& out) {
                         for (Index c = 0; c < m.cracks.size(); ++c) {
-                          const int k = cell_of_crack_[static_cast<std::size_t>(c)];
+                          const int k = cell(c);
                           out[static_cast<std::size_t>(c)] = k >= 0 ? net_.pressure[static_cast<std::size_t>(k)] : 0.0;
                         }
                       }});
-  m.fields.push_back({FieldSource::On::Crack, "fluid_aperture", 1, [this, &m](std::vector<double>& out) {
+  m.fields.push_back({FieldSource::On::Crack, "fluid_aperture", 1, [this, cell, &m](std::vector<double>& out) {
                         for (Index c = 0; c < m.cracks.size(); ++c) {
-                          const int k = cell_of_crack_[static_cast<std::size_t>(c)];
+                          const int k = cell(c);
                           out[static_cast<std::size_t>(c)] =
                               k >= static_cast<int>(inlets_)
                                   ? net_.volume[static_cast<std::size_t>(k)] / m.cracks.length0[c]
@@ -297,19 +304,28 @@ void FractureFlow::addFields(Model& m) {
                       }});
   // Fluid held by each element beyond the well (volume at zero pressure; the well's is not an
   // element's), for balances.
-  m.fields.push_back({FieldSource::On::Crack, "fluid_stored", 1, [this, &m](std::vector<double>& out) {
+  m.fields.push_back({FieldSource::On::Crack, "fluid_stored", 1, [this, cell, &m](std::vector<double>& out) {
                         for (Index c = 0; c < m.cracks.size(); ++c) {
-                          const int k = cell_of_crack_[static_cast<std::size_t>(c)];
+                          const int k = cell(c);
                           out[static_cast<std::size_t>(c)] =
                               k >= static_cast<int>(inlets_) ? net_.stored[static_cast<std::size_t>(k)] : 0.0;
                         }
                       }});
 }
 
-bool FractureFlow::setup(Model& m, RunContext& ctx) {
+bool FractureFlow::refusesAcrossRanks(Place& where, std::string& why) const {
+  return SplitCavity::refusesWet(params_, where, why);
+}
+
+bool FractureFlow::setup(Model& part, RunContext& ctx) {
   const WetWhen when = params_.string("wet") == "opened" ? WetWhen::Opened : WetWhen::Broken;
+  // Split: the whole model's network on every rank alike, its forces lent to the part's nodes.
+  Model& m = ranks_.begin(part, ctx);
   setupSource(m, when);
+  ranks_.start(cavity_);
+  if (ranks_.split()) part.crack_cluster.assign(static_cast<std::size_t>(part.cracks.size()), -1);
   model_ = &m;
+  part_ = &part;
   cell_of_crack_.assign(static_cast<std::size_t>(m.cracks.size()), -1);
   Index n_vertices = 0;
   for (Index v : m.nodes.vertex) n_vertices = std::max(n_vertices, v + 1);
@@ -347,9 +363,9 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
       start_omega2_ = std::max(start_omega2_, (bulk_modulus_ / net_.volume[i]) * inlet_omega2_[i]);
   for (std::size_t k = inlets_; k < net_.volume.size(); ++k) start_omega2_ = std::max(start_omega2_, cellOmega2(m, k));
 
-  noteRegime(m);
-  noteStage(m);
-  addFields(m);
+  noteRegime(part);  // the part's materials have their laws
+  noteStage(part);
+  addFields(part);
   syncClusters(m);
   std::vector<std::string> columns;
   for (std::size_t i = 0; well_mode_ && i < inlets_; ++i) {
@@ -357,14 +373,14 @@ bool FractureFlow::setup(Model& m, RunContext& ctx) {
     columns.push_back("rate_" + name + "_m2_s");
     columns.push_back("pressure_" + name + "_Pa");
   }
-  record_.setup(m, ctx, columns);
+  record_.setup(part, ctx, columns);
   if (!ctx.out_dir.empty()) {
     profile_path_ = (std::filesystem::path(ctx.out_dir) / "fluid_profile.csv").string();
     profile_ = std::fopen(profile_path_.c_str(), "w");
     if (!profile_) throw std::runtime_error(profile_path_ + ": cannot write");
     std::fputs("time_s,element,x_m,y_m,distance_m,pressure_Pa,aperture_m,stored_m2\n", profile_);
   }
-  record(m, true);
+  record(part, true);
   return true;
 }
 
@@ -465,12 +481,15 @@ double FractureFlow::stableTimeStep(const Model&, std::string& who) const {
   return 2.0 / std::sqrt(start_omega2_);
 }
 
-void FractureFlow::addForces(Model& m) {
+void FractureFlow::addForces(Model& part) {
+  ranks_.pullGeometry(part, cavity_);
+  Model& m = ranks_.scope(part);
   measure(m);
   const double factor = history_(m.time);
   if (!rate_control_ && !well_mode_) net_.pressure[0] = value_ * factor;
   net_.updatePressures(bulk_modulus_);  // the pressures of the fluid stored by t_n in the geometry of t_n
   const double pw = wellPressure();
+  ranks_.lendForces(cavity_);  // the pushes below touch the cavity's nodes only
   if (!well_mode_) cavity_.addSourceForces(m, pw);
   double omega2 = 0.0;
   for (std::size_t i = 0; i < inlets_; ++i) {
@@ -483,6 +502,7 @@ void FractureFlow::addForces(Model& m) {
     pushElement(m, crack_of_[k], net_.pressure[k]);
     omega2 = std::max(omega2, cellOmega2(m, k));
   }
+  ranks_.returnForces(cavity_);
   // Work of the pressures on the faces, p dV of each cell's geometric volume, trapezoidal in
   // time (for the energy balance); a cell that just joined starts counting next step.
   for (std::size_t k = 0; k < crack_of_.size(); ++k) {
@@ -512,7 +532,8 @@ void FractureFlow::addForces(Model& m) {
 
 // The flow over the step, with the geometry and pressures addForces() took at t_n: its inflow
 // enters the state of t_n+1. The kernel calls it right after addForces() (stage fluid_flow).
-void FractureFlow::advanceFlow(Model& m) {
+void FractureFlow::advanceFlow(Model& part) {
+  const Model& m = ranks_.scope(part);
   rate_ = rate_control_ ? value_ * history_(m.time) : 0.0;
   const double drive = rate_control_ ? rate_ : value_ * history_(m.time);  // the well's rate or pressure
   const long n = well_mode_
@@ -580,12 +601,15 @@ std::string FractureFlow::substepMessage(const Model& m) const {
   return text;
 }
 
-void FractureFlow::afterStep(Model& m, RunContext& ctx) {
+void FractureFlow::afterStep(Model& part, RunContext& ctx) {
   record_.schedule(ctx);
   if (!profile_scheduled_) {
     next_profile_ = ctx.output_every > 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
     profile_scheduled_ = true;
   }
+  const std::vector<Index>* broke = ranks_.brokeThisStep(ctx);
+  ranks_.pullGeometry(part, cavity_);
+  Model& m = ranks_.scope(part);
   double joined_volume = 0.0;
   Index joined_broken = 0;
   const Index joined = cavity_.grow(m, joined_volume, joined_broken);
@@ -594,18 +618,19 @@ void FractureFlow::afterStep(Model& m, RunContext& ctx) {
     syncClusters(m);
   }
   if (joined_broken > 0) grown_ = true;
-  if (!grown_ && ctx.broke_this_step)
-    for (Index e : *ctx.broke_this_step) grown_ = grown_ || cavity_.isWet(e);
-  record(m, joined > 0);
+  if (!grown_ && broke)
+    for (Index e : *broke) grown_ = grown_ || cavity_.isWet(e);
+  record(part, joined > 0);
   if (profile_ && m.time >= next_profile_ - 1e-9 * ctx.output_every) {
     writeProfile(m);
     next_profile_ = ctx.output_every * (std::floor(m.time / ctx.output_every + 1e-9) + 1.0);
   }
 }
 
-void FractureFlow::record(Model& m, bool force) {
-  if (!record_.due(m.time, force)) return;
+void FractureFlow::record(Model& part, bool force) {
+  if (!record_.due(part.time, force)) return;
   // The state after the step: the pressures of the fluid now stored in the geometry now.
+  const Model& m = ranks_.scope(part);
   measure(m);
   net_.updatePressures(bulk_modulus_);
   double v = 0.0;
@@ -614,7 +639,7 @@ void FractureFlow::record(Model& m, bool force) {
   if (injected_ != 0.0)
     balance_error_ =
         std::max(balance_error_, std::abs(injected_ - (storedTotal() - stored0_) - leaked_) / std::abs(injected_));
-  record_.write(m, {m.time, wellPressure(), rate_, injected_, v, cavity_.wetElements()}, clusterColumns());
+  record_.write(part, {m.time, wellPressure(), rate_, injected_, v, cavity_.wetElements()}, clusterColumns());
 }
 
 // Per cluster of a well: its rate in the last flow sub-step and the inlet pressure that rate
@@ -664,8 +689,9 @@ void FractureFlow::writeProfile(const Model& m) {
   ++profiles_;
 }
 
-void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
-  if (record_.lastTime(m) < m.time) record(m, true);
+void FractureFlow::finish(Model& part, RunContext&, nlohmann::json& summary) {
+  if (record_.lastTime(part) < part.time) record(part, true);
+  const Model& m = ranks_.scope(part);
   record_.close();
   if (profile_) std::fclose(profile_);
   profile_ = nullptr;
@@ -700,6 +726,8 @@ void FractureFlow::finish(Model& m, RunContext&, nlohmann::json& summary) {
     f["clusters"] = clusterSummary(m);
   }
   if (injected_ == 0.0) f["volume_balance_note"] = "nothing was injected: no balance to measure";
+  // The wet elements each rank owns: a network across a border of the split has two or more.
+  if (ranks_.split()) f["wet_elements_by_rank"] = ranks_.wetByRank(cavity_);
   summary["fluid"] = f;
 }
 
@@ -757,6 +785,7 @@ void FractureFlow::loadState(StateReader& r) {
   syncClusters(*model_);
   stateFields(*this, LoadFields{r});
   record_.load(r);
+  ranks_.afterLoad(cavity_);
 }
 
 }  // namespace crackle::fluid

@@ -13,6 +13,7 @@
 #include "crackle/state.hpp"
 #include "flow_network.hpp"
 #include "fluid_record.hpp"
+#include "split_cavity.hpp"
 #include "time_history.hpp"
 #include "wet_cavity.hpp"
 
@@ -36,6 +37,11 @@ class FractureFlow final : public FluidDriver {
   double externalWork() const override { return work_; }
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
+  // Split, every rank runs the whole model's network alike (docs/mpi.md, "Contact and the fluid
+  // across ranks").
+  bool runsAcrossRanks() const override { return true; }
+  bool runsOnWholeModel() const override { return true; }
+  bool refusesAcrossRanks(Place& where, std::string& why) const override;
 
  private:
   template <class Self, class Visit>
@@ -97,7 +103,9 @@ class FractureFlow final : public FluidDriver {
   double source_x_ = 0.0, source_y_ = 0.0;
   std::FILE* profile_ = nullptr;
   std::string profile_path_;
-  Model* model_ = nullptr;  // for loadState's rebuild of the network
+  Model* model_ = nullptr;  // the model the network is on, for loadState's rebuild of it
+  Model* part_ = nullptr;   // this rank's part (the model itself unsplit)
+  SplitCavity ranks_;       // split: the network is the whole model's (docs/mpi.md)
 };
 
 }  // namespace crackle::fluid

@@ -71,21 +71,16 @@ double LumpedInjection::pressureFor(double volume) const {
   return std::max(0.0, bulk_modulus_ * (stored_ / volume - 1.0));
 }
 
+bool LumpedInjection::refusesAcrossRanks(Place& where, std::string& why) const {
+  return SplitCavity::refusesWet(params_, where, why);
+}
+
 bool LumpedInjection::setup(Model& part, RunContext& ctx) {
   const WetWhen when = params_.string("wet") == "opened" ? WetWhen::Opened : WetWhen::Broken;
   // Split: the whole model's cavity on every rank alike, its forces lent to the part's nodes.
-  replica_ = ctx.replica;
-  if (replica_ && when == WetWhen::Opened)
-    throw InputError(params_.place("wet"),
-                     "fluid: wet: opened does not run across MPI ranks yet (the damage of every element the cavity "
-                     "may reach would be gathered each step; docs/mpi.md): use wet: broken, or one process");
-  Model& m = replica_ ? replica_->prepare() : part;
+  Model& m = ranks_.begin(part, ctx);
   cavity_.setup(m, params_.string("source"), when, params_.place("source"));
-  if (replica_) {
-    dry_broken_.reserve(static_cast<std::size_t>(m.cracks.size()));
-    for (Index c = 0; c < m.cracks.size(); ++c)
-      if (m.cracks.broken[c] && !cavity_.isWet(c)) dry_broken_.push_back(c);
-  }
+  ranks_.start(cavity_);
   volume0_ = cavity_.volume(m, true) + system_volume_;
   if (rate_control_ && !(volume0_ > 0.0))
     throw InputError(params_.place("source"),
@@ -99,10 +94,7 @@ bool LumpedInjection::setup(Model& part, RunContext& ctx) {
   last_p_ = p_;
 
   // The part's crack elements, by their index in the model the cavity is on.
-  const Partition* split = replica_ ? &part.partition : nullptr;
-  const auto wet = [this, split](Index c) {
-    return cavity_.isWet(split ? split->crack_global[static_cast<std::size_t>(c)] : c);
-  };
+  const auto wet = [this, &part](Index c) { return cavity_.isWet(ranks_.crackOf(part, c)); };
   part.fields.push_back({FieldSource::On::Crack, "wet", 1, [wet, &part](std::vector<double>& out) {
                            for (Index c = 0; c < part.cracks.size(); ++c) out[static_cast<std::size_t>(c)] = wet(c);
                          }});
@@ -113,22 +105,6 @@ bool LumpedInjection::setup(Model& part, RunContext& ctx) {
   record_.setup(part, ctx);
   record(part, true);
   return true;
-}
-
-void LumpedInjection::pullGeometry(const Model& part) {
-  if (!replica_ || pulled_step_ == part.step) return;
-  const Model& w = replica_->model();
-  read_.assign(cavity_.cavityNodes().begin(), cavity_.cavityNodes().end());
-  // grow() measures each element that joins, a chain of them in one call: every broken one dry.
-  std::size_t kept = 0;
-  for (Index c : dry_broken_)
-    if (!cavity_.isWet(c)) {
-      dry_broken_[kept++] = c;
-      for (Index n : w.cracks.nodes[static_cast<std::size_t>(c)]) read_.push_back(n);
-    }
-  dry_broken_.resize(kept);
-  replica_->pullDisplacements(read_);
-  pulled_step_ = part.step;
 }
 
 // The fluid is a spring on the cavity's nodes: dp = -(K + p) dV / V, force p dV/dx, so its
@@ -148,8 +124,8 @@ double LumpedInjection::stableTimeStep(const Model&, std::string& who) const {
 }
 
 void LumpedInjection::addForces(Model& part) {
-  pullGeometry(part);
-  Model& m = scope(part);
+  ranks_.pullGeometry(part, cavity_);
+  Model& m = ranks_.scope(part);
   const double v = cavity_.volume(m, true) + system_volume_;
   const double factor = history_(m.time);
   if (open_until_pumping_ && factor == 0.0) {
@@ -196,22 +172,16 @@ void LumpedInjection::addForces(Model& part) {
       breakdown_t_ = m.time;
     }
   }
-  if (!replica_) return cavity_.addForces(m, p_);
-  replica_->lendForces(cavity_.cavityNodes());
+  ranks_.lendForces(cavity_);
   cavity_.addForces(m, p_);
-  replica_->returnForces(cavity_.cavityNodes());
+  ranks_.returnForces(cavity_);
 }
 
 void LumpedInjection::afterStep(Model& part, RunContext& ctx) {
   record_.schedule(ctx);
-  const std::vector<Index>* broke = ctx.broke_this_step;
-  if (replica_) {
-    static const std::vector<Index> none;
-    broke = &replica_->brokenThisStep(broke ? *broke : none);
-    dry_broken_.insert(dry_broken_.end(), broke->begin(), broke->end());
-    pullGeometry(part);
-  }
-  Model& m = scope(part);
+  const std::vector<Index>* broke = ranks_.brokeThisStep(ctx);
+  ranks_.pullGeometry(part, cavity_);
+  Model& m = ranks_.scope(part);
   double joined_volume = 0.0;
   Index joined_broken = 0;
   const Index joined = cavity_.grow(m, joined_volume, joined_broken);
@@ -228,7 +198,7 @@ void LumpedInjection::record(Model& part, bool force) {
   if (!record_.due(part.time, force)) return;
   // The row's state is the geometry after the step: the volume measured now, and under rate
   // control the pressure the stored fluid has in it.
-  Model& m = scope(part);
+  Model& m = ranks_.scope(part);
   const double v = cavity_.volume(m, false) + system_volume_;
   if (open_until_pumping_) stored_ = stored0_ = volume0_ = v;  // still open: at zero pressure
   const double p = rate_control_ ? pressureFor(v) : p_;
@@ -244,7 +214,7 @@ void LumpedInjection::record(Model& part, bool force) {
 void LumpedInjection::finish(Model& part, RunContext&, nlohmann::json& summary) {
   if (record_.lastTime(part) < part.time) record(part, true);  // the final state
   record_.close();
-  const double v = cavity_.volume(scope(part), false) + system_volume_;
+  const double v = cavity_.volume(ranks_.scope(part), false) + system_volume_;
   // Under pressure control the injected volume is what the balance makes it; with nothing
   // injected there is no balance to measure.
   const bool balanced = rate_control_ && injected_ > 0.0;
@@ -264,14 +234,8 @@ void LumpedInjection::finish(Model& part, RunContext&, nlohmann::json& summary) 
                       {"records", record_.records()}};
   if (record_.writesFile()) f["file"] = "fluid_pressure.csv";
   if (rate_control_ && !balanced) f["volume_balance_note"] = "nothing was injected: no balance to measure";
-  if (replica_) {
-    // The wet elements each rank owns: a cavity across a border of the split has two or more.
-    std::vector<long> by_rank(static_cast<std::size_t>(replica_->comm().size()), 0);
-    const Model& w = replica_->model();
-    for (Index c : cavity_.wetList())
-      ++by_rank[static_cast<std::size_t>(replica_->nodeRanks()[static_cast<std::size_t>(w.cracks.nodes[c][0])])];
-    f["wet_elements_by_rank"] = by_rank;
-  }
+  // The wet elements each rank owns: a cavity across a border of the split has two or more.
+  if (ranks_.split()) f["wet_elements_by_rank"] = ranks_.wetByRank(cavity_);
   summary["fluid"] = f;
 }
 
@@ -306,15 +270,7 @@ void LumpedInjection::loadState(StateReader& r) {
   cavity_.load(r);
   stateFields(*this, LoadFields{r});
   record_.load(r);
-  if (!replica_) return;
-  // Split: the whole model's broken elements are the parts' of the checkpoint (collective: every
-  // rank loads its own in the same order), and positions are pulled at the next step.
-  replica_->pullBroken();
-  const Model& w = replica_->model();
-  dry_broken_.clear();
-  for (Index c = 0; c < w.cracks.size(); ++c)
-    if (w.cracks.broken[c] && !cavity_.isWet(c)) dry_broken_.push_back(c);
-  pulled_step_ = -1;
+  ranks_.afterLoad(cavity_);
 }
 
 }  // namespace crackle::fluid

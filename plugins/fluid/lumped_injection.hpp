@@ -7,8 +7,8 @@
 #include <string>
 
 #include "crackle/process.hpp"
-#include "crackle/whole_replica.hpp"
 #include "fluid_record.hpp"
+#include "split_cavity.hpp"
 #include "time_history.hpp"
 #include "wet_cavity.hpp"
 
@@ -30,10 +30,11 @@ class LumpedInjection final : public FluidDriver {
   double externalWork() const override { return work_; }
   void saveState(StateWriter& w) const override;
   void loadState(StateReader& r) override;
-  // Split, every rank runs the whole model's cavity alike (docs/mpi.md, "Contact and the lumped
+  // Split, every rank runs the whole model's cavity alike (docs/mpi.md, "Contact and the
   // fluid across ranks").
   bool runsAcrossRanks() const override { return true; }
   bool runsOnWholeModel() const override { return true; }
+  bool refusesAcrossRanks(Place& where, std::string& why) const override;
 
   double pressure() const { return p_; }
   double injected() const { return injected_; }
@@ -43,10 +44,7 @@ class LumpedInjection final : public FluidDriver {
   template <class Self, class Visit>
   static void stateFields(Self& self, Visit&& visit);  // the checkpointed members (state.hpp)
   void record(Model& m, bool force);
-  // The model the cavity is measured on: the part, or split the whole model (its nodes' positions
-  // pulled once a step: the cavity's, and those of the broken elements that may join it).
-  Model& scope(Model& part) const { return replica_ ? replica_->model() : part; }
-  void pullGeometry(const Model& part);
+
   double pressureFor(double volume) const;
 
   Params params_;
@@ -65,9 +63,7 @@ class LumpedInjection final : public FluidDriver {
   double breakdown_p_ = 0.0, breakdown_t_ = 0.0, max_p_ = 0.0, balance_error_ = 0.0;
   bool grown_ = false, have_last_ = false;
   FluidRecord record_;
-  WholeReplica* replica_ = nullptr;
-  long pulled_step_ = -1;                 // split: the step whose positions the whole model has
-  std::vector<Index> dry_broken_, read_;  // split: broken elements not (yet) wet; the nodes pulled
+  SplitCavity ranks_;  // split: the cavity is the whole model's (docs/mpi.md)
 };
 
 }  // namespace crackle::fluid

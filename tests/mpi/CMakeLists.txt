@@ -4,8 +4,8 @@
 set(expect ${PROJECT_SOURCE_DIR}/tests/kernel/expect_exit.cmake)
 set(crackle_exe $<TARGET_FILE:crackle>)
 # In any build: check --ranks refuses what does not run split, at its block.
-add_test(NAME mpi_check_ranks_refuses_fracture_flow_at_its_block COMMAND ${CMAKE_COMMAND} -DCODE=2
-  "-DREGEX=kgd_viscosity.yaml:[0-9]+:[0-9]+: error: 'fluid' \\(fracture_flow\\) does not run across MPI ranks yet"
+add_test(NAME mpi_check_ranks_refuses_wet_opened_at_its_key COMMAND ${CMAKE_COMMAND} -DCODE=2
+  "-DREGEX=kgd_viscosity.yaml:40:[0-9]+: error: 'fluid' \\(fracture_flow\\): wet: opened does not run across MPI ranks yet"
   "-DCOMMAND=${crackle_exe};check;${PROJECT_SOURCE_DIR}/configs/verification/kgd_viscosity.yaml;--ranks;2"
   -P ${expect})
 
@@ -55,9 +55,26 @@ add_test(NAME mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks COMMA
 add_test(NAME mpi_hole_breakdown_injection_contact_same_as_serial_on_2_and_4_ranks COMMAND /usr/bin/python3 ${same}
   ${crackle_exe} ${PROJECT_SOURCE_DIR}/tests/fluid/scenes/hole_breakdown.yaml ${PROJECT_BINARY_DIR}/tests/mpi_hole_breakdown
   2 4 3m --wet-border --set "contact={type: penalty_contact}" --set output.enabled=true --set output.every=0.2ms)
+# fracture_flow (the whole model's network on every rank alike): a well's two clusters pumped past
+# breakdown with contact, the events' cluster column among what is compared; the wet network on
+# two ranks or more. And the KGD fracture in the viscous regime (wet: broken), the crack along a
+# border of the split: its wet elements, all broken, computed on two ranks; fluid_profile.csv exactly.
+add_test(NAME mpi_stage_two_clusters_fracture_flow_contact_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3
+  ${same} ${crackle_exe} ${PROJECT_SOURCE_DIR}/tests/stage/scenes/two_clusters_breakdown.yaml
+  ${PROJECT_BINARY_DIR}/tests/mpi_two_clusters 2 3 3m --wet-border --set output.enabled=true --set output.every=5ms)
+add_test(NAME mpi_kgd_fracture_flow_same_as_serial_on_2_and_3_ranks COMMAND /usr/bin/python3 ${same} ${crackle_exe}
+  ${PROJECT_SOURCE_DIR}/configs/verification/kgd_viscosity.yaml ${PROJECT_BINARY_DIR}/tests/mpi_kgd 2 3
+  --border --set fluid.wet=broken)
+# A checkpoint of fracture_flow on 2 ranks (its cells renumbered from the wet list, the clusters
+# written back into each part) restarts bit for bit.
+add_test(NAME mpi_fracture_flow_checkpoint_on_2_ranks_restarts_bit_for_bit COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/restart_on_ranks.py ${crackle_exe} ${PROJECT_SOURCE_DIR}/tests/stage/scenes/two_clusters_breakdown.yaml
+  ${PROJECT_BINARY_DIR}/tests/mpi_restart_flow 2 11000 --no-sigterm --set output.enabled=true --set output.every=5ms)
 set_tests_properties(mpi_brazilian_disc_with_contact_same_as_serial_on_2_and_3_ranks
   mpi_gravity_settling_contact_same_as_serial_on_2_and_3_ranks
-  mpi_hole_breakdown_injection_contact_same_as_serial_on_2_and_4_ranks PROPERTIES ENVIRONMENT "${mpi_env}")
+  mpi_hole_breakdown_injection_contact_same_as_serial_on_2_and_4_ranks
+  mpi_stage_two_clusters_fracture_flow_contact_same_as_serial_on_2_and_3_ranks
+  mpi_kgd_fracture_flow_same_as_serial_on_2_and_3_ranks mpi_fracture_flow_checkpoint_on_2_ranks_restarts_bit_for_bit PROPERTIES ENVIRONMENT "${mpi_env}")
 set_tests_properties(mpi_brazilian_disc_same_as_serial_on_2_and_3_ranks mpi_kirsch_plain_fem_same_as_serial_on_2_and_3_ranks
   mpi_geophones_same_as_serial_on_2_and_3_ranks mpi_p_wave_same_as_serial_on_2_ranks
   mpi_bedding_tension_same_as_serial_on_3_ranks PROPERTIES ENVIRONMENT "${mpi_env}")

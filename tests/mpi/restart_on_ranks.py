@@ -7,9 +7,9 @@ restart on another number of ranks is refused, exit 2, each rank saying why. SIG
 which passes it to every rank, stops them all at one step, each writing its checkpoint, and the
 restart is again the run left alone's.
 
-usage: restart_on_ranks.py CRACKLE SCENE WORK_DIR RANKS STOP_STEP [--long-end TIME] [--set KEY=VALUE ...]
+usage: restart_on_ranks.py CRACKLE SCENE WORK_DIR RANKS STOP_STEP [--long-end TIME] [--no-sigterm] [--set KEY=VALUE ...]
   --long-end: the end of the run that SIGTERM stops (default 2 ms): long enough that the signal
-  finds it stepping"""
+  finds it stepping; --no-sigterm: the stop and restart only"""
 import os
 import shutil
 import signal
@@ -23,6 +23,8 @@ import numpy as np
 crackle, scene, work, ranks, stop = sys.argv[1:6]
 sets = sys.argv[6:]
 long_end = "2 ms"
+sigterm = "--no-sigterm" not in sets
+sets = [a for a in sets if a != "--no-sigterm"]
 if "--long-end" in sets:
     i = sets.index("--long-end")
     long_end = sets[i + 1]
@@ -98,6 +100,8 @@ with h5py.File(os.path.join(whole, "results.h5")) as fa, h5py.File(os.path.join(
     bad = [n for n in sets_ if n not in fb or not np.array_equal(fa[n][()], fb[n][()])]
     check(not bad, f"results.h5: {len(sets_)} datasets bit for bit the run left alone's ({bad[:3]})")
 
+if not sigterm:
+    sys.exit(1 if failures else 0)
 # SIGTERM: on a longer run (so that the signal finds it stepping), against that run left alone.
 sets += ["--set", f"time.end={long_end}"]
 for d in ["whole_long", "signalled", "signalled.partial"]:

@@ -9,7 +9,7 @@ partition border through a crack that breaks); with --contact-border, it must en
 contact pairs whose slave and face are on two ranks (a border through a contact); with
 --wet-border, wet crack elements owned by two ranks or more (a border through the wet fracture).
 A scene with contact: the summary's contact block the same, its work to 1e-12; with a fluid: the
-summary's fluid block and fluid_pressure.csv exactly.
+summary's fluid block, fluid_pressure.csv and fluid_profile.csv exactly.
 
 usage: same_as_serial.py CRACKLE SCENE WORK_DIR RANKS... [--border] [--contact-border] [--wet-border] [--verification-rel TOL] [--set KEY=VALUE ...]
   RANKS: a count of ranks, split along the curve; with an m (3m), split by METIS; with t and a
@@ -137,7 +137,7 @@ for n in ranks:
         if wet_border:
             by_rank = b.get("wet_elements_by_rank", [])
             check(sum(1 for w in by_rank if w > 0) >= 2, f"{n} ranks: wet elements by rank {by_rank}")
-    for name in ["fluid_pressure.csv"]:
+    for name in ["fluid_pressure.csv", "fluid_profile.csv"]:
         if os.path.exists(os.path.join(serial_dir, name)):
             a, b = (os.path.join(d, name) for d in (serial_dir, out))
             check(os.path.exists(b) and open(a, "rb").read() == open(b, "rb").read(), f"{n} ranks: {name} byte for byte")

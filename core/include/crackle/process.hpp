@@ -68,6 +68,9 @@ class Process : public Object {
   // Whether, split, it computes over the whole model on every rank alike (RunContext::replica,
   // crackle/whole_replica.hpp): contact, whose surface any two ranks' fragments share.
   virtual bool runsOnWholeModel() const { return false; }
+  // Whether a process that runs across ranks cannot with its parameters: then `where` and `why`
+  // say which key and why (a fluid driver's `wet: opened`), for the refusal at check and run.
+  virtual bool refusesAcrossRanks(Place& /*where*/, std::string& /*why*/) const { return false; }
 };
 
 class Load : public Process {

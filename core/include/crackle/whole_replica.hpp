@@ -5,7 +5,7 @@
 // the nodes it reads from their owners, and its forces go to the part's nodes in the order the
 // serial run adds them (lendForces, returnForces), so that the split run stays bit for bit.
 // What it costs: the whole mesh's arrays on every rank, and each step one all-gather of the
-// nodes it reads (docs/mpi.md, "Contact across ranks").
+// nodes it reads (docs/mpi.md, "Contact and the fluid across ranks").
 #include <initializer_list>
 #include <utility>
 #include <vector>
