@@ -239,6 +239,19 @@ void Engine::search(const Model& m) {
   }
   dirty_ = false;
   ++searches_;
+  markPairsHere();
+}
+
+void Engine::markPairsHere() {
+  if (!replica_) return;
+  const Faces& f = surface_.faces();
+  const Slaves& sl = surface_.slaves();
+  const auto held = [&](Index n) { return replica_->localOf(n) != kNone; };
+  here_.resize(static_cast<std::size_t>(pairs_.size()));
+  for (Index k = 0; k < pairs_.size(); ++k) {
+    const Index e = pairs_.face[k];
+    here_[static_cast<std::size_t>(k)] = held(sl.node[pairs_.slave[k]]) || held(f.n0[e]) || held(f.n1[e]);
+  }
 }
 
 void Engine::computePairForces(const Model& m) {
@@ -258,12 +271,13 @@ void Engine::computePairForces(const Model& m) {
     const Index node = sl.node[s];
     const double px = nd.x(node), py = nd.y(node);
     for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k)
-      if (pair::measure(f, nd, P, k, px, py, ramp)) {
+      if (pairHere(k) && pair::measure(f, nd, P, k, px, py, ramp)) {
         ++overruns;
 #pragma omp critical(contact_overrun)
         overrun_node = overrun_node == kNone ? node : std::min(overrun_node, node);
       }
-    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k) pair::force(f, nd, P, k, sl.stiffness[s], law);
+    for (Index k = slave_begin_[s]; k < slave_begin_[s + 1]; ++k)
+      if (pairHere(k)) pair::force(f, nd, P, k, sl.stiffness[s], law);
   }
   if (overruns > 0 && s_.stop_on_overrun) {
     char text[400];
@@ -430,7 +444,12 @@ double Engine::worstStableTimeStep(const Model& m, Index& node) const {
 
 Index Engine::activeCount() const {
   Index n = 0;
-  for (std::uint8_t a : pairs_.active) n += a;
+  if (!replica_) {
+    for (std::uint8_t a : pairs_.active) n += a;
+    return n;
+  }
+  const Slaves& sl = surface_.slaves();
+  for (Index k = 0; k < pairs_.size(); ++k) n += pairs_.active[k] && replica_->owns(sl.node[pairs_.slave[k]]);
   return n;
 }
 
@@ -470,6 +489,7 @@ void Engine::load(const StateReader& r) {
   surface_.load(r);
   stateFields(*this, LoadFields{r});
   limit_ = StepLimit{};  // counted anew from the loaded faces and slaves
+  markPairsHere();
 }
 
 }  // namespace crackle::contact

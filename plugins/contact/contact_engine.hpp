@@ -94,7 +94,10 @@ class Engine {
   double bufferDistance() const { return buffer_dist_; }
   double endRamp() const { return end_ramp_; }
   long searches() const { return searches_; }
+  // Pairs in contact; split, those whose slave this rank owns (the ranks' counts add up).
   Index activeCount() const;
+  // Split: whether pair k touches a node this rank holds (the only pairs it computes).
+  bool pairHere(Index k) const { return !replica_ || here_[static_cast<std::size_t>(k)]; }
   // A checkpoint: the surface, the candidate pairs with their friction history, the search
   // bookkeeping and the work (the grid and scratch lists are rebuilt at each search).
   void save(StateWriter& w) const;
@@ -125,6 +128,11 @@ class Engine {
   double work_ = 0.0;
   bool forces_done_ = false;  // a step has been integrated since setup
   const WholeReplica* replica_ = nullptr;
+  // Split: per pair, whether it touches a node this rank holds. The others' forces reach no node
+  // here, so they are not computed (their history here goes stale, unread): each rank computes
+  // about its share of the pairs, while the search stays whole.
+  std::vector<std::uint8_t> here_;
+  void markPairsHere();
   // stableTimeStep's terms per mesh vertex over a surface's faces, from its slaves (their lengths
   // and sizes are checkpointed; these are counted anew from them after a load).
   struct StepLimit {

@@ -123,15 +123,15 @@ void PenaltyContact::afterStep(Model& m, RunContext& ctx) {
 
 // Active pairs whose slave is one rank's and a node of whose face is another's: contact across a
 // border of the split.
-Index PenaltyContact::activePairsAcrossRanks() const {
+long PenaltyContact::activePairsAcrossRanks() const {
   const Pairs& P = engine_.pairs();
   const Faces& f = engine_.surface().faces();
   const std::vector<Index>& slave_node = engine_.surface().slaves().node;
   const std::vector<int>& rank = replica_->nodeRanks();
-  Index across = 0;
+  long across = 0;
   for (Index k = 0; k < P.size(); ++k) {
-    if (!P.active[k]) continue;
     const int r = rank[static_cast<std::size_t>(slave_node[static_cast<std::size_t>(P.slave[k])])];
+    if (!P.active[k] || r != replica_->comm().rank()) continue;  // each pair counted by its slave's owner
     const Index e = P.face[k];
     across += rank[static_cast<std::size_t>(f.n0[e])] != r || rank[static_cast<std::size_t>(f.n1[e])] != r;
   }
@@ -139,11 +139,19 @@ Index PenaltyContact::activePairsAcrossRanks() const {
 }
 
 void PenaltyContact::finish(Model&, RunContext& ctx, nlohmann::json& summary) {
-  summary["contact"] = {
-      {"faces", engine_.surface().faces().size()},     {"candidate_pairs", engine_.pairs().size()},
-      {"active_pairs", engine_.activeCount()},         {"searches", engine_.searches()},
-      {"normal_penalty_Pa", settings_.normal_penalty}, {"work_J_per_m", sumOver(ctx.comm, engine_.work())}};
-  if (replica_) summary["contact"]["active_pairs_across_ranks"] = activePairsAcrossRanks();
+  long active = engine_.activeCount();  // split: each rank's pairs, summed
+  if (ctx.comm) ctx.comm->sum(&active, 1);
+  summary["contact"] = {{"faces", engine_.surface().faces().size()},
+                        {"candidate_pairs", engine_.pairs().size()},
+                        {"active_pairs", active},
+                        {"searches", engine_.searches()},
+                        {"normal_penalty_Pa", settings_.normal_penalty},
+                        {"work_J_per_m", sumOver(ctx.comm, engine_.work())}};
+  if (replica_) {
+    long across = activePairsAcrossRanks();
+    ctx.comm->sum(&across, 1);
+    summary["contact"]["active_pairs_across_ranks"] = across;
+  }
 }
 
 }  // namespace crackle::contact

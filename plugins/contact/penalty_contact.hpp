@@ -31,7 +31,7 @@ class PenaltyContact final : public Contact {
   const Engine& engine() const { return engine_; }
 
  private:
-  Index activePairsAcrossRanks() const;
+  long activePairsAcrossRanks() const;  // on this rank: the pairs whose slave it owns
   Settings settings_;
   bool normal_given_ = false, tangential_given_ = false;
   std::vector<std::string> surfaces_;
