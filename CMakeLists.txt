@@ -37,13 +37,30 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 find_package(Boost 1.73 REQUIRED COMPONENTS program_options filesystem)
 find_package(yaml-cpp REQUIRED)
+# The MPI build takes Debian's parallel HDF5 (libhdf5-openmpi-dev, C and C++), whose wrappers name
+# it, so that the ranks of a split run write the fields of each output into one results.h5
+# (core/run/parallel_fields.cpp); without it the fields are gathered to rank 0, which writes them.
+if(CRACKLE_MPI AND EXISTS /usr/bin/h5pcc.openmpi AND EXISTS /usr/bin/h5c++.openmpi)
+  set(HDF5_C_COMPILER_EXECUTABLE /usr/bin/h5pcc.openmpi CACHE FILEPATH "parallel HDF5's C wrapper")
+  set(HDF5_CXX_COMPILER_EXECUTABLE /usr/bin/h5c++.openmpi CACHE FILEPATH "parallel HDF5's C++ wrapper")
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
+set(CRACKLE_PARALLEL_HDF5 OFF)
+if(CRACKLE_MPI AND HDF5_IS_PARALLEL)
+  set(CRACKLE_PARALLEL_HDF5 ON)
+endif()
+if(CRACKLE_MPI)
+  message(STATUS "crackle: split runs write results.h5 through parallel HDF5: ${CRACKLE_PARALLEL_HDF5}")
+endif()
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 # Google Highway: the vectorised loops, dispatched at run time to the processor's instruction set.
 find_package(hwy REQUIRED)
 if(CRACKLE_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+endif()
+if(CRACKLE_PARALLEL_HDF5)  # parallel HDF5's headers include mpi.h
+  set_property(TARGET HDF5::HDF5 APPEND PROPERTY INTERFACE_LINK_LIBRARIES MPI::MPI_C)
 endif()
 find_package(PkgConfig REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)

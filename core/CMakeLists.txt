@@ -64,6 +64,9 @@ target_link_libraries(crackle_run PRIVATE ${METIS_LIBRARY})
 if(CRACKLE_MPI)  # only run/mpi_ranks.cpp speaks MPI; the rest sees crackle::Communicator
   target_link_libraries(crackle_run PRIVATE MPI::MPI_CXX)
   target_compile_definitions(crackle_run PRIVATE CRACKLE_WITH_MPI)
+  if(CRACKLE_PARALLEL_HDF5)  # and run/parallel_fields.cpp, for parallel HDF5's file access
+    target_compile_definitions(crackle_run PRIVATE CRACKLE_PARALLEL_HDF5)
+  endif()
 endif()
 # Not for plugins: installed for the executable, not exported with the SDK.
 install(TARGETS crackle_mesh crackle_run LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -13,7 +13,7 @@ if [ "${1:-}" = "--test" ]; then
   pkgs+=(python3-paraview xvfb xauth)                      # xauth: xvfb-run needs it
   pkgs+=(python3-yaml)                                     # tests/gold/gold.py reads the gold files
   pkgs+=(slurm-wlm munge)                                  # tests/verification/slurm_real.py: a real Slurm
-  pkgs+=(libopenmpi-dev openmpi-bin)                       # the test build is the MPI build (tests/mpi)
+  pkgs+=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev)   # the test build is the MPI build (tests/mpi)
   pkgs+=(clang-format)                                     # tests/style: the tree matches .clang-format
 fi
 missing=()

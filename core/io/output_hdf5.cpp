@@ -32,14 +32,25 @@ const char* kCracksXdmfName = "cracks.xdmf";
 // Components as stored: 2-D vectors get z = 0 so that ParaView sees 3-vectors.
 int storedComponents(int components) { return components == 2 ? 3 : components; }
 
-// Creates the dataset, or overwrites it when `replace` (same name, same shape).
+// Creates the dataset, or overwrites it when `replace` (same name, same shape). Without `data`,
+// the dataset is allocated and left for the ranks of a split run to write (parallel HDF5 writes
+// only into space allocated before).
 template <class T>
 void writeDataset(H5::Group& group, const std::string& name, const H5::PredType& type, const T* data, hsize_t rows,
                   hsize_t cols, bool replace = false) {
   const hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
-  H5::DataSet set = replace ? group.openDataSet(name) : group.createDataSet(name, type, space);
-  set.write(data, type);
+  H5::DataSet set;
+  if (replace) {
+    set = group.openDataSet(name);
+  } else if (data) {
+    set = group.createDataSet(name, type, space);
+  } else {
+    H5::DSetCreatPropList early;
+    early.setAllocTime(H5D_ALLOC_TIME_EARLY);
+    set = group.createDataSet(name, type, space, early);
+  }
+  if (data) set.write(data, type);
   set.close();  // a failure throws here (the destructor would only print it)
 }
 
@@ -62,25 +73,6 @@ struct FieldOut {
   std::size_t count;
 };
 
-// One array as stored: a field whole, or one named component of it.
-struct ArrayOut {
-  std::string name;
-  int component;   // -1: all of the field's components
-  int components;  // as stored
-};
-
-// The arrays a field is stored as: `stress` as stress_xx, stress_yy, ... (ParaView shows
-// names, not component indices); others whole, 2-D vectors as 3-vectors.
-std::vector<ArrayOut> arraysOf(const FieldSource& f) {
-  std::vector<ArrayOut> out;
-  if (f.component_names.size() == static_cast<std::size_t>(f.components) && f.components > 1) {
-    for (int c = 0; c < f.components; ++c) out.push_back({f.name + "_" + f.component_names[c], c, 1});
-  } else {
-    out.push_back({f.name, -1, storedComponents(f.components)});
-  }
-  return out;
-}
-
 // The reason a write failed, when the system gave one (HDF5 says only "H5Fflush failed").
 std::string systemReason() {
   const int e = errno;
@@ -90,6 +82,18 @@ std::string systemReason() {
 }
 
 }  // namespace
+
+// The arrays a field is stored as: `stress` as stress_xx, stress_yy, ... (ParaView shows
+// names, not component indices); others whole, 2-D vectors as 3-vectors.
+std::vector<StoredArray> storedArrays(const FieldSource& f) {
+  std::vector<StoredArray> out;
+  if (f.component_names.size() == static_cast<std::size_t>(f.components) && f.components > 1) {
+    for (int c = 0; c < f.components; ++c) out.push_back({f.name + "_" + f.component_names[c], c, 1});
+  } else {
+    out.push_back({f.name, -1, storedComponents(f.components)});
+  }
+  return out;
+}
 
 struct ResultsWriter::Impl {
   fs::path dir;
@@ -105,7 +109,11 @@ struct ResultsWriter::Impl {
   std::vector<std::int32_t> integers;
 
   void writeMesh(const Model& model);
-  void writeField(H5::Group& group, const FieldOut& f, bool replace);
+  void writeField(H5::Group& group, const FieldOut& f, bool replace, bool values = true);
+  // An output's group and fields (their values, or only their datasets); whether it replaced
+  // the previous output (same time).
+  bool writeOutput(const Model& model, bool values);
+  bool deferred_replace = false;  // the output begun replaces the previous one
   void resume(long outputs);
   void writeXdmf() const;
   void writeXdmfFile(const char* file_name, bool bulk, bool cracks) const;
@@ -173,11 +181,22 @@ void ResultsWriter::Impl::writeMesh(const Model& model) {
 }
 
 // A field's arrays into `group`: doubles, or int32 for integer fields.
-void ResultsWriter::Impl::writeField(H5::Group& group, const FieldOut& f, bool replace) {
+void ResultsWriter::Impl::writeField(H5::Group& group, const FieldOut& f, bool replace, bool values) {
+  if (!values) {  // the datasets only, for the ranks to fill
+    for (const StoredArray& a : storedArrays(*f.source))
+      if (f.source->integer) {
+        writeDataset<std::int32_t>(group, a.name, H5::PredType::NATIVE_INT32, nullptr, f.count,
+                                   static_cast<hsize_t>(a.components), replace);
+      } else {
+        writeDataset<double>(group, a.name, H5::PredType::NATIVE_DOUBLE, nullptr, f.count,
+                             static_cast<hsize_t>(a.components), replace);
+      }
+    return;
+  }
   const int comps = f.source->components;
   buffer.assign(f.count * static_cast<std::size_t>(comps), 0.0);
   f.source->fill(buffer);
-  for (const ArrayOut& a : arraysOf(*f.source)) {
+  for (const StoredArray& a : storedArrays(*f.source)) {
     const std::size_t width = static_cast<std::size_t>(a.components);
     stored.assign(width * f.count, 0.0);
     for (std::size_t i = 0; i < f.count; ++i) {
@@ -259,7 +278,7 @@ std::string ResultsWriter::Impl::xdmfGrid(std::size_t step, bool cracks) const {
     const FieldSource::On on = f.source->on;
     if (on != FieldSource::On::Node && (on == FieldSource::On::Crack) != cracks) continue;
     const std::string group = f.source->constant ? "/mesh/fields/" : "/steps/" + std::to_string(step) + "/";
-    for (const ArrayOut& a : arraysOf(*f.source)) {
+    for (const StoredArray& a : storedArrays(*f.source)) {
       const int comps = a.components;
       const char* type = comps == 1 ? "Scalar" : comps == 3 ? "Vector" : "Matrix";
       const char* center = on == FieldSource::On::Node ? "Node" : "Cell";
@@ -352,25 +371,55 @@ ResultsWriter::~ResultsWriter() = default;
 
 int ResultsWriter::outputs() const { return static_cast<int>(impl_->times.size()); }
 
-void ResultsWriter::write(const Model& model) {
-  Impl& w = *impl_;
+bool ResultsWriter::Impl::writeOutput(const Model& model, bool values) {
   // A second output at the time of the last one replaces it: a temporal collection with two
   // grids at one time shows ParaView an empty data set.
-  const bool replace = !w.times.empty() && model.time == w.times.back();
-  const std::size_t step = replace ? w.times.size() - 1 : w.times.size();
+  const bool replace = !times.empty() && model.time == times.back();
+  const std::size_t step = replace ? times.size() - 1 : times.size();
   try {
     errno = 0;
     const std::string path = "/steps/" + std::to_string(step);
-    H5::Group group = replace ? w.file.openGroup(path) : w.file.createGroup(path);
+    H5::Group group = replace ? file.openGroup(path) : file.createGroup(path);
     writeScalarAttribute(group, "time", H5::PredType::NATIVE_DOUBLE, model.time, replace);
     writeScalarAttribute(group, "step", H5::PredType::NATIVE_LONG, model.step, replace);
-    for (const FieldOut& f : w.fields)
-      if (!f.source->constant) w.writeField(group, f, replace);
-    w.file.flush(H5F_SCOPE_GLOBAL);
+    for (const FieldOut& f : fields)
+      if (!f.source->constant) writeField(group, f, replace, values);
+    file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    fail("", e);
+  }
+  return replace;
+}
+
+void ResultsWriter::write(const Model& model) {
+  Impl& w = *impl_;
+  const bool replaced = w.writeOutput(model, true);
+  if (!replaced) w.times.push_back(model.time);
+  w.writeXdmf();
+  writeSeries(model);
+}
+
+std::string ResultsWriter::beginOutput(const Model& model) {
+  Impl& w = *impl_;
+  w.deferred_replace = w.writeOutput(model, false);
+  const std::size_t step = w.deferred_replace ? w.times.size() - 1 : w.times.size();
+  try {
+    w.file.close();
   } catch (const H5::Exception& e) {
     w.fail("", e);
   }
-  if (!replace) w.times.push_back(model.time);
+  return "/steps/" + std::to_string(step);
+}
+
+void ResultsWriter::finishOutput(const Model& model) {
+  Impl& w = *impl_;
+  try {
+    errno = 0;
+    w.file = H5::H5File((w.dir / kH5Name).string(), H5F_ACC_RDWR);
+  } catch (const H5::Exception& e) {
+    w.fail("", e);
+  }
+  if (!w.deferred_replace) w.times.push_back(model.time);
   w.writeXdmf();
   writeSeries(model);
 }

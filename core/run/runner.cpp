@@ -218,12 +218,16 @@ class StopSignals {
 namespace {
 
 // The field outputs: one at the start and at every output.every (their clock the output stage's).
-// A split run (docs/mpi.md) gathers the fields to rank 0, which writes them over the whole mesh.
+// A split run (docs/mpi.md): rank 0 writes the mesh and the constant fields (gathered to it once)
+// and each output's group, and every rank writes the values it owns into it through parallel
+// HDF5; in a build without parallel HDF5 the fields are gathered to rank 0, which writes them.
 class FieldOutputs {
  public:
   FieldOutputs(const Scene& S, const RunOptions& options, const RunnerState& resumed)
       : sim_(*S.sim),
         whole_(S.whole.get()),
+        comm_(S.comm),
+        path_((std::filesystem::path(options.out_dir) / "results.h5").string()),
         every_(S.output_every),
         last_(resumed.last_output),
         next_(resumed.next_output) {
@@ -233,6 +237,7 @@ class FieldOutputs {
     if (S.comm) {
       gathered_ = std::make_unique<GatheredFields>(m, whole_, S.output_fields, *S.comm);
       gathered_->gather();  // the constant fields, which the writer writes with the mesh
+      if (writesFieldsInParallel()) parallel_ = std::make_unique<ParallelFields>(m, S.output_fields, *S.comm);
     }
     const Model& written = whole_ ? *whole_ : m;
     if (!S.comm || S.comm->rank() == 0)
@@ -277,16 +282,27 @@ class FieldOutputs {
   }
   void write(bool gather = true) {
     const auto t0 = Clock::now();
-    if (gathered_ && gather) gathered_->gather();
-    if (writer_) withWritten([&](const Model& w) { writer_->write(w); });
+    if (parallel_) {
+      std::string group;  // rank 0 makes the output's datasets, every rank writes its values
+      if (writer_) withWritten([&](const Model& w) { group = writer_->beginOutput(w); });
+      comm_->broadcast(group, 0);
+      parallel_->write(path_, group);
+      if (writer_) withWritten([&](const Model& w) { writer_->finishOutput(w); });
+    } else {
+      if (gathered_ && gather) gathered_->gather();
+      if (writer_) withWritten([&](const Model& w) { writer_->write(w); });
+    }
     last_ = sim_.model().time;
     sim_.stageSeconds()[static_cast<size_t>(Stage::Output)] += std::chrono::duration<double>(Clock::now() - t0).count();
   }
   Simulation& sim_;
   Model* whole_;
+  const Communicator* comm_;
+  std::string path_;  // results.h5
   double every_, last_, next_;
   bool on_ = false;
   std::unique_ptr<GatheredFields> gathered_;
+  std::unique_ptr<ParallelFields> parallel_;
   std::unique_ptr<ResultsWriter> writer_;
 };
 
@@ -358,11 +374,13 @@ nlohmann::json runSummary(const Scene& S, const ThreadChoice& choice, const Ener
                        {"crack_elements", part.split() ? part.global_cracks : m.cracks.size()},
                        {"broken_crack_elements", broken[0]}};
   if (S.comm)
-    summary["ranks"] = {{"count", S.comm->size()},
-                        {"ghost_nodes", S.partition.ghost_nodes},
-                        {"crack_elements_on_two_ranks", S.partition.shared_cracks},
-                        {"broken_on_borders", broken[1]},
-                        {"work_imbalance", S.partition.imbalance}};
+    summary["ranks"] = {
+        {"count", S.comm->size()},
+        {"ghost_nodes", S.partition.ghost_nodes},
+        {"crack_elements_on_two_ranks", S.partition.shared_cracks},
+        {"broken_on_borders", broken[1]},
+        {"work_imbalance", S.partition.imbalance},
+        {"fields_written", writesFieldsInParallel() ? "by every rank, parallel HDF5" : "by rank 0, gathered"}};
   summary["energy_J_per_m"] = {{"kinetic", sim.kineticEnergy()}, {"strain", sim.strainEnergy()}};
   summary["energy_balance"] = energy.summary();
   summary["stages"] = sim.activeStages();

@@ -77,9 +77,7 @@ void splitAcrossRanks(Scene& S, const Communicator& comm, bool metis, bool repli
   model.fields.push_back(std::move(rank));
 }
 
-namespace {
-
-bool isOwned(const Model& m, FieldSource::On on, std::size_t i) {
+bool ownsEntity(const Model& m, FieldSource::On on, std::size_t i) {
   const Partition& p = m.partition;
   switch (on) {
     case FieldSource::On::Node: return static_cast<Index>(i) < p.owned_nodes;
@@ -89,12 +87,14 @@ bool isOwned(const Model& m, FieldSource::On on, std::size_t i) {
   return false;
 }
 
-const std::vector<Index>& globalOf(const Model& m, FieldSource::On on) {
+const std::vector<Index>& globalIndices(const Model& m, FieldSource::On on) {
   const Partition& p = m.partition;
   return on == FieldSource::On::Node       ? p.node_global
          : on == FieldSource::On::Triangle ? p.triangle_global
                                            : p.crack_global;
 }
+
+namespace {
 
 template <class T>
 void put(std::string& out, T v) {
@@ -134,9 +134,9 @@ void GatheredFields::gather() {
     const std::size_t n = entityCount(part_, f->on), c = static_cast<std::size_t>(f->components);
     buffer_.assign(n * c, 0.0);
     f->fill(buffer_);
-    const std::vector<Index>& global = globalOf(part_, f->on);
+    const std::vector<Index>& global = globalIndices(part_, f->on);
     for (std::size_t i = 0; i < n; ++i) {
-      if (!isOwned(part_, f->on, i)) continue;
+      if (!ownsEntity(part_, f->on, i)) continue;
       put(mine, global[i]);
       mine.append(reinterpret_cast<const char*>(buffer_.data() + i * c), c * sizeof(double));
     }

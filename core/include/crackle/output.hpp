@@ -21,6 +21,12 @@ class ResultsWriter {
   ~ResultsWriter();
   // One output at model.time; one at the time of the previous output replaces that one.
   void write(const Model& model);
+  // The same in two halves, for a split run through parallel HDF5 (core/run/parallel_fields.cpp):
+  // beginOutput() makes the output's group with its datasets allocated but not written, closes
+  // the file for the ranks to open together and returns the group's path; finishOutput(), once
+  // they wrote the values, opens it again and brings the XDMF and the series up to date.
+  std::string beginOutput(const Model& model);
+  void finishOutput(const Model& model);
   int outputs() const;
   // Brings /series/<name> up to date with model.series (write() does it too): for series that
   // grow after the last field output, e.g. in the processes' finish().
@@ -30,6 +36,15 @@ class ResultsWriter {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// How a field is stored: whole (2-D vectors as 3-vectors, for ParaView), or one array a named
+// component (`stress` as stress_xx, ...). `component` -1: all of the field's.
+struct StoredArray {
+  std::string name;
+  int component;
+  int components;
+};
+std::vector<StoredArray> storedArrays(const FieldSource& f);
 
 // Adds the kernel's standard fields to model.fields: displacement, velocity (node vectors),
 // stress (xx, yy, xy, zz), sigma_1 and sigma_3 (max and min in-plane principal), material;

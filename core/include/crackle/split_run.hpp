@@ -50,4 +50,30 @@ class GatheredFields {
   std::vector<double> buffer_;
 };
 
+// Whether this rank owns entity i of its part (a node, triangle or crack element), and the whole
+// model's index of each of the part's.
+bool ownsEntity(const Model& part, FieldSource::On on, std::size_t i);
+const std::vector<Index>& globalIndices(const Model& part, FieldSource::On on);
+
+// Whether this build writes a split run's fields through parallel HDF5 (ParallelFields);
+// otherwise they are gathered to rank 0 (GatheredFields).
+bool writesFieldsInParallel();
+
+// Every selected field that changes between outputs, each rank writing the values of what it
+// owns into the datasets rank 0's ResultsWriter::beginOutput() made, through parallel HDF5
+// (MPI-IO): no rank holds another's values.
+class ParallelFields {
+ public:
+  ParallelFields(const Model& part, const std::vector<std::string>& selected, const Communicator& comm);
+  // Collective: into group `group` of the HDF5 file `path`, closed by rank 0 before.
+  void write(const std::string& path, const std::string& group);
+
+ private:
+  const Model& part_;
+  const Communicator& comm_;
+  std::vector<const FieldSource*> fields_;
+  std::vector<double> values_, stored_;
+  std::vector<unsigned long long> points_;  // (row, column) of each value written
+};
+
 }  // namespace crackle
