@@ -423,6 +423,7 @@ void finishRun(Scene& S, const RunOptions& options, FieldOutputs& outputs, int s
   Simulation& sim = *S.sim;
   Model& m = sim.model();
   bool has_detector = false;
+  S.ctx.stopped = stop != 0;
   for (const auto& p : sim.processes()) {
     p->finish(m, S.ctx, summary);
     has_detector |= p->stage() == Stage::Events;

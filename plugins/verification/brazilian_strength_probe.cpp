@@ -65,7 +65,8 @@ void BrazilianStrengthProbe::addForces(Model& m) {
   }
 }
 
-void BrazilianStrengthProbe::finish(Model& m, RunContext&, nlohmann::json& summary) {
+void BrazilianStrengthProbe::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
+  if (ctx.stopped) return;  // measured at the end of the restart that continues the run
   if (!(peak_ > 0.0))
     throw std::runtime_error("brazilian_strength_probe: the arcs carried no compressive load (are they loaded?)");
   if (last_ > 0.5 * peak_)

@@ -48,6 +48,7 @@ bool FractureEnergyProbe::setup(Model& m, RunContext&) {
 }
 
 void FractureEnergyProbe::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
+  if (ctx.stopped) return;  // measured at the end of the restart that continues the run
   const auto& g = m.crack_laws[static_cast<size_t>(group_)];
   const Partition& part = m.partition;
   double sums[3] = {0.0, 0.0, 0.0};  // work, broken length, broken elements

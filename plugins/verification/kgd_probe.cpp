@@ -56,7 +56,8 @@ bool KgdProbe::setup(Model& m, RunContext&) {
   return true;
 }
 
-void KgdProbe::finish(Model& m, RunContext&, nlohmann::json& summary) {
+void KgdProbe::finish(Model& m, RunContext& ctx, nlohmann::json& summary) {
+  if (ctx.stopped) return;  // measured at the end of the restart that continues the run
   const auto field =
       std::find_if(m.fields.begin(), m.fields.end(), [](const FieldSource& f) { return f.name == "wet"; });
   const auto series =

@@ -73,7 +73,8 @@ void SneddonProbe::afterStep(Model& m, RunContext&) {
   ++samples_;
 }
 
-void SneddonProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
+void SneddonProbe::finish(Model&, RunContext& ctx, nlohmann::json& summary) {
+  if (ctx.stopped) return;  // measured at the end of the restart that continues the run
   if (samples_ == 0) throw std::runtime_error("sneddon_probe: the run ended before 'from'");
   const double p = p_.real("pressure"), a = half_length_, n = static_cast<double>(samples_);
   const double w_expected = 4 * p * a / plane_modulus_, w = opening_sum_ / n;

@@ -91,7 +91,8 @@ void WaveSpeedProbe::afterStep(Model& m, RunContext&) {
   }
 }
 
-void WaveSpeedProbe::finish(Model&, RunContext&, nlohmann::json& summary) {
+void WaveSpeedProbe::finish(Model&, RunContext& ctx, nlohmann::json& summary) {
+  if (ctx.stopped) return;  // measured at the end of the restart that continues the run
   for (const auto& p : probes_)
     if (!p.found) {
       std::ostringstream s;

@@ -18,3 +18,10 @@ set_tests_properties(restart_stopped_twice_at_steps_continues_bit_for_bit restar
   restart_after_sigint_files_valid_and_bit_for_bit PROPERTIES FIXTURES_REQUIRED restart_reference)
 # The same scene with the fracture_flow driver: its network's state travels in the checkpoint.
 restart_test(restart_fracture_flow_stopped_twice_continues_bit_for_bit fracture_flow)
+# A verification monitor's verdict waits for the end of the restart: the stopped Brazilian disc
+# (its strength probe) exits 143, and the restart's verification block is the run left alone's.
+add_test(NAME restart_monitor_verdict_waits_for_the_restarts_end COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/monitor_after_restart.py $<TARGET_FILE:crackle>
+  ${PROJECT_SOURCE_DIR}/configs/verification/brazilian_disc.yaml ${PROJECT_BINARY_DIR}/tests/restart/monitor 12000)
+set_tests_properties(restart_monitor_verdict_waits_for_the_restarts_end PROPERTIES
+  ENVIRONMENT "CRACKLE_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 900)

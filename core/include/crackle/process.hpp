@@ -33,6 +33,9 @@ struct RunContext {
   const Communicator* comm = nullptr;
   // On a split run with a process that runsOnWholeModel(): the whole model on this rank.
   WholeReplica* replica = nullptr;
+  // In finish(): the run stops before its end (a signal, --stop-after-steps) and will be
+  // continued; a verdict on the whole run (a monitor's) waits for the end of the restart.
+  bool stopped = false;
 };
 
 class Process : public Object {
