@@ -160,11 +160,23 @@ void EnergyBalance::finish() {
   Index hot = 0;
   double hottest = -1.0;
   for (Index i = 0; i < N.size(); ++i) {
+    if (!m.owns(i)) continue;  // a ghost is its owner's
     const double k = N.mass[i] * (N.vx[i] * N.vx[i] + N.vy[i] * N.vy[i]);
     if (!(k <= hottest)) {  // NaN counts as the hottest
       hottest = k;
       hot = i;
     }
+  }
+  std::ostringstream where;
+  where.precision(4);
+  where << (m.partition.split() ? m.partition.node_global[static_cast<std::size_t>(hot)] : hot) << " (" << N.x(hot)
+        << ", " << N.y(hot) << ") m";
+  std::string hot_node = where.str();
+  if (const Communicator* comm = sim_.communicator()) {
+    // Every rank stops here together (the terms are sums over the ranks): all name the node of
+    // the rank that holds the hottest, in the whole model's numbering.
+    const int rank = comm->rankOfMin(std::isnan(hottest) ? -std::numeric_limits<double>::infinity() : -hottest);
+    comm->broadcast(hot_node, rank);
   }
   std::ostringstream s;
   s.precision(4);
@@ -176,9 +188,8 @@ void EnergyBalance::finish() {
     << " % of the energy scale " << state_.scale << " J/m (tolerance " << 100.0 * settings_.tolerance
     << " %), (omega dt / 2)^2 of the velocity field " << rayleigh << " (stable: at most 1); kinetic " << t.kinetic
     << ", strain " << t.strain << ", cracks " << t.cracks << ", damping " << t.damping << ", external work "
-    << t.external << ", initial " << state_.initial << " J/m; largest kinetic energy at node " << hot << " ("
-    << N.x(hot) << ", " << N.y(hot)
-    << ") m. The step is too large for the scene, or a plugin's forces are not what it reports; "
+    << t.external << ", initial " << state_.initial << " J/m; largest kinetic energy at node " << hot_node
+    << ". The step is too large for the scene, or a plugin's forces are not what it reports; "
        "a smaller time.safety or dt tells which";
   throw InstabilityError(s.str());
 }
