@@ -183,14 +183,9 @@ void ResultsWriter::Impl::writeMesh(const Model& model) {
 // A field's arrays into `group`: doubles, or int32 for integer fields.
 void ResultsWriter::Impl::writeField(H5::Group& group, const FieldOut& f, bool replace, bool values) {
   if (!values) {  // the datasets only, for the ranks to fill
+    const H5::PredType& type = f.source->integer ? H5::PredType::NATIVE_INT32 : H5::PredType::NATIVE_DOUBLE;
     for (const StoredArray& a : storedArrays(*f.source))
-      if (f.source->integer) {
-        writeDataset<std::int32_t>(group, a.name, H5::PredType::NATIVE_INT32, nullptr, f.count,
-                                   static_cast<hsize_t>(a.components), replace);
-      } else {
-        writeDataset<double>(group, a.name, H5::PredType::NATIVE_DOUBLE, nullptr, f.count,
-                             static_cast<hsize_t>(a.components), replace);
-      }
+      writeDataset<double>(group, a.name, type, nullptr, f.count, static_cast<hsize_t>(a.components), replace);
     return;
   }
   const int comps = f.source->components;

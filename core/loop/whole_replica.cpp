@@ -11,6 +11,10 @@ WholeReplica::WholeReplica(Model& whole, Model& part, const Communicator& comm, 
   const std::vector<Index>& global = part.partition.node_global;
   for (std::size_t l = 0; l < global.size(); ++l)
     local_of_[static_cast<std::size_t>(global[l])] = static_cast<Index>(l);
+  crack_local_.assign(static_cast<std::size_t>(whole.cracks.size()), kNone);
+  const std::vector<Index>& cracks = part.partition.crack_global;
+  for (std::size_t l = 0; l < cracks.size(); ++l)
+    crack_local_[static_cast<std::size_t>(cracks[l])] = static_cast<Index>(l);
   counts_.reserve(static_cast<std::size_t>(comm.size()));
   cursor_.reserve(static_cast<std::size_t>(comm.size()));
   broken_.reserve(static_cast<std::size_t>(whole.cracks.size()));
@@ -69,15 +73,16 @@ void WholeReplica::returnForces(const std::vector<Index>& nodes) {
     }
 }
 
-const std::vector<Index>& WholeReplica::brokenThisStep(const std::vector<Index>& broke) {
+const std::vector<Index>& WholeReplica::brokenThisStep(const std::vector<Index>* broke) {
   if (broken_step_ == part_.step) return broken_;  // every rank asks as often: the same answer
   broken_step_ = part_.step;
   broken_.clear();
   mine_.clear();
   const Partition& p = part_.partition;
-  for (Index c : broke)
-    if (p.crack_owned[static_cast<std::size_t>(c)])
-      mine_.push_back(static_cast<double>(p.crack_global[static_cast<std::size_t>(c)]));
+  if (broke)
+    for (Index c : *broke)
+      if (p.crack_owned[static_cast<std::size_t>(c)])
+        mine_.push_back(static_cast<double>(p.crack_global[static_cast<std::size_t>(c)]));
   if (!comm_.any(!mine_.empty())) return broken_;  // the usual step: one small reduction
   comm_.allGather(mine_, all_, counts_);
   for (double c : all_) broken_.push_back(static_cast<Index>(c));

@@ -55,6 +55,9 @@ ParallelFields::ParallelFields(const Model& part, const std::vector<std::string>
     if (it == part.fields.end() || it->constant || globalCount(part, it->on) == 0) continue;
     if (std::find(fields_.begin(), fields_.end(), &*it) == fields_.end()) fields_.push_back(&*it);
   }
+  for (const FieldSource::On on : {FieldSource::On::Node, FieldSource::On::Triangle, FieldSource::On::Crack})
+    for (std::size_t i = 0; i < entityCount(part, on); ++i)
+      if (ownsEntity(part, on, i)) owned_[static_cast<int>(on)].push_back(i);
 }
 
 void ParallelFields::write(const std::string& path, const std::string& group) {
@@ -79,15 +82,13 @@ void ParallelFields::write(const std::string& path, const std::string& group) {
       const std::size_t width = static_cast<std::size_t>(a.components);
       stored_.clear();
       points_.clear();
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!ownsEntity(part_, f->on, i)) continue;
+      for (const std::size_t i : owned_[static_cast<int>(f->on)])
         for (std::size_t k = 0; k < width; ++k) {
           const std::size_t from = a.component >= 0 ? static_cast<std::size_t>(a.component) : k;
           stored_.push_back(a.component >= 0 || k < comps ? values_[comps * i + from] : 0.0);  // z of a 2-D vector: 0
           points_.push_back(static_cast<unsigned long long>(global[i]));
           if (width > 1) points_.push_back(k);
         }
-      }
       if (stored_.empty()) continue;  // independent writes: a rank that owns none writes none
       Handle space{H5Dget_space(set.id), H5Sclose};
       const hsize_t count = stored_.size();

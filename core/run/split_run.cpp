@@ -14,13 +14,13 @@ void refuseUnsplittable(const YAML::Node& R, const std::string& file,
                         const std::vector<std::shared_ptr<Process>>& processes, Diagnostics& diags) {
   for (const auto& p : processes) {
     if (!p) continue;
-    Place where;
-    std::string why;
-    if (p->runsAcrossRanks() && p->refusesAcrossRanks(where, why)) {
-      diags.error(where, "'" + p->name() + "' (" + p->typeName() + "): " + why + " (docs/mpi.md)");
+    if (p->runsAcrossRanks()) {
+      Place where;
+      std::string why;
+      if (p->refusesAcrossRanks(where, why))
+        diags.error(where, "'" + p->name() + "' (" + p->typeName() + "): " + why + " (docs/mpi.md)");
       continue;
     }
-    if (p->runsAcrossRanks()) continue;
     // Its block: a list entry "loads[2]" or a block of its own ("contact", "fluid", "events").
     const std::string& name = p->name();
     YAML::Node node;

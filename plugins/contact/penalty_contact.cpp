@@ -112,8 +112,7 @@ void PenaltyContact::afterStep(Model& m, RunContext& ctx) {
   if (replica_) {
     Model& whole = replica_->model();
     engine_.accumulateWork(whole);
-    static const std::vector<Index> none;
-    const std::vector<Index>& broke = replica_->brokenThisStep(ctx.broke_this_step ? *ctx.broke_this_step : none);
+    const std::vector<Index>& broke = replica_->brokenThisStep(ctx.broke_this_step);
     if (!broke.empty()) engine_.addBroken(whole, broke);
     return;
   }

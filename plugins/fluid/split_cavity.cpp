@@ -13,12 +13,7 @@ bool SplitCavity::refusesWet(const Params& driver, Place& where, std::string& wh
 Model& SplitCavity::begin(Model& part, const RunContext& ctx) {
   replica_ = ctx.replica;
   if (!replica_) return part;
-  Model& whole = replica_->prepare();
-  crack_local_.assign(static_cast<std::size_t>(whole.cracks.size()), kNone);
-  const std::vector<Index>& global = part.partition.crack_global;
-  for (std::size_t l = 0; l < global.size(); ++l)
-    crack_local_[static_cast<std::size_t>(global[l])] = static_cast<Index>(l);
-  return whole;
+  return replica_->prepare();
 }
 
 void SplitCavity::start(const WetCavity& cavity) {
@@ -48,8 +43,7 @@ void SplitCavity::pullGeometry(const Model& part, const WetCavity& cavity) {
 
 const std::vector<Index>* SplitCavity::brokeThisStep(const RunContext& ctx) {
   if (!replica_) return ctx.broke_this_step;
-  static const std::vector<Index> none;
-  const std::vector<Index>& broke = replica_->brokenThisStep(ctx.broke_this_step ? *ctx.broke_this_step : none);
+  const std::vector<Index>& broke = replica_->brokenThisStep(ctx.broke_this_step);
   dry_broken_.insert(dry_broken_.end(), broke.begin(), broke.end());
   return &broke;
 }
@@ -70,9 +64,7 @@ void SplitCavity::afterLoad(const WetCavity& cavity) {
 
 std::vector<long> SplitCavity::wetByRank(const WetCavity& cavity) const {
   std::vector<long> by_rank(static_cast<std::size_t>(replica_->comm().size()), 0);
-  const Model& w = replica_->model();
-  for (Index c : cavity.wetList())
-    ++by_rank[static_cast<std::size_t>(replica_->nodeRanks()[static_cast<std::size_t>(w.cracks.nodes[c][0])])];
+  for (Index c : cavity.wetList()) ++by_rank[static_cast<std::size_t>(replica_->crackRank(c))];
   return by_rank;
 }
 

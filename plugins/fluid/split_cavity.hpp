@@ -45,12 +45,12 @@ class SplitCavity {
   std::vector<long> wetByRank(const WetCavity& cavity) const;
   // Split: each of the whole model's crack elements that the part holds into its numbering (kNone
   // where it does not), for what the driver writes back into the part (the events' clusters).
-  Index localCrack(Index c) const { return crack_local_[static_cast<std::size_t>(c)]; }
+  Index localCrack(Index c) const { return replica_->localCrackOf(c); }
 
  private:
   WholeReplica* replica_ = nullptr;
   long pulled_step_ = -1;
-  std::vector<Index> dry_broken_, read_, crack_local_;
+  std::vector<Index> dry_broken_, read_;
 };
 
 }  // namespace crackle::fluid

@@ -74,6 +74,7 @@ class ParallelFields {
   std::vector<const FieldSource*> fields_;
   std::vector<double> values_, stored_;
   std::vector<unsigned long long> points_;  // (row, column) of each value written
+  std::vector<std::size_t> owned_[3];       // per FieldSource::On: the part's entities this rank owns
 };
 
 }  // namespace crackle

@@ -32,6 +32,10 @@ class WholeReplica {
   // Whether this rank owns that node (counts its energies, writes it).
   bool owns(Index node) const { return node_rank_[static_cast<std::size_t>(node)] == comm_.rank(); }
   const std::vector<int>& nodeRanks() const { return node_rank_; }  // each node's owner
+  // The part's index of a whole-model crack element (kNone where it does not hold it), and the
+  // rank that owns it (its first node's).
+  Index localCrackOf(Index c) const { return crack_local_[static_cast<std::size_t>(c)]; }
+  int crackRank(Index c) const { return node_rank_[static_cast<std::size_t>(whole_.cracks.nodes[c][0])]; }
 
   // Collective: the owners' displacements (ux, uy) of `nodes` (whole-model indices, the same
   // list on every rank) into model().
@@ -42,9 +46,10 @@ class WholeReplica {
   void lendForces(const std::vector<Index>& nodes);
   void returnForces(const std::vector<Index>& nodes);
   // Collective: the crack elements (whole-model indices, ascending) that broke on any rank in
-  // this step, from each rank's `broke` (its part's indices), each counted by its owner; marked
-  // broken in model(). Asked again in the same step (a second process), the same list.
-  const std::vector<Index>& brokenThisStep(const std::vector<Index>& broke);
+  // this step, from each rank's `broke` (RunContext::broke_this_step: its part's indices, null as
+  // none), each counted by its owner; marked broken in model(). Asked again in the same step (a
+  // second process), the same list.
+  const std::vector<Index>& brokenThisStep(const std::vector<Index>* broke);
   // Collective: every crack element's broken flag from its owner into model() (after a restart,
   // whose checkpoint holds the parts').
   void pullBroken();
@@ -57,7 +62,7 @@ class WholeReplica {
   Model& part_;
   const Communicator& comm_;
   std::vector<int> node_rank_;
-  std::vector<Index> local_of_;  // whole model -> part (kNone: not held)
+  std::vector<Index> local_of_, crack_local_;  // whole model -> part (kNone: not held)
   bool masses_ = false;
   // Scratch, kept between steps: no allocation once large enough.
   std::vector<double> mine_, all_;
