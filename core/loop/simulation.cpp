@@ -354,7 +354,7 @@ void Simulation::integrate(StageClock& clock) {
   // threads twice more a step.
   prepareRates();
   std::exception_ptr failed;
-  int bad = 0;
+  double nonfinite = 0.0;
 #pragma omp parallel if (m.nodes.size() >= kMinParallelTasks * kChunk)
   {
     updateVelocities();
@@ -373,16 +373,19 @@ void Simulation::integrate(StageClock& clock) {
     }
     if (!failed) {
       const double dt = m.dt;
-      const double* vx = m.nodes.vx.data();
-      const double* vy = m.nodes.vy.data();
-      double* ux = m.nodes.ux.data();
-      double* uy = m.nodes.uy.data();
+      const double* __restrict vx = m.nodes.vx.data();
+      const double* __restrict vy = m.nodes.vy.data();
+      double* __restrict ux = m.nodes.ux.data();
+      double* __restrict uy = m.nodes.uy.data();
       const Index nn = updated_nodes_;
-#pragma omp for schedule(static) reduction(| : bad)
+      // v - v is 0 for a finite v, NaN for an infinite or NaN one, and a sum of them 0 or NaN
+      // in any order: a check that vectorises (std::isfinite kept the pass one node at a time).
+#pragma omp for simd schedule(static) reduction(+ : nonfinite)
       for (Index i = 0; i < nn; ++i) {
         ux[i] += dt * vx[i];
         uy[i] += dt * vy[i];
-        bad |= !std::isfinite(vx[i] + vy[i]);
+        const double s = vx[i] + vy[i];
+        nonfinite += s - s;
       }
     }
   }
@@ -391,7 +394,7 @@ void Simulation::integrate(StageClock& clock) {
   ++m.step;
   clock.lap(Stage::Other);
   if (m.partition.split()) exchangeHalo(clock);
-  if (bad) {
+  if (!(nonfinite == 0.0)) {
     std::ostringstream s;
     s << "non-finite velocity at step " << m.step << ", t = " << m.time << " s";
     throw InstabilityError(s.str());
