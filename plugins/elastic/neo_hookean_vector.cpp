@@ -134,12 +134,16 @@ Index forces(Model& m, Range r, const NeoHookeanConstants& c) {
       }
       for (int k = 0; k < 4; ++k) {
         in.du[k] = hn::Load(d, g.du[k]);
-        in.dv[k] = hn::Load(d, g.dv[k]);
         in.G[k] = hn::Load(d, g.G[k]);
       }
-      in.h = hn::Load(d, g.h);
       in.area0 = hn::Load(d, g.area0);
-      for (int k = 0; k < 3; ++k) in.s0[k] = hn::Load(d, g.s0[k]);
+      // Only what this variant filled: the others' lanes were never written.
+      if constexpr (kDamped) {
+        for (int k = 0; k < 4; ++k) in.dv[k] = hn::Load(d, g.dv[k]);
+        in.h = hn::Load(d, g.h);
+      }
+      if constexpr (kPrestressed)
+        for (int k = 0; k < 3; ++k) in.s0[k] = hn::Load(d, g.s0[k]);
     }
     const V(&G)[4] = in.G;
     const Gradient<V> H = gradient(in.du, G);  // F = I + H
