@@ -2,13 +2,17 @@
 
 #include "crackle/communicator.hpp"
 #include "stage_clock.hpp"
+#include "tile_schedule.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <numeric>
 #include <sstream>
+
+#include <omp.h>
 
 namespace crackle {
 namespace {
@@ -165,29 +169,46 @@ void Simulation::buildWorkLists() {
     tiles = {{{0, T.size()}, {0, m.cracks.size()}}};
     colours = {{0, 1}};
   }
-  tasks_.assign(colours.size(), {});
+  tiles_.clear();
+  colour_first_.assign(1, 0);
+  std::vector<Index> curve;  // per tile, its place along the space-filling curve
   size_t most_tiles = 0;
   Index largest_crack_run = kChunk;
   has_crack_tasks_ = false;
-  for (size_t c = 0; c < colours.size(); ++c) {
-    for (Index k = colours[c].begin; k < colours[c].end; ++k) {
+  for (const Range& colour : colours) {
+    for (Index k = colour.begin; k < colour.end; ++k) {
       TileWork w{tasksWithin<decltype(m.materials), Task>(m.materials, tiles[k].triangles),
                  tasksWithin<decltype(m.crack_laws), Task>(m.crack_laws, tiles[k].cracks)};
       if (w.bulk.empty() && w.cracks.empty()) continue;
       has_crack_tasks_ |= !w.cracks.empty();
       largest_crack_run = std::max(largest_crack_run, tiles[k].cracks.size());
-      tasks_[c].push_back(std::move(w));
+      tiles_.push_back(std::move(w));
+      curve.push_back(static_cast<size_t>(k) < m.tile_curve.size() ? m.tile_curve[k] : k);
     }
-    most_tiles = std::max(most_tiles, tasks_[c].size());
+    most_tiles = std::max(most_tiles, tiles_.size() - static_cast<size_t>(colour_first_.back()));
+    colour_first_.push_back(static_cast<Index>(tiles_.size()));
   }
-  // Each tile of the step has its own slots (per colour, from colour_first_), so that one parallel
-  // region runs every colour; a tile's breakages fit in its own list: no allocation in the loop.
-  colour_first_.assign(tasks_.size(), 0);
-  Index all_tiles = 0;
-  for (size_t c = 0; c < tasks_.size(); ++c) {
-    colour_first_[c] = all_tiles;
-    all_tiles += static_cast<Index>(tasks_[c].size());
-  }
+  // Each tile of the step has its own slots (its index in tiles_), so that one parallel region
+  // runs every colour; a tile's breakages fit in its own list: no allocation in the loop.
+  const Index all_tiles = static_cast<Index>(tiles_.size());
+  std::vector<double> work(tiles_.size(), 0.0);  // elements: a triangle costs about a crack element
+  for (size_t k = 0; k < tiles_.size(); ++k)
+    for (const auto* part : {&tiles_[k].bulk, &tiles_[k].cracks})
+      for (const Task& t : *part) work[k] += static_cast<double>(t.range.size());
+  std::vector<Index> by_curve(curve.size());  // the tiles' places, ranked 0, 1, ... (empty tiles left out)
+  std::iota(by_curve.begin(), by_curve.end(), Index{0});
+  std::sort(by_curve.begin(), by_curve.end(), [&](Index a, Index b) { return curve[a] < curve[b]; });
+  for (size_t r = 0; r < by_curve.size(); ++r) curve[static_cast<size_t>(by_curve[r])] = static_cast<Index>(r);
+  const auto& C = m.cracks;
+  schedule_ = std::make_unique<TileSchedule>();
+  schedule_->build(colour_first_, m.nodes.size(), updated_nodes_, kChunk, work, curve, [&](Index k, auto visit) {
+    for (const Task& t : tiles_[k].bulk)
+      for (Index e = t.range.begin; e < t.range.end; ++e)
+        for (Index n : T.nodes[e]) visit(n);
+    for (const Task& t : tiles_[k].cracks)
+      for (Index e = t.range.begin; e < t.range.end; ++e)
+        for (Index n : C.nodes[e]) visit(n);
+  });
   parallel_tiles_ = static_cast<Index>(most_tiles) >= kMinParallelTasks;
   broke_per_task_.assign(static_cast<size_t>(all_tiles), {});
   for (auto& b : broke_per_task_) b.reserve(static_cast<size_t>(largest_crack_run));
@@ -357,7 +378,9 @@ void Simulation::integrate(StageClock& clock) {
   double nonfinite = 0.0;
 #pragma omp parallel if (m.nodes.size() >= kMinParallelTasks * kChunk)
   {
-    updateVelocities();
+    const Range chunks = nodeChunks();
+    updateVelocities(chunks);
+#pragma omp barrier
 #pragma omp single
     {
       sumViscousWork();
@@ -377,16 +400,19 @@ void Simulation::integrate(StageClock& clock) {
       const double* __restrict vy = m.nodes.vy.data();
       double* __restrict ux = m.nodes.ux.data();
       double* __restrict uy = m.nodes.uy.data();
-      const Index nn = updated_nodes_;
+      const Index first = chunks.begin * kChunk, end = std::min(updated_nodes_, chunks.end * kChunk);
       // v - v is 0 for a finite v, NaN for an infinite or NaN one, and a sum of them 0 or NaN
       // in any order: a check that vectorises (std::isfinite kept the pass one node at a time).
-#pragma omp for simd schedule(static) reduction(+ : nonfinite)
-      for (Index i = 0; i < nn; ++i) {
+      double mine = 0.0;
+#pragma omp simd reduction(+ : mine)
+      for (Index i = first; i < end; ++i) {
         ux[i] += dt * vx[i];
         uy[i] += dt * vy[i];
         const double s = vx[i] + vy[i];
-        nonfinite += s - s;
+        mine += s - s;
       }
+#pragma omp atomic
+      nonfinite += mine;
     }
   }
   if (failed) std::rethrow_exception(failed);
@@ -410,22 +436,27 @@ void Simulation::addTileForces(StageClock& clock) {
   Model& m = model_;
   broke_.clear();
   const bool clock_tiles = has_crack_tasks_;
-  // One parallel region for all colours, a barrier between them (the end of each `omp for`):
-  // a region per colour woke the threads four times a step. Each thread takes a contiguous block
-  // of each colour's tiles (which thread runs a tile changes no sum): tiles follow the space-
-  // filling curve, so its tiles' nodes are about the half of the nodes that the node passes give
-  // it, and stay in its cache. Handing tiles out one by one (dynamic) let them wander between the
-  // cores: on example 1, two threads, the node passes took 16.0 s against 10.2 s static, the whole
-  // run to 3 ms 1.17 times longer (paired runs); beside a busy process static is no worse (two
-  // threads 1.64 times one thread, 1.66 dynamic).
-#pragma omp parallel if (parallel_tiles_)
-  for (size_t c = 0; c < tasks_.size(); ++c) {
-    const std::vector<TileWork>& tasks = tasks_[c];
-    const Index nt = static_cast<Index>(tasks.size()), first = colour_first_[c];
-#pragma omp for schedule(static)
-    for (Index k = 0; k < nt; ++k) {
-      const TileWork& w = tasks[k];
-      const Index slot = first + k;
+  // One parallel region for all colours, and no barrier between them: each thread runs its tiles
+  // (tile_schedule.hpp: a stretch of the space-filling curve, colour by colour), each tile once
+  // the tiles of earlier colours that share a node with it are done, and then moves the nodes its
+  // tiles touched last (nodeChunks()), which are still in its cache. Handing tiles out one by one
+  // (dynamic) let them wander between the cores: on example 1, two threads, the node passes took
+  // 16.0 s against 10.2 s static, the whole run to 3 ms 1.17 times longer (paired runs).
+  const int team = parallel_tiles_ ? omp_get_max_threads() : 1;
+  TileSchedule& schedule = *schedule_;
+  if (schedule.plannedThreads() != team) schedule.plan(team);
+  schedule.startStep();
+#pragma omp parallel if (parallel_tiles_) num_threads(team)
+  {
+    if (omp_get_num_threads() != team) {  // a smaller team than asked for (OMP_DYNAMIC, limits)
+#pragma omp single
+      schedule.plan(omp_get_num_threads());
+    }
+    const int me = omp_get_thread_num();
+    for (const Index* k = schedule.begin(me); k != schedule.end(me); ++k) {
+      const Index slot = *k;
+      const TileWork& w = tiles_[slot];
+      schedule.waitBefore(slot);
       const auto c0 = clock_tiles ? Clock::now() : Clock::time_point{};
       Index n = 0;
       for (const Task& t : w.bulk) n += bulk_[t.law]->addForces(m, t.range);
@@ -437,6 +468,7 @@ void Simulation::addTileForces(StageClock& clock) {
         seconds_per_task_[slot] = {std::chrono::duration<double>(c1 - c0).count(),
                                    std::chrono::duration<double>(Clock::now() - c1).count()};
       }
+      schedule.markDone(slot);
     }
   }
   Index inverted = 0;
@@ -482,10 +514,18 @@ void Simulation::prepareRates() {
   dt_of_rates_ = dt;
 }
 
-void Simulation::updateVelocities() {
-  // Orphaned worksharing: called by every thread of step()'s region (or by one, outside any).
+Range Simulation::nodeChunks() const {
+  const Index nchunks = (updated_nodes_ + kChunk - 1) / kChunk;
+  const int team = omp_get_num_threads(), me = omp_get_thread_num();
+  if (team == 1) return {0, nchunks};
+  if (schedule_ && schedule_->plannedThreads() == team) return schedule_->chunks(me);
+  return {nchunks * me / team, nchunks * (me + 1) / team};
+}
+
+void Simulation::updateVelocities(Range chunks) {
+  // The calling thread's chunks of the nodes (nodeChunks()): every thread of integrate()'s region.
   Nodes& N = model_.nodes;
-  const Index nn = updated_nodes_;
+  const Index nn = std::min(updated_nodes_, chunks.end * kChunk);
   double* fx = N.fx.data();
   double* fy = N.fy.data();
   // Central differences: v(n+1/2) = v(n-1/2) + dt f/m.
@@ -493,8 +533,7 @@ void Simulation::updateVelocities() {
   double* vy = N.vy.data();
   const double* dt_over_mass = dt_over_mass_.data();
   if (N.vfx.empty()) {
-#pragma omp for schedule(static)
-    for (Index i = 0; i < nn; ++i) {
+    for (Index i = chunks.begin * kChunk; i < nn; ++i) {
       const double a = dt_over_mass[i];
       vx[i] += a * fx[i];
       vy[i] += a * fy[i];
@@ -507,9 +546,7 @@ void Simulation::updateVelocities() {
     double* vfy = N.vfy.data();
     // Also f . (v(n+1/2) - v(n-1/2)), for the energy balance's measure of step n (viscousPairing).
     double* partial = viscous_partial_.data();
-    const Index nchunks = static_cast<Index>(viscous_partial_.size()) / 2;
-#pragma omp for schedule(static)
-    for (Index c = 0; c < nchunks; ++c) {
+    for (Index c = chunks.begin; c < chunks.end; ++c) {
       double w = 0.0, d = 0.0;
       // The work's sums in vector lanes (a fixed order for a given build, whatever the thread
       // count): one chain of additions per chunk made this pass wait on the adder's latency.

@@ -1,4 +1,5 @@
-// Results are bit-identical for any thread count: coloured assembly, fixed chunks, no atomics.
+// Results are bit-identical for any thread count: coloured assembly in a fixed order of tiles,
+// fixed chunks, no atomics.
 #include <doctest/doctest.h>
 
 #include <omp.h>
@@ -34,17 +35,22 @@ Outcome run(int threads) {
 
 }  // namespace
 
-TEST_CASE("a breaking FDEM plate gives bit-identical results on 1 and 2 threads") {
+// Three and four threads as well: each thread then runs a stretch of the tiles, odd ones backwards,
+// and waits for tiles of other threads on both sides (more threads than cores: the waits sleep).
+TEST_CASE("a breaking FDEM plate gives bit-identical results on 1, 2, 3 and 4 threads") {
   const Outcome one = run(1);
-  const Outcome two = run(2);
-  omp_set_num_threads(1);
   MESSAGE("crack elements broken: " << one.breaks);
   CHECK(one.breaks > 0);
-  CHECK(one.breaks == two.breaks);
-  CHECK(one.broken == two.broken);
-  CHECK(one.ux == two.ux);  // exact equality, every bit
-  CHECK(one.uy == two.uy);
-  CHECK(one.vx == two.vx);
+  for (int threads : {2, 3, 4}) {
+    const Outcome many = run(threads);
+    CAPTURE(threads);
+    CHECK(one.breaks == many.breaks);
+    CHECK(one.broken == many.broken);
+    CHECK(one.ux == many.ux);  // exact equality, every bit
+    CHECK(one.uy == many.uy);
+    CHECK(one.vx == many.vx);
+  }
+  omp_set_num_threads(1);
 }
 
 namespace {

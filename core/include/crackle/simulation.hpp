@@ -15,6 +15,7 @@ namespace crackle {
 
 class Communicator;
 class StageClock;
+class TileSchedule;
 using StageSeconds = std::array<double, static_cast<size_t>(Stage::Count)>;
 
 class Simulation {
@@ -97,9 +98,11 @@ class Simulation {
   void prepareRates();                       // dt / m per node, when the step has changed
   // stableTimeStep, and the bulk and crack parts' 1/dt^2 as summed there.
   double stableTimeStep(std::string& who, bool worst, double& fixed_inverse_square) const;
-  void followStableStep();  // the automatic step after a step with breakages
-  void updateVelocities();  // v += dt f / m (and the viscous work's partial sums); clears the forces
-  void sumViscousWork();    // the partial sums into the viscous work, once a step
+  void followStableStep();   // the automatic step after a step with breakages
+  Range nodeChunks() const;  // the chunks of nodes the calling thread moves in integrate()
+  // v += dt f / m (and the viscous work's partial sums) over these chunks; clears the forces.
+  void updateVelocities(Range chunks);
+  void sumViscousWork();  // the partial sums into the viscous work, once a step
   // A split model: the owned nodes' motion to the ranks that hold them as ghosts (after the
   // position update), or the masses (once, in initialise()).
   void exchangeHalo(StageClock& clock);
@@ -114,10 +117,11 @@ class Simulation {
   std::vector<std::shared_ptr<BulkLaw>> bulk_;
   std::vector<std::shared_ptr<CrackLaw>> crack_;
   std::vector<std::shared_ptr<Process>> processes_;
-  std::vector<FluidDriver*> flow_of_;         // per process: the fluid driver with a flow of its own, or null
-  std::vector<std::vector<TileWork>> tasks_;  // per colour, its tiles
-  std::vector<Index> colour_first_;           // per colour, the index of its first tile in the lists below
-  bool parallel_tiles_ = false;               // some colour has enough tiles to share
+  std::vector<FluidDriver*> flow_of_;       // per process: the fluid driver with a flow of its own, or null
+  std::vector<TileWork> tiles_;             // colour by colour: the slots of the lists below
+  std::vector<Index> colour_first_;         // per colour, its first tile in tiles_ (and their count at the end)
+  std::unique_ptr<TileSchedule> schedule_;  // which thread runs which tile, what each waits for
+  bool parallel_tiles_ = false;             // some colour has enough tiles to share
   bool has_crack_tasks_ = false;
   std::vector<std::array<double, 2>> seconds_per_task_;  // per tile: bulk, cracks thread-seconds of the step
   std::vector<std::vector<Index>> broke_per_task_;
