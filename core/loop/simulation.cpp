@@ -170,8 +170,8 @@ void Simulation::buildWorkLists() {
     colours = {{0, 1}};
   }
   tiles_.clear();
-  colour_first_.assign(1, 0);
-  std::vector<Index> curve;  // per tile, its place along the space-filling curve
+  std::vector<Index> colour_first(1, 0);  // per colour, its first tile in tiles_ (and their count)
+  std::vector<Index> curve;               // per tile, its place along the space-filling curve
   size_t most_tiles = 0;
   Index largest_crack_run = kChunk;
   has_crack_tasks_ = false;
@@ -185,8 +185,8 @@ void Simulation::buildWorkLists() {
       tiles_.push_back(std::move(w));
       curve.push_back(static_cast<size_t>(k) < m.tile_curve.size() ? m.tile_curve[k] : k);
     }
-    most_tiles = std::max(most_tiles, tiles_.size() - static_cast<size_t>(colour_first_.back()));
-    colour_first_.push_back(static_cast<Index>(tiles_.size()));
+    most_tiles = std::max(most_tiles, tiles_.size() - static_cast<size_t>(colour_first.back()));
+    colour_first.push_back(static_cast<Index>(tiles_.size()));
   }
   // Each tile of the step has its own slots (its index in tiles_), so that one parallel region
   // runs every colour; a tile's breakages fit in its own list: no allocation in the loop.
@@ -195,13 +195,12 @@ void Simulation::buildWorkLists() {
   for (size_t k = 0; k < tiles_.size(); ++k)
     for (const auto* part : {&tiles_[k].bulk, &tiles_[k].cracks})
       for (const Task& t : *part) work[k] += static_cast<double>(t.range.size());
-  std::vector<Index> by_curve(curve.size());  // the tiles' places, ranked 0, 1, ... (empty tiles left out)
-  std::iota(by_curve.begin(), by_curve.end(), Index{0});
-  std::sort(by_curve.begin(), by_curve.end(), [&](Index a, Index b) { return curve[a] < curve[b]; });
-  for (size_t r = 0; r < by_curve.size(); ++r) curve[static_cast<size_t>(by_curve[r])] = static_cast<Index>(r);
+  std::vector<Index> along(curve.size());  // the tiles in the curve's order
+  std::iota(along.begin(), along.end(), Index{0});
+  std::sort(along.begin(), along.end(), [&](Index a, Index b) { return curve[a] < curve[b]; });
   const auto& C = m.cracks;
   schedule_ = std::make_unique<TileSchedule>();
-  schedule_->build(colour_first_, m.nodes.size(), updated_nodes_, kChunk, work, curve, [&](Index k, auto visit) {
+  schedule_->build(colour_first, m.nodes.size(), updated_nodes_, kChunk, work, along, [&](Index k, auto visit) {
     for (const Task& t : tiles_[k].bulk)
       for (Index e = t.range.begin; e < t.range.end; ++e)
         for (Index n : T.nodes[e]) visit(n);
@@ -517,7 +516,6 @@ void Simulation::prepareRates() {
 Range Simulation::nodeChunks() const {
   const Index nchunks = (updated_nodes_ + kChunk - 1) / kChunk;
   const int team = omp_get_num_threads(), me = omp_get_thread_num();
-  if (team == 1) return {0, nchunks};
   if (schedule_ && schedule_->plannedThreads() == team) return schedule_->chunks(me);
   return {nchunks * me / team, nchunks * (me + 1) / team};
 }

@@ -28,8 +28,6 @@ void TileSchedule::plan(int threads) {
   // core's cache to the other's, and a tile cost up to 1.6 times as much on the other thread.)
   // Within a colour the tiles follow the curve, so a thread's tiles of a colour are a block.
   const size_t nt = work_.size();
-  along_.resize(nt);
-  for (size_t k = 0; k < nt; ++k) along_[static_cast<size_t>(curve_[k])] = static_cast<Index>(k);
   double total = 0.0;
   for (double w : work_) total += w;
   owner_.resize(nt);

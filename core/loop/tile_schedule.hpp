@@ -24,10 +24,10 @@ class TileSchedule {
   // count at the end); `nodes_of(k, visit)` calls visit(n) for each node tile k adds forces to;
   // `work[k]` the tile's work in any unit (elements), for sharing the tiles between threads. The
   // node passes run over the first `moved` nodes in chunks of `chunk`.
-  // `curve[k]` is tile k's place along the space-filling curve (0 to the count, each once).
+  // `along` holds the tiles in the order of the space-filling curve.
   template <class NodesOf>
   void build(const std::vector<Index>& colour_first, Index nodes, Index moved, Index chunk,
-             const std::vector<double>& work, const std::vector<Index>& curve, NodesOf nodes_of) {
+             const std::vector<double>& work, const std::vector<Index>& along, NodesOf nodes_of) {
     const Index nt = colour_first.back();
     std::vector<Index> last(static_cast<size_t>(nodes), kNone);  // the latest tile that touched a node
     after_first_.assign(1, 0);
@@ -66,7 +66,7 @@ class TileSchedule {
     }
     colour_first_ = colour_first;
     work_ = work;
-    curve_ = curve;
+    along_ = along;
     done_ = std::make_unique<Flag[]>(static_cast<size_t>(nt));
     planned_threads_ = 0;
   }
@@ -103,7 +103,7 @@ class TileSchedule {
   std::vector<Index> chunk_first_;                          // per thread, its first chunk
   std::vector<Index> owner_;                                // per tile, its thread (plan()'s)
   std::vector<Index> chunk_cost_, best_, from_;             // splitChunks()'s
-  std::vector<Index> curve_, along_;                        // per tile its place on the curve, and back
+  std::vector<Index> along_;                                // the tiles in the curve's order
   std::uint32_t epoch_ = 0;
   int planned_threads_ = 0;
 };

@@ -119,7 +119,6 @@ class Simulation {
   std::vector<std::shared_ptr<Process>> processes_;
   std::vector<FluidDriver*> flow_of_;       // per process: the fluid driver with a flow of its own, or null
   std::vector<TileWork> tiles_;             // colour by colour: the slots of the lists below
-  std::vector<Index> colour_first_;         // per colour, its first tile in tiles_ (and their count at the end)
   std::unique_ptr<TileSchedule> schedule_;  // which thread runs which tile, what each waits for
   bool parallel_tiles_ = false;             // some colour has enough tiles to share
   bool has_crack_tasks_ = false;
